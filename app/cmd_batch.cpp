@@ -1,0 +1,8 @@
+// `fleetbed batch`: not built yet.
+#include "commands.h"
+
+namespace fleetbed::app {
+
+void add_batch_command(CLI::App&, CommandFn&) {}
+
+}  // namespace fleetbed::app

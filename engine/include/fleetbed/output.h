@@ -1,0 +1,27 @@
+#pragma once
+/// \file output.h
+/// Files a run writes, always through a temporary name and a rename so that a crash
+/// never leaves a half-written file behind.
+
+#include "fleetbed/chomp.h"
+#include "fleetbed/scenario.h"
+
+#include <string>
+
+namespace fleetbed {
+
+/// Writes `contents` to `path` atomically (temporary file in the same folder, then
+/// rename). Throws std::runtime_error naming the path on failure.
+void write_file_atomic(const std::string& path, const std::string& contents);
+
+/// plan.csv: `vehicle,k,t,x,y,heading,curvature`, one row per waypoint k = 0 ... n + 1.
+std::string plan_csv(const Scenario& scenario, const PlanResult& plan);
+
+/// convergence.csv: `iteration,grad_norm,cost_total,cost_smooth,cost_obstacle,
+/// cost_interference,cost_curvature`, one row per iteration.
+std::string convergence_csv(const PlanResult& plan);
+
+/// Formats a double with enough digits to read it back bit-identically.
+std::string format_double(double value);
+
+}  // namespace fleetbed

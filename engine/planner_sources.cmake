@@ -1,0 +1,1 @@
+# Sources of the planner part of fleetbed::engine.

@@ -1,0 +1,1 @@
+# Sources of the run_files part of fleetbed::engine.

@@ -1,0 +1,45 @@
+#include "fleetbed/planner_params.h"
+
+namespace fleetbed {
+
+std::optional<PlannerParams> planner_preset(const std::string& name) {
+  if (name == "default") {
+    PlannerParams p;  // the struct's defaults are the default preset
+    p.preset = "default";
+    return p;
+  }
+  if (name == "thesis2015") {
+    // Every constant of the thesis' demonstrations (Table 4.1, section 4.3).
+    PlannerParams p;
+    p.preset = "thesis2015";
+    p.waypoints = 20;
+    p.dt = 1.0;
+    p.smoothness_weight = 1.0;
+    p.interference_weight = 0.4;
+    p.curvature_weight = 0.0;
+    p.eta = 100.0;
+    p.obstacle_cost = CostFunction::cubic;
+    p.obstacle_gain = 10.0;
+    p.obstacle_range = 4.0;
+    p.obstacle_epsilon = 3.0;
+    p.interference = InterferenceMethod::obstacle;
+    p.interference_frame = InterferenceFrame::first_listed;
+    p.interference_cost = CostFunction::cubic;
+    p.interference_gain = 1.0;
+    p.interference_range = 3.0;
+    p.interference_epsilon = 3.0;
+    p.distance = DistanceMode::center;
+    p.safety_margin = 0.0;
+    p.initial = InitialTrajectory::start;
+    p.velocity = VelocityScheme::forward;
+    p.metric = MetricScaling::total_waypoints;
+    p.grad_tolerance = 0.1;
+    p.max_iterations = 1000;
+    return p;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> planner_preset_names() { return {"default", "thesis2015"}; }
+
+}  // namespace fleetbed

@@ -1,0 +1,1 @@
+# Sources of the tracker part of fleetbed::engine.

@@ -1,0 +1,1 @@
+# fleetbed::renders — OSMesa context, scene drawing, PNG/video writers, plots.

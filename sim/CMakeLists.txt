@@ -1,0 +1,1 @@
+# fleetbed::sim — Box2D world, car bodies, contact recording, runner, batch runner.
