@@ -1,0 +1,23 @@
+#pragma once
+// report.json sections shared by `fleetbed plan` and `fleetbed run`.
+
+#include "fleetbed/chomp.h"
+#include "fleetbed/scenario.h"
+
+#include <nlohmann/json.hpp>
+
+namespace fleetbed::app {
+
+/// {"preset", "status", "message", "iterations", "final_grad_norm", "wall_time_s", ...}
+nlohmann::json planner_section(const Scenario& scenario, const PlanResult& plan);
+
+/// {"min_separation", "min_obstacle_clearance", ...} measured on the planned waypoints.
+nlohmann::json plan_section(const Scenario& scenario, const PlanResult& plan);
+
+/// Per vehicle: {"name", "model", "plan_curvature_max", "plan_violations", "plan_length"}.
+nlohmann::json plan_vehicle_entries(const Scenario& scenario, const PlanResult& plan);
+
+/// Serialises a report with a stable key order and a trailing newline.
+std::string dump_report(const nlohmann::json& report);
+
+}  // namespace fleetbed::app
