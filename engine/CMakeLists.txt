@@ -8,6 +8,7 @@ add_library(fleetbed_engine
   src/planner_presets.cpp
   src/straight_planner.cpp
   src/scenario_loader.cpp
+  src/scenario_checks.cpp
   src/scenario_writer.cpp
   src/trace.cpp
 )

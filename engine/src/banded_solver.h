@@ -1,0 +1,48 @@
+#pragma once
+/// \file banded_solver.h
+/// Private: the O(n) solve with the CHOMP smoothness metric A (DESIGN.md, covariant
+/// update). A is symmetric positive definite and tridiagonal, so it is factorised once
+/// as A = L D L^T (L unit lower bidiagonal) and every solve is two sweeps.
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace fleetbed {
+
+/// LDL^T factorisation of a symmetric tridiagonal matrix with constant diagonal and
+/// constant off-diagonal (the per-vehicle, per-axis block of the metric).
+class TridiagonalLdlt {
+ public:
+  /// Factorises the n x n matrix with `diagonal` on the diagonal and `off_diagonal`
+  /// beside it. Returns false (and stays unusable) unless the matrix is positive
+  /// definite and n >= 1.
+  bool factorize(int n, double diagonal, double off_diagonal);
+
+  /// Solves A x = rhs in place for one vector of length size(). `x` may be strided (a
+  /// row of a 2 x n block, say).
+  template <class Vector>
+  void solve_in_place(Vector&& x) const {
+    const int n = size();
+    // Forward sweep: L y = rhs.
+    for (int i = 1; i < n; ++i) x[i] -= lower_[static_cast<size_t>(i)] * x[i - 1];
+    // Diagonal: D z = y.
+    for (int i = 0; i < n; ++i) x[i] *= inverse_pivot_[static_cast<size_t>(i)];
+    // Backward sweep: L^T x = z.
+    for (int i = n - 2; i >= 0; --i) x[i] -= lower_[static_cast<size_t>(i + 1)] * x[i + 1];
+  }
+
+  /// Order of the factorised matrix (0 before factorize()).
+  int size() const { return static_cast<int>(inverse_pivot_.size()); }
+
+ private:
+  std::vector<double> lower_;          ///< L(i, i-1); lower_[0] unused
+  std::vector<double> inverse_pivot_;  ///< 1 / D(i)
+};
+
+/// The metric block of one vehicle and axis: diagonal 2 s, off-diagonal -s with
+/// s = 1 / (dt^2 (count + 1)), count the free waypoints it is scaled by (thesis eq.
+/// 3.9; MetricScaling chooses count).
+double metric_scale(double dt, int count);
+
+}  // namespace fleetbed

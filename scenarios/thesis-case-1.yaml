@@ -1,0 +1,18 @@
+# Thesis Table 4.2, case 1: an ordinary crossing: different directions and trip lengths.
+# Two point robots and one circular obstacle of radius 1.5, planned with the thesis'
+# constants (preset thesis2015). Headings point from start to goal; the point model
+# ignores them while planning.
+name: thesis-case-1
+world:
+  obstacles:
+    - {circle: {center: [1, 1], radius: 1.5}}
+vehicles:
+  - name: r1
+    start: [-4, -7, 64.983]
+    goal:  [3, 8, 64.983]
+    model: point
+  - name: r2
+    start: [3, -3, 147.995]
+    goal:  [-5, 2, 147.995]
+    model: point
+planner: {preset: thesis2015}

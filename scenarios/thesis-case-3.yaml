@@ -1,0 +1,18 @@
+# Thesis Table 4.2, case 3: the inner robot avoids the obstacle first, the outer one avoids it.
+# Two point robots and one circular obstacle of radius 1.5, planned with the thesis'
+# constants (preset thesis2015). Headings point from start to goal; the point model
+# ignores them while planning.
+name: thesis-case-3
+world:
+  obstacles:
+    - {circle: {center: [3, -1], radius: 1.5}}
+vehicles:
+  - name: r1
+    start: [-5, -5, 45]
+    goal:  [7, 7, 45]
+    model: point
+  - name: r2
+    start: [-5, -8, 45]
+    goal:  [7, 4, 45]
+    model: point
+planner: {preset: thesis2015}

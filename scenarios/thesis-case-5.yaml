@@ -1,0 +1,18 @@
+# Thesis Table 4.2, case 5: each start is the other's goal, obstacle exactly in the middle: both methods go through it.
+# Two point robots and one circular obstacle of radius 1.5, planned with the thesis'
+# constants (preset thesis2015). Headings point from start to goal; the point model
+# ignores them while planning.
+name: thesis-case-5
+world:
+  obstacles:
+    - {circle: {center: [0, 0], radius: 1.5}}
+vehicles:
+  - name: r1
+    start: [5, 0, 180]
+    goal:  [-5, 0, 180]
+    model: point
+  - name: r2
+    start: [-5, 0, 0]
+    goal:  [5, 0, 0]
+    model: point
+planner: {preset: thesis2015}
