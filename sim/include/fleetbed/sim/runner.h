@@ -1,0 +1,126 @@
+#pragma once
+/// \file runner.h
+/// A run: plan a scenario (or take a given plan), execute every vehicle's trajectory in a
+/// Box2D world with car-like bodies steered by pure pursuit, and measure what happened
+/// (DESIGN.md, Execution and Measurement). This header knows nothing of Box2D: the app,
+/// the batch runner and the renderer use it as plain data.
+
+#include "fleetbed/chomp.h"
+#include "fleetbed/fields.h"
+#include "fleetbed/scenario.h"
+#include "fleetbed/trace.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fleetbed::sim {
+
+/// Which planner run_scenario() calls.
+enum class PlannerChoice {
+  chomp,     ///< plan_chomp(): multi-vehicle CHOMP with scenario.planner
+  straight,  ///< plan_straight(): the baseline, straight lines at constant speed
+};
+
+/// How a run ended. Collisions and missed goals are outcomes, not statuses.
+enum class RunStatus {
+  completed,          ///< simulated to sim.duration, or until every vehicle rested at its goal
+  numerical_failure,  ///< a non-finite body state appeared; the run stopped then (see message)
+  plan_failed,        ///< the planner returned no usable plan (invalid_input); nothing executed
+  invalid_input,      ///< the scenario or plan cannot be executed (see message); nothing executed
+};
+
+/// Counters of numerical trouble seen during a run (STYLE.md 9). All zero in a clean run.
+struct RunWarnings {
+  int non_finite_state = 0;    ///< a body's position, angle or velocity became non-finite
+  int non_finite_command = 0;  ///< the tracker produced a non-finite command (replaced by a stop)
+
+  int total() const { return non_finite_state + non_finite_command; }
+};
+
+/// Wall-clock time spent in each phase of the run, seconds (STYLE.md 5). Varies from run
+/// to run; everything else in a RunResult is deterministic.
+struct RunProfile {
+  double plan_s = 0.0;      ///< planning (run_scenario only)
+  double setup_s = 0.0;     ///< building the world and the tracked paths
+  double track_s = 0.0;     ///< pure-pursuit commands
+  double actuate_s = 0.0;   ///< steering actuators, axle and drive impulses
+  double step_s = 0.0;      ///< b2World::Step
+  double contacts_s = 0.0;  ///< turning recorded contacts into collision events
+  double measure_s = 0.0;   ///< tracking errors, separations, finiteness checks
+  double trace_s = 0.0;     ///< trace sampling
+  double total_s = 0.0;     ///< the whole of execute_plan() (plus plan_s for run_scenario)
+  long steps = 0;           ///< physics steps taken
+};
+
+/// What one vehicle did. Distances in metres, times in seconds of simulated time.
+struct VehicleMetrics {
+  std::string name;
+  bool reached_goal = false;       ///< its centre came within tracker.goal_tolerance of the goal
+  double time_to_goal = -1.0;      ///< s at which it first did; -1 when it never did
+  double path_length = 0.0;        ///< m driven by the body centre
+  double cross_track_rms = 0.0;    ///< m, distance of the centre to the planned path, RMS over steps
+  double cross_track_max = 0.0;    ///< m, its largest value
+  double schedule_error_max = 0.0; ///< m, largest |s_plan(t) - s_vehicle| (start-up included)
+  int plan_violations = 0;         ///< planned waypoints whose curvature exceeds kappa_max
+  double plan_curvature_max = 0.0; ///< largest |kappa| * R_min over the planned waypoints
+  double steer_saturation_s = 0.0; ///< s during which the tracker demanded more than the lock
+  double demanded_curvature_max = 0.0;  ///< largest demanded |kappa| * R_min while tracking
+};
+
+/// Everything a run produced. Vehicles are in the scenario's order.
+struct RunResult {
+  RunStatus status = RunStatus::invalid_input;
+  std::string message;              ///< why, for every status but completed
+  PlannerChoice planner = PlannerChoice::chomp;  ///< meaningful for run_scenario() results
+  PlanResult plan;                  ///< the plan that was executed
+  Trace trace;                      ///< sampled every sim.trace_dt (and at the last step)
+  std::vector<CollisionEvent> collisions;  ///< in time order
+  std::vector<VehicleMetrics> vehicles;
+  double simulated_time = 0.0;      ///< s simulated
+  /// Smallest distance between two vehicles' footprints over the run (m, negative when
+  /// overlapping); -1 with fewer than two vehicles.
+  double min_vehicle_separation = -1.0;
+  /// Smallest distance between a footprint and an obstacle (m); -1 without obstacles.
+  double min_obstacle_clearance = -1.0;
+  bool success = false;             ///< completed, every vehicle at its goal and no collision
+  RunWarnings warnings;
+  RunProfile profile;
+
+  /// Number of collision events of one kind.
+  int collision_count(CollisionKind kind) const;
+};
+
+/// Why the scenario cannot be executed by car-like bodies, or nullopt if it can. A point
+/// model (VehicleModel::point) has no body to drive: the message suggests
+/// `--vehicle-model agv`.
+std::optional<std::string> execution_problem(const Scenario& scenario);
+
+/// Executes `plan` (one trajectory per vehicle, in the scenario's order) in a fresh Box2D
+/// world and measures the run. Deterministic: the same inputs give the same result, except
+/// `profile`. Never throws for bad numbers; they come back as a status.
+RunResult execute_plan(const Scenario& scenario, const PlanResult& plan);
+
+/// Plans the scenario with the chosen planner, then executes the plan (execute_plan()).
+RunResult run_scenario(const Scenario& scenario, PlannerChoice planner);
+
+}  // namespace fleetbed::sim
+
+namespace fleetbed {
+
+template <>
+struct EnumTable<sim::PlannerChoice> {
+  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 2> entries{
+      {{sim::PlannerChoice::chomp, "chomp"}, {sim::PlannerChoice::straight, "straight"}}};
+};
+
+template <>
+struct EnumTable<sim::RunStatus> {
+  static constexpr std::array<std::pair<sim::RunStatus, const char*>, 4> entries{
+      {{sim::RunStatus::completed, "completed"},
+       {sim::RunStatus::numerical_failure, "numerical_failure"},
+       {sim::RunStatus::plan_failed, "plan_failed"},
+       {sim::RunStatus::invalid_input, "invalid_input"}}};
+};
+
+}  // namespace fleetbed
