@@ -40,6 +40,16 @@ struct IterationRecord {
   double cost_curvature = 0.0;
 };
 
+/// Wall time spent in each phase of the iterations, summed over the run (s).
+struct PlannerProfile {
+  double smoothness_s = 0.0;
+  double obstacle_s = 0.0;
+  double interference_s = 0.0;
+  double curvature_s = 0.0;
+  double solve_s = 0.0;          ///< the covariant step A^-1 grad U (banded solve)
+  long long close_pairs = 0;     ///< vehicle pairs within interference reach, summed over time indices and iterations
+};
+
 /// The result of planning: one trajectory per vehicle, in the scenario's order.
 struct PlanResult {
   PlannerStatus status = PlannerStatus::invalid_input;
@@ -48,7 +58,8 @@ struct PlanResult {
   double final_grad_norm = 0.0;
   double wall_time_s = 0.0;
   std::vector<Trajectory> trajectories;
-  std::vector<IterationRecord> history;
+  std::vector<IterationRecord> history;  ///< one record per evaluated trajectory, the last one final
+  PlannerProfile profile;
 };
 
 /// The time step between waypoints: scenario.planner.dt when positive, otherwise chosen

@@ -118,6 +118,9 @@ struct PlannerParams {
   double grad_tolerance = 0.1;      ///< stop when ||grad U|| falls below
   int max_iterations = 1000;        ///< stop after this many iterations
   double grid_cell = 0.0;           ///< m, cell of the pair-search grid; 0 = from the ranges
+  double min_speed = 1e-3;          ///< m/s, waypoints slower than this get no obstacle-type gradient
+  double interference_side_bias = 0.0;  ///< push to each vehicle's right near another one (0 = off)
+  double curvature_margin = 1.0;    ///< share of kappa_max the curvature term tolerates
 };
 
 /// The named presets (`default`, `thesis2015`), or nullopt for an unknown name.
@@ -154,6 +157,9 @@ void visit_fields(PlannerParams& p, V&& v) {
   v("grad_tolerance", p.grad_tolerance, "stop when ||grad U|| falls below this");
   v("max_iterations", p.max_iterations, "stop after this many iterations");
   v("grid_cell", p.grid_cell, "m, cell size of the pair-search grid; 0 chooses it");
+  v("min_speed", p.min_speed, "m/s, slower waypoints get no obstacle or obstacle-method gradient");
+  v("interference_side_bias", p.interference_side_bias, "push to each vehicle's own right near another vehicle (keep-right rule); 0 = off");
+  v("curvature_margin", p.curvature_margin, "share of the model's kappa_max the curvature term tolerates");
 }
 
 }  // namespace fleetbed

@@ -1,0 +1,148 @@
+#include "chomp_problem.h"
+
+#include "banded_solver.h"
+#include "fleetbed/chomp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fleetbed {
+
+namespace {
+
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+bool finite_pose(const Pose& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.heading); }
+
+// Why the planner settings cannot be used, or nullopt.
+std::optional<std::string> check_params(const PlannerParams& p) {
+  if (p.waypoints < 1) return "planner.waypoints must be at least 1";
+  if (p.waypoints > 1000000) return "planner.waypoints must be at most 1000000";
+  if (p.max_iterations < 0) return "planner.max_iterations must not be negative";
+  const std::pair<const char*, double> positive[] = {
+      {"eta", p.eta}, {"obstacle_range", p.obstacle_range}, {"obstacle_epsilon", p.obstacle_epsilon},
+      {"interference_range", p.interference_range}, {"interference_epsilon", p.interference_epsilon},
+      {"curvature_margin", p.curvature_margin}};
+  for (const auto& [key, value] : positive)
+    if (!std::isfinite(value) || !(value > 0.0)) return std::string("planner.") + key + " must be a positive finite number";
+  const std::pair<const char*, double> non_negative[] = {
+      {"dt", p.dt}, {"smoothness_weight", p.smoothness_weight}, {"interference_weight", p.interference_weight},
+      {"curvature_weight", p.curvature_weight}, {"obstacle_gain", p.obstacle_gain},
+      {"interference_gain", p.interference_gain}, {"safety_margin", p.safety_margin},
+      {"grad_tolerance", p.grad_tolerance}, {"grid_cell", p.grid_cell}, {"min_speed", p.min_speed},
+      {"interference_side_bias", p.interference_side_bias}, {"cruise_speed_fraction", p.cruise_speed_fraction}};
+  for (const auto& [key, value] : non_negative)
+    if (!std::isfinite(value) || value < 0.0) return std::string("planner.") + key + " must be a finite number >= 0";
+  if (p.dt == 0.0 && !(p.cruise_speed_fraction > 0.0))
+    return "planner.cruise_speed_fraction must be positive when planner.dt is 0";
+  return std::nullopt;
+}
+
+std::optional<std::string> check_world(const World& world) {
+  for (size_t i = 0; i < world.obstacles.size(); ++i) {
+    const Obstacle& o = world.obstacles[i];
+    const std::string name = "world.obstacles[" + std::to_string(i) + "]";
+    if (!finite(o.center)) return name + " has a non-finite centre";
+    if (o.kind == ShapeKind::circle && (!std::isfinite(o.radius) || o.radius < 0.0))
+      return name + " needs a finite radius >= 0";
+    if (o.kind != ShapeKind::circle && o.vertices.size() < 3) return name + " needs at least 3 vertices";
+    for (const Vec2& v : o.vertices)
+      if (!finite(v)) return name + " has a non-finite vertex";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> check_vehicle(const VehicleSpec& v, size_t i, const PlannerParams& p) {
+  const std::string name = "vehicles[" + std::to_string(i) + "] (" + v.name + ")";
+  if (!finite_pose(v.start) || !finite_pose(v.goal)) return name + " has a non-finite start or goal";
+  const VehicleModel& m = v.model;
+  const double values[] = {m.length, m.width, m.wheelbase, m.max_steer, m.max_speed};
+  for (double value : values)
+    if (!std::isfinite(value) || !(value > 0.0)) return name + " needs a model with positive finite sizes, lock and speed";
+  if (!m.point && !(m.max_steer < 0.5 * kPi)) return name + " needs a steering lock below 90 deg";
+  if (p.dt == 0.0 && !(m.max_speed > 0.0)) return name + " needs a positive max_speed to choose dt";
+  return std::nullopt;
+}
+
+// Distance from an obstacle's centre that holds all of it.
+double obstacle_reach(const Obstacle& o) {
+  if (o.kind == ShapeKind::circle) return o.radius;
+  double reach = 0.0;
+  for (const Vec2& v : o.vertices) reach = std::max(reach, (v - o.center).norm());
+  return reach;
+}
+
+}  // namespace
+
+std::optional<std::string> build_problem(const Scenario& scenario, ChompProblem& problem) {
+  const PlannerParams& p = scenario.planner;
+  // Phase 1: validate every number the run will use.
+  if (auto error = check_params(p)) return error;
+  if (scenario.vehicles.empty()) return std::string("the scenario has no vehicles");
+  if (auto error = check_world(scenario.world)) return error;
+  for (size_t i = 0; i < scenario.vehicles.size(); ++i)
+    if (auto error = check_vehicle(scenario.vehicles[i], i, p)) return error;
+  const double total = static_cast<double>(p.waypoints) * static_cast<double>(scenario.vehicles.size());
+  if (total > 2.0e7) return std::string("too many waypoints in total (vehicles x planner.waypoints > 2e7)");
+  const double dt = planning_time_step(scenario);
+  if (!std::isfinite(dt) || !(dt > 0.0)) return std::string("the time step between waypoints is not a positive number");
+
+  // Phase 2: constants of the run.
+  problem = ChompProblem{};
+  problem.params = p;
+  problem.vehicles = static_cast<int>(scenario.vehicles.size());
+  problem.waypoints = p.waypoints;
+  problem.dt = dt;
+  const int scaled_count = p.metric == MetricScaling::total_waypoints ? problem.vehicles * p.waypoints : p.waypoints;
+  problem.metric_scale = metric_scale(dt, scaled_count);
+  if (!std::isfinite(problem.metric_scale) || !(problem.metric_scale > 0.0))
+    return std::string("the smoothness metric is not finite for this time step");
+  double widest = 0.0;
+  for (const VehicleSpec& v : scenario.vehicles) {
+    problem.starts.push_back(v.start.position());
+    problem.goals.push_back(v.goal.position());
+    problem.start_headings.push_back(v.start.heading);
+    problem.footprints.push_back(make_footprint(v.model, p.distance));
+    widest = std::max(widest, problem.footprints.back().reach());
+    problem.curvature_limits.push_back(v.model.point ? std::numeric_limits<double>::infinity()
+                                                     : p.curvature_margin * v.model.max_curvature());
+  }
+  problem.obstacles = scenario.world.obstacles;
+  for (const Obstacle& o : problem.obstacles) problem.obstacle_reach.push_back(obstacle_reach(o));
+  problem.obstacle_cost = {p.obstacle_cost, p.obstacle_gain, p.obstacle_range, p.obstacle_epsilon};
+  problem.interference_cost = {p.interference_cost, p.interference_gain, p.interference_range, p.interference_epsilon};
+  const double margin = p.distance == DistanceMode::surface ? p.safety_margin : 0.0;
+  problem.pair_cutoff = problem.interference_cost.reach() + 2.0 * widest + margin;
+  problem.grid_cell = p.grid_cell > 0.0 ? p.grid_cell : problem.pair_cutoff;
+  return std::nullopt;
+}
+
+Waypoints initial_waypoints(const ChompProblem& problem) {
+  const int n = problem.waypoints;
+  Waypoints xi(2, problem.vehicles * n);
+  for (int r = 0; r < problem.vehicles; ++r) {
+    const Vec2& s = problem.starts[static_cast<size_t>(r)];
+    const Vec2& g = problem.goals[static_cast<size_t>(r)];
+    for (int k = 1; k <= n; ++k) {
+      const double f = problem.params.initial == InitialTrajectory::line ? static_cast<double>(k) / (n + 1) : 0.0;
+      xi.col(problem.column(r, k)) = (1.0 - f) * s + f * g;
+    }
+  }
+  return xi;
+}
+
+void waypoint_directions(const ChompProblem& problem, const Waypoints& xi, Waypoints& directions) {
+  directions.resize(2, xi.cols());
+  for (int r = 0; r < problem.vehicles; ++r) {
+    const double h = problem.start_headings[static_cast<size_t>(r)];
+    Vec2 previous(std::cos(h), std::sin(h));
+    for (int k = 1; k <= problem.waypoints; ++k) {
+      const Vec2 chord = problem.point(xi, r, k + 1) - problem.point(xi, r, k - 1);
+      const double length = chord.norm();
+      if (length > 1e-9) previous = chord / length;
+      directions.col(problem.column(r, k)) = previous;
+    }
+  }
+}
+
+}  // namespace fleetbed

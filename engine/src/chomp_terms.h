@@ -1,0 +1,70 @@
+#pragma once
+/// \file chomp_terms.h
+/// Private: the terms of the objective U = F_obs + lambda F_smooth + mu F_int + rho F_curv
+/// (DESIGN.md, Planner), each returning its cost and writing its gradient with respect to
+/// the free waypoints. Footprint headings come in as `directions` and are held fixed.
+
+#include "chomp_problem.h"
+#include "pair_grid.h"
+
+#include <vector>
+
+namespace fleetbed {
+
+/// A workspace cost and its gradient with respect to the point that moves.
+struct WorkspaceCost {
+  double value = 0.0;
+  Vec2 gradient = Vec2::Zero();
+};
+
+/// Cost of every obstacle at a disc of `radius` centred at `x` (surface mode: signed
+/// distance to the surface minus radius and margin; center mode: distance to the centre).
+WorkspaceCost obstacle_workspace_cost(const ChompProblem& problem, const Vec2& x, double radius);
+
+/// Obstacle cost of vehicle r's footprint at `position` along unit `direction`, summed over
+/// its discs; gradient with respect to `position` (direction held).
+WorkspaceCost footprint_obstacle_cost(const ChompProblem& problem, int r, const Vec2& position, const Vec2& direction);
+
+/// Interference cost of vehicles r and s at the given positions and unit directions,
+/// summed over all pairs of their discs; gradient with respect to r's position (the
+/// gradient with respect to s's position is its negative).
+WorkspaceCost pair_interference_cost(const ChompProblem& problem, int r, const Vec2& position_r, const Vec2& direction_r,
+                                     int s, const Vec2& position_s, const Vec2& direction_s);
+
+/// F_smooth = s/2 sum_{t=0..n} |q_{t+1} - q_t|^2 (thesis eq. 3.2-3.9); exact gradient A xi + b.
+double smoothness_term(const ChompProblem& problem, const Waypoints& xi, Waypoints& gradient);
+
+/// F_obs = sum_t c(q_t) |v_t| dt with the CHOMP functional gradient |v| (P grad c - c kappa)
+/// (thesis eq. 3.10, 3.11). Waypoints slower than params.min_speed are skipped.
+double obstacle_term(const ChompProblem& problem, const Waypoints& xi, const Waypoints& directions, Waypoints& gradient);
+
+/// Reusable buffers of the interference term.
+struct InterferenceScratch {
+  PairGrid grid;
+  std::vector<Vec2> positions;
+  std::vector<VehiclePair> pairs;
+  long long pair_count = 0;  ///< close pairs seen in the last call
+};
+
+/// F_int between vehicles at the same time index (thesis 3.3.1), method `unit` (exact
+/// gradient of sum c(d), eq. 3.16-3.18) or `obstacle` (functional gradient, eq. 3.19, in
+/// the frame params.interference_frame says), plus the deliberate side bias of
+/// params.interference_side_bias (not a gradient of any cost; see docs/planner.md).
+double interference_term(const ChompProblem& problem, const Waypoints& xi, const Waypoints& directions,
+                         InterferenceScratch& scratch, Waypoints& gradient);
+
+/// Menger curvature of (a, b, c) (1/m, signed) and its gradient with respect to each point.
+struct MengerGradient {
+  double curvature = 0.0;
+  Vec2 d_a = Vec2::Zero();
+  Vec2 d_b = Vec2::Zero();
+  Vec2 d_c = Vec2::Zero();
+  bool defined = false;  ///< false when two points (nearly) coincide; gradients are then zero
+};
+MengerGradient menger_curvature_gradient(const Vec2& a, const Vec2& b, const Vec2& c);
+
+/// F_curv = sum over free waypoints of 1/2 max(0, |kappa_t| - kappa_limit)^2 with kappa_t
+/// the Menger curvature of (q_{t-1}, q_t, q_{t+1}); exact gradient.
+double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoints& gradient);
+
+}  // namespace fleetbed
