@@ -9,6 +9,12 @@ add_executable(fleetbed
   cmd_generate.cpp
   cmd_batch.cpp
 )
+# The built-in default scenario is compiled in, so `fleetbed run` works from any folder.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/port-terminal.yaml)
+file(READ ${PROJECT_SOURCE_DIR}/scenarios/port-terminal.yaml FLEETBED_DEFAULT_SCENARIO)
+configure_file(default_scenario.h.in ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.h @ONLY)
+target_include_directories(fleetbed PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+
 target_link_libraries(fleetbed PRIVATE fleetbed::engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET fleetbed::sim)
   target_link_libraries(fleetbed PRIVATE fleetbed::sim)

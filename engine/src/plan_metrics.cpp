@@ -1,0 +1,64 @@
+#include "fleetbed/plan_metrics.h"
+
+#include "scenario_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fleetbed {
+
+std::vector<Vec2> footprint_at(const VehicleModel& model, const Pose& pose) {
+  return detail::vehicle_footprint(model, pose);
+}
+
+PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  PlanMetrics m;
+  m.min_separation = inf;
+  m.min_footprint_separation = inf;
+  m.min_obstacle_clearance = inf;
+  const size_t count = std::min(plan.trajectories.size(), scenario.vehicles.size());
+
+  // Footprints at every waypoint, heading from the path.
+  std::vector<std::vector<std::vector<Vec2>>> footprints(count);
+  for (size_t r = 0; r < count; ++r) {
+    const Trajectory& tr = plan.trajectories[r];
+    const VehicleSpec& v = scenario.vehicles[r];
+    const auto headings = waypoint_headings(tr, v.start.heading, v.goal.heading);
+    const auto curvatures = waypoint_curvatures(tr);
+    PlanVehicleMetrics vm;
+    vm.length = path_length(tr);
+    const double kappa_max = v.model.max_curvature();
+    for (size_t k = 0; k < tr.points.size(); ++k) {
+      const double kappa = std::abs(curvatures[k]);
+      vm.curvature_max = std::max(vm.curvature_max, kappa);
+      if (!v.model.point) {
+        vm.worst_violation = std::max(vm.worst_violation, kappa / kappa_max);
+        if (kappa > kappa_max) ++vm.violations;
+      }
+      footprints[r].push_back(footprint_at(v.model, {tr.points[k].x(), tr.points[k].y(), headings[k]}));
+      for (const Obstacle& o : scenario.world.obstacles) {
+        const double d = v.model.point ? signed_distance(o, tr.points[k]).value
+                                       : polygon_obstacle_distance(footprints[r].back(), o);
+        m.min_obstacle_clearance = std::min(m.min_obstacle_clearance, d);
+      }
+    }
+    m.vehicles.push_back(vm);
+  }
+  for (size_t r = 0; r < count; ++r) {
+    for (size_t s = r + 1; s < count; ++s) {
+      const auto& a = plan.trajectories[r].points;
+      const auto& b = plan.trajectories[s].points;
+      const size_t n = std::min(a.size(), b.size());
+      for (size_t k = 0; k < n; ++k) {
+        m.min_separation = std::min(m.min_separation, (a[k] - b[k]).norm());
+        m.min_footprint_separation =
+            std::min(m.min_footprint_separation, convex_polygon_distance(footprints[r][k], footprints[s][k]));
+      }
+    }
+  }
+  return m;
+}
+
+}  // namespace fleetbed
