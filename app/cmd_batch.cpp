@@ -5,4 +5,6 @@ namespace fleetbed::app {
 
 void add_batch_command(CLI::App&, CommandFn&) {}
 
+void add_merge_command(CLI::App&, CommandFn&) {}
+
 }  // namespace fleetbed::app

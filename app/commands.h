@@ -17,6 +17,7 @@ void add_run_command(CLI::App& app, CommandFn& selected);
 void add_render_command(CLI::App& app, CommandFn& selected);
 void add_generate_command(CLI::App& app, CommandFn& selected);
 void add_batch_command(CLI::App& app, CommandFn& selected);
+void add_merge_command(CLI::App& app, CommandFn& selected);
 
 /// Exit statuses shared by every subcommand.
 constexpr int kExitOk = 0;

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   fleetbed::app::add_render_command(app, selected);
   fleetbed::app::add_generate_command(app, selected);
   fleetbed::app::add_batch_command(app, selected);
+  fleetbed::app::add_merge_command(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,1 @@
+# Sources of the scenario generators of fleetbed::engine.

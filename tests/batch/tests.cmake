@@ -1,0 +1,1 @@
+# Tests of the batch area: generators, batches, statistics, collision rates.
