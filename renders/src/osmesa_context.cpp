@@ -5,8 +5,6 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
-#include <cstring>
-
 namespace fleetbed::renders {
 namespace {
 
@@ -64,49 +62,6 @@ std::unique_ptr<GlContext> create_offscreen_context(int width, int height, std::
   auto context = std::make_unique<OsmesaContext>(raw, width, height);
   if (!context->make_current(error)) return nullptr;
   return context;
-}
-
-bool read_framebuffer_rgb(const GlContext& context, std::vector<std::uint8_t>& rgb, std::string& error) {
-  const int w = context.width();
-  const int h = context.height();
-  const size_t row_bytes = static_cast<size_t>(w) * 3;
-  rgb.resize(row_bytes * static_cast<size_t>(h));
-  glFinish();
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  // Read bottom-up into the buffer, then flip in place: row 0 of `rgb` is the top.
-  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-  error = take_gl_errors("glReadPixels");
-  if (!error.empty()) return false;
-  std::vector<std::uint8_t> row(row_bytes);
-  for (int top = 0, bottom = h - 1; top < bottom; ++top, --bottom) {
-    std::uint8_t* a = rgb.data() + row_bytes * static_cast<size_t>(top);
-    std::uint8_t* b = rgb.data() + row_bytes * static_cast<size_t>(bottom);
-    std::memcpy(row.data(), a, row_bytes);
-    std::memcpy(a, b, row_bytes);
-    std::memcpy(b, row.data(), row_bytes);
-  }
-  return true;
-}
-
-std::string take_gl_errors(const char* where) {
-  std::string errors;
-  for (int guard = 0; guard < 16; ++guard) {
-    const GLenum e = glGetError();
-    if (e == GL_NO_ERROR) break;
-    const char* name = "unknown GL error";
-    switch (e) {
-      case GL_INVALID_ENUM: name = "GL_INVALID_ENUM"; break;
-      case GL_INVALID_VALUE: name = "GL_INVALID_VALUE"; break;
-      case GL_INVALID_OPERATION: name = "GL_INVALID_OPERATION"; break;
-      case GL_STACK_OVERFLOW: name = "GL_STACK_OVERFLOW"; break;
-      case GL_STACK_UNDERFLOW: name = "GL_STACK_UNDERFLOW"; break;
-      case GL_OUT_OF_MEMORY: name = "GL_OUT_OF_MEMORY"; break;
-      default: break;
-    }
-    errors += errors.empty() ? std::string(where) + ": " : std::string(", ");
-    errors += name;
-  }
-  return errors;
 }
 
 }  // namespace fleetbed::renders

@@ -1,0 +1,162 @@
+// Draws Pictures with the fixed-function GL pipeline, and the generic GL helpers of
+// gl_context.h (framebuffer read-back, error checks) that every context shares.
+#include "fleetbed/renders/gl_painter.h"
+
+#include <GL/gl.h>
+#include <stb_easy_font.h>
+
+#include <cstring>
+#include <vector>
+
+namespace fleetbed::renders {
+namespace {
+
+void set_color(const Color& c) { glColor4ub(c.r, c.g, c.b, c.a); }
+
+// Emits the points of a shape with glVertex; `mode` is the GL primitive.
+void emit_points(GLenum mode, const std::vector<Point2>& points) {
+  glBegin(mode);
+  for (const Point2& p : points) glVertex2f(p.x, p.y);
+  glEnd();
+}
+
+// Text through stb_easy_font: it returns quads in its own pixel units (y down), which
+// the modelview matrix places and scales.
+void draw_text(const Shape& shape, std::vector<char>& scratch) {
+  if (shape.points.empty() || shape.text.empty()) return;
+  std::vector<char> text(shape.text.begin(), shape.text.end());
+  text.push_back('\0');
+  scratch.resize(shape.text.size() * 1200 + 64);
+  unsigned char color[4] = {shape.color.r, shape.color.g, shape.color.b, shape.color.a};
+  const int quads = stb_easy_font_print(0.0f, 0.0f, text.data(), color, scratch.data(),
+                                        static_cast<int>(scratch.size()));
+  glPushMatrix();
+  glTranslatef(shape.points[0].x, shape.points[0].y, 0.0f);
+  glScalef(shape.text_scale, shape.text_scale, 1.0f);
+  set_color(shape.color);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 16, scratch.data());  // x, y, z floats + 4 colour bytes
+  glDrawArrays(GL_QUADS, 0, quads * 4);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glPopMatrix();
+}
+
+void draw_shapes(const std::vector<Shape>& shapes, std::vector<char>& scratch) {
+  for (const Shape& shape : shapes) {
+    set_color(shape.color);
+    switch (shape.type) {
+      case ShapeType::fill: emit_points(GL_POLYGON, shape.points); break;
+      case ShapeType::triangles: emit_points(GL_TRIANGLES, shape.points); break;
+      case ShapeType::line_strip:
+        glLineWidth(shape.line_width);
+        emit_points(GL_LINE_STRIP, shape.points);
+        break;
+      case ShapeType::line_loop:
+        glLineWidth(shape.line_width);
+        emit_points(GL_LINE_LOOP, shape.points);
+        break;
+      case ShapeType::lines:
+        glLineWidth(shape.line_width);
+        emit_points(GL_LINES, shape.points);
+        break;
+      case ShapeType::text: draw_text(shape, scratch); break;
+    }
+  }
+}
+
+}  // namespace
+
+Point2 text_size_px(const std::string& text, float scale) {
+  std::vector<char> buffer(text.begin(), text.end());
+  buffer.push_back('\0');
+  return {scale * static_cast<float>(stb_easy_font_width(buffer.data())),
+          scale * static_cast<float>(stb_easy_font_height(buffer.data()))};
+}
+
+bool paint_picture(GlContext& context, const Picture& picture, std::string& error) {
+  if (picture.width != context.width() || picture.height != context.height()) {
+    error = "picture of " + std::to_string(picture.width) + "x" + std::to_string(picture.height) +
+            " painted into a " + std::to_string(context.width()) + "x" + std::to_string(context.height()) +
+            " context";
+    return false;
+  }
+  if (!context.make_current(error)) return false;
+  static thread_local std::vector<char> scratch;
+
+  // State: no depth, alpha blending, anti-aliased lines; polygons stay crisp so that
+  // filled areas keep their exact colour.
+  glViewport(0, 0, picture.width, picture.height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_LINE_SMOOTH);
+  glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
+  const Color& bg = picture.background;
+  glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+
+  // World layer: orthographic top-down view of the window, y up.
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(picture.window.left, picture.window.right, picture.window.bottom, picture.window.top, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  draw_shapes(picture.world, scratch);
+
+  // Overlay layer: pixels, y down from the top-left corner.
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0.0, picture.width, picture.height, 0.0, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  draw_shapes(picture.overlay, scratch);
+
+  error = take_gl_errors("paint_picture");
+  return error.empty();
+}
+
+bool read_framebuffer_rgb(const GlContext& context, std::vector<std::uint8_t>& rgb, std::string& error) {
+  const int w = context.width();
+  const int h = context.height();
+  const size_t row_bytes = static_cast<size_t>(w) * 3;
+  rgb.resize(row_bytes * static_cast<size_t>(h));
+  glFinish();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // Read bottom-up into the buffer, then flip in place: row 0 of `rgb` is the top.
+  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  error = take_gl_errors("glReadPixels");
+  if (!error.empty()) return false;
+  std::vector<std::uint8_t> row(row_bytes);
+  for (int top = 0, bottom = h - 1; top < bottom; ++top, --bottom) {
+    std::uint8_t* a = rgb.data() + row_bytes * static_cast<size_t>(top);
+    std::uint8_t* b = rgb.data() + row_bytes * static_cast<size_t>(bottom);
+    std::memcpy(row.data(), a, row_bytes);
+    std::memcpy(a, b, row_bytes);
+    std::memcpy(b, row.data(), row_bytes);
+  }
+  return true;
+}
+
+std::string take_gl_errors(const char* where) {
+  std::string errors;
+  for (int guard = 0; guard < 16; ++guard) {
+    const GLenum e = glGetError();
+    if (e == GL_NO_ERROR) break;
+    const char* name = "unknown GL error";
+    switch (e) {
+      case GL_INVALID_ENUM: name = "GL_INVALID_ENUM"; break;
+      case GL_INVALID_VALUE: name = "GL_INVALID_VALUE"; break;
+      case GL_INVALID_OPERATION: name = "GL_INVALID_OPERATION"; break;
+      case GL_STACK_OVERFLOW: name = "GL_STACK_OVERFLOW"; break;
+      case GL_STACK_UNDERFLOW: name = "GL_STACK_UNDERFLOW"; break;
+      case GL_OUT_OF_MEMORY: name = "GL_OUT_OF_MEMORY"; break;
+      default: break;
+    }
+    errors += errors.empty() ? std::string(where) + ": " : std::string(", ");
+    errors += name;
+  }
+  return errors;
+}
+
+}  // namespace fleetbed::renders

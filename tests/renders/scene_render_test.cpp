@@ -1,0 +1,149 @@
+// Renders a known scene off-screen and checks pixels of the PNG read back from disk.
+#include "fleetbed/renders/colors.h"
+#include "fleetbed/renders/gl_context.h"
+#include "fleetbed/renders/gl_painter.h"
+#include "fleetbed/renders/image_io.h"
+#include "fleetbed/renders/scene_data.h"
+#include "fleetbed/renders/scene_pictures.h"
+#include "fleetbed/renders/view.h"
+#include "test_scene.h"
+
+#include <gtest/gtest.h>
+
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb_image.h>
+
+#include <cstdlib>
+#include <memory>
+
+namespace fleetbed::renders {
+namespace {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+  Color at(const Vec2& pixel) const {
+    const int c = static_cast<int>(pixel.x()), r = static_cast<int>(pixel.y());
+    const size_t i = (static_cast<size_t>(r) * static_cast<size_t>(width) + static_cast<size_t>(c)) * 3;
+    return {rgb[i], rgb[i + 1], rgb[i + 2], 255};
+  }
+};
+
+Image read_png(const std::string& path) {
+  Image img;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &img.width, &img.height, &channels, 3);
+  if (data == nullptr) return img;
+  img.rgb.assign(data, data + static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 3);
+  stbi_image_free(data);
+  return img;
+}
+
+::testing::AssertionResult same_color(const Color& got, const Color& want) {
+  if (got.r == want.r && got.g == want.g && got.b == want.b) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "got (" << int(got.r) << "," << int(got.g) << "," << int(got.b)
+                                       << "), want (" << int(want.r) << "," << int(want.g) << "," << int(want.b)
+                                       << ")";
+}
+
+class SceneRenderTest : public ::testing::Test {
+ protected:
+  static constexpr int kWidth = 320, kHeight = 240;
+
+  void SetUp() override {
+    std::string error;
+    context_ = create_offscreen_context(kWidth, kHeight, error);
+    ASSERT_NE(context_, nullptr) << error;
+  }
+
+  // Draws the frame at time t and returns the PNG read back from disk.
+  Image render_frame_png(const SceneData& scene, const View& view, double t) {
+    const Picture picture = build_frame_picture(scene, view, t);
+    std::string error;
+    EXPECT_TRUE(paint_picture(*context_, picture, error)) << error;
+    std::vector<std::uint8_t> rgb;
+    EXPECT_TRUE(read_framebuffer_rgb(*context_, rgb, error)) << error;
+    const std::string path = dir_.file("frame.png");
+    write_png(path, kWidth, kHeight, rgb);
+    return read_png(path);
+  }
+
+  test::TempDir dir_{"scene_render_test"};
+  std::unique_ptr<GlContext> context_;
+};
+
+TEST_F(SceneRenderTest, RunsWithoutDisplay) {
+  EXPECT_EQ(std::getenv("DISPLAY") == nullptr || std::string(std::getenv("DISPLAY")).empty(), true)
+      << "ctest runs these tests with DISPLAY unset";
+  EXPECT_NE(context_->description().find("OSMesa"), std::string::npos);
+}
+
+TEST_F(SceneRenderTest, PixelsAreWhereTheWorldPutsThem) {
+  const test::TestRun run = test::make_test_run();
+  const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
+  const View view = scene_view(scene, kWidth, kHeight, 0.05);
+  const double t = 1.0;
+  const Image img = render_frame_png(scene, view, t);
+  ASSERT_EQ(img.width, kWidth);
+  ASSERT_EQ(img.height, kHeight);
+
+  // The centre of the circle obstacle has the obstacle colour.
+  EXPECT_TRUE(same_color(img.at(view.to_pixel(Vec2(0, 0))), palette::obstacle_fill));
+  // The box at the top of the world is at the top of the PNG; its mirror image is empty.
+  const Vec2 top = view.to_pixel(Vec2(0, 8));
+  EXPECT_LT(top.y(), kHeight / 4.0);
+  EXPECT_TRUE(same_color(img.at(top), palette::obstacle_fill));
+  EXPECT_TRUE(same_color(img.at(view.to_pixel(Vec2(0, -8))), palette::background));
+  // Background elsewhere.
+  EXPECT_TRUE(same_color(img.at(view.to_pixel(Vec2(7, 0))), palette::background));
+  EXPECT_TRUE(same_color(img.at(view.to_pixel(Vec2(-5, 8))), palette::background));
+
+  // Each vehicle's body is where its pose at t puts it (just behind the centre, where
+  // neither wheels nor heading mark are), and not where it was at the start.
+  for (size_t i = 0; i < scene.vehicles.size(); ++i) {
+    const VehicleState s = vehicle_state_at(scene, i, t);
+    const Vec2 back = s.pose.position() - 0.2 * Vec2(std::cos(s.pose.heading), std::sin(s.pose.heading));
+    EXPECT_TRUE(same_color(img.at(view.to_pixel(back)), vehicle_color(i))) << "vehicle " << i;
+  }
+  const VehicleSpec& alpha = run.scenario.vehicles[0];
+  EXPECT_FALSE(same_color(img.at(view.to_pixel(alpha.start.position())), vehicle_color(0)));
+}
+
+TEST_F(SceneRenderTest, FrameMatchesThePoseAtItsTime) {
+  const test::TestRun run = test::make_test_run();
+  const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
+  const View view = scene_view(scene, kWidth, kHeight, 0.05);
+  // Halfway between two trace samples, the body is drawn at the interpolated position.
+  const double t = 2.05;
+  const VehicleState s = vehicle_state_at(scene, 0, t);
+  const auto& track = scene.vehicles[0].track;
+  EXPECT_NEAR(s.pose.x, 0.5 * (track[20].x + track[21].x), 1e-9);
+  const Image img = render_frame_png(scene, view, t);
+  EXPECT_TRUE(same_color(img.at(view.to_pixel(s.pose.position() - Vec2(0.2, 0))), vehicle_color(0)));
+}
+
+TEST(SceneData, ViolationsAndFrameTiming) {
+  const test::TestRun run = test::make_test_run();
+  const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
+  ASSERT_EQ(scene.vehicles.size(), 2u);
+  EXPECT_TRUE(scene.vehicles[0].violations.empty());
+  // The bump at waypoint 5 of bravo is sharper than the agv's turning radius allows.
+  EXPECT_FALSE(scene.vehicles[1].violations.empty());
+  EXPECT_DOUBLE_EQ(scene.end_time, 4.0);
+  EXPECT_EQ(frame_count(scene, 30.0), 121);  // t = 0, 1/30, ..., 4
+  EXPECT_EQ(frame_count(scene, 10.0), 41);
+}
+
+TEST(View, FitsTheWorldAndKeepsTheAspect) {
+  Bounds b{Vec2(0, 0), Vec2(20, 10)};
+  const View v = fit_view(b, 400, 400, 0.0);
+  EXPECT_DOUBLE_EQ(v.pixels_per_metre, 20.0);
+  EXPECT_NEAR(v.to_pixel(Vec2(0, 10)).x(), 0.0, 1e-9);
+  EXPECT_NEAR(v.to_pixel(Vec2(0, 10)).y(), 100.0, 1e-9);  // top of the world, 100 px below the frame top
+  const Vec2 back = v.to_world(v.to_pixel(Vec2(3, 4)));
+  EXPECT_NEAR(back.x(), 3.0, 1e-12);
+  EXPECT_NEAR(back.y(), 4.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace fleetbed::renders
