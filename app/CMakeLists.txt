@@ -8,6 +8,7 @@ add_executable(fleetbed
   cmd_render.cpp
   cmd_generate.cpp
   cmd_batch.cpp
+  cmd_keys.cpp
 )
 # The built-in default scenario is compiled in, so `fleetbed run` works from any folder.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/port-terminal.yaml)

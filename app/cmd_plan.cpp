@@ -43,7 +43,6 @@ int run_plan(const PlanOptions& opt) {
   write_file_atomic(join_path(opt.out, "convergence.csv"), convergence_csv(plan));
   write_file_atomic(join_path(opt.out, "report.json"), dump_report(report));
 
-  const auto& p = report["planner"];
   const auto& m = report["plan"];
   std::printf("%s: %zu vehicles, preset %s, interference %s\n", scenario->name.c_str(), scenario->vehicles.size(),
               scenario->planner.preset.c_str(), enum_name(scenario->planner.interference));

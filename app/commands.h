@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 
 namespace fleetbed::app {
 
@@ -18,6 +19,10 @@ void add_render_command(CLI::App& app, CommandFn& selected);
 void add_generate_command(CLI::App& app, CommandFn& selected);
 void add_batch_command(CLI::App& app, CommandFn& selected);
 void add_merge_command(CLI::App& app, CommandFn& selected);
+void add_keys_command(CLI::App& app, CommandFn& selected);
+
+/// The tables of every scenario key printed by `fleetbed keys`.
+std::string scenario_keys_markdown();
 
 /// Exit statuses shared by every subcommand.
 constexpr int kExitOk = 0;

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   fleetbed::app::add_generate_command(app, selected);
   fleetbed::app::add_batch_command(app, selected);
   fleetbed::app::add_merge_command(app, selected);
+  fleetbed::app::add_keys_command(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,8 @@
 #include "fleetbed/output.h"
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -33,6 +35,19 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
 std::string format_double(double value) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", value);
+  return buf;
+}
+
+std::string format_shortest(double value) {
+  char buf[40];
+  if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.0f", value);
+    return buf;
+  }
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
+    if (std::strtod(buf, nullptr) == value) break;
+  }
   return buf;
 }
 

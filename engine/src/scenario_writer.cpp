@@ -2,6 +2,8 @@
 // run saves so that it can be repeated from that file alone).
 #include "fleetbed/scenario_loader.h"
 
+#include "fleetbed/output.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,19 +13,12 @@
 namespace fleetbed {
 namespace {
 
-/// The shortest decimal text that reads back as exactly `value`.
-std::string shortest(double value) {
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
-    if (std::strtod(buf, nullptr) == value) return buf;
-  }
-  return buf;
-}
+std::string shortest(double value) { return format_shortest(value); }
 
 /// Degrees text that the loader turns back into exactly `radians`.
 std::string degrees(double radians) {
   const double deg = rad_to_deg(radians);
+  if (deg_to_rad(std::strtod(shortest(deg).c_str(), nullptr)) == radians) return shortest(deg);
   char buf[40];
   for (int precision = 1; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, deg);

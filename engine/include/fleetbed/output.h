@@ -24,4 +24,7 @@ std::string convergence_csv(const PlanResult& plan);
 /// Formats a double with enough digits to read it back bit-identically.
 std::string format_double(double value);
 
+/// The shortest text that reads back as exactly `value` (integers without exponent: "100").
+std::string format_shortest(double value);
+
 }  // namespace fleetbed
