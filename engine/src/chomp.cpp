@@ -135,8 +135,14 @@ PlanResult plan_chomp(const Scenario& scenario) {
     for (int r = 0; r < problem.vehicles; ++r)
       for (int axis = 0; axis < 2; ++axis) metric.solve_in_place(state.step.row(axis).segment(r * n, n));
     result.profile.solve_s += seconds_since(t_solve);
+    state.step /= p.eta;
+    if (p.max_step > 0.0) {
+      // Trust region: scale the whole step so that no waypoint moves more than max_step.
+      const double largest = state.step.colwise().norm().maxCoeff();
+      if (largest > p.max_step) state.step *= p.max_step / largest;
+    }
     const Waypoints previous = state.xi;
-    state.xi -= state.step / p.eta;
+    state.xi -= state.step;
     result.iterations = iteration + 1;
     if (!state.xi.allFinite() || state.xi.cwiseAbs().maxCoeff() > kDivergedCoordinate) {
       state.xi = previous;

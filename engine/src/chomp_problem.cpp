@@ -30,7 +30,7 @@ std::optional<std::string> check_params(const PlannerParams& p) {
       {"curvature_weight", p.curvature_weight}, {"obstacle_gain", p.obstacle_gain},
       {"interference_gain", p.interference_gain}, {"safety_margin", p.safety_margin},
       {"grad_tolerance", p.grad_tolerance}, {"grid_cell", p.grid_cell}, {"min_speed", p.min_speed},
-      {"interference_side_bias", p.interference_side_bias}, {"cruise_speed_fraction", p.cruise_speed_fraction}};
+      {"interference_side_bias", p.interference_side_bias}, {"max_step", p.max_step}, {"cruise_speed_fraction", p.cruise_speed_fraction}};
   for (const auto& [key, value] : non_negative)
     if (!std::isfinite(value) || value < 0.0) return std::string("planner.") + key + " must be a finite number >= 0";
   if (p.dt == 0.0 && !(p.cruise_speed_fraction > 0.0))

@@ -4,7 +4,8 @@ namespace fleetbed {
 
 std::optional<PlannerParams> planner_preset(const std::string& name) {
   if (name == "default") {
-    PlannerParams p;  // the struct's defaults are the default preset
+    // The struct's defaults are the default preset; docs/planner.md says why each is so.
+    PlannerParams p;
     p.preset = "default";
     return p;
   }
@@ -35,6 +36,11 @@ std::optional<PlannerParams> planner_preset(const std::string& name) {
     p.metric = MetricScaling::total_waypoints;
     p.grad_tolerance = 0.1;
     p.max_iterations = 1000;
+    p.grid_cell = 0.0;
+    p.min_speed = 1e-3;            // the demo skips |v| < 1e-3 (pixels per step)
+    p.interference_side_bias = 0.0;  // the demo's asymmetry is the first-listed frame only
+    p.curvature_margin = 1.0;
+    p.max_step = 0.0;              // plain covariant steps, no trust region
     return p;
   }
   return std::nullopt;

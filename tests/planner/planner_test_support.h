@@ -46,3 +46,82 @@ inline double min_center_distance(const PlanResult& plan, const World& world) {
 }
 
 }  // namespace fleetbed::test
+
+#include "fleetbed/trajectory.h"
+
+namespace fleetbed::test {
+
+// What a car-like plan achieves, measured at its waypoints.
+struct CarPlanMeasure {
+  double footprint_separation = std::numeric_limits<double>::infinity();  // m, between rectangles at equal k
+  double obstacle_clearance = std::numeric_limits<double>::infinity();    // m, rectangle to obstacle surface
+  int curvature_violations = 0;                                           // waypoints with |kappa| > kappa_max
+  double worst_curvature_ratio = 0.0;                                     // max |kappa| R_min
+  double worst_goal_gap = 0.0;                                            // m, longest step (a stuck plan jumps)
+};
+
+inline CarPlanMeasure measure_car_plan(const Scenario& s, const PlanResult& plan) {
+  CarPlanMeasure m;
+  std::vector<std::vector<std::vector<Vec2>>> bodies;
+  for (size_t r = 0; r < plan.trajectories.size(); ++r) {
+    const Trajectory& tr = plan.trajectories[r];
+    const VehicleSpec& v = s.vehicles[r];
+    const std::vector<double> headings = waypoint_headings(tr, v.start.heading, v.goal.heading);
+    std::vector<std::vector<Vec2>> body;
+    for (size_t k = 0; k < tr.points.size(); ++k)
+      body.push_back(rectangle_corners(tr.points[k], headings[k], v.model.length, v.model.width));
+    for (const auto& b : body)
+      for (const Obstacle& o : s.world.obstacles) m.obstacle_clearance = std::min(m.obstacle_clearance, polygon_obstacle_distance(b, o));
+    bodies.push_back(std::move(body));
+    if (!v.model.point) {
+      for (double kappa : waypoint_curvatures(tr)) {
+        const double ratio = std::abs(kappa) * v.model.min_turning_radius();
+        m.worst_curvature_ratio = std::max(m.worst_curvature_ratio, ratio);
+        if (std::abs(kappa) > v.model.max_curvature()) ++m.curvature_violations;
+      }
+    }
+    for (size_t k = 1; k < tr.points.size(); ++k)
+      m.worst_goal_gap = std::max(m.worst_goal_gap, (tr.points[k] - tr.points[k - 1]).norm());
+  }
+  for (size_t a = 0; a < bodies.size(); ++a)
+    for (size_t b = a + 1; b < bodies.size(); ++b)
+      for (size_t k = 0; k < std::min(bodies[a].size(), bodies[b].size()); ++k)
+        m.footprint_separation = std::min(m.footprint_separation, convex_polygon_distance(bodies[a][k], bodies[b][k]));
+  return m;
+}
+
+// Vehicles evenly on a circle of `radius`, each bound for the antipodal point.
+inline Scenario antipodal_swap(int vehicles, double radius, const VehicleModel& model) {
+  Scenario s;
+  s.name = "antipodal-" + std::to_string(vehicles);
+  for (int r = 0; r < vehicles; ++r) {
+    const double a = 2.0 * kPi * r / vehicles;
+    const Vec2 p(radius * std::cos(a), radius * std::sin(a));
+    s.vehicles.push_back(make_vehicle("v" + std::to_string(r), p, -p, model));
+  }
+  return s;
+}
+
+// Two AGVs crossing at right angles in the open.
+inline Scenario two_agvs_crossing() {
+  Scenario s;
+  s.name = "two-agvs-crossing";
+  s.vehicles.push_back(make_vehicle("agv1", {0.0, -6.0}, {0.0, 6.0}, agv_model()));
+  s.vehicles.push_back(make_vehicle("agv2", {-6.0, 0.0}, {6.0, 0.0}, agv_model()));
+  return s;
+}
+
+// Four AGVs in a port yard: two rows of container stacks, lanes between them.
+inline Scenario port_yard() {
+  Scenario s;
+  s.name = "port-yard";
+  for (double y : {-4.0, 4.0})
+    for (double x : {-9.0, 0.0, 9.0}) s.world.obstacles.push_back(Obstacle::box({x, y}, {6.0, 2.5}, 0.0));
+  s.vehicles.push_back(make_vehicle("agv1", {-14.0, 0.0}, {14.0, 0.0}, agv_model()));
+  s.vehicles.push_back(make_vehicle("agv2", {14.0, 0.5}, {-14.0, 0.5}, agv_model()));
+  s.vehicles.push_back(make_vehicle("agv3", {-4.5, -9.0}, {-4.5, 9.0}, agv_model()));
+  s.vehicles.push_back(make_vehicle("agv4", {4.5, 9.0}, {4.5, -9.0}, agv_model()));
+  return s;
+}
+
+}  // namespace fleetbed::test

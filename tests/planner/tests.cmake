@@ -3,3 +3,4 @@
 fleetbed_add_test(thesis_table42_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/planner/thesis_table42_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(chomp_gradient_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/planner/chomp_gradient_test.cpp LIBS fleetbed::engine)
 target_include_directories(chomp_gradient_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fleetbed_add_test(chomp_default_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/planner/chomp_default_test.cpp LIBS fleetbed::engine)

@@ -97,30 +97,31 @@ struct PlannerParams {
   double dt = 0.0;                  ///< s between waypoints; 0 = choose from distance and speed
   double cruise_speed_fraction = 0.6;  ///< auto dt: fraction of max_speed the slowest vehicle needs
   double smoothness_weight = 1.0;   ///< lambda
-  double interference_weight = 0.4; ///< mu
-  double curvature_weight = 0.0;    ///< rho, weight of the turning-radius term
+  double interference_weight = 1.0; ///< mu
+  double curvature_weight = 100.0;  ///< rho, weight of the turning-radius term
   double eta = 100.0;               ///< step regulariser: xi -= (1/eta) A^-1 grad U
   CostFunction obstacle_cost = CostFunction::cubic;
-  double obstacle_gain = 10.0;      ///< k of the cubic cost
-  double obstacle_range = 4.0;      ///< D of the cubic cost, m
-  double obstacle_epsilon = 3.0;    ///< epsilon of the chomp cost, m
+  double obstacle_gain = 1.0;       ///< k of the cubic cost
+  double obstacle_range = 1.0;      ///< D of the cubic cost, m
+  double obstacle_epsilon = 1.0;    ///< epsilon of the chomp cost, m
   InterferenceMethod interference = InterferenceMethod::obstacle;
   InterferenceFrame interference_frame = InterferenceFrame::first_listed;
   CostFunction interference_cost = CostFunction::cubic;
   double interference_gain = 1.0;   ///< k of the cubic interference cost
-  double interference_range = 3.0;  ///< D of the cubic interference cost, m
-  double interference_epsilon = 3.0;///< epsilon of the chomp interference cost, m
+  double interference_range = 1.0;  ///< D of the cubic interference cost, m
+  double interference_epsilon = 1.0;///< epsilon of the chomp interference cost, m
   DistanceMode distance = DistanceMode::surface;
-  double safety_margin = 0.0;       ///< m subtracted from every surface distance
+  double safety_margin = 0.2;       ///< m subtracted from every surface distance
   InitialTrajectory initial = InitialTrajectory::line;
   VelocityScheme velocity = VelocityScheme::forward;
   MetricScaling metric = MetricScaling::per_vehicle;
-  double grad_tolerance = 0.1;      ///< stop when ||grad U|| falls below
+  double grad_tolerance = 0.01;     ///< stop when ||grad U|| falls below
   int max_iterations = 1000;        ///< stop after this many iterations
   double grid_cell = 0.0;           ///< m, cell of the pair-search grid; 0 = from the ranges
   double min_speed = 1e-3;          ///< m/s, waypoints slower than this get no obstacle-type gradient
-  double interference_side_bias = 0.0;  ///< push to each vehicle's right near another one (0 = off)
-  double curvature_margin = 1.0;    ///< share of kappa_max the curvature term tolerates
+  double interference_side_bias = 0.3;  ///< push to each vehicle's right near another one (0 = off)
+  double curvature_margin = 0.9;    ///< share of kappa_max the curvature term tolerates
+  double max_step = 0.02;           ///< m, largest waypoint move per iteration (trust region); 0 = unlimited
 };
 
 /// The named presets (`default`, `thesis2015`), or nullopt for an unknown name.
@@ -160,6 +161,7 @@ void visit_fields(PlannerParams& p, V&& v) {
   v("min_speed", p.min_speed, "m/s, slower waypoints get no obstacle or obstacle-method gradient");
   v("interference_side_bias", p.interference_side_bias, "push to each vehicle's own right near another vehicle (keep-right rule); 0 = off");
   v("curvature_margin", p.curvature_margin, "share of the model's kappa_max the curvature term tolerates");
+  v("max_step", p.max_step, "m, largest waypoint move per iteration (the whole step is scaled down); 0 = unlimited");
 }
 
 }  // namespace fleetbed
