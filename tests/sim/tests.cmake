@@ -1,1 +1,4 @@
 # Tests of the sim area.
+fleetbed_add_test(tracker_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/tracker_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(car_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/car_test.cpp LIBS fleetbed::sim)
+fleetbed_add_test(runner_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/runner_test.cpp LIBS fleetbed::sim)

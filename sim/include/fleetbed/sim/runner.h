@@ -79,10 +79,11 @@ struct RunResult {
   std::vector<VehicleMetrics> vehicles;
   double simulated_time = 0.0;      ///< s simulated
   /// Smallest distance between two vehicles' footprints over the run (m, negative when
-  /// overlapping); -1 with fewer than two vehicles.
-  double min_vehicle_separation = -1.0;
-  /// Smallest distance between a footprint and an obstacle (m); -1 without obstacles.
-  double min_obstacle_clearance = -1.0;
+  /// overlapping); empty with fewer than two vehicles.
+  std::optional<double> min_vehicle_separation;
+  /// Smallest distance between a footprint and an obstacle over the run (m, negative when
+  /// overlapping; walls not included); empty without obstacles.
+  std::optional<double> min_obstacle_clearance;
   bool success = false;             ///< completed, every vehicle at its goal and no collision
   RunWarnings warnings;
   RunProfile profile;

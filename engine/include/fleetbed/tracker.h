@@ -1,0 +1,120 @@
+#pragma once
+/// \file tracker.h
+/// Pure-pursuit tracking of a planned trajectory by a car-like vehicle (DESIGN.md,
+/// Tracking; docs/execution.md). A pure function of the vehicle's state, its plan, the
+/// time and the parameters: no physics engine here. The only memory between calls is a
+/// TrackerMemory (monotone progress along the path, goal latch) that the caller keeps.
+
+#include "fleetbed/geometry.h"
+#include "fleetbed/run_params.h"
+#include "fleetbed/trajectory.h"
+#include "fleetbed/vehicle_model.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace fleetbed {
+
+/// A planned trajectory prepared for tracking: the waypoints with their arc length, the
+/// time step and the direction in which the path is continued past its end (the last
+/// non-degenerate segment's, else the goal heading).
+struct TrackedPath {
+  std::vector<Vec2> points;
+  std::vector<double> arc_length;  ///< m, cumulative, arc_length[0] = 0
+  double dt = 1.0;                 ///< s between waypoints
+  Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector
+
+  /// Total length (m).
+  double length() const { return arc_length.empty() ? 0.0 : arc_length.back(); }
+  /// Number of segments (points.size() - 1, or 0).
+  std::size_t segment_count() const { return points.size() > 1 ? points.size() - 1 : 0; }
+};
+
+/// Prepares `trajectory` for tracking. `goal_heading` (rad) continues a path whose every
+/// segment has zero length.
+TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading);
+
+/// Where a point projects onto a path.
+struct PathProjection {
+  std::size_t segment = 0;  ///< index of the segment (points[segment] .. points[segment + 1])
+  double arc_length = 0.0;  ///< m from the path's start to the projected point
+  Vec2 point = Vec2::Zero();
+  double distance = 0.0;    ///< m from the query point to the projected point (cross-track)
+};
+
+/// Closest point of the path to `p`, searched only from segment `hint` forward and only
+/// over segments that begin within `window` metres of path after the hint's start. This
+/// keeps progress monotone: a vehicle on a self-crossing path never jumps to a later pass.
+PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint, double window);
+
+/// The point at arc length `s` (m) on the path, interpolated along its segment; before the
+/// start it is the start, past the end it continues along end_direction.
+Vec2 point_at_arc_length(const TrackedPath& path, double s);
+
+/// Where the plan wants the vehicle at time t: arc length s_plan (m) and speed v_plan
+/// (m/s), both linear-in-time between waypoints; v_plan = 0 before 0 and after the end.
+struct PlanSchedule {
+  double arc_length = 0.0;
+  double speed = 0.0;
+};
+
+/// The plan's schedule at time t (s).
+PlanSchedule plan_schedule_at(const TrackedPath& path, double t);
+
+/// Lookahead distance l_d = clamp(k_v |v|, l_min, l_max) (m) for speed v (m/s).
+double lookahead_distance(double speed, const TrackerParams& params);
+
+/// Pure-pursuit curvature of the arc from the rear axle, tangent to the heading, through a
+/// point at distance `distance` (m) and bearing `alpha` (rad, in the vehicle frame):
+/// kappa = 2 sin(alpha) / distance (1/m). Zero for a non-positive distance.
+double pure_pursuit_curvature(double alpha, double distance);
+
+/// Steering angle of a bicycle of wheelbase L (m) that drives that arc:
+/// delta = atan(2 L sin(alpha) / distance) (rad), not yet clamped to the lock.
+double pure_pursuit_steer(double alpha, double distance, double wheelbase);
+
+/// Schedule-keeping speed: v_plan + k_s (s_plan - s_vehicle), clamped to [0, v_max] (m/s).
+double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length, double speed_gain,
+                      double max_speed);
+
+/// Highest speed from which braking at `decel` (m/s^2) stops within `remaining` metres:
+/// sqrt(2 decel remaining) (m/s); 0 when nothing remains.
+double stopping_speed(double remaining, double decel);
+
+/// The state of a vehicle as the tracker sees it. Pose of the body centre.
+struct VehicleState {
+  Pose pose;
+  double speed = 0.0;  ///< m/s along the heading, signed
+  double steer = 0.0;  ///< rad, current steering angle
+};
+
+/// What the tracker remembers between calls; start from a default-constructed one.
+struct TrackerMemory {
+  std::size_t segment = 0;  ///< segment of the last projection (progress hint, never decreases)
+  bool arrived = false;     ///< latched once the vehicle reached its goal
+};
+
+/// One tracker decision and what it measured on the way.
+struct TrackerOutput {
+  double steer_cmd = 0.0;           ///< rad, demanded steering clamped to +/- max_steer
+  double speed_cmd = 0.0;           ///< m/s, in [0, max_speed]
+  double steer_demanded = 0.0;      ///< rad, before the clamp
+  double curvature_demanded = 0.0;  ///< 1/m, signed, pure_pursuit_curvature()
+  bool saturated = false;           ///< |curvature_demanded| > kappa_max
+  double lookahead = 0.0;           ///< m, l_d
+  Vec2 lookahead_point = Vec2::Zero();
+  PathProjection projection;        ///< of the body centre
+  double plan_arc_length = 0.0;     ///< m, s_plan(t)
+  double schedule_error = 0.0;      ///< m, s_plan(t) - s_vehicle
+  bool arrived = false;             ///< at the goal: speed_cmd is 0, steering held
+  TrackerMemory memory;             ///< to pass to the next call
+};
+
+/// One pure-pursuit step for a vehicle of `model` at time t (s) (DESIGN.md, Tracking):
+/// project the centre onto the path (monotone), put the lookahead point l_d further along
+/// it, steer the rear-axle arc through it, keep the schedule with the speed, brake for the
+/// goal and stop within tracker.goal_tolerance of it. `model` must not be a point model.
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
+                           const VehicleState& state, double t, const TrackerMemory& memory);
+
+}  // namespace fleetbed

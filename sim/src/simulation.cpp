@@ -1,0 +1,313 @@
+// One execution step by step (DESIGN.md, Execution; docs/execution.md, "A step").
+#include "fleetbed/sim/simulation.h"
+
+#include "contact_recorder.h"
+#include "fleetbed/sim/car.h"
+#include "fleetbed/sim/world.h"
+#include "fleetbed/tracker.h"
+#include "measurement.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace fleetbed::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Adds the wall time of a scope to a profile field.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(double& sink) : sink_(sink), start_(Clock::now()) {}
+  ~PhaseTimer() { sink_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  double& sink_;
+  Clock::time_point start_;
+};
+
+constexpr double kRestingSpeed = 0.01;  // m/s: slower than this a vehicle at its goal rests
+
+bool finite_body(const b2Body& body) {
+  const b2Vec2 p = body.GetPosition();
+  const b2Vec2 v = body.GetLinearVelocity();
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(body.GetAngle()) && std::isfinite(v.x) &&
+         std::isfinite(v.y) && std::isfinite(body.GetAngularVelocity());
+}
+
+std::string obstacle_name(int index) { return "obstacle[" + std::to_string(index) + "]"; }
+
+}  // namespace
+
+double run_duration(const Scenario& scenario, const PlanResult& plan) {
+  if (scenario.sim.duration > 0.0) return scenario.sim.duration;
+  double longest = 0.0;
+  for (const Trajectory& tr : plan.trajectories) longest = std::max(longest, tr.duration());
+  return longest + 20.0;
+}
+
+struct Simulation::State {
+  State(const Scenario& s, const PlanResult& p) : scenario(s), separation(s), clearance(s) { result.plan = p; }
+
+  const Scenario& scenario;
+  std::unique_ptr<b2World> world;
+  ContactRecorder contacts;
+  std::vector<b2Body*> bodies;
+  std::vector<TrackedPath> paths;
+  std::vector<TrackerMemory> memories;
+  std::vector<double> steer;               // rad, each car's steering angle
+  std::vector<VehicleState> states;        // sensed this step
+  std::vector<Pose> poses;
+  std::vector<TrackerOutput> outputs;      // decided this step
+  std::vector<Vec2> previous_centre;
+  std::vector<TrackingAccumulator> tracking;
+  SeparationMeter separation;
+  ClearanceMeter clearance;
+  RunResult result;
+  double dt = 0.01;
+  long step_index = 0;
+  long steps_limit = 0;
+  long next_sample = 0;                    // index of the next trace sample time
+  double last_sample_t = -1.0;
+  bool failed = false;
+  bool resting = false;
+  Clock::time_point started;
+
+  double now() const { return static_cast<double>(step_index) * dt; }
+
+  void sense() {
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      states[i] = read_car_state(*bodies[i], steer[i]);
+      poses[i] = states[i].pose;
+    }
+  }
+
+  void track(double t, bool commit) {
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      TrackerOutput out = pure_pursuit(paths[i], scenario.vehicles[i].model, scenario.tracker, states[i], t, memories[i]);
+      if (!std::isfinite(out.steer_cmd) || !std::isfinite(out.speed_cmd)) {
+        ++result.warnings.non_finite_command;
+        out.steer_cmd = steer[i];
+        out.speed_cmd = 0.0;
+      }
+      if (commit) memories[i] = out.memory;
+      outputs[i] = out;
+    }
+  }
+
+  void sample_trace(double t) {
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      TraceSample s;
+      s.t = t;
+      s.vehicle = static_cast<int>(i);
+      s.x = states[i].pose.x;
+      s.y = states[i].pose.y;
+      s.heading = states[i].pose.heading;
+      s.speed = states[i].speed;
+      s.steer = steer[i];
+      s.steer_cmd = outputs[i].steer_cmd;
+      s.speed_cmd = outputs[i].speed_cmd;
+      result.trace.push_back(s);
+    }
+    last_sample_t = t;
+  }
+
+  bool sample_due(double t) const {
+    return t >= static_cast<double>(next_sample) * scenario.sim.trace_dt - 1e-9;
+  }
+
+  void measure(double t) {
+    bool all_resting = true;
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      tracking[i].add(outputs[i], t, dt, scenario.vehicles[i].model.min_turning_radius());
+      tracking[i].path_length += (poses[i].position() - previous_centre[i]).norm();
+      previous_centre[i] = poses[i].position();
+      all_resting = all_resting && outputs[i].arrived && std::abs(states[i].speed) < kRestingSpeed;
+    }
+    resting = all_resting;
+    separation.add(poses);
+    clearance.add(poses);
+  }
+
+  void actuate() {
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      const VehicleModel& model = scenario.vehicles[i].model;
+      steer[i] = steer_toward(steer[i], outputs[i].steer_cmd, model, dt);
+      apply_bicycle_impulses(*bodies[i], model, steer[i], outputs[i].speed_cmd, dt);
+    }
+  }
+
+  void record_collisions(double t) {
+    for (const BegunContact& c : contacts.take()) {
+      BodyTag a = c.a;
+      BodyTag b = c.b;
+      if (a.kind != BodyKind::vehicle || (b.kind == BodyKind::vehicle && b.index < a.index)) std::swap(a, b);
+      if (a.kind != BodyKind::vehicle) continue;  // static against static cannot touch
+      CollisionEvent e;
+      e.t = t;
+      e.a = scenario.vehicles[static_cast<size_t>(a.index)].name;
+      switch (b.kind) {
+        case BodyKind::vehicle:
+          e.kind = CollisionKind::vehicle_vehicle;
+          e.b = scenario.vehicles[static_cast<size_t>(b.index)].name;
+          break;
+        case BodyKind::obstacle:
+          e.kind = CollisionKind::vehicle_obstacle;
+          e.b = obstacle_name(b.index);
+          break;
+        default:
+          e.kind = CollisionKind::vehicle_wall;
+          e.b = "wall";
+          break;
+      }
+      e.x = c.point.x;
+      e.y = c.point.y;
+      e.relative_speed = c.relative_speed;
+      result.collisions.push_back(e);
+    }
+  }
+
+  void check_finite(double t) {
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      if (finite_body(*bodies[i])) continue;
+      ++result.warnings.non_finite_state;
+      if (!failed) {
+        failed = true;
+        result.status = RunStatus::numerical_failure;
+        result.message = "vehicle " + scenario.vehicles[i].name + ": non-finite body state at t = " + std::to_string(t) + " s";
+      }
+    }
+  }
+};
+
+Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
+  if (const auto problem = execution_problem(scenario)) throw std::invalid_argument(*problem);
+  if (plan.trajectories.size() != scenario.vehicles.size())
+    throw std::invalid_argument("the plan has " + std::to_string(plan.trajectories.size()) + " trajectories for " +
+                                std::to_string(scenario.vehicles.size()) + " vehicles");
+  for (const Trajectory& tr : plan.trajectories) {
+    if (tr.points.empty() || !(tr.dt > 0.0) || !std::isfinite(tr.dt))
+      throw std::invalid_argument("trajectory of " + tr.vehicle + " is empty or has no positive time step");
+    for (const Vec2& p : tr.points)
+      if (!p.allFinite()) throw std::invalid_argument("trajectory of " + tr.vehicle + " has a non-finite waypoint");
+  }
+  const auto t0 = Clock::now();
+  state_ = std::make_unique<State>(scenario, plan);
+  State& s = *state_;
+  s.started = t0;
+  s.dt = scenario.sim.dt;
+  s.steps_limit = static_cast<long>(std::ceil(run_duration(scenario, plan) / s.dt - 1e-9));
+  s.world = make_world(scenario);
+  s.world->SetContactListener(&s.contacts);
+  const size_t n = scenario.vehicles.size();
+  for (size_t i = 0; i < n; ++i) {
+    const VehicleSpec& v = scenario.vehicles[i];
+    s.bodies.push_back(add_car_body(*s.world, v, static_cast<int>(i)));
+    s.paths.push_back(make_tracked_path(plan.trajectories[i], v.goal.heading));
+    s.previous_centre.push_back(v.start.position());
+  }
+  s.memories.resize(n);
+  s.steer.assign(n, 0.0);
+  s.states.resize(n);
+  s.poses.resize(n);
+  s.outputs.resize(n);
+  s.tracking.resize(n);
+  s.result.status = RunStatus::completed;
+  s.result.profile.setup_s = std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+Simulation::~Simulation() = default;
+
+bool Simulation::finished() const {
+  const State& s = *state_;
+  return s.failed || s.step_index >= s.steps_limit || (s.resting && s.scenario.sim.stop_when_arrived);
+}
+
+double Simulation::time() const { return state_->now(); }
+
+long Simulation::max_steps() const { return state_->steps_limit; }
+
+void Simulation::step() {
+  if (finished()) return;
+  State& s = *state_;
+  RunProfile& prof = s.result.profile;
+  const double t = s.now();
+  {  // sense and track: every car's pure-pursuit command from its state at t
+    PhaseTimer timer(prof.track_s);
+    s.sense();
+    s.track(t, true);
+  }
+  if (s.sample_due(t)) {  // trace: the state at t and the commands just decided
+    PhaseTimer timer(prof.trace_s);
+    s.sample_trace(t);
+    s.next_sample = static_cast<long>(std::floor(t / s.scenario.sim.trace_dt + 1e-9)) + 1;
+  }
+  {  // measure: tracking errors and separations at t
+    PhaseTimer timer(prof.measure_s);
+    s.measure(t);
+  }
+  {  // actuate: steering within lock and rate, then the bicycle's impulses
+    PhaseTimer timer(prof.actuate_s);
+    s.actuate();
+  }
+  {  // world step: contacts begin at the positions of time t
+    PhaseTimer timer(prof.step_s);
+    s.world->Step(static_cast<float>(s.dt), s.scenario.sim.velocity_iterations, s.scenario.sim.position_iterations);
+  }
+  {  // contacts: the buffer filled in BeginContact becomes collision events
+    PhaseTimer timer(prof.contacts_s);
+    s.record_collisions(t);
+  }
+  ++s.step_index;
+  ++prof.steps;
+  {  // finiteness: a non-finite body stops the run with a status
+    PhaseTimer timer(prof.measure_s);
+    s.check_finite(s.now());
+  }
+}
+
+RunResult Simulation::finish() {
+  State& s = *state_;
+  const double t = s.now();
+  if (!s.failed) {
+    s.sense();
+    s.track(t, false);
+    for (size_t i = 0; i < s.bodies.size(); ++i) {
+      if (s.outputs[i].arrived && s.tracking[i].time_to_goal < 0.0) s.tracking[i].time_to_goal = t;
+      s.tracking[i].path_length += (s.poses[i].position() - s.previous_centre[i]).norm();
+    }
+    if (s.last_sample_t < t - 1e-12) s.sample_trace(t);
+  }
+  RunResult& r = s.result;
+  r.simulated_time = t;
+  const size_t n = s.bodies.size();
+  for (size_t i = 0; i < n; ++i) {
+    const TrackingAccumulator& a = s.tracking[i];
+    VehicleMetrics m;
+    m.name = s.scenario.vehicles[i].name;
+    m.reached_goal = a.time_to_goal >= 0.0;
+    m.time_to_goal = a.time_to_goal;
+    m.path_length = a.path_length;
+    m.cross_track_rms = a.cross_track_samples > 0 ? std::sqrt(a.cross_track_sq_sum / static_cast<double>(a.cross_track_samples)) : 0.0;
+    m.cross_track_max = a.cross_track_max;
+    m.schedule_error_max = a.schedule_error_max;
+    plan_curvature_violations(r.plan.trajectories[i], s.scenario.vehicles[i].model, m.plan_violations, m.plan_curvature_max);
+    m.steer_saturation_s = a.steer_saturation_s;
+    m.demanded_curvature_max = a.demanded_ratio_max;
+    r.vehicles.push_back(m);
+  }
+  if (n >= 2 && std::isfinite(s.separation.minimum())) r.min_vehicle_separation = s.separation.minimum();
+  if (std::isfinite(s.clearance.minimum())) r.min_obstacle_clearance = s.clearance.minimum();
+  bool all_arrived = true;
+  for (const VehicleMetrics& m : r.vehicles) all_arrived = all_arrived && m.reached_goal;
+  r.success = r.status == RunStatus::completed && all_arrived && r.collisions.empty();
+  r.profile.total_s = std::chrono::duration<double>(Clock::now() - s.started).count();
+  return std::move(r);
+}
+
+}  // namespace fleetbed::sim

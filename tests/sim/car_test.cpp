@@ -1,0 +1,98 @@
+// The car body as a bicycle in Box2D: turning circle, steering and speed limits.
+#include "fleetbed/sim/car.h"
+#include "fleetbed/sim/world.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace fleetbed::sim {
+namespace {
+
+VehicleSpec spec_at_origin() {
+  VehicleSpec v;
+  v.name = "car";
+  return v;
+}
+
+// Algebraic (Kasa) circle fit: x^2 + y^2 + D x + E y + F = 0 in least squares.
+double fitted_radius(const std::vector<Vec2>& points, Vec2& centre) {
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(points.size()), 3);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    a(r, 0) = points[i].x();
+    a(r, 1) = points[i].y();
+    a(r, 2) = 1.0;
+    b(r) = -points[i].squaredNorm();
+  }
+  const Eigen::Vector3d s = a.colPivHouseholderQr().solve(b);
+  centre = Vec2(-0.5 * s[0], -0.5 * s[1]);
+  return std::sqrt(centre.squaredNorm() - s[2]);
+}
+
+TEST(Car, FullLockAtLowSpeedDrivesTheMinimumTurningCircle) {
+  for (const char* name : {"agv", "straddle_carrier"}) {
+    Scenario scenario;
+    VehicleSpec v = spec_at_origin();
+    v.model = *named_vehicle_model(name);
+    auto world = make_world(scenario);
+    b2Body* body = add_car_body(*world, v, 0);
+    const VehicleModel& m = v.model;
+    const double dt = 0.01;
+    double steer = 0.0;
+    std::vector<Vec2> rear_axle;
+    const double speed = 0.3;
+    const double lap = 2 * kPi * m.min_turning_radius() / speed;
+    const int steps = static_cast<int>(std::ceil((5.0 + lap) / dt));
+    for (int k = 0; k < steps; ++k) {
+      steer = steer_toward(steer, m.max_steer, m, dt);
+      apply_bicycle_impulses(*body, m, steer, speed, dt);
+      world->Step(static_cast<float>(dt), 8, 3);
+      if (k * dt > 5.0) {  // steering and speed settled
+        const VehicleState s = read_car_state(*body, steer);
+        rear_axle.push_back(s.pose.position() - 0.5 * m.wheelbase * Vec2(std::cos(s.pose.heading), std::sin(s.pose.heading)));
+      }
+    }
+    Vec2 centre;
+    const double radius = fitted_radius(rear_axle, centre);
+    const double expected = m.wheelbase / std::tan(m.max_steer);
+    EXPECT_NEAR(radius, expected, 0.03 * expected) << name;
+    // Every sample lies on that circle, not just on average.
+    for (const Vec2& p : rear_axle) EXPECT_NEAR((p - centre).norm(), radius, 0.01 * expected) << name;
+  }
+}
+
+TEST(Car, SteeringFollowsTheCommandWithinRateAndLock) {
+  VehicleModel m;
+  const double dt = 0.01;
+  EXPECT_NEAR(steer_toward(0.0, 1.0, m, dt), m.max_steer_rate * dt, 1e-15);
+  EXPECT_NEAR(steer_toward(0.0, -1.0, m, dt), -m.max_steer_rate * dt, 1e-15);
+  EXPECT_DOUBLE_EQ(steer_toward(0.1, 0.1001, m, dt), 0.1001);
+  EXPECT_DOUBLE_EQ(steer_toward(m.max_steer, 2.0, m, dt), m.max_steer);
+  EXPECT_NEAR(speed_toward(0.0, 5.0, m, dt), m.max_accel * dt, 1e-15);
+}
+
+TEST(Car, AccelerationLimitAndNoSideSlip) {
+  Scenario scenario;
+  VehicleSpec v = spec_at_origin();
+  v.start.heading = 0.4;
+  auto world = make_world(scenario);
+  b2Body* body = add_car_body(*world, v, 0);
+  const double dt = 0.01;
+  for (int k = 0; k < 100; ++k) {  // 1 s at max_accel from rest toward 1.5 m/s
+    apply_bicycle_impulses(*body, v.model, 0.0, 1.5, dt);
+    world->Step(static_cast<float>(dt), 8, 3);
+  }
+  const VehicleState s = read_car_state(*body, 0.0);
+  EXPECT_NEAR(s.speed, v.model.max_accel * 1.0, 1e-3);
+  // Straight wheels: it drove along its heading, no lateral drift.
+  const double lateral = -std::sin(0.4) * s.pose.x + std::cos(0.4) * s.pose.y;
+  EXPECT_NEAR(lateral, 0.0, 1e-4);
+  EXPECT_NEAR(s.pose.heading, 0.4, 1e-5);
+}
+
+}  // namespace
+}  // namespace fleetbed::sim

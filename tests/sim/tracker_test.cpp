@@ -1,0 +1,183 @@
+// Pure pursuit without physics: the steering law, the lookahead, the projection.
+#include "fleetbed/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fleetbed {
+namespace {
+
+Trajectory line_trajectory(Vec2 a, Vec2 b, int segments, double dt) {
+  Trajectory tr;
+  tr.dt = dt;
+  for (int k = 0; k <= segments; ++k) tr.points.push_back(a + (b - a) * (static_cast<double>(k) / segments));
+  return tr;
+}
+
+TEST(PurePursuitSteer, HandComputedCases) {
+  // delta = atan(2 L sin(alpha) / l_d)
+  // alpha = 30 deg, l_d = 2, L = 0.8: 2 * 0.8 * 0.5 / 2 = 0.4 -> atan(0.4) = 0.380506377
+  EXPECT_NEAR(pure_pursuit_steer(deg_to_rad(30.0), 2.0, 0.8), 0.3805063771123649, 1e-12);
+  // alpha = 90 deg, l_d = 1, L = 1: atan(2) = 1.107148718
+  EXPECT_NEAR(pure_pursuit_steer(kPi / 2, 1.0, 1.0), 1.1071487177940904, 1e-12);
+  // alpha = -45 deg, l_d = 1.5, L = 2.5: 2 * 2.5 * (-0.70710678) / 1.5 = -2.357022604 -> -1.169549185
+  EXPECT_NEAR(pure_pursuit_steer(-kPi / 4, 1.5, 2.5), std::atan(-2.0 * 2.5 * std::sqrt(0.5) / 1.5), 1e-12);
+  EXPECT_NEAR(pure_pursuit_steer(-kPi / 4, 1.5, 2.5), -1.1695491849, 1e-9);
+  // Straight ahead: no steering.
+  EXPECT_EQ(pure_pursuit_steer(0.0, 1.0, 0.8), 0.0);
+  // kappa = 2 sin(alpha) / l_d
+  EXPECT_NEAR(pure_pursuit_curvature(deg_to_rad(30.0), 2.0), 0.5, 1e-12);
+  EXPECT_EQ(pure_pursuit_curvature(0.3, 0.0), 0.0);
+}
+
+TEST(PurePursuitSteer, OnACircleTheArcIsTheCircle) {
+  // Rear axle on a circle of radius R, target on the same circle at chord D ahead:
+  // alpha = asin(D / (2 R)) and the demanded curvature is exactly 1 / R.
+  const double r = 3.0, d = 1.7;
+  EXPECT_NEAR(pure_pursuit_curvature(std::asin(d / (2 * r)), d), 1.0 / r, 1e-12);
+}
+
+TEST(Lookahead, ClampedBetweenMinAndMax) {
+  TrackerParams p;
+  p.lookahead = 0.6;
+  p.lookahead_max = 2.0;
+  p.lookahead_gain = 0.8;
+  EXPECT_DOUBLE_EQ(lookahead_distance(0.0, p), 0.6);
+  EXPECT_DOUBLE_EQ(lookahead_distance(1.0, p), 0.8);
+  EXPECT_DOUBLE_EQ(lookahead_distance(-1.0, p), 0.8);
+  EXPECT_DOUBLE_EQ(lookahead_distance(5.0, p), 2.0);
+}
+
+TEST(ScheduleSpeed, FeedbackAndClamp) {
+  EXPECT_DOUBLE_EQ(schedule_speed(1.0, 5.0, 4.5, 1.0, 1.5), 1.5);   // 1 + 0.5, at the limit
+  EXPECT_DOUBLE_EQ(schedule_speed(1.0, 5.0, 4.8, 1.0, 1.5), 1.2);
+  EXPECT_DOUBLE_EQ(schedule_speed(0.5, 5.0, 6.0, 1.0, 1.5), 0.0);   // ahead of schedule: wait
+  EXPECT_DOUBLE_EQ(schedule_speed(1.0, 5.0, 4.0, 2.0, 9.0), 3.0);
+  EXPECT_DOUBLE_EQ(stopping_speed(2.0, 1.0), 2.0);
+  EXPECT_DOUBLE_EQ(stopping_speed(-1.0, 1.0), 0.0);
+}
+
+TEST(TrackedPath, PointAtArcLengthInterpolatesAndExtends) {
+  Trajectory tr;
+  tr.points = {{0, 0}, {2, 0}, {2, 2}};
+  const TrackedPath path = make_tracked_path(tr, 0.0);
+  EXPECT_DOUBLE_EQ(path.length(), 4.0);
+  EXPECT_TRUE(point_at_arc_length(path, 1.5).isApprox(Vec2(1.5, 0.0)));
+  EXPECT_TRUE(point_at_arc_length(path, 3.25).isApprox(Vec2(2.0, 1.25)));
+  EXPECT_TRUE(point_at_arc_length(path, -1.0).isApprox(Vec2(0.0, 0.0)));
+  // Past the end it continues along the last segment (up), not the goal heading (0).
+  EXPECT_TRUE(point_at_arc_length(path, 5.0).isApprox(Vec2(2.0, 3.0)));
+}
+
+TEST(TrackedPath, ScheduleIsLinearInTime) {
+  Trajectory tr;
+  tr.dt = 2.0;
+  tr.points = {{0, 0}, {1, 0}, {4, 0}};
+  const TrackedPath path = make_tracked_path(tr, 0.0);
+  EXPECT_DOUBLE_EQ(plan_schedule_at(path, 1.0).arc_length, 0.5);
+  EXPECT_DOUBLE_EQ(plan_schedule_at(path, 1.0).speed, 0.5);
+  EXPECT_DOUBLE_EQ(plan_schedule_at(path, 3.0).arc_length, 2.5);
+  EXPECT_DOUBLE_EQ(plan_schedule_at(path, 3.0).speed, 1.5);
+  EXPECT_DOUBLE_EQ(plan_schedule_at(path, 9.0).arc_length, 4.0);
+  EXPECT_DOUBLE_EQ(plan_schedule_at(path, 9.0).speed, 0.0);
+}
+
+TEST(Projection, DoesNotJumpToALaterPassOfASelfCrossingPath) {
+  // A figure that comes back through the origin after a long loop: (0,0) -> (10,0) ->
+  // (10,10) -> (0,10) -> (0,-5) ... the later pass crosses the first segment at (0, 0).
+  Trajectory tr;
+  tr.points = {{-1, 0}, {10, 0}, {10, 10}, {0, 10}, {0, -5}};
+  const TrackedPath path = make_tracked_path(tr, 0.0);
+  // Without a hint window the closest point of (0, 0.01) could be on the last segment;
+  // with the hint at the start it stays on the first pass.
+  const PathProjection p = project_onto_path(path, {0.0, 0.01}, 0, 3.0);
+  EXPECT_EQ(p.segment, 0u);
+  EXPECT_NEAR(p.arc_length, 1.0, 1e-12);
+  // Later, with the hint on the last segment, the same point projects onto the later pass.
+  const PathProjection q = project_onto_path(path, {0.0, 0.01}, 3, 3.0);
+  EXPECT_EQ(q.segment, 3u);
+  EXPECT_NEAR(q.arc_length, 11.0 + 10.0 + 10.0 + 9.99, 1e-9);
+}
+
+TEST(PurePursuit, SteersTowardsAPathToTheLeft) {
+  VehicleModel model;
+  TrackerParams params;
+  const TrackedPath path = make_tracked_path(line_trajectory({0, 1}, {20, 1}, 20, 1.0), 0.0);
+  VehicleState state;  // at the origin heading +x, the path 1 m to the left
+  const TrackerOutput out = pure_pursuit(path, model, params, state, 0.0, {});
+  EXPECT_GT(out.steer_cmd, 0.0);
+  EXPECT_NEAR(out.projection.distance, 1.0, 1e-12);
+  // Recompute the law by hand from the lookahead point (l_d = l_min at rest, from x = 0).
+  const Vec2 target(params.lookahead, 1.0);
+  const Vec2 rear(-0.5 * model.wheelbase, 0.0);
+  const double alpha = std::atan2(target.y() - rear.y(), target.x() - rear.x());
+  const double expected = std::atan(2 * model.wheelbase * std::sin(alpha) / (target - rear).norm());
+  EXPECT_NEAR(out.steer_demanded, expected, 1e-12);
+  EXPECT_TRUE(out.saturated == (std::abs(std::tan(expected)) / model.wheelbase > model.max_curvature()));
+  EXPECT_LE(std::abs(out.steer_cmd), model.max_steer);
+}
+
+TEST(PurePursuit, ClampsToTheLockAndFlagsSaturation) {
+  VehicleModel model;
+  TrackerParams params;
+  const TrackedPath path = make_tracked_path(line_trajectory({0, 0}, {0, 20}, 20, 1.0), kPi / 2);
+  VehicleState state;  // heading +x while the path goes straight up from beside us
+  state.pose = {0.3, 0.0, 0.0};
+  const TrackerOutput out = pure_pursuit(path, model, params, state, 0.0, {});
+  EXPECT_TRUE(out.saturated);
+  EXPECT_DOUBLE_EQ(out.steer_cmd, model.max_steer);
+  EXPECT_GT(out.steer_demanded, model.max_steer);
+}
+
+TEST(PurePursuit, StopsAndLatchesAtTheGoal) {
+  VehicleModel model;
+  TrackerParams params;
+  const TrackedPath path = make_tracked_path(line_trajectory({0, 0}, {5, 0}, 5, 1.0), 0.0);
+  VehicleState state;
+  state.pose = {4.9, 0.02, 0.0};
+  state.speed = 0.2;
+  state.steer = 0.05;
+  const TrackerMemory near_the_end{4, false};  // progress so far: the last segment
+  const TrackerOutput out = pure_pursuit(path, model, params, state, 10.0, near_the_end);
+  EXPECT_TRUE(out.arrived);
+  EXPECT_EQ(out.speed_cmd, 0.0);
+  EXPECT_EQ(out.steer_cmd, 0.05);
+  // Latched: a small drift past the tolerance keeps it stopped.
+  state.pose.x = 5.3;
+  const TrackerOutput again = pure_pursuit(path, model, params, state, 10.1, out.memory);
+  EXPECT_TRUE(again.arrived);
+  // Far from the goal the speed is limited by braking distance: sqrt(2 * 0.8 * 1 * 1) at 1 m.
+  state.pose = {4.0, 0.0, 0.0};
+  params.speed_gain = 5.0;  // the schedule asks for full speed: 1 + 5 * 1 > max_speed
+  const TrackerOutput braking = pure_pursuit(path, model, params, state, 10.0, TrackerMemory{3, false});
+  EXPECT_FALSE(braking.arrived);
+  EXPECT_NEAR(braking.speed_cmd, std::sqrt(2.0 * params.goal_decel_fraction * model.max_accel * 1.0), 1e-12);
+}
+
+TEST(PurePursuit, ProgressIsSearchedOnlyWithinTheWindowAheadOfTheHint) {
+  VehicleModel model;
+  TrackerParams params;  // projection_window 3 m
+  const TrackedPath path = make_tracked_path(line_trajectory({0, 0}, {20, 0}, 20, 1.0), 0.0);
+  VehicleState state;
+  state.pose = {10.5, 0.0, 0.0};
+  EXPECT_NEAR(pure_pursuit(path, model, params, state, 0.0, {}).projection.arc_length, 4.0, 1e-12);
+  const TrackerOutput out = pure_pursuit(path, model, params, state, 0.0, TrackerMemory{8, false});
+  EXPECT_NEAR(out.projection.arc_length, 10.5, 1e-12);
+  EXPECT_EQ(out.memory.segment, 10u);  // the hint moves on with the vehicle
+}
+
+TEST(PurePursuit, SpeedKeepsTheSchedule) {
+  VehicleModel model;
+  TrackerParams params;
+  // 20 m at 1 m/s; at t = 5 the plan is at s = 5, the vehicle at s = 4.7.
+  const TrackedPath path = make_tracked_path(line_trajectory({0, 0}, {20, 0}, 20, 1.0), 0.0);
+  VehicleState state;
+  state.pose = {4.7, 0.0, 0.0};
+  const TrackerOutput out = pure_pursuit(path, model, params, state, 5.0, TrackerMemory{4, false});
+  EXPECT_NEAR(out.schedule_error, 0.3, 1e-12);
+  EXPECT_NEAR(out.speed_cmd, 1.0 + params.speed_gain * 0.3, 1e-12);
+}
+
+}  // namespace
+}  // namespace fleetbed
