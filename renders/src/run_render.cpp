@@ -1,0 +1,120 @@
+#include "fleetbed/renders/run_render.h"
+
+#include "fleetbed/renders/gl_context.h"
+#include "fleetbed/renders/gl_painter.h"
+#include "fleetbed/renders/image_io.h"
+#include "fleetbed/renders/plots.h"
+#include "fleetbed/renders/scene_data.h"
+#include "fleetbed/renders/scene_pictures.h"
+#include "fleetbed/renders/video_writer.h"
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <memory>
+
+namespace fleetbed::renders {
+namespace {
+
+std::string join(const std::string& dir, const std::string& name) {
+  return (std::filesystem::path(dir) / name).string();
+}
+
+// Paints a picture and reads it back; false with `error` on a GL failure.
+bool draw(GlContext& context, const Picture& picture, std::vector<std::uint8_t>& rgb, std::string& error) {
+  return paint_picture(context, picture, error) && read_framebuffer_rgb(context, rgb, error);
+}
+
+RenderOutcome failure(RenderOutcome outcome, const std::string& message) {
+  outcome.status = RenderStatus::failed;
+  outcome.message = message;
+  return outcome;
+}
+
+}  // namespace
+
+std::string frame_file_name(const std::string& frames_dir, int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05d.png", index);
+  return join(frames_dir, name);
+}
+
+RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
+  RenderOutcome outcome;
+  if (!request.video && !request.frames && !request.figures) return outcome;
+  const RenderParams& p = request.params;
+  if (!(p.fps > 0.0) || p.fps > 1000.0) return failure(outcome, "frame rate must be in (0, 1000], got " + std::to_string(p.fps));
+
+  // Phase 1: the scene's data, once.
+  const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
+  std::string error;
+  std::unique_ptr<GlContext> context = create_offscreen_context(p.width, p.height, error);
+  if (!context) return failure(outcome, "cannot render: " + error);
+  std::vector<std::uint8_t> rgb;
+
+  try {
+    // Phase 2: the figures.
+    if (request.figures) {
+      const View figure_view = scene_view(scene, p.width, p.height, p.margin, true);
+      const std::vector<std::pair<std::string, Picture>> figures = {
+          {"plan.png", build_plan_figure(scene, figure_view)},
+          {"convergence.png",
+           build_plot_picture(convergence_plot(run.history, run.scenario.planner.grad_tolerance), p.width, p.height)},
+          {"curvature.png", build_plot_picture(curvature_plot(scene), p.width, p.height)}};
+      for (const auto& [name, picture] : figures) {
+        if (!draw(*context, picture, rgb, error)) return failure(outcome, name + ": " + error);
+        write_png(join(request.out_dir, name), p.width, p.height, rgb);
+        outcome.files.push_back(join(request.out_dir, name));
+      }
+    }
+    if (!request.video && !request.frames) return outcome;
+
+    // Phase 3: the video encoder, if asked for; without ffmpeg the frames go to PNG.
+    VideoWriter video;
+    bool write_frames = request.frames;
+    const std::string video_path = join(request.out_dir, "video.mp4");
+    if (request.video) {
+      VideoSettings settings;
+      settings.width = p.width;
+      settings.height = p.height;
+      settings.fps = p.fps;
+      settings.ffmpeg = request.ffmpeg;
+      const VideoOpenStatus status = video.open(video_path, settings, error);
+      if (status == VideoOpenStatus::ffmpeg_missing) {
+        outcome.status = RenderStatus::no_ffmpeg;
+        write_frames = true;
+      } else if (status != VideoOpenStatus::ok) {
+        return failure(outcome, "cannot write " + video_path + ": " + error);
+      }
+    }
+    const std::string frames_dir = join(request.out_dir, "frames");
+    if (write_frames) std::filesystem::create_directories(frames_dir);
+
+    // Phase 4: the frames, at the video rate.
+    const View view = scene_view(scene, p.width, p.height, p.margin);
+    const int count = frame_count(scene, p.fps);
+    for (int i = 0; i < count; ++i) {
+      const double t = static_cast<double>(i) / p.fps;
+      if (!draw(*context, build_frame_picture(scene, view, t), rgb, error))
+        return failure(outcome, "frame " + std::to_string(i) + ": " + error);
+      if (outcome.status == RenderStatus::ok && request.video && !video.write_frame(rgb, error))
+        return failure(outcome, error);
+      if (write_frames) write_png(frame_file_name(frames_dir, i), p.width, p.height, rgb);
+      outcome.frames = i + 1;
+    }
+    if (request.video && outcome.status == RenderStatus::ok) {
+      if (!video.finish(error)) return failure(outcome, error);
+      outcome.files.push_back(video_path);
+    }
+    if (write_frames) outcome.files.push_back(frames_dir);
+    if (outcome.status == RenderStatus::no_ffmpeg)
+      outcome.message = "cannot write " + video_path + ": " + request.ffmpeg +
+                        " not found on PATH (install ffmpeg); wrote the " + std::to_string(outcome.frames) +
+                        " frames as PNG to " + frames_dir + " instead";
+  } catch (const std::exception& e) {
+    return failure(outcome, e.what());
+  }
+  return outcome;
+}
+
+}  // namespace fleetbed::renders

@@ -4,4 +4,7 @@ if(TARGET fleetbed::renders)
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/scene_render_test.cpp
     LIBS fleetbed::renders)
   target_include_directories(renders_scene_test SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+  fleetbed_add_test(renders_run_render_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/run_render_test.cpp
+    LIBS fleetbed::renders)
 endif()

@@ -1,0 +1,194 @@
+// render_run(): video through ffmpeg (checked with ffprobe), the PNG fallback without
+// ffmpeg, the figures, and re-rendering a saved run from its files.
+#include "fleetbed/output.h"
+#include "fleetbed/renders/run_render.h"
+#include "fleetbed/renders/video_writer.h"
+#include "fleetbed/run_files.h"
+#include "test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fleetbed::renders {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Small and short: 160x120 px at 10 fps over the 4 s trace = 41 frames.
+RenderRequest small_request(const std::string& out_dir) {
+  RenderRequest r;
+  r.params.width = 160;
+  r.params.height = 120;
+  r.params.fps = 10.0;
+  r.out_dir = out_dir;
+  return r;
+}
+
+bool have_program(const char* name) {
+  const std::string cmd = std::string("command -v ") + name + " > /dev/null 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
+std::string run_and_capture(const std::string& command) {
+  std::string out;
+  FILE* p = ::popen(command.c_str(), "r");
+  if (p == nullptr) return out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  ::pclose(p);
+  return out;
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+size_t count_pngs(const fs::path& dir) {
+  size_t n = 0;
+  if (!fs::exists(dir)) return 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ".png" ? 1 : 0;
+  return n;
+}
+
+TEST(RunRender, VideoHasTheExpectedFramesAndSize) {
+  if (!have_program("ffmpeg") || !have_program("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  const test::TestRun run = test::make_test_run();
+  test::TempDir dir("render_video");
+  RenderRequest request = small_request(dir.path.string());
+  request.video = true;
+  const RenderOutcome outcome = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  ASSERT_EQ(outcome.status, RenderStatus::ok) << outcome.message;
+  EXPECT_EQ(outcome.frames, 41);
+  const std::string video = dir.file("video.mp4");
+  ASSERT_TRUE(fs::exists(video));
+  EXPECT_FALSE(fs::exists(dir.path / "frames"));  // frames only when asked for
+  for (const auto& e : fs::directory_iterator(dir.path))  // no temporary left behind
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  const std::string probe = run_and_capture(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,width,height,pix_fmt,nb_read_frames -of default=noprint_wrappers=1 '" + video + "'");
+  EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("width=160"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("height=120"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("pix_fmt=yuv420p"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("nb_read_frames=41"), std::string::npos) << probe;
+}
+
+TEST(RunRender, MissingFfmpegWritesThePngFramesInstead) {
+  const test::TestRun run = test::make_test_run(10, 0.1);  // 1 s: 11 frames
+  test::TempDir dir("render_no_ffmpeg");
+  RenderRequest request = small_request(dir.path.string());
+  request.video = true;
+  request.ffmpeg = "fleetbed-test-no-such-ffmpeg";
+  const RenderOutcome outcome = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  EXPECT_EQ(outcome.status, RenderStatus::no_ffmpeg);
+  EXPECT_NE(outcome.message.find("fleetbed-test-no-such-ffmpeg not found on PATH"), std::string::npos) << outcome.message;
+  EXPECT_NE(outcome.message.find("as PNG"), std::string::npos) << outcome.message;
+  EXPECT_FALSE(fs::exists(dir.path / "video.mp4"));
+  EXPECT_EQ(count_pngs(dir.path / "frames"), 11u);
+  EXPECT_TRUE(fs::exists(dir.path / "frames" / "frame_00000.png"));
+  EXPECT_TRUE(fs::exists(dir.path / "frames" / "frame_00010.png"));
+}
+
+TEST(RunRender, FailingFfmpegIsAnErrorNotAHang) {
+  const test::TestRun run = test::make_test_run(10, 0.1);
+  test::TempDir dir("render_bad_ffmpeg");
+  RenderRequest request = small_request(dir.path.string());
+  request.video = true;
+  request.ffmpeg = "false";  // starts, reads nothing, exits 1
+  const RenderOutcome outcome = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  EXPECT_EQ(outcome.status, RenderStatus::failed);
+  EXPECT_FALSE(outcome.message.empty());
+  EXPECT_FALSE(fs::exists(dir.path / "video.mp4"));
+}
+
+TEST(RunRender, FiguresAreWritten) {
+  const test::TestRun run = test::make_test_run();
+  test::TempDir dir("render_figures");
+  RenderRequest request = small_request(dir.path.string());
+  request.figures = true;
+  const RenderOutcome outcome = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  ASSERT_EQ(outcome.status, RenderStatus::ok) << outcome.message;
+  for (const char* name : {"plan.png", "convergence.png", "curvature.png"}) {
+    ASSERT_TRUE(fs::exists(dir.path / name)) << name;
+    EXPECT_EQ(read_all(dir.path / name).substr(1, 3), "PNG") << name;
+  }
+  EXPECT_EQ(outcome.frames, 0);
+}
+
+TEST(RunRender, SavedRunGivesTheSameFrames) {
+  const test::TestRun run = test::make_test_run(20, 0.1);
+  test::TempDir live("render_live"), saved("render_saved");
+
+  // During the run: from memory.
+  RenderRequest request = small_request(live.path.string());
+  request.frames = true;
+  const RenderOutcome a = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  ASSERT_EQ(a.status, RenderStatus::ok) << a.message;
+
+  // After the run: write the run files as the run does, read them back, render again.
+  PlanResult plan;
+  plan.trajectories = run.plan;
+  plan.history = run.history;
+  std::vector<std::string> names;
+  for (const VehicleSpec& v : run.scenario.vehicles) names.push_back(v.name);
+  write_file_atomic(saved.file("plan.csv"), plan_csv(run.scenario, plan));
+  write_file_atomic(saved.file("trace.csv"), trace_csv(run.trace, names));
+  write_file_atomic(saved.file("convergence.csv"), convergence_csv(plan));
+  std::string text, error;
+  ASSERT_TRUE(read_text_file(saved.file("plan.csv"), text, error)) << error;
+  const auto plan_back = parse_plan_csv(text);
+  ASSERT_TRUE(plan_back.ok()) << plan_back.error;
+  ASSERT_TRUE(read_text_file(saved.file("trace.csv"), text, error)) << error;
+  const auto trace_back = parse_trace_csv(text, names);
+  ASSERT_TRUE(trace_back.ok()) << trace_back.error;
+  ASSERT_TRUE(read_text_file(saved.file("convergence.csv"), text, error)) << error;
+  const auto history_back = parse_convergence_csv(text);
+  ASSERT_TRUE(history_back.ok()) << history_back.error;
+
+  request.out_dir = saved.path.string();
+  const RenderOutcome b = render_run(
+      request, {run.scenario, plan_back.value, history_back.value, trace_back.value, run.collisions});
+  ASSERT_EQ(b.status, RenderStatus::ok) << b.message;
+  ASSERT_EQ(a.frames, b.frames);
+  ASSERT_EQ(a.frames, 21);
+  for (int i = 0; i < a.frames; ++i) {
+    const std::string fa = frame_file_name((live.path / "frames").string(), i);
+    const std::string fb = frame_file_name((saved.path / "frames").string(), i);
+    EXPECT_EQ(read_all(fa), read_all(fb)) << "frame " << i;
+  }
+}
+
+TEST(VideoWriter, ArgumentsAreTheDocumentedOnes) {
+  VideoSettings s;
+  s.width = 640;
+  s.height = 360;
+  s.fps = 25;
+  const auto args = VideoWriter::ffmpeg_arguments(s, "out.mp4");
+  std::string joined;
+  for (const auto& a : args) joined += a + " ";
+  EXPECT_NE(joined.find("-f rawvideo -pix_fmt rgb24 -s 640x360 -r 25 -i - "), std::string::npos) << joined;
+  EXPECT_NE(joined.find("-c:v libx264"), std::string::npos) << joined;
+  EXPECT_NE(joined.find("-pix_fmt yuv420p"), std::string::npos) << joined;
+  EXPECT_EQ(args.back(), "out.mp4");
+}
+
+TEST(VideoWriter, OddSizesAreRefused) {
+  VideoWriter w;
+  VideoSettings s;
+  s.width = 161;
+  s.height = 120;
+  std::string error;
+  EXPECT_EQ(w.open("/tmp/never.mp4", s, error), VideoOpenStatus::failed);
+  EXPECT_NE(error.find("even"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fleetbed::renders
