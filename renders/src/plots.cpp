@@ -71,7 +71,7 @@ Picture build_plot_picture(const PlotSpec& plot, int width, int height) {
   if (xr.hi - xr.lo < 1e-12) xr.hi = xr.lo + 1.0;
 
   // Plot area in pixels.
-  const double left = 70.0 * ui, right = width - 20.0 * ui, top = 30.0 * ui, bottom = height - 45.0 * ui;
+  const double left = 70.0 * ui, right = width - 20.0 * ui, top = 44.0 * ui, bottom = height - 45.0 * ui;
   auto px = [&](double x) { return left + (x - xr.lo) / (xr.hi - xr.lo) * (right - left); };
   auto py = [&](double y) { return bottom - (y - yr.lo) / (yr.hi - yr.lo) * (bottom - top); };
 
@@ -116,10 +116,10 @@ Picture build_plot_picture(const PlotSpec& plot, int width, int height) {
   picture.overlay.push_back(
       make_shape(ShapeType::line_loop, palette::axis, detail::rect_points(left, top, right, bottom), ui));
   const Point2 title = text_size_px(plot.title, ui + 1.0f);
-  picture.overlay.push_back(make_text(plot.title, 0.5 * (left + right - title.x), 8 * ui, ui + 1.0f, palette::text));
+  picture.overlay.push_back(make_text(plot.title, 0.5 * (left + right - title.x), 6 * ui, ui + 1.0f, palette::text));
   const Point2 xl = text_size_px(plot.x_label, ui);
   picture.overlay.push_back(make_text(plot.x_label, 0.5 * (left + right - xl.x), height - 18 * ui, ui, palette::text));
-  picture.overlay.push_back(make_text(plot.y_label, 8 * ui, 14 * ui, ui, palette::text));
+  picture.overlay.push_back(make_text(plot.y_label, 8 * ui, 30 * ui, ui, palette::text));
   double ly = top + 8 * ui;
   for (const PlotSeries& s : plot.series) {
     if (s.label.empty()) continue;

@@ -1,0 +1,46 @@
+#pragma once
+// The rendering flags shared by `fleetbed run` and `fleetbed render` (--video, --frames,
+// --figures, --fps, --size), and the one call that renders a run's outputs with them.
+
+#include "fleetbed/chomp.h"
+#include "fleetbed/scenario.h"
+#include "fleetbed/trace.h"
+#include "fleetbed/trajectory.h"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace fleetbed::app {
+
+/// What to render. fps and size left unset fall back to the scenario's render settings
+/// (whose defaults are 30 fps and 1280x720).
+struct RenderOptions {
+  bool video = false;              ///< --video: video.mp4
+  bool frames = false;             ///< --frames: frames/frame_00000.png ...
+  bool figures = false;            ///< --figures: plan.png, convergence.png, curvature.png
+  double fps = 0.0;                ///< --fps; 0 = the scenario's render.fps
+  std::string size;                ///< --size WxH; empty = the scenario's render.width x height
+  std::string ffmpeg = "ffmpeg";   ///< encoder program (not a flag; tests inject a missing one)
+
+  /// True if any output was asked for.
+  bool any() const { return video || frames || figures; }
+};
+
+/// Adds --video, --frames, --figures, --fps and --size to a subcommand.
+void add_render_flags(CLI::App* sub, RenderOptions& options);
+
+/// Parses "WIDTHxHEIGHT" (positive, even, at most 8192). Returns false on bad text.
+bool parse_frame_size(const std::string& text, int& width, int& height);
+
+/// Renders the outputs asked for in `options` from a run's plain data into `out_dir`
+/// (created if missing), printing what was written. Returns the exit status: kExitOk;
+/// kExitNoVideo when --video was asked but ffmpeg is missing (the frames were then written
+/// as PNG, and a message says so on stderr); kExitBadInput for a bad --size; kExitFailure
+/// on a rendering or file error. Nothing asked for: returns kExitOk at once.
+int render_run_outputs(const RenderOptions& options, const Scenario& scenario, const std::vector<Trajectory>& plan,
+                       const std::vector<IterationRecord>& history, const Trace& trace,
+                       const std::vector<CollisionEvent>& collisions, const std::string& out_dir);
+
+}  // namespace fleetbed::app
