@@ -6,6 +6,7 @@ add_executable(fleetbed
   cmd_plan.cpp
   cmd_run.cpp
   cmd_render.cpp
+  render_options.cpp
   cmd_generate.cpp
   cmd_batch.cpp
   cmd_keys.cpp
