@@ -38,8 +38,8 @@ void apply_settings(PlannerParams& p, const std::string& text) {
   }
 }
 
+// Plans with s.planner and prints what the plan achieves.
 test::CarPlanMeasure plan_and_measure(Scenario s) {
-  s.planner = *planner_preset("default");
   if (const char* e = std::getenv("SET")) apply_settings(s.planner, e);
   const PlanResult plan = plan_chomp(s);
   const test::CarPlanMeasure m = test::measure_car_plan(s, plan);
@@ -56,14 +56,54 @@ test::CarPlanMeasure plan_and_measure(Scenario s) {
   return m;
 }
 
-TEST(ChompDefault, Explore) {
-  plan_and_measure(test::two_agvs_crossing());
-  plan_and_measure(test::port_yard());
-  plan_and_measure(test::antipodal_swap(4, 8.0, test::agv_model()));
-  plan_and_measure(test::antipodal_swap(6, 8.0, test::agv_model()));
-  plan_and_measure(test::antipodal_swap(8, 8.0, test::agv_model()));
+// Collision-free at every waypoint with margin, no speeding, few turning-radius violations.
+void expect_good_car_plan(const Scenario& s, const test::CarPlanMeasure& m, const PlanResult& plan) {
+  SCOPED_TRACE(s.name);
+  EXPECT_TRUE(plan.status == PlannerStatus::converged || plan.status == PlannerStatus::max_iterations) << plan.message;
+  EXPECT_GT(m.footprint_separation, 0.5);
+  EXPECT_GT(m.obstacle_clearance, 0.5);
+  EXPECT_LE(m.curvature_violations, 1);
+  for (size_t r = 0; r < plan.trajectories.size(); ++r)
+    EXPECT_LE(m.worst_goal_gap, 1.01 * s.vehicles[r].model.max_speed * plan.trajectories[r].dt) << "faster than max_speed";
+}
+
+class ChompDefault : public ::testing::TestWithParam<Scenario> {};
+
+TEST_P(ChompDefault, EndsCollisionFreeWithFewViolations) {
+  Scenario s = GetParam();
+  s.planner = *planner_preset("default");
+  const PlanResult plan = plan_chomp(s);
+  expect_good_car_plan(s, plan_and_measure(s), plan);
+}
+
+std::vector<Scenario> car_scenarios() {
+  std::vector<Scenario> out = {test::two_agvs_crossing(), test::port_yard(), test::antipodal_swap(4, 8.0, test::agv_model()),
+                               test::antipodal_swap(6, 8.0, test::agv_model()), test::antipodal_swap(8, 8.0, test::agv_model())};
   const ScenarioLoad load = load_scenario_file(std::string(FLEETBED_SOURCE_DIR) + "/scenarios/port-terminal.yaml");
-  if (load.ok()) plan_and_measure(*load.scenario);
+  EXPECT_TRUE(load.ok()) << load.error->to_string();
+  if (load.ok()) out.push_back(*load.scenario);
+  for (Scenario& s : out)
+    for (char& c : s.name)
+      if (c == '-') c = '_';
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cars, ChompDefault, ::testing::ValuesIn(car_scenarios()),
+                         [](const ::testing::TestParamInfo<Scenario>& info) { return info.param.name; });
+
+// Without the keep-right bias the 8-vehicle swap turns too tightly; the curvature term
+// removes those violations.
+TEST(ChompDefaultCurvature, TurningRadiusTermRemovesViolations) {
+  Scenario s = test::antipodal_swap(8, 8.0, test::agv_model());
+  s.planner = *planner_preset("default");
+  s.planner.interference_side_bias = 0.0;
+  s.planner.curvature_weight = 0.0;
+  const test::CarPlanMeasure without = plan_and_measure(s);
+  s.planner.curvature_weight = planner_preset("default")->curvature_weight;
+  const test::CarPlanMeasure with = plan_and_measure(s);
+  EXPECT_GT(without.curvature_violations, 2);
+  EXPECT_EQ(with.curvature_violations, 0);
+  EXPECT_LT(with.worst_curvature_ratio, 1.0);
 }
 
 }  // namespace

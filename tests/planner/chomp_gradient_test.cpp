@@ -373,6 +373,7 @@ TEST(ChompGradient, SideBiasPushesEachVehicleToItsRight) {
   s.planner.initial = InitialTrajectory::line;
   s.planner.interference = InterferenceMethod::unit;
   s.planner.interference_side_bias = 0.5;
+  s.planner.interference_range = 4.0;
   const ChompProblem p = problem_of(s);
   const Waypoints xi = initial_waypoints(p);
   const Waypoints dirs = directions_of(p, xi);

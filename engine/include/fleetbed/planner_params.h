@@ -120,7 +120,7 @@ struct PlannerParams {
   double grid_cell = 0.0;           ///< m, cell of the pair-search grid; 0 = from the ranges
   double min_speed = 1e-3;          ///< m/s, waypoints slower than this get no obstacle-type gradient
   double interference_side_bias = 0.3;  ///< push to each vehicle's right near another one (0 = off)
-  double curvature_margin = 0.9;    ///< share of kappa_max the curvature term tolerates
+  double curvature_margin = 1.0;    ///< share of kappa_max the curvature term tolerates
   double max_step = 0.02;           ///< m, largest waypoint move per iteration (trust region); 0 = unlimited
 };
 
