@@ -26,7 +26,8 @@ VehicleSpec agv(const std::string& name, const Vec2& start, const Vec2& goal) {
 }
 
 // `vehicles` AGVs at constant density (one per 4 m x 4 m cell of a square), each bound
-// 8 m away in a random direction, with one box obstacle per 8 vehicles.
+// 8 m away in a random direction, with two box obstacles (a fixed number: the obstacle
+// term checks every obstacle per waypoint, so more obstacles would measure that instead).
 Scenario fleet(int vehicles, int waypoints) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-0.5, 0.5);
@@ -38,8 +39,7 @@ Scenario fleet(int vehicles, int waypoints) {
     const double a = angle(rng);
     s.vehicles.push_back(agv("v" + std::to_string(r), start, start + 8.0 * Vec2(std::cos(a), std::sin(a))));
   }
-  for (int i = 0; i < std::max(1, vehicles / 8); ++i)
-    s.world.obstacles.push_back(Obstacle::box({4.0 * side * (i + 0.5) / std::max(1, vehicles / 8), 2.0}, {1.0, 1.0}, 0.2));
+  for (int i = 0; i < 2; ++i) s.world.obstacles.push_back(Obstacle::box({4.0 * side * (i + 0.5) / 2.0, 2.0}, {1.0, 1.0}, 0.2));
   s.planner = *planner_preset("default");
   s.planner.waypoints = waypoints;
   s.planner.grad_tolerance = 0.0;

@@ -6,7 +6,6 @@
 
 #include "fleetbed/geometry.h"
 
-#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -15,21 +14,21 @@ namespace fleetbed {
 /// Two vehicle indices, first < second.
 using VehiclePair = std::pair<int, int>;
 
-/// A reusable uniform grid. Buckets are a sorted array, not a hash map, so the pairs
-/// come out in one deterministic order (sorted by first, then second).
+/// A reusable uniform grid over the points' bounding box, filled by a counting sort (no
+/// hash map), so the pairs come out in one deterministic order (sorted by first, then
+/// second) and a search costs O(points + close pairs).
 class PairGrid {
  public:
   /// Appends to `pairs` every (i, j), i < j, with |points[i] - points[j]| < cutoff.
-  /// `cell` (m) is the grid's cell size; it is raised to `cutoff` if smaller.
+  /// `cell` (m) is the grid's cell size; it is raised to `cutoff` if smaller, and further
+  /// when the box would need more than a few cells per point.
   void find_pairs(const std::vector<Vec2>& points, double cutoff, double cell, std::vector<VehiclePair>& pairs);
 
  private:
-  struct Entry {
-    std::int64_t cx;
-    std::int64_t cy;
-    int index;
-  };
-  std::vector<Entry> entries_;
+  std::vector<int> cell_of_;     ///< cell of each point
+  std::vector<int> cell_start_;  ///< first slot of each cell in order_, plus an end marker
+  std::vector<int> order_;       ///< point indices sorted by cell, then index
+  std::vector<int> found_cursor_;  ///< fill position per cell during the sort
   std::vector<VehiclePair> found_;
 };
 
