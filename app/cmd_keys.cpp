@@ -30,7 +30,11 @@ struct FieldText {
 
 template <class T>
 FieldText field_text(T& value) {
-  if constexpr (std::is_same_v<std::decay_t<T>, Degrees>) return {shortest(rad_to_deg(value.radians)), "number (deg)"};
+  if constexpr (std::is_same_v<std::decay_t<T>, Degrees>) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", rad_to_deg(value.radians));  // 60, not 59.99999999999999
+    return {buf, "number (deg)"};
+  }
   else if constexpr (std::is_enum_v<std::decay_t<T>>) return {enum_name(value), choices_text(enum_choices<std::decay_t<T>>())};
   else if constexpr (std::is_same_v<std::decay_t<T>, bool>) return {value ? "true" : "false", "bool"};
   else if constexpr (std::is_same_v<std::decay_t<T>, int>) return {std::to_string(value), "integer"};

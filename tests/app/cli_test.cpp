@@ -1,0 +1,110 @@
+// End-to-end tests of the `fleetbed` program: exit statuses, files written, and nothing
+// written on bad input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBinary = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
+const std::string kScenarios = std::string(FLEETBED_SOURCE_DIR) + "/scenarios";
+
+/// Runs the program with `args` (a shell-quoted string made by the test itself),
+/// capturing stderr into `err`; returns the exit status.
+int run(const std::string& args, std::string* err = nullptr) {
+  const fs::path log = fs::temp_directory_path() / ("fleetbed_cli_test_" + std::to_string(::getpid()) + ".log");
+  const std::string cmd = kBinary + " " + args + " > /dev/null 2> " + log.string();
+  const int raw = std::system(cmd.c_str());
+  if (err) {
+    std::ifstream in(log);
+    std::stringstream s;
+    s << in.rdbuf();
+    *err = s.str();
+  }
+  fs::remove(log);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("fleetbed_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, PlanWritesItsFiles) {
+  const fs::path out = fresh_dir("plan");
+  ASSERT_EQ(run("plan " + kScenarios + "/thesis-case-1.yaml --out " + out.string()), 0);
+  for (const char* f : {"plan.csv", "convergence.csv", "report.json", "scenario.yaml"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string plan = read(out / "plan.csv");
+  EXPECT_EQ(plan.rfind("vehicle,k,t,x,y,heading,curvature\n", 0), 0u);
+  // Two vehicles, n = 20 free waypoints plus start and goal each, plus the header.
+  EXPECT_EQ(std::count(plan.begin(), plan.end(), '\n'), 1 + 2 * 22);
+  const std::string report = read(out / "report.json");
+  for (const char* key : {"\"preset\": \"thesis2015\"", "\"status\"", "\"iterations\"", "\"final_grad_norm\"",
+                          "\"wall_time_s\"", "\"min_separation\"", "\"min_obstacle_clearance\"",
+                          "\"plan_curvature_max\"", "\"plan_violations\""})
+    EXPECT_NE(report.find(key), std::string::npos) << key;
+  const std::string conv = read(out / "convergence.csv");
+  EXPECT_EQ(conv.rfind("iteration,grad_norm,cost_total,cost_smooth,cost_obstacle,cost_interference", 0), 0u);
+  fs::remove_all(out);
+}
+
+TEST(Cli, ResolvedScenarioRepeatsThePlan) {
+  const fs::path a = fresh_dir("repeat_a");
+  const fs::path b = fresh_dir("repeat_b");
+  ASSERT_EQ(run("plan " + kScenarios + "/thesis-case-2.yaml --set planner.eta=120 --out " + a.string()), 0);
+  ASSERT_EQ(run("plan " + (a / "scenario.yaml").string() + " --out " + b.string()), 0);
+  EXPECT_EQ(read(a / "plan.csv"), read(b / "plan.csv"));
+  EXPECT_EQ(read(a / "convergence.csv"), read(b / "convergence.csv"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Cli, BadScenarioExitsTwoAndWritesNothing) {
+  const fs::path dir = fresh_dir("bad");
+  fs::create_directories(dir);
+  const fs::path bad = dir / "bad.yaml";
+  std::ofstream(bad) << "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0]\n";
+  const fs::path out = dir / "out";
+  std::string err;
+  EXPECT_EQ(run("plan " + bad.string() + " --out " + out.string(), &err), 2);
+  EXPECT_NE(err.find("bad.yaml:4:"), std::string::npos) << err;
+  EXPECT_NE(err.find("vehicles[0].goal"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, BadOverrideExitsTwoAndWritesNothing) {
+  const fs::path out = fresh_dir("badset");
+  std::string err;
+  EXPECT_EQ(run("plan " + kScenarios + "/thesis-case-1.yaml --set planner.eta=-3 --out " + out.string(), &err), 2);
+  EXPECT_NE(err.find("planner.eta"), std::string::npos) << err;
+  EXPECT_EQ(run("plan " + kScenarios + "/thesis-case-1.yaml --preset nonsense --out " + out.string(), &err), 2);
+  EXPECT_NE(err.find("--preset"), std::string::npos) << err;
+  EXPECT_EQ(run("plan " + kScenarios + "/thesis-case-1.yaml --bogus-flag", &err), 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, MissingScenarioFileExitsTwo) {
+  std::string err;
+  EXPECT_EQ(run("plan /nonexistent/scenario.yaml", &err), 2);
+  EXPECT_NE(err.find("/nonexistent/scenario.yaml"), std::string::npos) << err;
+}
+
+}  // namespace
