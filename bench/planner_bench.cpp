@@ -77,8 +77,7 @@ void BM_MetricSolveBanded(benchmark::State& state) {
   Eigen::Matrix2Xd x(2, n);
   for (auto _ : state) {
     x = g;
-    solver.solve_in_place(x.row(0));
-    solver.solve_in_place(x.row(1));
+    solver.solve_xy_in_place(x.data());
     benchmark::DoNotOptimize(x.data());
   }
 }

@@ -32,6 +32,27 @@ class TridiagonalLdlt {
     for (int i = n - 2; i >= 0; --i) x[i] -= lower_[static_cast<size_t>(i + 1)] * x[i + 1];
   }
 
+  /// Solves A x = rhs in place for both axes of a 2 x size() column-major block (x0, y0,
+  /// x1, y1, ...), the layout of one vehicle's waypoints. The two axes share each sweep,
+  /// which hides the latency of the sweeps' serial dependency.
+  void solve_xy_in_place(double* xy) const {
+    const int n = size();
+    const double* l = lower_.data();
+    const double* d = inverse_pivot_.data();
+    // Forward sweep L y = rhs.
+    for (int i = 1; i < n; ++i) {
+      xy[2 * i] -= l[i] * xy[2 * i - 2];
+      xy[2 * i + 1] -= l[i] * xy[2 * i - 1];
+    }
+    // Diagonal and backward sweep together: x_i = y_i / D_i - L(i+1, i) x_{i+1}.
+    xy[2 * n - 2] *= d[n - 1];
+    xy[2 * n - 1] *= d[n - 1];
+    for (int i = n - 2; i >= 0; --i) {
+      xy[2 * i] = xy[2 * i] * d[i] - l[i + 1] * xy[2 * i + 2];
+      xy[2 * i + 1] = xy[2 * i + 1] * d[i] - l[i + 1] * xy[2 * i + 3];
+    }
+  }
+
   /// Order of the factorised matrix (0 before factorize()).
   int size() const { return static_cast<int>(inverse_pivot_.size()); }
 

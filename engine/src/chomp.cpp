@@ -132,8 +132,7 @@ PlanResult plan_chomp(const Scenario& scenario) {
     // Phase 5: covariant step xi -= (1/eta) A^-1 grad U, per vehicle and axis in O(n).
     const auto t_solve = Clock::now();
     state.step = state.gradient;
-    for (int r = 0; r < problem.vehicles; ++r)
-      for (int axis = 0; axis < 2; ++axis) metric.solve_in_place(state.step.row(axis).segment(r * n, n));
+    for (int r = 0; r < problem.vehicles; ++r) metric.solve_xy_in_place(state.step.data() + 2 * static_cast<size_t>(r) * n);
     result.profile.solve_s += seconds_since(t_solve);
     state.step /= p.eta;
     if (p.max_step > 0.0) {

@@ -50,6 +50,21 @@ TEST(BandedSolver, SolvesAStridedRowInPlace) {
   EXPECT_LT((block.row(1).transpose() - expected).norm(), 1e-12);
 }
 
+TEST(BandedSolver, SolvesBothAxesOfAVehicleBlock) {
+  for (int n : {1, 2, 5, 100}) {
+    TridiagonalLdlt solver;
+    ASSERT_TRUE(solver.factorize(n, 2.0 * metric_scale(0.3, n), -metric_scale(0.3, n)));
+    Eigen::Matrix2Xd block = Eigen::Matrix2Xd::Random(2, n);
+    const Eigen::Matrix2Xd rhs = block;
+    solver.solve_xy_in_place(block.data());
+    const Eigen::MatrixXd a = dense_tridiagonal(n, 2.0 * metric_scale(0.3, n), -metric_scale(0.3, n));
+    for (int axis = 0; axis < 2; ++axis) {
+      const Eigen::VectorXd expected = a.ldlt().solve(Eigen::VectorXd(rhs.row(axis).transpose()));
+      EXPECT_LT((block.row(axis).transpose() - expected).norm(), 1e-10 * (1.0 + expected.norm())) << "n = " << n;
+    }
+  }
+}
+
 TEST(BandedSolver, RefusesMatricesThatAreNotPositiveDefinite) {
   TridiagonalLdlt solver;
   EXPECT_FALSE(solver.factorize(0, 2.0, -1.0));
