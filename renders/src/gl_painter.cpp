@@ -138,6 +138,10 @@ bool read_framebuffer_rgb(const GlContext& context, std::vector<std::uint8_t>& r
   return true;
 }
 
+bool GlContext::read_rgb(std::vector<std::uint8_t>& rgb, std::string& error) const {
+  return read_framebuffer_rgb(*this, rgb, error);
+}
+
 std::string take_gl_errors(const char* where) {
   std::string errors;
   for (int guard = 0; guard < 16; ++guard) {

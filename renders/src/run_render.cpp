@@ -22,7 +22,7 @@ std::string join(const std::string& dir, const std::string& name) {
 
 // Paints a picture and reads it back; false with `error` on a GL failure.
 bool draw(GlContext& context, const Picture& picture, std::vector<std::uint8_t>& rgb, std::string& error) {
-  return paint_picture(context, picture, error) && read_framebuffer_rgb(context, rgb, error);
+  return paint_picture(context, picture, error) && context.read_rgb(rgb, error);
 }
 
 RenderOutcome failure(RenderOutcome outcome, const std::string& message) {

@@ -122,6 +122,18 @@ TEST_F(SceneRenderTest, FrameMatchesThePoseAtItsTime) {
   EXPECT_TRUE(same_color(img.at(view.to_pixel(s.pose.position() - Vec2(0.2, 0))), vehicle_color(0)));
 }
 
+TEST_F(SceneRenderTest, DirectReadMatchesGlReadPixels) {
+  const test::TestRun run = test::make_test_run();
+  const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
+  std::string error;
+  ASSERT_TRUE(paint_picture(*context_, build_frame_picture(scene, scene_view(scene, kWidth, kHeight, 0.05), 1.5), error))
+      << error;
+  std::vector<std::uint8_t> direct, generic;
+  ASSERT_TRUE(context_->read_rgb(direct, error)) << error;
+  ASSERT_TRUE(read_framebuffer_rgb(*context_, generic, error)) << error;
+  EXPECT_EQ(direct, generic);
+}
+
 TEST(SceneData, ViolationsAndFrameTiming) {
   const test::TestRun run = test::make_test_run();
   const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
