@@ -138,6 +138,19 @@ TEST_P(ThesisTable42, ShippedScenarioFile) {
 INSTANTIATE_TEST_SUITE_P(Cases, ThesisTable42, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<Case>& info) { return "case" + std::to_string(info.param.number); });
 
+// DESIGN.md: the demo's asymmetric frame is what separates the symmetric cases; the
+// symmetric version (each vehicle in its own frame) fails there. Measured: it reaches the
+// goals but does not separate the vehicles (sep 0.61 m in case 4, 0.015 m in case 6).
+TEST(ThesisTable42Frame, OwnFrameDoesNotSeparateTheSymmetricCases) {
+  for (int number : {4, 6}) {
+    Scenario s = built_scenario(kCases[number - 1]);
+    s.planner.interference_frame = InterferenceFrame::own;
+    const Outcome own = run(s, InterferenceMethod::obstacle, true);
+    SCOPED_TRACE(s.name);
+    EXPECT_LT(own.separation, 1.0);
+  }
+}
+
 // With the preset exactly as it is (threshold 0.1), the easy cases converge apart and clear.
 TEST(ThesisTable42Preset, EasyCasesConvergeAtTheThesisThreshold) {
   for (int i = 0; i < 3; ++i)
