@@ -1,10 +1,253 @@
-// `fleetbed batch`: not built yet.
+// `fleetbed batch` and `fleetbed merge`: headless parallel batches of runs, their
+// statistics, shards and their merge (docs/batch.md).
 #include "commands.h"
+#include "common.h"
+#include "render_options.h"
+#include "report.h"
+#include "run_report.h"
+
+#include "fleetbed/generators.h"
+#include "fleetbed/output.h"
+#include "fleetbed/scenario_loader.h"
+#include "fleetbed/sim/batch.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
 
 namespace fleetbed::app {
+namespace {
 
-void add_batch_command(CLI::App&, CommandFn&) {}
+struct BatchCommandOptions {
+  std::string generator;               ///< KIND[:key=value,...]
+  long count = 0;
+  std::uint64_t seed = 0;
+  std::vector<std::string> scenarios;  ///< scenario files instead of a generator
+  int jobs = 0;
+  std::string out = "batch";
+  sim::PlannerChoice planner = sim::PlannerChoice::chomp;
+  ScenarioOverrides overrides;
+  std::string shard = "1/1";
+  bool resume = false;
+  int render_failures = 0;
+  bool quiet = false;
+};
 
-void add_merge_command(CLI::App&, CommandFn&) {}
+/// Applies the command line's planner overrides to a generated scenario (the files get
+/// them through load_scenario_for_command()). Returns an error message or nullopt.
+std::optional<std::string> apply_overrides(Scenario& s, const ScenarioOverrides& o) {
+  if (!o.preset.empty() && !apply_planner_preset(s, o.preset))
+    return "--preset: unknown preset '" + o.preset + "' (expected default or thesis2015)";
+  if (!o.interference.empty() && !parse_enum(o.interference, s.planner.interference))
+    return "--interference: unknown method '" + o.interference + "'";
+  if (o.max_iterations >= 0) s.planner.max_iterations = o.max_iterations;
+  for (const std::string& assignment : o.sets)
+    if (auto error = apply_override(s, assignment)) return error->to_string();
+  if (auto error = validate_scenario(s)) return error->to_string();
+  return std::nullopt;
+}
+
+/// The planner settings of the command line, for batch.json.
+nlohmann::json overrides_json(const ScenarioOverrides& o) {
+  return nlohmann::json{{"preset", o.preset}, {"interference", o.interference}, {"max_iterations", o.max_iterations},
+                        {"sets", o.sets}};
+}
+
+std::string interval_text(const nlohmann::json& p) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%ld/%ld = %.3f [%.3f, %.3f]", p["count"].get<long>(), p["runs"].get<long>(),
+                p["rate"].get<double>(), p["wilson95"][0].get<double>(), p["wilson95"][1].get<double>());
+  return buf;
+}
+
+void print_summary(const nlohmann::json& s) {
+  std::printf("runs: %ld of %ld (%ld executed)\n", s["runs"].get<long>(), s["expected_runs"].get<long>(),
+              s["executed_runs"].get<long>());
+  std::printf("collision rate:   %s (95%% Wilson)\n", interval_text(s["collision"]).c_str());
+  std::printf("success rate:     %s\n", interval_text(s["success"]).c_str());
+  std::printf("plan R_min viol.: %s\n", interval_text(s["plan_turning_radius_violation"]).c_str());
+  std::printf("planner failures: %ld, generator failures: %ld\n", s["planner_failures"].get<long>(),
+              s["generator_failures"].get<long>());
+  const auto& t = s["timing"]["planning_s"];
+  std::printf("planning time:    p50 %.3f s, p90 %.3f s, p99 %.3f s, max %.3f s\n", t["p50"].get<double>(),
+              t["p90"].get<double>(), t["p99"].get<double>(), t["max"].get<double>());
+}
+
+/// Reruns the first `k` failed runs (index order) and writes their outputs, rendered as a
+/// video, into OUT/failures/run-INDEX/. Runs are deterministic, so the rerun is the run.
+int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& rows, int k, const std::string& out) {
+  int status = kExitOk, rendered = 0;
+  for (const sim::RunRow& row : rows) {
+    if (rendered >= k) break;
+    if (row.success) continue;
+    const sim::RunInput input = spec.make_run(row.index);
+    if (!input.scenario) continue;
+    ++rendered;
+    const Scenario& scenario = *input.scenario;
+    const sim::RunResult run = sim::run_scenario(scenario, spec.planner);
+    char name[32];
+    std::snprintf(name, sizeof name, "run-%05ld", row.index);
+    const std::string dir = join_path(join_path(out, "failures"), name);
+    ensure_directory(dir);
+    std::vector<std::string> names;
+    for (const VehicleSpec& v : scenario.vehicles) names.push_back(v.name);
+    write_file_atomic(join_path(dir, "scenario.yaml"), scenario_to_yaml(scenario));
+    write_file_atomic(join_path(dir, "plan.csv"), plan_csv(scenario, run.plan));
+    write_file_atomic(join_path(dir, "convergence.csv"), convergence_csv(run.plan));
+    write_file_atomic(join_path(dir, "trace.csv"), trace_csv(run.trace, names));
+    write_file_atomic(join_path(dir, "report.json"), dump_report(run_report(scenario, run)));
+    RenderOptions video;
+    video.video = true;
+    const int rc = render_run_outputs(video, scenario, run.plan.trajectories, run.plan.history, run.trace,
+                                      run.collisions, dir);
+    if (rc != kExitOk && status == kExitOk) status = rc;
+  }
+  return status;
+}
+
+int run_batch_command(const BatchCommandOptions& opt) {
+  auto fail = [](const std::string& message) {
+    std::cerr << "command line: " << message << '\n';
+    return kExitBadInput;
+  };
+  if (opt.generator.empty() == opt.scenarios.empty())
+    return fail("give either --generator KIND --count N, or scenario files (not both)");
+  std::string shard_error;
+  const auto shard = sim::parse_shard(opt.shard, shard_error);
+  if (!shard) return fail(shard_error);
+
+  sim::BatchSpec spec;
+  spec.planner = opt.planner;
+  spec.manifest = overrides_json(opt.overrides);
+  if (!opt.generator.empty()) {
+    if (opt.count < 1) return fail("--generator needs --count N (N >= 1)");
+    GeneratorRequest base;
+    if (auto error = parse_generator_spec(opt.generator, base)) return fail("--generator: " + *error);
+    spec.count = opt.count;
+    const ScenarioOverrides overrides = opt.overrides;
+    const std::uint64_t seed = opt.seed;
+    // Run i uses seed S + i: a run's scenario depends on neither --jobs nor --shard.
+    spec.make_run = [base, overrides, seed](long index) {
+      GeneratorRequest request = base;
+      request.seed = seed + static_cast<std::uint64_t>(index);
+      sim::RunInput input;
+      input.seed = request.seed;
+      input.scenario_id = request.kind + "-s" + std::to_string(request.seed);
+      GeneratorResult generated = generate_scenario(request);
+      if (!generated.ok()) {
+        input.error = generated.error;
+        return input;
+      }
+      if (auto error = apply_overrides(*generated.scenario, overrides)) {
+        input.error = *error;
+        return input;
+      }
+      input.scenario_id = generated.scenario->name;
+      input.scenario = std::move(generated.scenario);
+      return input;
+    };
+    // Keys, values and overrides are the same for every run: check them once, up front.
+    const sim::RunInput probe = spec.make_run(0);
+    if (!probe.scenario) return fail(probe.error);
+    if (auto problem = sim::execution_problem(*probe.scenario)) return fail(*problem);
+    nlohmann::json settings = nlohmann::json::array();
+    for (const auto& [key, value] : base.settings) settings.push_back({key, value});
+    spec.manifest["source"] = {{"generator", base.kind}, {"settings", settings}, {"vehicles", base.vehicles},
+                               {"seed", opt.seed}, {"count", opt.count}};
+  } else {
+    auto scenarios = std::make_shared<std::vector<Scenario>>();
+    for (const std::string& path : opt.scenarios) {
+      auto scenario = load_scenario_for_command(path, opt.overrides);
+      if (!scenario) return kExitBadInput;
+      if (auto problem = sim::execution_problem(*scenario)) return fail(path + ": " + *problem);
+      scenarios->push_back(std::move(*scenario));
+    }
+    spec.count = static_cast<long>(scenarios->size());
+    const std::vector<std::string> paths = opt.scenarios;
+    spec.make_run = [scenarios, paths](long index) {
+      sim::RunInput input;
+      input.scenario_id = paths[static_cast<std::size_t>(index)];
+      input.scenario = (*scenarios)[static_cast<std::size_t>(index)];
+      return input;
+    };
+    spec.manifest["source"] = {{"files", opt.scenarios}};
+  }
+
+  sim::BatchOptions options;
+  options.jobs = opt.jobs;
+  options.out_dir = opt.out;
+  options.shard = *shard;
+  options.resume = opt.resume;
+  options.progress = !opt.quiet;
+  sim::BatchOutcome outcome;
+  try {
+    outcome = sim::run_batch(spec, options);
+  } catch (const sim::BatchInputError& e) {
+    return fail(e.what());
+  }
+  std::printf("batch %s: %ld runs in shard %s, %ld resumed, %ld executed in %.1f s\n", opt.out.c_str(),
+              outcome.shard_runs, shard->to_string().c_str(), outcome.resumed, outcome.executed, outcome.wall_s);
+  print_summary(outcome.summary);
+  std::printf("wrote %s/{batch.json,results.csv,summary.json}\n", opt.out.c_str());
+  if (opt.render_failures > 0) return render_failures(spec, outcome.rows, opt.render_failures, opt.out);
+  return kExitOk;
+}
+
+struct MergeCommandOptions {
+  std::vector<std::string> dirs;
+  std::string out = "merged";
+};
+
+int run_merge_command(const MergeCommandOptions& opt) {
+  sim::MergeOutcome outcome;
+  try {
+    outcome = sim::merge_batches(opt.dirs, opt.out);
+  } catch (const sim::BatchInputError& e) {
+    std::cerr << "merge: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  std::printf("merged %zu folders into %s: %zu runs\n", opt.dirs.size(), opt.out.c_str(), outcome.rows.size());
+  if (outcome.missing > 0)
+    std::fprintf(stderr, "merge: warning: %ld of the batch's %ld runs are in no folder (summary.json says complete: false)\n",
+                 outcome.missing, outcome.expected_runs);
+  print_summary(outcome.summary);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& app, CommandFn& selected) {
+  auto opt = std::make_shared<BatchCommandOptions>();
+  CLI::App* sub = app.add_subcommand("batch", "plan and execute many scenarios headless, in parallel; results.csv and summary.json");
+  sub->add_option("scenarios", opt->scenarios, "scenario files (instead of --generator)");
+  sub->add_option("--generator,-g", opt->generator, "KIND[:key=value,...], e.g. antipodal:radius=8,vehicles=6");
+  sub->add_option("--count,-c", opt->count, "runs of a generator batch")->check(CLI::PositiveNumber);
+  sub->add_option("--seed", opt->seed, "seed of run 0; run i uses seed + i")->capture_default_str();
+  sub->add_option("--jobs,-j", opt->jobs, "runs at once (default: the number of cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
+  const std::map<std::string, sim::PlannerChoice> planners{{"chomp", sim::PlannerChoice::chomp},
+                                                           {"straight", sim::PlannerChoice::straight}};
+  sub->add_option("--planner", opt->planner, "chomp, or straight: the baseline without optimisation")
+      ->transform(CLI::CheckedTransformer(planners, CLI::ignore_case))
+      ->default_str("chomp");
+  add_planner_override_options(sub, opt->overrides);
+  sub->add_option("--shard", opt->shard, "K/N: run only the runs with index % N == K - 1 (K is 1-based)")
+      ->capture_default_str();
+  sub->add_flag("--resume", opt->resume, "skip the runs already in OUT/results.csv (same batch only)");
+  sub->add_option("--render-failures", opt->render_failures, "render the first K failed runs as videos into OUT/failures/")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--quiet,-q", opt->quiet, "no progress on stderr");
+  sub->callback([opt, &selected] { selected = [opt] { return run_batch_command(*opt); }; });
+}
+
+void add_merge_command(CLI::App& app, CommandFn& selected) {
+  auto opt = std::make_shared<MergeCommandOptions>();
+  CLI::App* sub = app.add_subcommand("merge", "combine the shards of one batch into one results.csv and summary.json");
+  sub->add_option("dirs", opt->dirs, "batch folders (the shards)")->required();
+  sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
+  sub->callback([opt, &selected] { selected = [opt] { return run_merge_command(*opt); }; });
+}
 
 }  // namespace fleetbed::app

@@ -16,3 +16,4 @@ target_include_directories(fleetbed_sim
 # box2d is public: world.h and car.h hand out Box2D types.
 target_link_libraries(fleetbed_sim PUBLIC fleetbed::engine box2d::box2d nlohmann_json::nlohmann_json)
 fleetbed_warnings(fleetbed_sim)
+include(${CMAKE_CURRENT_SOURCE_DIR}/batch_sources.cmake)

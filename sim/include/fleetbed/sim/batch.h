@@ -1,0 +1,195 @@
+#pragma once
+/// \file batch.h
+/// Headless batches of runs (docs/batch.md): many scenarios planned and executed in
+/// parallel, one row per run in results.csv written as the runs finish, a summary with
+/// Wilson intervals, resumption after a kill, shards and their merge.
+///
+/// Files of a batch folder: batch.json (what the batch is: its manifest), results.csv
+/// (one row per run, appended and fsync'ed as runs finish, rewritten in index order once
+/// the batch or shard is complete) and summary.json (written atomically at the end).
+
+#include "fleetbed/scenario.h"
+#include "fleetbed/sim/runner.h"
+#include "fleetbed/sim/statistics.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fleetbed::sim {
+
+/// A batch cannot start or be merged as asked (results already there without --resume,
+/// a manifest that differs, a duplicate or foreign row). Its message says why.
+struct BatchInputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// --- results.csv ---------------------------------------------------------------------
+
+/// One row of results.csv: what one run produced. Everything but the two wall times is
+/// deterministic. Distances in m, times in s.
+struct RunRow {
+  long index = 0;                 ///< run index in the batch, 0-based
+  std::string scenario;           ///< scenario id: its name (generators) or file path
+  std::optional<std::uint64_t> seed;  ///< generator seed; empty for scenario files
+  int vehicles = 0;
+  bool success = false;           ///< every vehicle at its goal, no collision, run completed
+  std::string status;             ///< RunStatus name, or "generator_failed"
+  int collisions = 0;             ///< collision events of every kind
+  int vehicle_vehicle = 0;
+  int vehicle_obstacle = 0;
+  int vehicle_wall = 0;
+  int goals_reached = 0;          ///< vehicles that reached their goal
+  std::optional<double> min_vehicle_separation;  ///< m; empty with one vehicle or no execution
+  std::optional<double> min_obstacle_clearance;  ///< m; empty without obstacles or no execution
+  int plan_violations = 0;        ///< planned waypoints over kappa_max, summed over vehicles
+  double steer_saturation_s = 0.0;  ///< s with the tracker demanding more than the lock, summed
+  std::string planner_status;     ///< PlannerStatus name ("" when nothing was planned)
+  int planner_iterations = 0;
+  double plan_wall_s = 0.0;       ///< wall time of planning (varies)
+  double sim_wall_s = 0.0;        ///< wall time of the execution (varies)
+
+  /// True if the row has at least one collision event.
+  bool collided() const { return collisions > 0; }
+  /// True if the run was executed in the world (status completed or numerical_failure).
+  bool executed() const { return status == "completed" || status == "numerical_failure"; }
+  /// True if the planner gave no usable plan (diverged, invalid_input, or run plan_failed).
+  bool planner_failed() const;
+};
+
+/// The header line of results.csv (without the newline).
+std::string results_csv_header();
+
+/// One row as a CSV line ending in '\n'; doubles written to read back bit-identically.
+std::string format_row(const RunRow& row);
+
+/// Parses one CSV line (without its newline). Returns an error message on failure.
+std::optional<std::string> parse_row(const std::string& line, RunRow& row);
+
+/// The row of a finished run.
+RunRow make_row(long index, const std::string& scenario_id, std::optional<std::uint64_t> seed, const RunResult& run);
+
+/// The row of a run whose scenario could not be generated (status "generator_failed").
+RunRow generator_failed_row(long index, const std::string& scenario_id, std::uint64_t seed, int vehicles);
+
+/// The row without its wall-time columns, for comparing runs.
+RunRow without_wall_times(RunRow row);
+
+/// Equality of every column.
+bool operator==(const RunRow& a, const RunRow& b);
+
+/// What read_results_csv() found.
+struct ResultsFile {
+  std::vector<RunRow> rows;       ///< in file order
+  std::size_t complete_bytes = 0; ///< length of the file up to its last complete line
+  bool dropped_partial_line = false;  ///< the file ended in a line without '\n' (a kill mid-write)
+};
+
+/// Reads results.csv. A last line without its newline is dropped (reported in the
+/// result); any other malformed line, or a wrong header, throws BatchInputError naming
+/// the file and line. A missing file gives no rows.
+ResultsFile read_results_csv(const std::string& path);
+
+/// The whole results.csv text: header and the rows in the order given.
+std::string results_csv_text(const std::vector<RunRow>& rows);
+
+// --- summary.json --------------------------------------------------------------------
+
+/// summary.json of a set of rows (sorted by index inside, so the finishing order does not
+/// matter): {"runs", "expected_runs", "complete", "executed_runs", "collision",
+/// "vehicle_vehicle_collision", "vehicle_obstacle_collision", "vehicle_wall_collision",
+/// "success", "plan_turning_radius_violation", "steer_saturation" (each {"count", "runs",
+/// "rate", "wilson95": [lower, upper]}), "planner_failures", "generator_failures",
+/// "planner_status": {name: n}, "run_status": {name: n}, "min_vehicle_separation":
+/// {"min", "p10", "p50"}, "batch": the manifest, and "timing": {"planning_s",
+/// "simulation_s": {"p50", "p90", "p99", "max", "mean"}}}. Only "timing" varies between
+/// two runs of the same batch. Rates of collisions and turning-radius violations are over
+/// the executed runs; the success rate is over all runs.
+nlohmann::json batch_summary(std::vector<RunRow> rows, const nlohmann::json& manifest, long expected_runs);
+
+/// A Proportion as {"count", "runs", "rate", "wilson95": [lower, upper]}.
+nlohmann::json proportion_json(const Proportion& p);
+
+// --- running a batch -----------------------------------------------------------------
+
+/// Which runs of a batch a process runs: those with index % count == index_0based.
+struct Shard {
+  int index = 0;  ///< 0-based here; written 1-based ("K/N") on the command line and in files
+  int count = 1;
+
+  bool contains(long run) const { return run % count == index; }
+  /// "K/N" with K 1-based.
+  std::string to_string() const;
+};
+
+/// Parses "K/N" (1 <= K <= N). Returns nullopt and sets `error` on bad text.
+std::optional<Shard> parse_shard(const std::string& text, std::string& error);
+
+/// The scenario of one run, made on demand by a worker thread.
+struct RunInput {
+  std::optional<Scenario> scenario;   ///< empty when it could not be made (see error)
+  std::string scenario_id;
+  std::optional<std::uint64_t> seed;  ///< the generator seed, if generated
+  std::string error;                  ///< why there is no scenario
+};
+
+/// What a batch is. `make_run` is called concurrently from the worker threads and must be
+/// deterministic (the same index gives the same scenario) and thread-safe.
+struct BatchSpec {
+  long count = 0;                                 ///< runs in the whole batch, indices 0 ... count - 1
+  std::function<RunInput(long index)> make_run;
+  PlannerChoice planner = PlannerChoice::chomp;
+  /// Describes the batch for batch.json (generator, seed, files, planner settings...);
+  /// run_batch() adds "runs", "planner" and "shard". Two processes may resume or merge
+  /// each other's results only when their manifests agree (merge ignores "shard").
+  nlohmann::json manifest = nlohmann::json::object();
+};
+
+/// How to run it.
+struct BatchOptions {
+  int jobs = 0;               ///< worker threads; 0 = std::thread::hardware_concurrency()
+  std::string out_dir = "batch";
+  Shard shard;
+  bool resume = false;        ///< skip the runs already in results.csv
+  bool progress = true;       ///< progress on stderr (one overwritten line on a TTY, else at most ~10 lines)
+};
+
+/// What run_batch() did.
+struct BatchOutcome {
+  std::vector<RunRow> rows;   ///< every row of this shard, sorted by index (resumed ones included)
+  long shard_runs = 0;        ///< runs that belong to this shard
+  long resumed = 0;           ///< rows found in results.csv and skipped
+  long executed = 0;          ///< runs executed by this call
+  double wall_s = 0.0;
+  nlohmann::json summary;     ///< as written to summary.json
+};
+
+/// Runs the runs of `options.shard` with `options.jobs` threads pulling run indices from a
+/// shared counter; each run has its own world. Writes batch.json, appends each finished
+/// row to results.csv in one write() and fsync()s it, then writes summary.json. Throws
+/// BatchInputError for a folder it may not use as asked, std::runtime_error for I/O
+/// errors or an exception escaping a run (rows written so far stay; --resume continues).
+BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options);
+
+/// The manifest with "shard" removed: what two shards of one batch have in common.
+nlohmann::json manifest_without_shard(nlohmann::json manifest);
+
+/// What merge_batches() did.
+struct MergeOutcome {
+  std::vector<RunRow> rows;   ///< sorted by index
+  long expected_runs = 0;
+  long missing = 0;           ///< runs of the batch found in no folder
+  nlohmann::json summary;
+};
+
+/// Combines the results of several folders of one batch (its shards) into `out_dir`:
+/// results.csv sorted by index, batch.json and summary.json. Throws BatchInputError if
+/// the manifests disagree or a run index appears twice.
+MergeOutcome merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir);
+
+}  // namespace fleetbed::sim

@@ -1,0 +1,27 @@
+#pragma once
+// File helpers of the batch runner and merge: folders, whole-file reads, batch.json.
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+namespace fleetbed::sim::detail {
+
+/// Creates `dir` and its parents if missing. Throws std::runtime_error on failure.
+void make_directories(const std::string& dir);
+
+/// Joins a folder and a file name.
+std::string join_path(const std::string& dir, const std::string& file);
+
+/// The file's contents, or nullopt if it does not exist. Throws on a read error.
+std::optional<std::string> read_text_file(const std::string& path);
+
+/// batch.json of a folder, or nullopt if there is none. Throws BatchInputError if it is
+/// not valid JSON.
+std::optional<nlohmann::json> read_manifest(const std::string& dir);
+
+/// The text written to batch.json and summary.json: indented, with a final newline.
+std::string dump_json(const nlohmann::json& j);
+
+}  // namespace fleetbed::sim::detail

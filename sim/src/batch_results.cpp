@@ -1,0 +1,238 @@
+// results.csv: one row per run, its text form and its reading back (docs/batch.md lists
+// the columns).
+#include "fleetbed/sim/batch.h"
+
+#include "fleetbed/output.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace fleetbed::sim {
+namespace {
+
+constexpr const char* kColumns[] = {
+    "index", "scenario", "seed", "vehicles", "success", "status", "collisions", "vehicle_vehicle",
+    "vehicle_obstacle", "vehicle_wall", "goals_reached", "min_vehicle_separation", "min_obstacle_clearance",
+    "plan_violations", "steer_saturation_s", "planner_status", "planner_iterations", "plan_wall_s", "sim_wall_s"};
+constexpr std::size_t kColumnCount = sizeof kColumns / sizeof kColumns[0];
+
+/// A CSV field, quoted when it holds a comma or a quote. Line breaks become spaces so a
+/// row is always one line.
+std::string csv_field(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (text.find_first_of(",\"") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+/// Splits one CSV line into fields (RFC 4180 quoting). Returns false on a broken quote.
+bool split_csv(const std::string& line, std::vector<std::string>& fields) {
+  fields.assign(1, std::string());
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"' && fields.back().empty()) {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return !quoted;
+}
+
+std::string optional_double(const std::optional<double>& v) { return v ? format_double(*v) : std::string(); }
+
+/// Wall times vary from run to run; six digits are plenty.
+std::string wall_time(double seconds) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", seconds);
+  return buf;
+}
+
+bool parse_long(const std::string& text, long& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtol(text.c_str(), &end, 10);
+  return *end == '\0' && errno == 0;
+}
+
+bool parse_int(const std::string& text, int& out) {
+  long v = 0;
+  if (!parse_long(text, v) || v < -2147483647L || v > 2147483647L) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+bool parse_double(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return *end == '\0';
+}
+
+}  // namespace
+
+bool RunRow::planner_failed() const {
+  return status == "plan_failed" || planner_status == "diverged" || planner_status == "invalid_input";
+}
+
+std::string results_csv_header() {
+  std::string header;
+  for (std::size_t i = 0; i < kColumnCount; ++i) header += (i ? "," : "") + std::string(kColumns[i]);
+  return header;
+}
+
+std::string format_row(const RunRow& r) {
+  std::ostringstream out;
+  out << r.index << ',' << csv_field(r.scenario) << ',' << (r.seed ? std::to_string(*r.seed) : std::string()) << ','
+      << r.vehicles << ',' << (r.success ? 1 : 0) << ',' << csv_field(r.status) << ',' << r.collisions << ','
+      << r.vehicle_vehicle << ',' << r.vehicle_obstacle << ',' << r.vehicle_wall << ',' << r.goals_reached << ','
+      << optional_double(r.min_vehicle_separation) << ',' << optional_double(r.min_obstacle_clearance) << ','
+      << r.plan_violations << ',' << format_double(r.steer_saturation_s) << ',' << csv_field(r.planner_status) << ','
+      << r.planner_iterations << ',' << wall_time(r.plan_wall_s) << ',' << wall_time(r.sim_wall_s) << '\n';
+  return out.str();
+}
+
+std::optional<std::string> parse_row(const std::string& line, RunRow& r) {
+  std::vector<std::string> f;
+  if (!split_csv(line, f)) return std::string("unterminated quote");
+  if (f.size() != kColumnCount)
+    return "expected " + std::to_string(kColumnCount) + " columns, found " + std::to_string(f.size());
+  r = RunRow{};
+  auto bad = [&](std::size_t column) { return std::string("bad value '") + f[column] + "' in column " + kColumns[column]; };
+  if (!parse_long(f[0], r.index) || r.index < 0) return bad(0);
+  r.scenario = f[1];
+  if (!f[2].empty()) {
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long seed = std::strtoull(f[2].c_str(), &end, 10);
+    if (*end != '\0' || errno != 0 || f[2][0] == '-') return bad(2);
+    r.seed = seed;
+  }
+  if (!parse_int(f[3], r.vehicles)) return bad(3);
+  if (f[4] != "0" && f[4] != "1") return bad(4);
+  r.success = f[4] == "1";
+  r.status = f[5];
+  int* counts[] = {&r.collisions, &r.vehicle_vehicle, &r.vehicle_obstacle, &r.vehicle_wall, &r.goals_reached};
+  for (std::size_t k = 0; k < 5; ++k)
+    if (!parse_int(f[6 + k], *counts[k])) return bad(6 + k);
+  std::optional<double>* distances[] = {&r.min_vehicle_separation, &r.min_obstacle_clearance};
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (f[11 + k].empty()) continue;
+    double v = 0.0;
+    if (!parse_double(f[11 + k], v)) return bad(11 + k);
+    *distances[k] = v;
+  }
+  if (!parse_int(f[13], r.plan_violations)) return bad(13);
+  if (!parse_double(f[14], r.steer_saturation_s)) return bad(14);
+  r.planner_status = f[15];
+  if (!parse_int(f[16], r.planner_iterations)) return bad(16);
+  if (!parse_double(f[17], r.plan_wall_s)) return bad(17);
+  if (!parse_double(f[18], r.sim_wall_s)) return bad(18);
+  return std::nullopt;
+}
+
+RunRow make_row(long index, const std::string& scenario_id, std::optional<std::uint64_t> seed, const RunResult& run) {
+  RunRow r;
+  r.index = index;
+  r.scenario = scenario_id;
+  r.seed = seed;
+  r.vehicles = static_cast<int>(run.vehicles.size());
+  r.success = run.success;
+  r.status = enum_name(run.status);
+  r.collisions = static_cast<int>(run.collisions.size());
+  r.vehicle_vehicle = run.collision_count(CollisionKind::vehicle_vehicle);
+  r.vehicle_obstacle = run.collision_count(CollisionKind::vehicle_obstacle);
+  r.vehicle_wall = run.collision_count(CollisionKind::vehicle_wall);
+  for (const VehicleMetrics& v : run.vehicles) {
+    r.goals_reached += v.reached_goal ? 1 : 0;
+    r.plan_violations += v.plan_violations;
+    r.steer_saturation_s += v.steer_saturation_s;
+  }
+  r.min_vehicle_separation = run.min_vehicle_separation;
+  r.min_obstacle_clearance = run.min_obstacle_clearance;
+  r.planner_status = enum_name(run.plan.status);
+  r.planner_iterations = run.plan.iterations;
+  r.plan_wall_s = run.profile.plan_s;
+  r.sim_wall_s = std::max(0.0, run.profile.total_s - run.profile.plan_s);
+  return r;
+}
+
+RunRow generator_failed_row(long index, const std::string& scenario_id, std::uint64_t seed, int vehicles) {
+  RunRow r;
+  r.index = index;
+  r.scenario = scenario_id;
+  r.seed = seed;
+  r.vehicles = vehicles;
+  r.status = "generator_failed";
+  return r;
+}
+
+RunRow without_wall_times(RunRow row) {
+  row.plan_wall_s = 0.0;
+  row.sim_wall_s = 0.0;
+  return row;
+}
+
+bool operator==(const RunRow& a, const RunRow& b) { return format_row(a) == format_row(b); }
+
+ResultsFile read_results_csv(const std::string& path) {
+  ResultsFile file;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return file;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  std::size_t pos = 0;
+  int line_number = 0;
+  while (pos < text.size()) {
+    const std::size_t newline = text.find('\n', pos);
+    if (newline == std::string::npos) {
+      // A row cut by a kill mid-write: never complete, so drop it; --resume reruns that run.
+      file.dropped_partial_line = true;
+      break;
+    }
+    ++line_number;
+    const std::string line = text.substr(pos, newline - pos);
+    if (line_number == 1) {
+      if (line != results_csv_header())
+        throw BatchInputError(path + ":1: not a fleetbed results.csv (unexpected header)");
+    } else {
+      RunRow row;
+      if (auto error = parse_row(line, row)) throw BatchInputError(path + ":" + std::to_string(line_number) + ": " + *error);
+      file.rows.push_back(std::move(row));
+    }
+    pos = newline + 1;
+    file.complete_bytes = pos;
+  }
+  return file;
+}
+
+std::string results_csv_text(const std::vector<RunRow>& rows) {
+  std::string text = results_csv_header() + "\n";
+  for (const RunRow& r : rows) text += format_row(r);
+  return text;
+}
+
+}  // namespace fleetbed::sim
