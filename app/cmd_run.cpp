@@ -1,8 +1,128 @@
-// `fleetbed run`: not built yet.
+// `fleetbed run [SCENARIO]`: plan, execute the plan in Box2D with car-like bodies steered
+// by pure pursuit, measure, and write scenario.yaml, plan.csv, convergence.csv, trace.csv
+// and report.json (DESIGN.md, Execution and Measurement).
 #include "commands.h"
+#include "common.h"
+#include "report.h"
+#include "run_report.h"
+
+#include "fleetbed/output.h"
+#include "fleetbed/scenario_loader.h"
+#include "fleetbed/sim/runner.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
 
 namespace fleetbed::app {
+namespace {
 
-void add_run_command(CLI::App&, CommandFn&) {}
+struct RunOptions {
+  std::string scenario;
+  std::string out = "out";
+  std::string planner = "chomp";
+  ScenarioOverrides overrides;
+  // --- rendering (issue 4) -----------------------------------------------------------
+  // The lead wires --video / --frames / --figures / --fps / --size in here: add their
+  // fields to this struct, their options in add_run_command(), and the call in
+  // render_outputs() below.
+};
+
+// --- rendering (issue 4): called after every other file is written; returns an exit status
+// (kExitNoVideo when ffmpeg is missing). Nothing to render yet.
+int render_outputs(const RunOptions&, const Scenario&, const sim::RunResult&) { return kExitOk; }
+
+std::string metres(const nlohmann::json& v) {
+  if (v.is_null()) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f m", v.get<double>());
+  return buf;
+}
+
+void print_summary(const Scenario& scenario, const sim::RunResult& run, const nlohmann::json& report,
+                   const std::string& out) {
+  const PlanResult& plan = run.plan;
+  std::printf("%s: %zu vehicles, planner %s (preset %s): %s after %d iterations, %.3f s\n", scenario.name.c_str(),
+              scenario.vehicles.size(), enum_name(run.planner), scenario.planner.preset.c_str(), enum_name(plan.status),
+              plan.iterations, plan.wall_time_s);
+  const double sim_wall = run.profile.total_s - run.profile.plan_s;
+  std::printf("run: %s, %.2f s simulated in %.3f s (%.0fx real time)%s%s\n", enum_name(run.status), run.simulated_time,
+              sim_wall, sim_wall > 0.0 ? run.simulated_time / sim_wall : 0.0, run.message.empty() ? "" : ": ",
+              run.message.c_str());
+  std::printf("collisions: %zu (vehicle-vehicle %d, vehicle-obstacle %d, vehicle-wall %d)\n", run.collisions.size(),
+              run.collision_count(CollisionKind::vehicle_vehicle), run.collision_count(CollisionKind::vehicle_obstacle),
+              run.collision_count(CollisionKind::vehicle_wall));
+  for (const CollisionEvent& e : run.collisions)
+    std::printf("  t = %.2f s  %s  %s / %s at (%.2f, %.2f), %.2f m/s\n", e.t, collision_kind_name(e.kind), e.a.c_str(),
+                e.b.c_str(), e.x, e.y, e.relative_speed);
+  std::printf("min vehicle separation %s, min obstacle clearance %s\n", metres(report["min_vehicle_separation"]).c_str(),
+              metres(report["min_obstacle_clearance"]).c_str());
+  for (const sim::VehicleMetrics& v : run.vehicles) {
+    char goal[48];
+    if (v.reached_goal)
+      std::snprintf(goal, sizeof goal, "goal at %.2f s", v.time_to_goal);
+    else
+      std::snprintf(goal, sizeof goal, "goal NOT reached");
+    std::printf("  %-12s %s, cross-track rms %.3f max %.3f m, schedule error max %.3f m, plan violations %d, "
+                "steer saturation %.2f s (worst kappa R_min %.2f)\n",
+                v.name.c_str(), goal, v.cross_track_rms, v.cross_track_max, v.schedule_error_max, v.plan_violations,
+                v.steer_saturation_s, v.demanded_curvature_max);
+  }
+  if (run.warnings.total() > 0) std::printf("warnings: %d numerical (see report.json)\n", run.warnings.total());
+  std::printf("success: %s\n", run.success ? "yes" : "no");
+  std::printf("wrote %s/{scenario.yaml,plan.csv,convergence.csv,trace.csv,report.json}\n", out.c_str());
+}
+
+int run_run(const RunOptions& opt) {
+  const auto scenario = load_scenario_for_command(opt.scenario, opt.overrides);
+  if (!scenario) return kExitBadInput;
+  if (const auto problem = sim::execution_problem(*scenario)) {
+    std::cerr << scenario->source << ": " << *problem << '\n';
+    return kExitBadInput;
+  }
+
+  sim::PlannerChoice planner = sim::PlannerChoice::chomp;
+  parse_enum(opt.planner, planner);  // checked by the option
+  const sim::RunResult run = sim::run_scenario(*scenario, planner);
+  if (run.status == sim::RunStatus::plan_failed || run.status == sim::RunStatus::invalid_input) {
+    std::cerr << scenario->source << ": " << run.message << '\n';
+    return kExitBadInput;
+  }
+
+  std::vector<std::string> names;
+  for (const VehicleSpec& v : scenario->vehicles) names.push_back(v.name);
+  const nlohmann::json report = run_report(*scenario, run);
+
+  ensure_directory(opt.out);
+  write_file_atomic(join_path(opt.out, "scenario.yaml"), scenario_to_yaml(*scenario));
+  write_file_atomic(join_path(opt.out, "plan.csv"), plan_csv(*scenario, run.plan));
+  write_file_atomic(join_path(opt.out, "convergence.csv"), convergence_csv(run.plan));
+  write_file_atomic(join_path(opt.out, "trace.csv"), trace_csv(run.trace, names));
+  write_file_atomic(join_path(opt.out, "report.json"), dump_report(report));
+  print_summary(*scenario, run, report, opt.out);
+
+  // A collision or a missed goal is a result, not an error: exit 0 unless rendering failed.
+  return render_outputs(opt, *scenario, run);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, CommandFn& selected) {
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand("run", "plan a scenario, execute it in Box2D with car-like bodies, and measure it");
+  sub->add_option("scenario", opt->scenario, "scenario file (YAML); omitted: the built-in port-terminal scenario");
+  sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
+  sub->add_option("--planner", opt->planner, "chomp, or straight: the baseline without optimisation")
+      ->check(CLI::IsMember({"chomp", "straight"}))
+      ->capture_default_str();
+  sub->add_option("--vehicle-model", opt->overrides.vehicle_model,
+                  "replace every vehicle's model by a named one (e.g. agv: drive the point-robot thesis cases)");
+  sub->add_option("--duration", opt->overrides.duration, "simulated seconds (default: the plan's duration + 20 s)")
+      ->check(CLI::PositiveNumber);
+  add_planner_override_options(sub, opt->overrides);
+  // --- rendering (issue 4): --video, --frames, --figures, --fps, --size go here. ---
+  sub->callback([opt, &selected] { selected = [opt] { return run_run(*opt); }; });
+}
 
 }  // namespace fleetbed::app

@@ -62,23 +62,33 @@ void SeparationMeter::add(const std::vector<Pose>& poses) {
 
 ClearanceMeter::ClearanceMeter(const Scenario& scenario) : scenario_(scenario) {
   for (const Obstacle& o : scenario.world.obstacles) {
-    double r = o.radius;
-    for (const Vec2& p : o.vertices) r = std::max(r, (p - o.center).norm());
-    obstacle_radius_.push_back(r);
+    Bounds box{o.center - Vec2::Constant(o.radius), o.center + Vec2::Constant(o.radius)};
+    for (const Vec2& p : o.vertices) {
+      box.min = box.min.cwiseMin(p);
+      box.max = box.max.cwiseMax(p);
+    }
+    obstacle_box_.push_back(box);
   }
 }
 
 void ClearanceMeter::add(const std::vector<Pose>& poses) {
   const auto& obstacles = scenario_.world.obstacles;
+  if (obstacles.empty()) return;
   for (size_t i = 0; i < poses.size(); ++i) {
     const VehicleModel& m = scenario_.vehicles[i].model;
+    const Vec2 centre = poses[i].position();
     const double r = m.bounding_radius();
+    bool have_footprint = false;
     for (size_t k = 0; k < obstacles.size(); ++k) {
-      const double centre_gap = (poses[i].position() - obstacles[k].center).norm() - r - obstacle_radius_[k];
-      if (centre_gap >= minimum_) continue;
-      const double d = polygon_obstacle_distance(
-          rectangle_corners(poses[i].position(), poses[i].heading, m.length, m.width), obstacles[k]);
-      minimum_ = std::min(minimum_, d);
+      // Distance from the vehicle's bounding circle to the obstacle's bounding box.
+      const Bounds& box = obstacle_box_[k];
+      const Vec2 outside = (box.min - centre).cwiseMax(centre - box.max).cwiseMax(Vec2::Zero());
+      if (outside.norm() - r >= minimum_) continue;
+      if (!have_footprint) {
+        footprint_ = rectangle_corners(centre, poses[i].heading, m.length, m.width);
+        have_footprint = true;
+      }
+      minimum_ = std::min(minimum_, polygon_obstacle_distance(footprint_, obstacles[k]));
     }
   }
 }

@@ -46,8 +46,9 @@ class SeparationMeter {
   double minimum_ = std::numeric_limits<double>::infinity();
 };
 
-/// Smallest distance between a vehicle footprint and an obstacle, over all steps, pruned
-/// by bounding circles.
+/// Smallest distance between a vehicle footprint and an obstacle, over all steps. Pairs
+/// whose bounding boxes are already farther apart than the minimum are skipped (a box
+/// prunes long container stacks far better than a bounding circle).
 class ClearanceMeter {
  public:
   explicit ClearanceMeter(const Scenario& scenario);
@@ -57,7 +58,8 @@ class ClearanceMeter {
 
  private:
   const Scenario& scenario_;
-  std::vector<double> obstacle_radius_;  // around Obstacle::center
+  std::vector<Bounds> obstacle_box_;  // axis-aligned bounding box of each obstacle
+  std::vector<Vec2> footprint_;       // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
 };
 

@@ -45,7 +45,7 @@ nlohmann::json execution_report(const Scenario& scenario, const RunResult& run) 
                         {"cross_track_max", m.cross_track_max},
                         {"schedule_error_max", m.schedule_error_max},
                         {"plan_violations", m.plan_violations},
-                        {"plan_curvature_max", m.plan_curvature_max},
+                        {"plan_curvature_ratio_max", m.plan_curvature_ratio_max},
                         {"steer_saturation_s", m.steer_saturation_s},
                         {"demanded_curvature_max", m.demanded_curvature_max}});
   }

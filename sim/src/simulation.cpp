@@ -296,7 +296,7 @@ RunResult Simulation::finish() {
     m.cross_track_rms = a.cross_track_samples > 0 ? std::sqrt(a.cross_track_sq_sum / static_cast<double>(a.cross_track_samples)) : 0.0;
     m.cross_track_max = a.cross_track_max;
     m.schedule_error_max = a.schedule_error_max;
-    plan_curvature_violations(r.plan.trajectories[i], s.scenario.vehicles[i].model, m.plan_violations, m.plan_curvature_max);
+    plan_curvature_violations(r.plan.trajectories[i], s.scenario.vehicles[i].model, m.plan_violations, m.plan_curvature_ratio_max);
     m.steer_saturation_s = a.steer_saturation_s;
     m.demanded_curvature_max = a.demanded_ratio_max;
     r.vehicles.push_back(m);

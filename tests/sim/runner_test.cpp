@@ -206,7 +206,7 @@ TEST(TurningRadius, APlanTighterThanRminIsFlaggedInPlanAndExecution) {
   const RunResult run = run_corner(0.6);  // R_min of the agv is 0.8 / tan(35 deg) = 1.143 m
   test::expect_clean(run);
   EXPECT_GT(run.vehicles[0].plan_violations, 0);
-  EXPECT_GT(run.vehicles[0].plan_curvature_max, 1.5);
+  EXPECT_GT(run.vehicles[0].plan_curvature_ratio_max, 1.5);
   EXPECT_GT(run.vehicles[0].steer_saturation_s, 0.0);
   EXPECT_GT(run.vehicles[0].demanded_curvature_max, 1.0);
 }

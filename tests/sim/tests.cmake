@@ -2,3 +2,4 @@
 fleetbed_add_test(tracker_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/tracker_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(car_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/car_test.cpp LIBS fleetbed::sim)
 fleetbed_add_test(runner_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/runner_test.cpp LIBS fleetbed::sim)
+fleetbed_add_test(run_command_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_command_test.cpp LIBS fleetbed_cli)

@@ -15,7 +15,7 @@ namespace fleetbed::sim {
 /// "x", "y", "relative_speed"}], "min_vehicle_separation", "min_obstacle_clearance",
 /// "warnings": {...}, "vehicles": [{"name", "reached_goal", "time_to_goal", "path_length",
 /// "cross_track_rms", "cross_track_max", "schedule_error_max", "plan_violations",
-/// "plan_curvature_max", "steer_saturation_s", "demanded_curvature_max"}]}. Distances
+/// "plan_curvature_ratio_max", "steer_saturation_s", "demanded_curvature_max"}]}. Distances
 /// that do not exist (one vehicle, no obstacle) and time_to_goal of a vehicle that never
 /// arrived are null. Deterministic: holds no wall-clock time.
 nlohmann::json execution_report(const Scenario& scenario, const RunResult& run);

@@ -63,7 +63,7 @@ struct VehicleMetrics {
   double cross_track_max = 0.0;    ///< m, its largest value
   double schedule_error_max = 0.0; ///< m, largest |s_plan(t) - s_vehicle| (start-up included)
   int plan_violations = 0;         ///< planned waypoints whose curvature exceeds kappa_max
-  double plan_curvature_max = 0.0; ///< largest |kappa| * R_min over the planned waypoints
+  double plan_curvature_ratio_max = 0.0;  ///< largest |kappa| * R_min over the planned waypoints
   double steer_saturation_s = 0.0; ///< s during which the tracker demanded more than the lock
   double demanded_curvature_max = 0.0;  ///< largest demanded |kappa| * R_min while tracking
 };
