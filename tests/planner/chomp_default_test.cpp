@@ -76,12 +76,19 @@ TEST_P(ChompDefault, EndsCollisionFreeWithFewViolations) {
   expect_good_car_plan(s, plan_and_measure(s), plan);
 }
 
+std::string port_terminal_file() { return std::string(FLEETBED_SOURCE_DIR) + "/scenarios/port-terminal.yaml"; }
+
+TEST(ChompDefaultFiles, PortTerminalLoads) {
+  const ScenarioLoad load = load_scenario_file(port_terminal_file());
+  ASSERT_TRUE(load.ok()) << load.error->to_string();
+  EXPECT_EQ(load.scenario->planner.preset, "default");
+}
+
 std::vector<Scenario> car_scenarios() {
   std::vector<Scenario> out = {test::two_agvs_crossing(), test::port_yard(), test::antipodal_swap(4, 8.0, test::agv_model()),
                                test::antipodal_swap(6, 8.0, test::agv_model()), test::antipodal_swap(8, 8.0, test::agv_model())};
-  const ScenarioLoad load = load_scenario_file(std::string(FLEETBED_SOURCE_DIR) + "/scenarios/port-terminal.yaml");
-  EXPECT_TRUE(load.ok()) << load.error->to_string();
-  if (load.ok()) out.push_back(*load.scenario);
+  const ScenarioLoad load = load_scenario_file(port_terminal_file());
+  if (load.ok()) out.push_back(*load.scenario);  // ChompDefaultFiles checks that it loads
   for (Scenario& s : out)
     for (char& c : s.name)
       if (c == '-') c = '_';
