@@ -7,4 +7,11 @@ if(TARGET fleetbed::renders)
   fleetbed_add_test(renders_run_render_test
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/run_render_test.cpp
     LIBS fleetbed::renders)
+  # `fleetbed render` and render_run_outputs(): needs the program and its library.
+  if(TARGET fleetbed_cli)
+    fleetbed_add_test(renders_render_command_test
+      SOURCES ${CMAKE_CURRENT_LIST_DIR}/render_command_test.cpp
+      LIBS fleetbed_cli fleetbed::renders)
+    add_dependencies(renders_render_command_test fleetbed)
+  endif()
 endif()

@@ -1,0 +1,155 @@
+// `fleetbed render RUN_DIR` end to end (the built program on a saved run folder), and
+// render_run_outputs(), the call `fleetbed run` makes: exit statuses and the PNG
+// fallback when ffmpeg is not on the PATH.
+#include "fleetbed/output.h"
+#include "fleetbed/renders/run_render.h"
+#include "fleetbed/scenario_loader.h"
+#include "commands.h"
+#include "render_options.h"
+#include "test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fleetbed::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kProgram = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a command line through the shell (test only) and returns its exit status.
+int exit_status(const std::string& command) {
+  const int rc = std::system(command.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// Writes the files `fleetbed run` leaves behind for the test run.
+void write_run_folder(const test::TestRun& run, const std::string& dir) {
+  PlanResult plan;
+  plan.trajectories = run.plan;
+  plan.history = run.history;
+  std::vector<std::string> names;
+  for (const VehicleSpec& v : run.scenario.vehicles) names.push_back(v.name);
+  write_file_atomic(dir + "/scenario.yaml", scenario_to_yaml(run.scenario));
+  write_file_atomic(dir + "/plan.csv", plan_csv(run.scenario, plan));
+  write_file_atomic(dir + "/trace.csv", trace_csv(run.trace, names));
+  write_file_atomic(dir + "/convergence.csv", convergence_csv(plan));
+  std::ostringstream report;
+  report << "{\"execution\": {\"collisions\": [";
+  for (size_t i = 0; i < run.collisions.size(); ++i) {
+    const CollisionEvent& e = run.collisions[i];
+    report << (i ? "," : "") << "{\"t\": " << format_double(e.t) << ", \"a\": \"" << e.a << "\", \"b\": \"" << e.b
+           << "\", \"kind\": \"" << collision_kind_name(e.kind) << "\", \"x\": " << format_double(e.x)
+           << ", \"y\": " << format_double(e.y) << ", \"relative_speed\": " << format_double(e.relative_speed) << "}";
+  }
+  report << "]}}\n";
+  write_file_atomic(dir + "/report.json", report.str());
+}
+
+TEST(RenderCommand, SavedRunGivesTheFramesOfTheLiveRun) {
+  const test::TestRun made = test::make_test_run(20, 0.1);
+  test::TempDir run_dir("render_cmd_run"), live_dir("render_cmd_live");
+  write_run_folder(made, run_dir.path.string());
+  // The live render uses the scenario as the run saved it (YAML round trip), as
+  // `fleetbed run` renders the scenario it loaded.
+  const ScenarioLoad load = load_scenario_file(run_dir.file("scenario.yaml"));
+  ASSERT_TRUE(load.ok()) << load.error->to_string();
+
+  renders::RenderRequest request;
+  request.frames = true;
+  request.params.width = 160;
+  request.params.height = 120;
+  request.params.fps = 10;
+  request.out_dir = live_dir.path.string();
+  const auto live = renders::render_run(request, {*load.scenario, made.plan, made.history, made.trace, made.collisions});
+  ASSERT_EQ(live.status, renders::RenderStatus::ok) << live.message;
+
+  const std::string out = run_dir.file("out");
+  ASSERT_EQ(exit_status(kProgram + " render " + run_dir.path.string() + " --frames --size 160x120 --fps 10 --out " + out +
+                        " > /dev/null"),
+            0);
+  ASSERT_EQ(live.frames, 21);
+  for (int i = 0; i < live.frames; ++i)
+    EXPECT_EQ(read_all(renders::frame_file_name(out + "/frames", i)),
+              read_all(renders::frame_file_name(live_dir.file("frames"), i)))
+        << "frame " << i;
+}
+
+TEST(RenderCommand, MissingFfmpegExitsWithThreeAndKeepsTheFrames) {
+  const test::TestRun made = test::make_test_run(10, 0.1);
+  test::TempDir run_dir("render_cmd_noffmpeg");
+  write_run_folder(made, run_dir.path.string());
+  fs::create_directories(run_dir.path / "empty-path");
+  const std::string command = "PATH=" + run_dir.file("empty-path") + " " + kProgram + " render " +
+                              run_dir.path.string() + " --video --size 160x120 --fps 10 > /dev/null 2> " +
+                              run_dir.file("stderr.txt");
+  EXPECT_EQ(exit_status(command), 3);
+  const std::string message = read_all(run_dir.path / "stderr.txt");
+  EXPECT_NE(message.find("ffmpeg not found on PATH"), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(run_dir.path / "video.mp4"));
+  EXPECT_TRUE(fs::exists(run_dir.path / "frames" / "frame_00010.png"));
+}
+
+TEST(RenderCommand, NotARunFolderIsBadInput) {
+  test::TempDir dir("render_cmd_empty");
+  EXPECT_EQ(exit_status(kProgram + " render " + dir.path.string() + " --frames 2> /dev/null"), 2);
+  EXPECT_EQ(exit_status(kProgram + " render " + dir.path.string() + " --size 161x120 2> /dev/null"), 2);
+}
+
+TEST(RenderRunOutputs, EmptyPathGivesStatusThreeAndPngs) {
+  const test::TestRun run = test::make_test_run(10, 0.1);
+  test::TempDir dir("render_outputs_path");
+  fs::create_directories(dir.path / "empty-path");
+  RenderOptions options;
+  options.video = true;
+  options.size = "160x120";
+  options.fps = 10;
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  ::setenv("PATH", dir.file("empty-path").c_str(), 1);
+  ::testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStdout();
+  const int status = render_run_outputs(options, run.scenario, run.plan, run.history, run.trace, run.collisions,
+                                        dir.file("out"));
+  ::testing::internal::GetCapturedStdout();
+  const std::string message = ::testing::internal::GetCapturedStderr();
+  ::setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(status, kExitNoVideo);
+  EXPECT_NE(message.find("not found on PATH"), std::string::npos) << message;
+  EXPECT_TRUE(fs::exists(dir.path / "out" / "frames" / "frame_00000.png"));
+}
+
+TEST(RenderRunOutputs, NothingAskedWritesNothing) {
+  const test::TestRun run = test::make_test_run(10, 0.1);
+  test::TempDir dir("render_outputs_none");
+  EXPECT_EQ(render_run_outputs(RenderOptions{}, run.scenario, run.plan, run.history, run.trace, run.collisions,
+                               dir.file("out")),
+            kExitOk);
+  EXPECT_FALSE(fs::exists(dir.path / "out"));
+}
+
+TEST(RenderOptions, FrameSizes) {
+  int w = 0, h = 0;
+  EXPECT_TRUE(parse_frame_size("1280x720", w, h));
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 720);
+  for (const char* bad : {"", "x", "1280", "1280x", "x720", "1281x720", "-2x4", "12.5x4", "0x0", "100000x2"})
+    EXPECT_FALSE(parse_frame_size(bad, w, h)) << bad;
+}
+
+}  // namespace
+}  // namespace fleetbed::app
