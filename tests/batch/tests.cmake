@@ -4,3 +4,4 @@ fleetbed_add_test(statistics_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/stat
 fleetbed_add_test(batch_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_test.cpp LIBS fleetbed::sim)
 # batch_test kills and resumes the real program.
 add_dependencies(batch_test fleetbed)
+fleetbed_add_test(collision_rate_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/collision_rate_test.cpp LIBS fleetbed::sim)
