@@ -5,6 +5,12 @@
 
 namespace fleetbed::sim {
 
+namespace {
+// m: the separation minimum is exact to this; it spares recomputing pairs that sit at the
+// minimum and only move by rounding (a fleet driving in formation).
+constexpr double kSeparationResolution = 1e-4;
+}  // namespace
+
 void TrackingAccumulator::add(const TrackerOutput& out, double t, double dt, double min_turning_radius) {
   if (out.arrived) {
     if (time_to_goal < 0.0) time_to_goal = t;
@@ -21,41 +27,81 @@ void TrackingAccumulator::add(const TrackerOutput& out, double t, double dt, dou
 
 SeparationMeter::SeparationMeter(const Scenario& scenario) : scenario_(scenario) {
   const size_t n = scenario.vehicles.size();
-  order_.resize(n);
-  for (size_t i = 0; i < n; ++i) order_[i] = static_cast<int>(i);
   radius_.resize(n);
-  low_x_.resize(n);
-  for (size_t i = 0; i < n; ++i) radius_[i] = scenario.vehicles[i].model.bounding_radius();
+  for (size_t i = 0; i < n; ++i) {
+    radius_[i] = scenario.vehicles[i].model.bounding_radius();
+    largest_radius_ = std::max(largest_radius_, radius_[i]);
+  }
+  cell_x_.resize(n);
+  cell_y_.resize(n);
+  next_in_bucket_.resize(n);
+  size_t buckets = 16;
+  while (buckets < 2 * n) buckets *= 2;
+  bucket_head_.resize(buckets);
+}
+
+void SeparationMeter::consider(const std::vector<Pose>& poses, size_t i, size_t j) {
+  const Pose& a = poses[i];
+  const Pose& b = poses[j];
+  const Vec2 offset(a.x - b.x, a.y - b.y);
+  if (offset.norm() - radius_[i] - radius_[j] >= minimum_) return;  // bounding circles farther apart
+  const unsigned long long key = (static_cast<unsigned long long>(i) << 32) | static_cast<unsigned long long>(j);
+  auto found = pairs_.find(key);
+  if (found != pairs_.end()) {
+    const PairRecord& r = found->second;
+    const double shrink = (offset - r.offset).norm() + radius_[i] * std::abs(wrap_angle(a.heading - r.heading_i)) +
+                          radius_[j] * std::abs(wrap_angle(b.heading - r.heading_j));
+    // Cannot have come closer than the minimum (to within the resolution).
+    if (r.distance - shrink >= minimum_ - kSeparationResolution) return;
+  }
+  const VehicleModel& mi = scenario_.vehicles[i].model;
+  const VehicleModel& mj = scenario_.vehicles[j].model;
+  footprint_a_ = rectangle_corners(a.position(), a.heading, mi.length, mi.width);
+  footprint_b_ = rectangle_corners(b.position(), b.heading, mj.length, mj.width);
+  PairRecord record;
+  record.distance = convex_polygon_distance(footprint_a_, footprint_b_);
+  record.offset = offset;
+  record.heading_i = a.heading;
+  record.heading_j = b.heading;
+  pairs_[key] = record;
+  minimum_ = std::min(minimum_, record.distance);
 }
 
 void SeparationMeter::add(const std::vector<Pose>& poses) {
   const size_t n = poses.size();
   if (n < 2) return;
-  for (size_t i = 0; i < n; ++i) low_x_[i] = poses[i].x - radius_[i];
-  // Insertion sort: the order barely changes between steps, so this is nearly linear.
-  for (size_t i = 1; i < n; ++i) {
-    const int v = order_[i];
-    size_t j = i;
-    while (j > 0 && low_x_[static_cast<size_t>(order_[j - 1])] > low_x_[static_cast<size_t>(v)]) {
-      order_[j] = order_[j - 1];
-      --j;
-    }
-    order_[j] = v;
+  if (!std::isfinite(minimum_)) {  // first step: every pair
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j) consider(poses, i, j);
+    return;
   }
-  for (size_t oi = 0; oi < n; ++oi) {
-    const size_t i = static_cast<size_t>(order_[oi]);
-    const double reach = poses[i].x + radius_[i] + minimum_;  // beyond it no pair can beat the minimum
-    for (size_t oj = oi + 1; oj < n; ++oj) {
-      const size_t j = static_cast<size_t>(order_[oj]);
-      if (low_x_[j] >= reach) break;
-      const double centre_gap = std::hypot(poses[i].x - poses[j].x, poses[i].y - poses[j].y) - radius_[i] - radius_[j];
-      if (centre_gap >= minimum_) continue;  // bounding circles already farther apart
-      const VehicleModel& mi = scenario_.vehicles[i].model;
-      const VehicleModel& mj = scenario_.vehicles[j].model;
-      const double d = convex_polygon_distance(
-          rectangle_corners(poses[i].position(), poses[i].heading, mi.length, mi.width),
-          rectangle_corners(poses[j].position(), poses[j].heading, mj.length, mj.width));
-      minimum_ = std::min(minimum_, d);
+  // Pairs that can beat the minimum have centres closer than 2 r_max + minimum: they lie in
+  // the same or neighbouring cells of a grid of that size. Cells are hashed into buckets.
+  const double cell = 2.0 * largest_radius_ + std::max(minimum_, 0.0) + 1e-9;
+  const size_t mask = bucket_head_.size() - 1;
+  auto bucket_of = [mask](long long cx, long long cy) {
+    const unsigned long long h = static_cast<unsigned long long>(cx) * 0x9E3779B97F4A7C15ull ^
+                                 static_cast<unsigned long long>(cy) * 0xC2B2AE3D27D4EB4Full;
+    return static_cast<size_t>((h ^ (h >> 29)) & mask);
+  };
+  std::fill(bucket_head_.begin(), bucket_head_.end(), -1);
+  for (size_t i = 0; i < n; ++i) {
+    cell_x_[i] = static_cast<long long>(std::floor(poses[i].x / cell));
+    cell_y_[i] = static_cast<long long>(std::floor(poses[i].y / cell));
+    const size_t b = bucket_of(cell_x_[i], cell_y_[i]);
+    next_in_bucket_[i] = bucket_head_[b];
+    bucket_head_[b] = static_cast<int>(i);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    for (long long dx = -1; dx <= 1; ++dx) {
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const long long cx = cell_x_[i] + dx, cy = cell_y_[i] + dy;
+        for (int k = bucket_head_[bucket_of(cx, cy)]; k >= 0; k = next_in_bucket_[static_cast<size_t>(k)]) {
+          const size_t j = static_cast<size_t>(k);
+          if (j <= i || cell_x_[j] != cx || cell_y_[j] != cy) continue;  // each pair once; other cells sharing the bucket
+          consider(poses, i, j);
+        }
+      }
     }
   }
 }

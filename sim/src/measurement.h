@@ -7,6 +7,7 @@
 #include "fleetbed/tracker.h"
 
 #include <limits>
+#include <unordered_map>
 #include <vector>
 
 namespace fleetbed::sim {
@@ -27,9 +28,14 @@ struct TrackingAccumulator {
   void add(const TrackerOutput& out, double t, double dt, double min_turning_radius);
 };
 
-/// Smallest distance between two vehicle footprints, over all steps. A sweep along x over
-/// bounding circles, in an order kept sorted between steps, visits only pairs that could
-/// beat the current minimum; their exact footprint distance is then computed.
+/// Smallest distance between two vehicle footprints, over all steps. Candidate pairs come
+/// from a uniform grid whose cell is the largest footprint diameter plus the current
+/// minimum (only pairs in neighbouring cells can beat it; the first step checks all
+/// pairs). A pair's exact footprint distance is recomputed only when a bound says it might
+/// have fallen below the minimum: since its last exact value d0 the distance can have
+/// shrunk by at most |change of c_i - c_j| + r_i |change of heading_i| + r_j |change of
+/// heading_j| (rigid bodies). Cars moving together are thus never recomputed. The minimum
+/// is exact to 0.1 mm.
 class SeparationMeter {
  public:
   explicit SeparationMeter(const Scenario& scenario);
@@ -39,10 +45,21 @@ class SeparationMeter {
   double minimum() const { return minimum_; }
 
  private:
+  struct PairRecord {
+    double distance = 0.0;   // exact footprint distance when last computed
+    Vec2 offset = Vec2::Zero();  // c_i - c_j then
+    double heading_i = 0.0;
+    double heading_j = 0.0;
+  };
+  void consider(const std::vector<Pose>& poses, size_t i, size_t j);
+
   const Scenario& scenario_;
-  std::vector<int> order_;      // vehicle indices sorted by x - radius
-  std::vector<double> radius_;  // bounding radius of each footprint
-  std::vector<double> low_x_;   // scratch: x - radius for this step
+  std::vector<double> radius_;          // bounding radius of each footprint
+  double largest_radius_ = 0.0;
+  std::vector<long long> cell_x_, cell_y_;  // grid cell of each vehicle this step
+  std::vector<int> bucket_head_, next_in_bucket_;
+  std::unordered_map<unsigned long long, PairRecord> pairs_;
+  std::vector<Vec2> footprint_a_, footprint_b_;  // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
 };
 

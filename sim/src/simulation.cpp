@@ -217,6 +217,10 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
   s.poses.resize(n);
   s.outputs.resize(n);
   s.tracking.resize(n);
+  // Room for the whole trace up front (up to 64 MB): growing it copies every sample.
+  const double samples = std::ceil(s.steps_limit * s.dt / scenario.sim.trace_dt) + 2.0;
+  const double capacity = std::min(samples * static_cast<double>(n), 64e6 / sizeof(TraceSample));
+  s.result.trace.reserve(static_cast<size_t>(capacity));
   s.result.status = RunStatus::completed;
   s.result.profile.setup_s = std::chrono::duration<double>(Clock::now() - t0).count();
 }
