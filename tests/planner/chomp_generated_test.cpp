@@ -1,0 +1,63 @@
+// The `default` preset over seeded generated scenarios (fleetbed/generators.h), the
+// population a batch runs: 15 seeds per generator, default vehicle count. Asserts what
+// the planner achieves today and prints the rates; the `terminal` generator is printed
+// only, because the planner fails there (see docs/planner.md, known limitations).
+#include "fleetbed/generators.h"
+#include "planner_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace fleetbed {
+namespace {
+
+struct Rates {
+  int plans = 0, overlapping = 0, hitting = 0, with_violations = 0, speeding = 0, diverged = 0;
+};
+
+Rates plan_seeds(const std::string& kind, int seeds) {
+  Rates rates;
+  for (int seed = 0; seed < seeds; ++seed) {
+    GeneratorRequest request;
+    request.kind = kind;
+    request.seed = static_cast<std::uint64_t>(seed);
+    const GeneratorResult generated = generate_scenario(request);
+    EXPECT_TRUE(generated.ok()) << kind << " seed " << seed << ": " << generated.error;
+    if (!generated.ok()) continue;
+    const Scenario& s = *generated.scenario;
+    const PlanResult plan = plan_chomp(s);
+    const test::CarPlanMeasure m = test::measure_car_plan(s, plan);
+    ++rates.plans;
+    if (plan.status == PlannerStatus::diverged || plan.status == PlannerStatus::invalid_input) ++rates.diverged;
+    if (m.footprint_separation < 0.0) ++rates.overlapping;
+    if (m.obstacle_clearance < 0.0) ++rates.hitting;
+    if (m.curvature_violations > 0) ++rates.with_violations;
+    double fastest = 0.0;
+    for (const VehicleSpec& v : s.vehicles) fastest = std::max(fastest, v.model.max_speed);
+    if (m.worst_goal_gap > 1.01 * fastest * plan.trajectories.front().dt) ++rates.speeding;
+  }
+  std::printf("%-12s %2d plans: footprints overlapping %d, obstacle hit %d, with curvature violations %d, faster than max_speed %d, diverged %d\n",
+              kind.c_str(), rates.plans, rates.overlapping, rates.hitting, rates.with_violations, rates.speeding, rates.diverged);
+  return rates;
+}
+
+TEST(ChompGenerated, AntipodalRandomAndIntersectionPlansDoNotCollide) {
+  for (const char* kind : {"antipodal", "random", "intersection"}) {
+    const Rates r = plan_seeds(kind, 15);
+    SCOPED_TRACE(kind);
+    EXPECT_EQ(r.plans, 15);
+    EXPECT_EQ(r.diverged, 0);
+    EXPECT_EQ(r.overlapping, 0);
+    EXPECT_EQ(r.hitting, 0);
+    EXPECT_LE(r.with_violations, 5);
+  }
+}
+
+TEST(ChompGenerated, TerminalIsMeasuredNotAsserted) {
+  const Rates r = plan_seeds("terminal", 15);
+  EXPECT_EQ(r.diverged, 0);
+}
+
+}  // namespace
+}  // namespace fleetbed
