@@ -10,6 +10,7 @@ add_library(fleetbed_renders
   src/overlay.cpp
   src/plots.cpp
   src/image_io.cpp
+  src/png_queue.cpp
   src/video_writer.cpp
   src/run_render.cpp
 )
@@ -19,5 +20,5 @@ target_include_directories(fleetbed_renders
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # stb headers are third-party single-file libraries: SYSTEM keeps their warnings out.
 target_include_directories(fleetbed_renders SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(fleetbed_renders PUBLIC fleetbed::engine PRIVATE PkgConfig::OSMESA)
+target_link_libraries(fleetbed_renders PUBLIC fleetbed::engine PRIVATE PkgConfig::OSMESA Threads::Threads)
 fleetbed_warnings(fleetbed_renders)

@@ -7,11 +7,14 @@
 #include "fleetbed/renders/scene_data.h"
 #include "fleetbed/renders/scene_pictures.h"
 #include "fleetbed/renders/video_writer.h"
+#include "png_queue.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
 namespace fleetbed::renders {
 namespace {
@@ -93,14 +96,21 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
     // Phase 4: the frames, at the video rate.
     const View view = scene_view(scene, p.width, p.height, p.margin);
     const int count = frame_count(scene, p.fps);
+    std::unique_ptr<detail::PngQueue> pngs;
+    if (write_frames)
+      pngs = std::make_unique<detail::PngQueue>(p.width, p.height, std::max(1u, std::thread::hardware_concurrency()));
     for (int i = 0; i < count; ++i) {
       const double t = static_cast<double>(i) / p.fps;
       if (!draw(*context, build_frame_picture(scene, view, t), rgb, error))
         return failure(outcome, "frame " + std::to_string(i) + ": " + error);
       if (outcome.status == RenderStatus::ok && request.video && !video.write_frame(rgb, error))
         return failure(outcome, error);
-      if (write_frames) write_png(frame_file_name(frames_dir, i), p.width, p.height, rgb);
+      if (pngs) pngs->push(frame_file_name(frames_dir, i), rgb);
       outcome.frames = i + 1;
+    }
+    if (pngs) {
+      error = pngs->finish();
+      if (!error.empty()) return failure(outcome, error);
     }
     if (request.video && outcome.status == RenderStatus::ok) {
       if (!video.finish(error)) return failure(outcome, error);
