@@ -146,9 +146,10 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   out.lookahead_point = point_at_arc_length(path, out.projection.arc_length + out.lookahead);
   const Vec2 rear_axle = centre - 0.5 * model.wheelbase * forward;
   const Vec2 to_target = out.lookahead_point - rear_axle;
-  const double alpha = wrap_angle(std::atan2(to_target.y(), to_target.x()) - state.pose.heading);
+  // sin(alpha) = (forward x to_target) / |to_target|, so kappa = 2 sin(alpha) / D needs no angle.
   const double distance = to_target.norm();
-  out.curvature_demanded = pure_pursuit_curvature(alpha, distance);
+  const double sin_alpha = distance > 0.0 ? (forward.x() * to_target.y() - forward.y() * to_target.x()) / distance : 0.0;
+  out.curvature_demanded = distance > 0.0 ? 2.0 * sin_alpha / distance : 0.0;
   out.steer_demanded = std::atan(model.wheelbase * out.curvature_demanded);
   out.saturated = std::abs(out.curvature_demanded) > model.max_curvature();
   out.steer_cmd = std::clamp(out.steer_demanded, -model.max_steer, model.max_steer);

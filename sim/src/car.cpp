@@ -53,7 +53,7 @@ void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double stee
   Eigen::Matrix3d k;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) k(i, j) = inv_mass * directions[i].dot(directions[j]) + inv_inertia * moment[i] * moment[j];
-  const Eigen::Vector3d impulse = k.partialPivLu().solve(target - current);
+  const Eigen::Vector3d impulse = k.inverse() * (target - current);  // closed-form 3x3 inverse
 
   b2Vec2 linear(0.0f, 0.0f);
   double angular = 0.0;
