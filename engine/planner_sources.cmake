@@ -4,6 +4,7 @@ target_sources(fleetbed_engine PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_costs.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_footprint.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/pair_grid.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_route.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_problem.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_smoothness.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_obstacle.cpp

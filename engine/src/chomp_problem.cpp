@@ -1,6 +1,7 @@
 #include "chomp_problem.h"
 
 #include "banded_solver.h"
+#include "chomp_route.h"
 #include "fleetbed/chomp.h"
 
 #include <algorithm>
@@ -72,6 +73,42 @@ double obstacle_reach(const Obstacle& o) {
   return reach;
 }
 
+// Area the route grid covers: the world's bounds, or a box around everything.
+Bounds route_area(const Scenario& scenario, double pad) {
+  if (scenario.world.bounds) return *scenario.world.bounds;
+  Bounds b{scenario.vehicles[0].start.position(), scenario.vehicles[0].start.position()};
+  const auto grow = [&](const Vec2& p, double r) {
+    b.min = b.min.cwiseMin(p - Vec2(r, r));
+    b.max = b.max.cwiseMax(p + Vec2(r, r));
+  };
+  for (const VehicleSpec& v : scenario.vehicles) {
+    grow(v.start.position(), pad);
+    grow(v.goal.position(), pad);
+  }
+  for (const Obstacle& o : scenario.world.obstacles) {
+    grow(o.center, o.radius + pad);
+    for (const Vec2& v : o.vertices) grow(v, pad);
+  }
+  return b;
+}
+
+// One initial polyline per vehicle (the straight line where clear or nothing is found).
+void plan_routes(const Scenario& scenario, ChompProblem& problem) {
+  const PlannerParams& p = scenario.planner;
+  problem.routes.clear();
+  if (scenario.world.obstacles.empty()) {
+    for (const VehicleSpec& v : scenario.vehicles) problem.routes.push_back({v.start.position(), v.goal.position()});
+    return;
+  }
+  const ClearanceGrid grid(scenario.world.obstacles, route_area(scenario, 3.0), 0.25);
+  for (const VehicleSpec& v : scenario.vehicles) {
+    const double half_width = v.model.point || p.distance == DistanceMode::center ? 0.0 : 0.5 * v.model.width;
+    std::vector<Vec2> route = grid.route(v.start.position(), v.goal.position(), half_width + p.safety_margin + 0.1);
+    if (route.size() < 2) route = {v.start.position(), v.goal.position()};
+    problem.routes.push_back(std::move(route));
+  }
+}
+
 }  // namespace
 
 std::optional<std::string> build_problem(const Scenario& scenario, ChompProblem& problem) {
@@ -114,6 +151,19 @@ std::optional<std::string> build_problem(const Scenario& scenario, ChompProblem&
   const double margin = p.distance == DistanceMode::surface ? p.safety_margin : 0.0;
   problem.pair_cutoff = problem.interference_cost.reach() + 2.0 * widest + margin;
   problem.grid_cell = p.grid_cell > 0.0 ? p.grid_cell : problem.pair_cutoff;
+
+  // Phase 3: initial routes around obstacles, and a horizon long enough to drive them.
+  if (p.initial == InitialTrajectory::route) {
+    plan_routes(scenario, problem);
+    if (p.dt == 0.0) {
+      double horizon = 0.0;
+      for (size_t r = 0; r < scenario.vehicles.size(); ++r)
+        horizon = std::max(horizon, polyline_length(problem.routes[r]) / (p.cruise_speed_fraction * scenario.vehicles[r].model.max_speed));
+      problem.dt = std::max(problem.dt, horizon / (p.waypoints + 1));
+      const int count = p.metric == MetricScaling::total_waypoints ? problem.vehicles * p.waypoints : p.waypoints;
+      problem.metric_scale = metric_scale(problem.dt, count);
+    }
+  }
   return std::nullopt;
 }
 
@@ -123,6 +173,11 @@ Waypoints initial_waypoints(const ChompProblem& problem) {
   for (int r = 0; r < problem.vehicles; ++r) {
     const Vec2& s = problem.starts[static_cast<size_t>(r)];
     const Vec2& g = problem.goals[static_cast<size_t>(r)];
+    if (problem.params.initial == InitialTrajectory::route && static_cast<size_t>(r) < problem.routes.size()) {
+      const std::vector<Vec2> points = resample_polyline(problem.routes[static_cast<size_t>(r)], n + 2);
+      for (int k = 1; k <= n; ++k) xi.col(problem.column(r, k)) = points[static_cast<size_t>(k)];
+      continue;
+    }
     for (int k = 1; k <= n; ++k) {
       const double f = problem.params.initial == InitialTrajectory::line ? static_cast<double>(k) / (n + 1) : 0.0;
       xi.col(problem.column(r, k)) = (1.0 - f) * s + f * g;

@@ -37,6 +37,7 @@ struct ChompProblem {
   CostShape interference_cost;
   double pair_cutoff = 0.0;      ///< m between reference points beyond which a pair costs nothing
   double grid_cell = 0.0;        ///< m, pair-search cell
+  std::vector<std::vector<Vec2>> routes;  ///< initial polylines for InitialTrajectory::route
 
   /// Column of waypoint k (1 ... n) of vehicle r in Waypoints.
   int column(int r, int k) const { return r * waypoints + k - 1; }

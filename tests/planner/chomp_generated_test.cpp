@@ -1,7 +1,6 @@
 // The `default` preset over seeded generated scenarios (fleetbed/generators.h), the
 // population a batch runs: 15 seeds per generator, default vehicle count. Asserts what
-// the planner achieves today and prints the rates; the `terminal` generator is printed
-// only, because the planner fails there (see docs/planner.md, known limitations).
+// the planner achieves today and prints the rates (docs/planner.md has the table).
 #include "fleetbed/generators.h"
 #include "planner_test_support.h"
 
@@ -54,9 +53,14 @@ TEST(ChompGenerated, AntipodalRandomAndIntersectionPlansDoNotCollide) {
   }
 }
 
-TEST(ChompGenerated, TerminalIsMeasuredNotAsserted) {
+// Container-yard routes start from a grid route (InitialTrajectory::route); from a
+// straight line 11 of 15 plans stayed inside a stack.
+TEST(ChompGenerated, TerminalPlansMostlyClearTheStacks) {
   const Rates r = plan_seeds("terminal", 15);
+  EXPECT_EQ(r.plans, 15);
   EXPECT_EQ(r.diverged, 0);
+  EXPECT_EQ(r.overlapping, 0);
+  EXPECT_LE(r.hitting, 2);
 }
 
 }  // namespace

@@ -38,6 +38,7 @@ enum class DistanceMode {
 enum class InitialTrajectory {
   start,  ///< every waypoint at the start (the thesis)
   line,   ///< straight line from start to goal at constant speed (the CHOMP paper)
+  route,  ///< the straight line where it is clear of obstacles, else a grid route around them
 };
 
 /// Finite difference used for a waypoint's velocity in the obstacle term.
@@ -74,8 +75,8 @@ struct EnumTable<DistanceMode> {
 };
 template <>
 struct EnumTable<InitialTrajectory> {
-  static constexpr std::array<std::pair<InitialTrajectory, const char*>, 2> entries{
-      {{InitialTrajectory::start, "start"}, {InitialTrajectory::line, "line"}}};
+  static constexpr std::array<std::pair<InitialTrajectory, const char*>, 3> entries{
+      {{InitialTrajectory::start, "start"}, {InitialTrajectory::line, "line"}, {InitialTrajectory::route, "route"}}};
 };
 template <>
 struct EnumTable<VelocityScheme> {
@@ -112,7 +113,7 @@ struct PlannerParams {
   double interference_epsilon = 1.0;///< epsilon of the chomp interference cost, m
   DistanceMode distance = DistanceMode::surface;
   double safety_margin = 0.2;       ///< m subtracted from every surface distance
-  InitialTrajectory initial = InitialTrajectory::line;
+  InitialTrajectory initial = InitialTrajectory::route;
   VelocityScheme velocity = VelocityScheme::forward;
   MetricScaling metric = MetricScaling::per_vehicle;
   double grad_tolerance = 0.01;     ///< stop when ||grad U|| falls below
