@@ -64,7 +64,9 @@ struct PlanResult {
 
 /// The time step between waypoints: scenario.planner.dt when positive, otherwise chosen
 /// so that the vehicle with the longest straight-line trip at cruise_speed_fraction of its
-/// max_speed arrives at waypoint n + 1 (s). Shared by plan_chomp() and plan_straight().
+/// max_speed arrives at waypoint n + 1 (s). Shared by plan_chomp() and plan_straight();
+/// with `initial: route` and dt 0, plan_chomp() lengthens it so that the longest initial
+/// route (not the straight line) is driven at that speed.
 double planning_time_step(const Scenario& scenario);
 
 /// Plans every vehicle of the scenario with scenario.planner. Never throws for bad
