@@ -28,6 +28,16 @@ bool draw(GlContext& context, const Picture& picture, std::vector<std::uint8_t>&
   return paint_picture(context, picture, error) && context.read_rgb(rgb, error);
 }
 
+// Frames of an earlier, longer render would otherwise stay behind the new ones.
+void remove_old_frames(const std::string& frames_dir) {
+  for (const auto& entry : std::filesystem::directory_iterator(frames_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() == 15 && name.rfind("frame_", 0) == 0 && name.compare(11, 4, ".png") == 0 &&
+        name.find_first_not_of("0123456789", 6) == 11)
+      std::filesystem::remove(entry.path());
+  }
+}
+
 RenderOutcome failure(RenderOutcome outcome, const std::string& message) {
   outcome.status = RenderStatus::failed;
   outcome.message = message;
@@ -91,7 +101,10 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
       }
     }
     const std::string frames_dir = join(request.out_dir, "frames");
-    if (write_frames) std::filesystem::create_directories(frames_dir);
+    if (write_frames) {
+      std::filesystem::create_directories(frames_dir);
+      remove_old_frames(frames_dir);
+    }
 
     // Phase 4: the frames, at the video rate.
     const View view = scene_view(scene, p.width, p.height, p.margin);

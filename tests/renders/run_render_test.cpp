@@ -95,6 +95,10 @@ TEST(RunRender, MissingFfmpegWritesThePngFramesInstead) {
   EXPECT_EQ(count_pngs(dir.path / "frames"), 11u);
   EXPECT_TRUE(fs::exists(dir.path / "frames" / "frame_00000.png"));
   EXPECT_TRUE(fs::exists(dir.path / "frames" / "frame_00010.png"));
+  // A shorter render into the same folder leaves no frames of the longer one behind.
+  const test::TestRun shorter = test::make_test_run(5, 0.1);
+  render_run(request, {shorter.scenario, shorter.plan, shorter.history, shorter.trace, shorter.collisions});
+  EXPECT_EQ(count_pngs(dir.path / "frames"), 6u);
 }
 
 TEST(RunRender, FailingFfmpegIsAnErrorNotAHang) {
