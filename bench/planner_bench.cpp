@@ -43,6 +43,7 @@ Scenario fleet(int vehicles, int waypoints) {
   s.planner = *planner_preset("default");
   s.planner.waypoints = waypoints;
   s.planner.grad_tolerance = 0.0;
+  s.planner.initial = InitialTrajectory::line;  // time the iterations, not the route set-up
   return s;
 }
 
