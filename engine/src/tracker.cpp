@@ -13,6 +13,20 @@ constexpr double kDegenerateSegment = 1e-9;  // m: shorter segments carry no dir
 
 Vec2 unit_heading(double heading) { return {std::cos(heading), std::sin(heading)}; }
 
+// point_at_arc_length() for an s at or after the start of segment `from`: walks forward
+// from there instead of searching the whole path (the lookahead point is a few segments
+// past the projection).
+Vec2 point_at_arc_length_from(const TrackedPath& path, double s, std::size_t from) {
+  const std::size_t segments = path.segment_count();
+  if (segments == 0 || s >= path.length() || from >= segments || s < path.arc_length[from])
+    return point_at_arc_length(path, s);
+  std::size_t k = from;
+  while (k + 1 < segments && path.arc_length[k + 1] <= s) ++k;
+  const double len = path.arc_length[k + 1] - path.arc_length[k];
+  const double f = len > 0.0 ? (s - path.arc_length[k]) / len : 0.0;
+  return path.points[k] + f * (path.points[k + 1] - path.points[k]);
+}
+
 }  // namespace
 
 TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading) {
@@ -143,7 +157,7 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
 
   // Steering: the rear-axle arc through the lookahead point (DESIGN.md; docs eq. PP-1..3).
   out.lookahead = lookahead_distance(state.speed, params);
-  out.lookahead_point = point_at_arc_length(path, out.projection.arc_length + out.lookahead);
+  out.lookahead_point = point_at_arc_length_from(path, out.projection.arc_length + out.lookahead, out.projection.segment);
   const Vec2 rear_axle = centre - 0.5 * model.wheelbase * forward;
   const Vec2 to_target = out.lookahead_point - rear_axle;
   // sin(alpha) = (forward x to_target) / |to_target|, so kappa = 2 sin(alpha) / D needs no angle.
