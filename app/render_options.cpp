@@ -2,7 +2,12 @@
 
 #include "commands.h"
 #include "common.h"
+// The renderer is optional (FLEETBED_BUILD_RENDERS): without it the flags still parse
+// and asking for output is an error.
+#if __has_include("fleetbed/renders/run_render.h")
 #include "fleetbed/renders/run_render.h"
+#define FLEETBED_HAVE_RENDERS 1
+#endif
 
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +47,11 @@ int render_run_outputs(const RenderOptions& options, const Scenario& scenario, c
                        const std::vector<IterationRecord>& history, const Trace& trace,
                        const std::vector<CollisionEvent>& collisions, const std::string& out_dir) {
   if (!options.any()) return kExitOk;
+#ifndef FLEETBED_HAVE_RENDERS
+  (void)scenario, (void)plan, (void)history, (void)trace, (void)collisions, (void)out_dir;
+  std::cerr << "fleetbed: this build has no renderer (configured with FLEETBED_BUILD_RENDERS=OFF)\n";
+  return kExitFailure;
+#else
   renders::RenderRequest request;
   request.video = options.video;
   request.frames = options.frames;
@@ -72,6 +82,7 @@ int render_run_outputs(const RenderOptions& options, const Scenario& scenario, c
   }
   std::cerr << "fleetbed: render failed: " << outcome.message << '\n';
   return kExitFailure;
+#endif
 }
 
 }  // namespace fleetbed::app

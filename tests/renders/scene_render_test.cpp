@@ -72,10 +72,38 @@ class SceneRenderTest : public ::testing::Test {
   std::unique_ptr<GlContext> context_;
 };
 
-TEST_F(SceneRenderTest, RunsWithoutDisplay) {
-  EXPECT_EQ(std::getenv("DISPLAY") == nullptr || std::string(std::getenv("DISPLAY")).empty(), true)
-      << "ctest runs these tests with DISPLAY unset";
-  EXPECT_NE(context_->description().find("OSMesa"), std::string::npos);
+TEST(OffscreenContext, RendersWithoutDisplay) {
+  // ctest already runs with DISPLAY empty; unset it here too so that running the binary
+  // from a desktop shell tests the same thing.
+  ::unsetenv("DISPLAY");
+  ::unsetenv("WAYLAND_DISPLAY");
+  std::string error;
+  auto context = create_offscreen_context(64, 48, error);
+  ASSERT_NE(context, nullptr) << error;
+  EXPECT_NE(context->description().find("OSMesa"), std::string::npos) << context->description();
+  Picture picture;
+  picture.width = 64;
+  picture.height = 48;
+  picture.background = {10, 20, 30, 255};
+  ASSERT_TRUE(paint_picture(*context, picture, error)) << error;
+  std::vector<std::uint8_t> rgb;
+  ASSERT_TRUE(context->read_rgb(rgb, error)) << error;
+  ASSERT_EQ(rgb.size(), 64u * 48u * 3u);
+  EXPECT_EQ(rgb[0], 10);
+  EXPECT_EQ(rgb[1], 20);
+  EXPECT_EQ(rgb[2], 30);
+}
+
+TEST(OffscreenContext, WrongPictureSizeIsAnError) {
+  std::string error;
+  auto context = create_offscreen_context(32, 32, error);
+  ASSERT_NE(context, nullptr) << error;
+  Picture picture;
+  picture.width = 16;
+  picture.height = 32;
+  EXPECT_FALSE(paint_picture(*context, picture, error));
+  EXPECT_NE(error.find("16x32"), std::string::npos) << error;
+  EXPECT_EQ(create_offscreen_context(0, 10, error), nullptr);
 }
 
 TEST_F(SceneRenderTest, PixelsAreWhereTheWorldPutsThem) {
