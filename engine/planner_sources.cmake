@@ -10,5 +10,6 @@ target_sources(fleetbed_engine PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_obstacle.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_interference.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_curvature.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp_speed.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/chomp.cpp
 )

@@ -55,16 +55,22 @@ IterationRecord evaluate_objective(const ChompProblem& problem, ChompState& stat
     record.cost_curvature = curvature_term(problem, state.xi, state.term_gradient);
     state.gradient += p.curvature_weight * state.term_gradient;
   }
+  // Speed limit (counted with the curvature phase).
+  if (p.speed_weight > 0.0) {
+    record.cost_speed = speed_term(problem, state.xi, state.term_gradient);
+    state.gradient += p.speed_weight * state.term_gradient;
+  }
   profile.curvature_s += seconds_since(t0);
   record.cost_total = record.cost_obstacle + p.smoothness_weight * record.cost_smooth +
-                      p.interference_weight * record.cost_interference + p.curvature_weight * record.cost_curvature;
+                      p.interference_weight * record.cost_interference + p.curvature_weight * record.cost_curvature +
+                      p.speed_weight * record.cost_speed;
   record.grad_norm = state.gradient.norm();
   return record;
 }
 
 bool finite_record(const IterationRecord& r) {
   return std::isfinite(r.grad_norm) && std::isfinite(r.cost_total) && std::isfinite(r.cost_smooth) &&
-         std::isfinite(r.cost_obstacle) && std::isfinite(r.cost_interference) && std::isfinite(r.cost_curvature);
+         std::isfinite(r.cost_obstacle) && std::isfinite(r.cost_interference) && std::isfinite(r.cost_curvature) && std::isfinite(r.cost_speed);
 }
 
 // Waypoints beyond this (m) are a blow-up even while still finite.

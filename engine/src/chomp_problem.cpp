@@ -31,7 +31,7 @@ std::optional<std::string> check_params(const PlannerParams& p) {
       {"curvature_weight", p.curvature_weight}, {"obstacle_gain", p.obstacle_gain},
       {"interference_gain", p.interference_gain}, {"safety_margin", p.safety_margin},
       {"grad_tolerance", p.grad_tolerance}, {"grid_cell", p.grid_cell}, {"min_speed", p.min_speed},
-      {"interference_side_bias", p.interference_side_bias}, {"max_step", p.max_step}, {"cruise_speed_fraction", p.cruise_speed_fraction}};
+      {"interference_side_bias", p.interference_side_bias}, {"max_step", p.max_step}, {"speed_weight", p.speed_weight}, {"cruise_speed_fraction", p.cruise_speed_fraction}};
   for (const auto& [key, value] : non_negative)
     if (!std::isfinite(value) || value < 0.0) return std::string("planner.") + key + " must be a finite number >= 0";
   if (p.dt == 0.0 && !(p.cruise_speed_fraction > 0.0))
@@ -141,6 +141,7 @@ std::optional<std::string> build_problem(const Scenario& scenario, ChompProblem&
     problem.start_headings.push_back(v.start.heading);
     problem.footprints.push_back(make_footprint(v.model, p.distance));
     widest = std::max(widest, problem.footprints.back().reach());
+    problem.speed_limits.push_back(v.model.max_speed);
     problem.curvature_limits.push_back(v.model.point ? std::numeric_limits<double>::infinity()
                                                      : p.curvature_margin * v.model.max_curvature());
   }

@@ -31,6 +31,7 @@ struct ChompProblem {
   std::vector<double> start_headings;  ///< rad
   std::vector<Footprint> footprints;
   std::vector<double> curvature_limits;  ///< 1/m tolerated by the curvature term; inf = none
+  std::vector<double> speed_limits;      ///< m/s tolerated by the speed-limit term
   std::vector<Obstacle> obstacles;
   std::vector<double> obstacle_reach;  ///< m, radius around each obstacle's centre holding it
   CostShape obstacle_cost;

@@ -67,4 +67,8 @@ MengerGradient menger_curvature_gradient(const Vec2& a, const Vec2& b, const Vec
 /// the Menger curvature of (q_{t-1}, q_t, q_{t+1}); exact gradient.
 double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoints& gradient);
 
+/// F_speed = sum over every step of 1/2 max(0, |q_{t+1} - q_t| / dt - v_max)^2 (m^2/s^2),
+/// v_max the vehicle model's max_speed; exact gradient.
+double speed_term(const ChompProblem& problem, const Waypoints& xi, Waypoints& gradient);
+
 }  // namespace fleetbed

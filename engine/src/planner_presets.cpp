@@ -40,6 +40,7 @@ std::optional<PlannerParams> planner_preset(const std::string& name) {
     p.min_speed = 1e-3;            // the demo skips |v| < 1e-3 (pixels per step)
     p.interference_side_bias = 0.0;  // the demo's asymmetry is the first-listed frame only
     p.curvature_margin = 1.0;
+    p.speed_weight = 0.0;          // the thesis has no speed limit
     p.max_step = 0.0;              // plain covariant steps, no trust region
     return p;
   }

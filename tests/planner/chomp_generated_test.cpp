@@ -49,7 +49,8 @@ TEST(ChompGenerated, AntipodalRandomAndIntersectionPlansDoNotCollide) {
     EXPECT_EQ(r.diverged, 0);
     EXPECT_EQ(r.overlapping, 0);
     EXPECT_EQ(r.hitting, 0);
-    EXPECT_LE(r.with_violations, 5);
+    EXPECT_LE(r.with_violations, 3);
+    EXPECT_EQ(r.speeding, 0);
   }
 }
 
@@ -61,6 +62,7 @@ TEST(ChompGenerated, TerminalPlansMostlyClearTheStacks) {
   EXPECT_EQ(r.diverged, 0);
   EXPECT_EQ(r.overlapping, 0);
   EXPECT_LE(r.hitting, 2);
+  EXPECT_LE(r.speeding, 1);
 }
 
 }  // namespace

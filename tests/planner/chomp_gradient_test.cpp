@@ -355,6 +355,20 @@ TEST(ChompGradient, CurvatureTermIsExact) {
   }
 }
 
+TEST(ChompGradient, SpeedTermIsExact) {
+  for (int vehicles : kFleetSizes) {
+    Scenario s = random_scenario(vehicles, 80u + static_cast<unsigned>(vehicles), true);
+    for (VehicleSpec& v : s.vehicles) v.model.max_speed = 0.4;  // many steps are faster
+    const ChompProblem p = problem_of(s);
+    const Waypoints xi = random_waypoints(p, 29);
+    Waypoints g;
+    EXPECT_GT(speed_term(p, xi, g), 0.0);
+    Waypoints unused;
+    check_gradient(xi, [&](const Waypoints& x) { return speed_term(p, x, unused); }, g,
+                   "speed, " + std::to_string(vehicles) + " vehicles");
+  }
+}
+
 TEST(ChompGradient, CurvatureTermIgnoresPointVehicles) {
   Scenario s = random_scenario(2, 70, false);
   const ChompProblem p = problem_of(s);

@@ -78,7 +78,7 @@ TEST(Chomp, RecordsEveryIteration) {
     EXPECT_EQ(r.iteration, static_cast<int>(i));
     EXPECT_NEAR(r.cost_total,
                 r.cost_obstacle + s.planner.smoothness_weight * r.cost_smooth + s.planner.interference_weight * r.cost_interference +
-                    s.planner.curvature_weight * r.cost_curvature,
+                    s.planner.curvature_weight * r.cost_curvature + s.planner.speed_weight * r.cost_speed,
                 1e-9 * (1.0 + std::abs(r.cost_total)));
     EXPECT_GE(r.cost_smooth, 0.0);
   }

@@ -38,6 +38,7 @@ struct IterationRecord {
   double cost_obstacle = 0.0;
   double cost_interference = 0.0;
   double cost_curvature = 0.0;
+  double cost_speed = 0.0;       ///< speed-limit term (weight speed_weight)
 };
 
 /// Wall time spent in each phase of the iterations, summed over the run (s).

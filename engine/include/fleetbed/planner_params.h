@@ -122,6 +122,7 @@ struct PlannerParams {
   double min_speed = 1e-3;          ///< m/s, waypoints slower than this get no obstacle-type gradient
   double interference_side_bias = 0.3;  ///< push to each vehicle's right near another one (0 = off)
   double curvature_margin = 1.0;    ///< share of kappa_max the curvature term tolerates
+  double speed_weight = 100.0;      ///< sigma, weight of the speed-limit term (0 = off)
   double max_step = 0.02;           ///< m, largest waypoint move per iteration (trust region); 0 = unlimited
 };
 
@@ -162,6 +163,7 @@ void visit_fields(PlannerParams& p, V&& v) {
   v("min_speed", p.min_speed, "m/s, slower waypoints get no obstacle or obstacle-method gradient");
   v("interference_side_bias", p.interference_side_bias, "push to each vehicle's own right near another vehicle (keep-right rule); 0 = off");
   v("curvature_margin", p.curvature_margin, "share of the model's kappa_max the curvature term tolerates");
+  v("speed_weight", p.speed_weight, "sigma, weight of the speed-limit term (penalises steps faster than the model's max_speed); 0 = off");
   v("max_step", p.max_step, "m, largest waypoint move per iteration (the whole step is scaled down); 0 = unlimited");
 }
 
