@@ -1,6 +1,7 @@
 #include "fleetbed/sim/world.h"
 
 #include <algorithm>
+#include <mutex>
 #include <vector>
 
 namespace fleetbed::sim {
@@ -72,6 +73,25 @@ void add_walls(b2World& world, const Bounds& bounds) {
   }
 }
 
+// Box2D 2.4 fills its table of contact functions in the process's first contact, without a
+// lock; worlds built on several threads at once would race on it. One contact made here,
+// once per process before any world is handed out, fills it.
+void fill_box2d_contact_table() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    b2World world(b2Vec2(0.0f, 0.0f));
+    b2CircleShape circle;
+    circle.m_radius = 1.0f;
+    for (int i = 0; i < 2; ++i) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.position.Set(0.5f * static_cast<float>(i), 0.0f);
+      world.CreateBody(&def)->CreateFixture(&circle, 1.0f);
+    }
+    world.Step(0.01f, 1, 1);
+  });
+}
+
 }  // namespace
 
 std::uintptr_t encode_tag(const BodyTag& tag) {
@@ -86,6 +106,7 @@ BodyTag decode_tag(std::uintptr_t pointer) {
 }
 
 std::unique_ptr<b2World> make_world(const Scenario& scenario) {
+  fill_box2d_contact_table();
   auto world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   // A parked car must still answer to the tracker's impulses and be measured every step.
   world->SetAllowSleeping(false);

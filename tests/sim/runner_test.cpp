@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 namespace fleetbed {
 namespace {
@@ -246,6 +247,20 @@ TEST(Determinism, TwoRunsGiveIdenticalReportsAndTraces) {
   EXPECT_FALSE(first.trace.empty());
   // Crossing at the origin on straight lines at the same speed: a and b do meet.
   EXPECT_GE(first.collision_count(CollisionKind::vehicle_vehicle), 1);
+}
+
+TEST(Determinism, RunsOnTwoThreadsAtOnceMatchASerialRun) {
+  const Scenario sc = crossing_scenario();
+  const PlanResult plan = plan_straight(sc);
+  const std::vector<std::string> names{"a", "b", "c"};
+  const std::string serial = trace_csv(execute_plan(sc, plan).trace, names);
+  std::string on_thread[2];
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 2; ++i)
+    threads.emplace_back([&, i] { on_thread[i] = trace_csv(execute_plan(sc, plan).trace, names); });
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(on_thread[0], serial);
+  EXPECT_EQ(on_thread[1], serial);
 }
 
 TEST(Execution, TraceIsSampledAtTraceDt) {

@@ -32,7 +32,9 @@ constexpr double kWallThickness = 1.0;
 /// A new world for the scenario: zero gravity, sleeping off, a static body per obstacle
 /// (circle, box or convex polygon; polygons of more than 8 points are split into a fan)
 /// and a static body of four wall boxes just outside the bounds when there are bounds.
-/// No cars: add them with add_car_body(). The caller owns the world.
+/// No cars: add them with add_car_body(). The caller owns the world. Safe to call from
+/// several threads at once (Box2D's lazily filled contact table is filled on first use
+/// under a std::call_once); each world must then stay on one thread.
 std::unique_ptr<b2World> make_world(const Scenario& scenario);
 
 /// Adds vehicle `index` of the scenario as a dynamic rectangle body (length x width, at its
