@@ -127,7 +127,10 @@ Picture build_plot_picture(const PlotSpec& plot, int width, int height) {
     const double lx = right - 10 * ui - size.x;
     picture.overlay.push_back(make_shape(ShapeType::fill, with_alpha(palette::background, 220),
                                          detail::rect_points(lx - 30 * ui, ly - 2 * ui, right - 4 * ui, ly + 9 * ui)));
-    picture.overlay.push_back(make_shape(ShapeType::lines, s.color, {pt(lx - 26 * ui, ly + 3.5 * ui), pt(lx - 6 * ui, ly + 3.5 * ui)}, 2.0f * ui));
+    const std::vector<Vec2> sample = {Vec2(lx - 26 * ui, ly + 3.5 * ui), Vec2(lx - 6 * ui, ly + 3.5 * ui)};
+    picture.overlay.push_back(make_shape(ShapeType::lines, s.color,
+                                         s.dashed ? detail::dashed(sample, 6.0 * ui, 3.0 * ui) : detail::to_points(sample),
+                                         2.0f * ui));
     picture.overlay.push_back(make_text(s.label, lx, ly, ui, palette::text));
     ly += 11 * ui;
   }
@@ -157,17 +160,38 @@ PlotSpec curvature_plot(const SceneData& scene) {
   PlotSpec plot;
   plot.title = "Plan curvature";
   plot.x_label = "arc length (m)";
-  plot.y_label = "|curvature| (1/m); dashed: kappa_max = tan(max_steer)/wheelbase";
-  for (const VehicleScene& v : scene.vehicles) {
+  plot.y_label = "|curvature| (1/m)";
+  // One dashed kappa_max line per distinct limit: in the vehicle's colour when only one
+  // vehicle has it, dark grey when several share it.
+  struct Limit {
+    double kappa = 0.0;
+    double length = 0.0;
+    std::vector<size_t> vehicles;
+  };
+  std::vector<Limit> limits;
+  for (size_t i = 0; i < scene.vehicles.size(); ++i) {
+    const VehicleScene& v = scene.vehicles[i];
     if (!v.plan) continue;
     const auto s = cumulative_arc_length(*v.plan);
     const auto k = waypoint_curvatures(*v.plan);
     PlotSeries series{v.spec->name, v.color, {}, false};
-    for (size_t i = 0; i < s.size(); ++i) series.points.emplace_back(s[i], std::abs(k[i]));
+    for (size_t j = 0; j < s.size(); ++j) series.points.emplace_back(s[j], std::abs(k[j]));
     plot.series.push_back(series);
     const double kappa_max = v.spec->model.max_curvature();
-    if (std::isfinite(kappa_max) && !s.empty())
-      plot.series.push_back({"", darken(v.color, 0.2), {Vec2(0.0, kappa_max), Vec2(std::max(s.back(), 1e-3), kappa_max)}, true});
+    if (!std::isfinite(kappa_max) || s.empty()) continue;
+    auto same = std::find_if(limits.begin(), limits.end(),
+                             [&](const Limit& l) { return std::abs(l.kappa - kappa_max) <= 1e-9 * kappa_max; });
+    if (same == limits.end()) same = limits.insert(limits.end(), Limit{kappa_max, 0.0, {}});
+    same->length = std::max(same->length, std::max(s.back(), 1e-3));
+    same->vehicles.push_back(i);
+  }
+  for (const Limit& l : limits) {
+    char label[64];
+    std::snprintf(label, sizeof label, "kappa_max %.3g 1/m", l.kappa);
+    const Color c = l.vehicles.size() == 1 ? darken(scene.vehicles[l.vehicles[0]].color, 0.2) : palette::axis;
+    std::string name = label;
+    if (l.vehicles.size() == 1) name += " (" + scene.vehicles[l.vehicles[0]].spec->name + ")";
+    plot.series.push_back({name, c, {Vec2(0.0, l.kappa), Vec2(l.length, l.kappa)}, true});
   }
   return plot;
 }
