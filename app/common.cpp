@@ -37,8 +37,11 @@ std::optional<Scenario> load_scenario_for_command(const std::string& path, const
   };
   if (!o.preset.empty() && !apply_planner_preset(s, o.preset))
     return fail("--preset", "unknown preset '" + o.preset + "' (expected default or thesis2015)");
-  if (!o.interference.empty() && !parse_enum(o.interference, s.planner.interference))
-    return fail("--interference", "unknown method '" + o.interference + "'");
+  if (!o.interference.empty()) {
+    InterferenceMethod method{};
+    if (!parse_enum(o.interference, method)) return fail("--interference", "unknown method '" + o.interference + "'");
+    select_interference_method(s.planner, method);
+  }
   if (o.max_iterations >= 0) s.planner.max_iterations = o.max_iterations;
   if (!o.vehicle_model.empty()) {
     auto model = named_vehicle_model(o.vehicle_model);

@@ -15,4 +15,7 @@ vehicles:
     start: [-5, -8, 45]
     goal:  [7, 4, 45]
     model: point
-planner: {preset: thesis2015}
+# The thesis judged its cases after the first 1000 iterations (section 4.3); at the
+# preset's threshold of 0.1 the optimisation stops while the last step into the goal is
+# still several metres long, so these files ask for 0.001 (or 1000 iterations).
+planner: {preset: thesis2015, grad_tolerance: 0.001}

@@ -49,4 +49,17 @@ std::optional<PlannerParams> planner_preset(const std::string& name) {
 
 std::vector<std::string> planner_preset_names() { return {"default", "thesis2015"}; }
 
+void select_interference_method(PlannerParams& params, InterferenceMethod method) {
+  params.interference = method;
+  if (params.preset != "thesis2015") return;
+  if (method == InterferenceMethod::unit) {
+    params.interference_cost = CostFunction::chomp;
+    params.interference_epsilon = 3.0;
+  } else {
+    params.interference_cost = CostFunction::cubic;
+    params.interference_gain = 1.0;
+    params.interference_range = 3.0;
+  }
+}
+
 }  // namespace fleetbed

@@ -224,6 +224,8 @@ void read_planner(Reader& r, const YAML::Node& node, const std::string& key, Pla
     planner = *p;
   }
   r.fields(node, key, planner, {"preset"});
+  // A method without its own cost takes the one its preset pairs with it.
+  if (node["interference"] && !node["interference_cost"]) select_interference_method(planner, planner.interference);
 }
 
 /// Reads a whole scenario document.

@@ -132,6 +132,12 @@ std::optional<PlannerParams> planner_preset(const std::string& name);
 /// Names accepted by planner_preset().
 std::vector<std::string> planner_preset_names();
 
+/// Chooses the interference method. Under `thesis2015` the method also brings the cost the
+/// thesis paired with it (`unit`: chomp cost, eps = 3; `obstacle`: cubic cost, k = 1, D = 3);
+/// other presets keep their interference cost. The loader calls this for an `interference`
+/// key given without `interference_cost`, and so does `--interference`.
+void select_interference_method(PlannerParams& params, InterferenceMethod method);
+
 /// Visits every scenario key of the planner section except `preset` (see fields.h).
 template <class V>
 void visit_fields(PlannerParams& p, V&& v) {
