@@ -38,63 +38,81 @@ bool parse_int(const std::string& cell, int& out) {
   return true;
 }
 
-// Walks the rows of a CSV text after checking its header; calls `row(cells, line_number)`,
+// The columns of a CSV file by name: the header must hold every required column, in any
+// order; other columns (added by later versions) are ignored.
+struct Columns {
+  std::map<std::string, size_t> index;
+  size_t count = 0;
+  bool has(const std::string& name) const { return index.count(name) > 0; }
+  size_t at(const std::string& name) const { return index.at(name); }
+};
+
+// Walks the rows of a CSV text after checking its header; calls `row(cells, columns)`,
 // which returns an error message or "".
 template <class RowFn>
-std::string for_each_row(const std::string& text, const std::string& header, const std::string& source, RowFn&& row) {
+std::string for_each_row(const std::string& text, const std::vector<std::string>& required, const std::string& source,
+                         RowFn&& row) {
   std::istringstream in(text);
   std::string line;
   int number = 0;
-  if (!std::getline(in, line)) return source + ":1: empty file, expected header " + header;
+  std::string wanted;
+  for (const std::string& name : required) wanted += (wanted.empty() ? "" : ",") + name;
+  if (!std::getline(in, line)) return source + ":1: empty file, expected header " + wanted;
   ++number;
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != header) return source + ":1: expected header '" + header + "', got '" + line + "'";
-  const size_t columns = split_csv(header).size();
+  Columns columns;
+  const auto names = split_csv(line);
+  columns.count = names.size();
+  for (size_t i = 0; i < names.size(); ++i) columns.index.emplace(names[i], i);
+  for (const std::string& name : required)
+    if (!columns.has(name)) return source + ":1: expected header '" + wanted + "', got '" + line + "' (no " + name + ")";
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const auto cells = split_csv(line);
-    if (cells.size() != columns)
-      return source + ":" + std::to_string(number) + ": expected " + std::to_string(columns) + " columns, got " +
+    if (cells.size() != columns.count)
+      return source + ":" + std::to_string(number) + ": expected " + std::to_string(columns.count) + " columns, got " +
              std::to_string(cells.size());
-    const std::string error = row(cells, number);
+    const std::string error = row(cells, columns);
     if (!error.empty()) return source + ":" + std::to_string(number) + ": " + error;
   }
   return "";
 }
 
-// Parses cells[first .. first + count) as numbers into `out`.
-std::string parse_numbers(const std::vector<std::string>& cells, size_t first, size_t count, double* out,
-                          const std::vector<std::string>& names) {
-  for (size_t i = 0; i < count; ++i)
-    if (!parse_number(cells[first + i], out[i])) return "bad number '" + cells[first + i] + "' in column " + names[first + i];
+// Parses the named columns of a row as numbers into `out`.
+std::string parse_numbers(const std::vector<std::string>& cells, const Columns& columns,
+                          const std::vector<const char*>& names, double* out) {
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string& cell = cells[columns.at(names[i])];
+    if (!parse_number(cell, out[i])) return "bad number '" + cell + "' in column " + names[i];
+  }
   return "";
 }
 
 }  // namespace
 
 RunFileRead<std::vector<Trajectory>> parse_plan_csv(const std::string& text, const std::string& source) {
-  const std::string header = "vehicle,k,t,x,y,heading,curvature";
-  const auto names = split_csv(header);
   RunFileRead<std::vector<Trajectory>> result;
   std::map<std::string, size_t> index;
   std::vector<std::vector<double>> times;
-  result.error = for_each_row(text, header, source, [&](const std::vector<std::string>& c, int) -> std::string {
+  const std::vector<std::string> required = {"vehicle", "k", "t", "x", "y", "heading", "curvature"};
+  result.error = for_each_row(text, required, source, [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
+    const std::string& name = c[col.at("vehicle")];
     int k = 0;
-    if (!parse_int(c[1], k) || k < 0) return "bad waypoint index '" + c[1] + "'";
-    double v[5] = {};
-    const std::string e = parse_numbers(c, 2, 5, v, names);
+    if (!parse_int(c[col.at("k")], k) || k < 0) return "bad waypoint index '" + c[col.at("k")] + "'";
+    double v[3] = {};
+    const std::string e = parse_numbers(c, col, {"t", "x", "y"}, v);
     if (!e.empty()) return e;
-    auto [it, fresh] = index.try_emplace(c[0], result.value.size());
+    auto [it, fresh] = index.try_emplace(name, result.value.size());
     if (fresh) {
       result.value.emplace_back();
-      result.value.back().vehicle = c[0];
+      result.value.back().vehicle = name;
       times.emplace_back();
     }
     Trajectory& tr = result.value[it->second];
     if (static_cast<size_t>(k) != tr.points.size())
-      return "waypoint " + std::to_string(k) + " of " + c[0] + " out of order (expected " +
+      return "waypoint " + std::to_string(k) + " of " + name + " out of order (expected " +
              std::to_string(tr.points.size()) + ")";
     tr.points.emplace_back(v[1], v[2]);
     times[it->second].push_back(v[0]);
@@ -118,26 +136,27 @@ RunFileRead<std::vector<Trajectory>> parse_plan_csv(const std::string& text, con
 
 RunFileRead<Trace> parse_trace_csv(const std::string& text, const std::vector<std::string>& vehicle_names,
                                    const std::string& source) {
-  const std::string header = "t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd";
-  const auto names = split_csv(header);
   RunFileRead<Trace> result;
-  result.error = for_each_row(text, header, source, [&](const std::vector<std::string>& c, int) -> std::string {
+  const std::vector<std::string> required = {"t", "vehicle", "x", "y", "heading", "speed", "steer", "steer_cmd", "speed_cmd"};
+  result.error = for_each_row(text, required, source, [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
     TraceSample s;
-    if (!parse_number(c[0], s.t)) return "bad number '" + c[0] + "' in column t";
+    const std::string& name = c[col.at("vehicle")];
     s.vehicle = -1;
     for (size_t i = 0; i < vehicle_names.size(); ++i)
-      if (vehicle_names[i] == c[1]) s.vehicle = static_cast<int>(i);
-    if (s.vehicle < 0) return "unknown vehicle '" + c[1] + "'";
-    double v[7] = {};
-    const std::string e = parse_numbers(c, 2, 7, v, names);
+      if (vehicle_names[i] == name) s.vehicle = static_cast<int>(i);
+    if (s.vehicle < 0) return "unknown vehicle '" + name + "'";
+    double v[8] = {};
+    const std::string e =
+        parse_numbers(c, col, {"t", "x", "y", "heading", "speed", "steer", "steer_cmd", "speed_cmd"}, v);
     if (!e.empty()) return e;
-    s.x = v[0];
-    s.y = v[1];
-    s.heading = v[2];
-    s.speed = v[3];
-    s.steer = v[4];
-    s.steer_cmd = v[5];
-    s.speed_cmd = v[6];
+    s.t = v[0];
+    s.x = v[1];
+    s.y = v[2];
+    s.heading = v[3];
+    s.speed = v[4];
+    s.steer = v[5];
+    s.steer_cmd = v[6];
+    s.speed_cmd = v[7];
     result.value.push_back(s);
     return "";
   });
@@ -146,15 +165,15 @@ RunFileRead<Trace> parse_trace_csv(const std::string& text, const std::vector<st
 }
 
 RunFileRead<std::vector<IterationRecord>> parse_convergence_csv(const std::string& text, const std::string& source) {
-  const std::string header =
-      "iteration,grad_norm,cost_total,cost_smooth,cost_obstacle,cost_interference,cost_curvature";
-  const auto names = split_csv(header);
   RunFileRead<std::vector<IterationRecord>> result;
-  result.error = for_each_row(text, header, source, [&](const std::vector<std::string>& c, int) -> std::string {
+  const std::vector<std::string> required = {"iteration",     "grad_norm",         "cost_total",    "cost_smooth",
+                                             "cost_obstacle", "cost_interference", "cost_curvature"};
+  result.error = for_each_row(text, required, source, [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
     IterationRecord r;
-    if (!parse_int(c[0], r.iteration)) return "bad iteration '" + c[0] + "'";
+    if (!parse_int(c[col.at("iteration")], r.iteration)) return "bad iteration '" + c[col.at("iteration")] + "'";
     double v[6] = {};
-    const std::string e = parse_numbers(c, 1, 6, v, names);
+    const std::string e = parse_numbers(
+        c, col, {"grad_norm", "cost_total", "cost_smooth", "cost_obstacle", "cost_interference", "cost_curvature"}, v);
     if (!e.empty()) return e;
     r.grad_norm = v[0];
     r.cost_total = v[1];
@@ -162,6 +181,9 @@ RunFileRead<std::vector<IterationRecord>> parse_convergence_csv(const std::strin
     r.cost_obstacle = v[3];
     r.cost_interference = v[4];
     r.cost_curvature = v[5];
+    // Columns of later versions, read when present.
+    if (col.has("cost_speed") && !parse_number(c[col.at("cost_speed")], r.cost_speed))
+      return "bad number '" + c[col.at("cost_speed")] + "' in column cost_speed";
     result.value.push_back(r);
     return "";
   });

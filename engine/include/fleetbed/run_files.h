@@ -4,6 +4,8 @@
 /// convergence.csv and the collisions of report.json, so that a run can be rendered
 /// again without planning or simulating. The inverse of plan_csv(), trace_csv() and
 /// convergence_csv() in output.h and trace.h: numbers read back bit-identically.
+/// Columns are found by name in the header, in any order; columns a reader does not know
+/// (added by later versions) are ignored, so older readers keep working.
 
 #include "fleetbed/chomp.h"
 #include "fleetbed/trace.h"
@@ -34,7 +36,7 @@ RunFileRead<Trace> parse_trace_csv(const std::string& text, const std::vector<st
                                    const std::string& source = "trace.csv");
 
 /// Parses convergence.csv text (`iteration,grad_norm,cost_total,cost_smooth,
-/// cost_obstacle,cost_interference,cost_curvature`).
+/// cost_obstacle,cost_interference,cost_curvature`, and `cost_speed` when present).
 RunFileRead<std::vector<IterationRecord>> parse_convergence_csv(const std::string& text,
                                                                 const std::string& source = "convergence.csv");
 
