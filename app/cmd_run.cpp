@@ -3,6 +3,7 @@
 // and report.json (DESIGN.md, Execution and Measurement).
 #include "commands.h"
 #include "common.h"
+#include "render_options.h"
 #include "report.h"
 #include "run_report.h"
 
@@ -23,15 +24,15 @@ struct RunOptions {
   std::string out = "out";
   std::string planner = "chomp";
   ScenarioOverrides overrides;
-  // --- rendering (issue 4) -----------------------------------------------------------
-  // The lead wires --video / --frames / --figures / --fps / --size in here: add their
-  // fields to this struct, their options in add_run_command(), and the call in
-  // render_outputs() below.
+  RenderOptions render;  ///< --video, --frames, --figures, --fps, --size
 };
 
-// --- rendering (issue 4): called after every other file is written; returns an exit status
-// (kExitNoVideo when ffmpeg is missing). Nothing to render yet.
-int render_outputs(const RunOptions&, const Scenario&, const sim::RunResult&) { return kExitOk; }
+/// Renders what was asked for, after every other file is written; returns an exit status
+/// (kExitNoVideo when ffmpeg is missing and the frames were written as PNG instead).
+int render_outputs(const RunOptions& opt, const Scenario& scenario, const sim::RunResult& run) {
+  return render_run_outputs(opt.render, scenario, run.plan.trajectories, run.plan.history, run.trace, run.collisions,
+                            opt.out);
+}
 
 std::string metres(const nlohmann::json& v) {
   if (v.is_null()) return "-";
@@ -121,7 +122,7 @@ void add_run_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("--duration", opt->overrides.duration, "simulated seconds (default: the plan's duration + 20 s)")
       ->check(CLI::PositiveNumber);
   add_planner_override_options(sub, opt->overrides);
-  // --- rendering (issue 4): --video, --frames, --figures, --fps, --size go here. ---
+  add_render_flags(sub, opt->render);
   sub->callback([opt, &selected] { selected = [opt] { return run_run(*opt); }; });
 }
 

@@ -108,3 +108,25 @@ TEST(Cli, MissingScenarioFileExitsTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, RunWithABadFrameSizeExitsTwoAndWritesNothing) {
+  const fs::path out = fresh_dir("badsize");
+  std::string err;
+  EXPECT_EQ(run("run " + kScenarios + "/thesis-case-1.yaml --vehicle-model agv --size 13x7 --out " + out.string(), &err), 2);
+  EXPECT_NE(err.find("--size"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, RunWithFiguresWritesThem) {
+  const fs::path out = fresh_dir("figures");
+  ASSERT_EQ(run("run " + kScenarios + "/thesis-case-1.yaml --vehicle-model agv --figures --size 320x240 --out " +
+                out.string()),
+            0);
+  for (const char* f : {"report.json", "trace.csv", "plan.png", "convergence.png", "curvature.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  fs::remove_all(out);
+}
+
+}  // namespace
