@@ -61,8 +61,9 @@ Picture build_plot_picture(const PlotSpec& plot, int width, int height) {
   if (xr.empty()) xr = {0.0, 1.0};
   if (yr.empty()) yr = {0.0, 1.0};
   if (plot.log_y) {
-    yr.lo = std::floor(yr.lo);
-    yr.hi = std::max(std::ceil(yr.hi), yr.lo + 1.0);
+    // Whole decades, with data (and a threshold line) never on the frame itself.
+    yr.lo = std::floor(yr.lo - 0.05);
+    yr.hi = std::max(std::ceil(yr.hi + 0.05), yr.lo + 1.0);
   } else {
     yr.lo = std::min(yr.lo, 0.0);
     const double pad = 0.08 * std::max(yr.hi - yr.lo, 1e-9);
