@@ -18,7 +18,7 @@ void write_file_atomic(const std::string& path, const std::string& contents);
 std::string plan_csv(const Scenario& scenario, const PlanResult& plan);
 
 /// convergence.csv: `iteration,grad_norm,cost_total,cost_smooth,cost_obstacle,
-/// cost_interference,cost_curvature`, one row per iteration.
+/// cost_interference,cost_curvature,cost_speed`, one row per iteration.
 std::string convergence_csv(const PlanResult& plan);
 
 /// Formats a double with enough digits to read it back bit-identically.
