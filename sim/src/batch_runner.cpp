@@ -7,7 +7,6 @@
 
 #include "fleetbed/output.h"
 
-#include <box2d/box2d.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -138,24 +137,6 @@ class Progress {
   Clock::time_point last_print_;
 };
 
-/// Box2D 2.4 fills its table of contact types lazily, in the first b2Contact::Create() of
-/// the process (b2Contact::s_initialized), without a lock: two worker threads making their
-/// first contacts at once would race on it. Making one contact here, before any worker
-/// starts, fills the table. (Box2D's b2_gjkCalls / b2_toiCalls statistics counters stay
-/// unsynchronised globals; nothing reads them.)
-void initialize_box2d_contact_table() {
-  b2World world(b2Vec2(0.0f, 0.0f));
-  b2CircleShape circle;
-  circle.m_radius = 1.0f;
-  for (int i = 0; i < 2; ++i) {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position.Set(0.5f * i, 0.0f);
-    world.CreateBody(&def)->CreateFixture(&circle, 1.0f);
-  }
-  world.Step(0.01f, 1, 1);
-}
-
 /// Checks the folder against the batch and returns the rows already done (for --resume).
 std::vector<RunRow> prepare_folder(const BatchSpec& spec, const BatchOptions& options, const nlohmann::json& manifest) {
   detail::make_directories(options.out_dir);
@@ -253,7 +234,6 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
       }
     };
 
-    initialize_box2d_contact_table();
     int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
     jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(1, pending.size()))));
     std::vector<std::thread> workers;
