@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <ostream>
 #include <string>
 
 namespace fleetbed {
@@ -182,6 +184,8 @@ const Malformed kMalformed[] = {
      "render.width", "between"},
 };
 
+void PrintTo(const Malformed& m, std::ostream* os) { *os << m.label; }
+
 class MalformedScenario : public ::testing::TestWithParam<Malformed> {};
 
 TEST_P(MalformedScenario, NamesFileLineAndKey) {
@@ -198,7 +202,13 @@ TEST_P(MalformedScenario, NamesFileLineAndKey) {
   EXPECT_EQ(text.rfind("bad.yaml:" + std::to_string(m.line) + ":", 0), 0u) << text;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCases, MalformedScenario, ::testing::ValuesIn(kMalformed));
+INSTANTIATE_TEST_SUITE_P(AllCases, MalformedScenario, ::testing::ValuesIn(kMalformed),
+                         [](const ::testing::TestParamInfo<Malformed>& info) {
+                           std::string name = info.param.label;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
 
 TEST(ScenarioOverride, SetsAPlannerKey) {
   ScenarioLoad load = load_scenario_text(kValid);

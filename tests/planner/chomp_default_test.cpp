@@ -84,6 +84,13 @@ TEST(ChompDefaultFiles, PortTerminalLoads) {
   EXPECT_EQ(load.scenario->planner.preset, "default");
 }
 
+}  // namespace
+
+// Prints a scenario parameter by its name (gtest would dump its bytes).
+void PrintTo(const Scenario& scenario, std::ostream* os) { *os << scenario.name; }
+
+namespace {
+
 std::vector<Scenario> car_scenarios() {
   std::vector<Scenario> out = {test::two_agvs_crossing(), test::port_yard(), test::antipodal_swap(4, 8.0, test::agv_model()),
                                test::antipodal_swap(6, 8.0, test::agv_model()), test::antipodal_swap(8, 8.0, test::agv_model())};

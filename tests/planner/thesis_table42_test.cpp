@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <cstdio>
 
 namespace fleetbed {
@@ -24,6 +26,8 @@ struct Case {
   int number;
   Vec2 start1, goal1, start2, goal2, obstacle;
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << "thesis case " << c.number; }
 
 const Case kCases[] = {
     {1, {-4, -7}, {3, 8}, {3, -3}, {-5, 2}, {1, 1}},
