@@ -40,8 +40,11 @@ struct BatchCommandOptions {
 std::optional<std::string> apply_overrides(Scenario& s, const ScenarioOverrides& o) {
   if (!o.preset.empty() && !apply_planner_preset(s, o.preset))
     return "--preset: unknown preset '" + o.preset + "' (expected default or thesis2015)";
-  if (!o.interference.empty() && !parse_enum(o.interference, s.planner.interference))
-    return "--interference: unknown method '" + o.interference + "'";
+  if (!o.interference.empty()) {
+    InterferenceMethod method{};
+    if (!parse_enum(o.interference, method)) return "--interference: unknown method '" + o.interference + "'";
+    select_interference_method(s.planner, method);  // as `fleetbed run` does
+  }
   if (o.max_iterations >= 0) s.planner.max_iterations = o.max_iterations;
   for (const std::string& assignment : o.sets)
     if (auto error = apply_override(s, assignment)) return error->to_string();
