@@ -23,8 +23,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// A new empty folder. The process id keeps test processes that CTest runs in parallel
+/// (one per test case, each with its own fixture set-up) out of each other's folders.
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(FLEETBED_BINARY_DIR) / "test-output" / "batch" / name;
+  const fs::path dir = fs::path(FLEETBED_BINARY_DIR) / "test-output" / "batch" / std::to_string(::getpid()) / name;
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   return dir.string();
@@ -146,7 +148,10 @@ class BatchFixture : public ::testing::Test {
     reference_dir_ = fresh_dir("reference");
     reference_ = new BatchOutcome(run_batch(antipodal_spec(kCount), options_for(reference_dir_, 2)));
   }
-  static void TearDownTestSuite() { delete reference_; }
+  static void TearDownTestSuite() {
+    delete reference_;
+    fs::remove_all(fs::path(reference_dir_).parent_path());
+  }
   static std::string reference_dir_;
   static BatchOutcome* reference_;
 };

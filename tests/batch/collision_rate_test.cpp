@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 
@@ -45,9 +47,13 @@ Proportion collision_rate(const std::string& kind, int vehicles, PlannerChoice p
   options.progress = false;
   const std::string name = kind + std::to_string(vehicles) + "-" + enum_name(planner) + "-" +
                            (interference.empty() ? "preset" : interference);
-  options.out_dir = (std::filesystem::path(FLEETBED_BINARY_DIR) / "test-output" / "collision-rate" / name).string();
+  // The process id keeps test cases that CTest runs in parallel apart.
+  options.out_dir = (std::filesystem::path(FLEETBED_BINARY_DIR) / "test-output" / "collision-rate" /
+                     std::to_string(::getpid()) / name)
+                        .string();
   std::filesystem::remove_all(options.out_dir);
   const BatchOutcome outcome = run_batch(spec, options);
+  std::filesystem::remove_all(options.out_dir);
   EXPECT_EQ(outcome.summary["executed_runs"].get<long>(), kRuns) << name;
   auto proportion = [](const nlohmann::json& p) {
     Proportion out;
