@@ -95,7 +95,7 @@ class Progress {
     const auto now = Clock::now();
     if (tty_) {
       if (now - last_print_ < std::chrono::milliseconds(200) && done_ < total_) return;
-      std::fprintf(stderr, "\r%s", line(now).c_str());
+      std::fprintf(stderr, "\r%s   ", line(now).c_str());  // the spaces cover a longer previous line
       if (done_ == total_) std::fputc('\n', stderr);
     } else {
       if (done_ < next_tenth_ && done_ < total_) return;
@@ -122,7 +122,7 @@ class Progress {
       std::snprintf(eta, sizeof eta, "%ldm%02lds", left / 60, left % 60);
     }
     char buf[160];
-    std::snprintf(buf, sizeof buf, "batch: %ld/%ld runs (%3.0f%%)  %.2f runs/s  %s left   ", done_, total_,
+    std::snprintf(buf, sizeof buf, "batch: %ld/%ld runs (%3.0f%%)  %.2f runs/s  %s left", done_, total_,
                   100.0 * done_ / total_, rate, eta);
     return buf;
   }
