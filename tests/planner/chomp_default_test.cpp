@@ -111,6 +111,9 @@ TEST(ChompDefaultCurvature, TurningRadiusTermRemovesViolations) {
   Scenario s = test::antipodal_swap(8, 8.0, test::agv_model());
   s.planner = *planner_preset("default");
   s.planner.interference_side_bias = 0.0;
+  // With the `obstacle` method and no side bias this swap kinks (8 violations without the
+  // turning-radius term), which is what the term has to remove; `unit` does not kink here.
+  s.planner.interference = InterferenceMethod::obstacle;
   s.planner.curvature_weight = 0.0;
   const test::CarPlanMeasure without = plan_and_measure(s);
   s.planner.curvature_weight = planner_preset("default")->curvature_weight;

@@ -105,7 +105,7 @@ struct PlannerParams {
   double obstacle_gain = 1.0;       ///< k of the cubic cost
   double obstacle_range = 1.0;      ///< D of the cubic cost, m
   double obstacle_epsilon = 1.0;    ///< epsilon of the chomp cost, m
-  InterferenceMethod interference = InterferenceMethod::obstacle;
+  InterferenceMethod interference = InterferenceMethod::unit;
   InterferenceFrame interference_frame = InterferenceFrame::first_listed;
   CostFunction interference_cost = CostFunction::cubic;
   double interference_gain = 1.0;   ///< k of the cubic interference cost
