@@ -130,3 +130,24 @@ TEST(Cli, RunWithFiguresWritesThem) {
 }
 
 }  // namespace
+
+namespace {
+
+// --render-failures K: the first K failed runs of a batch are run again and rendered.
+TEST(Cli, BatchRendersItsFirstFailedRuns) {
+  const fs::path out = fresh_dir("render_failures");
+  // Straight lines on an antipodal swap collide in every run, so both runs fail.
+  ASSERT_EQ(run("batch --generator antipodal:vehicles=2 --count 2 --seed 7 --jobs 1 --planner straight --quiet "
+                "--render-failures 1 --set render.width=160 --set render.height=120 --set render.fps=4 --out " +
+                out.string()),
+            0);
+  const fs::path first = out / "failures" / "run-00000";
+  for (const char* f : {"scenario.yaml", "plan.csv", "trace.csv", "report.json"})
+    EXPECT_TRUE(fs::exists(first / f)) << f;
+  // A video, or its PNG frames where ffmpeg is missing.
+  EXPECT_TRUE(fs::exists(first / "video.mp4") || fs::exists(first / "frames" / "frame_00000.png"));
+  EXPECT_FALSE(fs::exists(out / "failures" / "run-00001"));  // only the first K = 1
+  fs::remove_all(out);
+}
+
+}  // namespace
