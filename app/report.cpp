@@ -50,7 +50,7 @@ nlohmann::json plan_vehicle_entries(const Scenario& scenario, const PlanResult& 
     e["model"] = v.model.name;
     e["plan_curvature_max"] = m.vehicles[r].curvature_max;
     e["plan_violations"] = m.vehicles[r].violations;
-    e["plan_worst_curvature_ratio"] = m.vehicles[r].worst_violation;
+    e["plan_curvature_ratio_max"] = m.vehicles[r].worst_violation;
     e["max_curvature"] = finite_or_null(v.model.max_curvature());
     e["plan_length"] = m.vehicles[r].length;
     list.push_back(e);

@@ -14,7 +14,8 @@ nlohmann::json planner_section(const Scenario& scenario, const PlanResult& plan)
 /// {"min_separation", "min_obstacle_clearance", ...} measured on the planned waypoints.
 nlohmann::json plan_section(const Scenario& scenario, const PlanResult& plan);
 
-/// Per vehicle: {"name", "model", "plan_curvature_max", "plan_violations", "plan_length"}.
+/// Per vehicle: {"name", "model", "max_curvature", "plan_curvature_max" (1/m), "plan_curvature_ratio_max"
+/// (largest |kappa| R_min), "plan_violations", "plan_length"}.
 nlohmann::json plan_vehicle_entries(const Scenario& scenario, const PlanResult& plan);
 
 /// Serialises a report with a stable key order and a trailing newline.
