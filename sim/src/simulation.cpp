@@ -18,17 +18,20 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Adds the wall time of a scope to a profile field.
-class PhaseTimer {
+/// Splits a step's wall time into phases: each lap() adds the time since the previous lap
+/// (or the start) to a profile field. One clock read per phase boundary instead of two per
+/// phase: on a virtual machine a read costs about 30 ns, a fifth of a 10-car step's overhead.
+class PhaseClock {
  public:
-  explicit PhaseTimer(double& sink) : sink_(sink), start_(Clock::now()) {}
-  ~PhaseTimer() { sink_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
-  PhaseTimer(const PhaseTimer&) = delete;
-  PhaseTimer& operator=(const PhaseTimer&) = delete;
+  PhaseClock() : last_(Clock::now()) {}
+  void lap(double& sink) {
+    const Clock::time_point now = Clock::now();
+    sink += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
 
  private:
-  double& sink_;
-  Clock::time_point start_;
+  Clock::time_point last_;
 };
 
 constexpr double kRestingSpeed = 0.01;  // m/s: slower than this a vehicle at its goal rests
@@ -241,38 +244,33 @@ void Simulation::step() {
   State& s = *state_;
   RunProfile& prof = s.result.profile;
   const double t = s.now();
-  {  // sense and track: every car's pure-pursuit command from its state at t
-    PhaseTimer timer(prof.track_s);
-    s.sense();
-    s.track(t, true);
-  }
+  PhaseClock clock;
+  // sense and track: every car's pure-pursuit command from its state at t
+  s.sense();
+  s.track(t, true);
+  clock.lap(prof.track_s);
   if (s.sample_due(t)) {  // trace: the state at t and the commands just decided
-    PhaseTimer timer(prof.trace_s);
     s.sample_trace(t);
     s.next_sample = static_cast<long>(std::floor(t / s.scenario.sim.trace_dt + 1e-9)) + 1;
+    clock.lap(prof.trace_s);
   }
-  {  // measure: tracking errors and separations at t
-    PhaseTimer timer(prof.measure_s);
-    s.measure(t);
-  }
-  {  // actuate: steering within lock and rate, then the bicycle's impulses
-    PhaseTimer timer(prof.actuate_s);
-    s.actuate();
-  }
-  {  // world step: contacts begin at the positions of time t
-    PhaseTimer timer(prof.step_s);
-    s.world->Step(static_cast<float>(s.dt), s.scenario.sim.velocity_iterations, s.scenario.sim.position_iterations);
-  }
-  {  // contacts: the buffer filled in BeginContact becomes collision events
-    PhaseTimer timer(prof.contacts_s);
-    s.record_collisions(t);
-  }
+  // measure: tracking errors and separations at t
+  s.measure(t);
+  clock.lap(prof.measure_s);
+  // actuate: steering within lock and rate, then the bicycle's impulses
+  s.actuate();
+  clock.lap(prof.actuate_s);
+  // world step: contacts begin at the positions of time t
+  s.world->Step(static_cast<float>(s.dt), s.scenario.sim.velocity_iterations, s.scenario.sim.position_iterations);
+  clock.lap(prof.step_s);
+  // contacts: the buffer filled in BeginContact becomes collision events
+  s.record_collisions(t);
+  clock.lap(prof.contacts_s);
   ++s.step_index;
   ++prof.steps;
-  {  // finiteness: a non-finite body stops the run with a status
-    PhaseTimer timer(prof.measure_s);
-    s.check_finite(s.now());
-  }
+  // finiteness: a non-finite body stops the run with a status
+  s.check_finite(s.now());
+  clock.lap(prof.measure_s);
 }
 
 RunResult Simulation::finish() {
