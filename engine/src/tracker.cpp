@@ -130,6 +130,11 @@ double stopping_speed(double remaining, double decel) {
 
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
                            const VehicleState& state, double t, const TrackerMemory& memory) {
+  return pure_pursuit(path, model, params, state, t, memory, model.max_curvature());
+}
+
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
+                           const VehicleState& state, double t, const TrackerMemory& memory, double max_curvature) {
   TrackerOutput out;
   out.memory = memory;
   const Vec2 centre = state.pose.position();
@@ -165,7 +170,7 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   const double sin_alpha = distance > 0.0 ? (forward.x() * to_target.y() - forward.y() * to_target.x()) / distance : 0.0;
   out.curvature_demanded = distance > 0.0 ? 2.0 * sin_alpha / distance : 0.0;
   out.steer_demanded = std::atan(model.wheelbase * out.curvature_demanded);
-  out.saturated = std::abs(out.curvature_demanded) > model.max_curvature();
+  out.saturated = std::abs(out.curvature_demanded) > max_curvature;
   out.steer_cmd = std::clamp(out.steer_demanded, -model.max_steer, model.max_steer);
 
   // Speed: keep the schedule, but never faster than braking for the goal allows.

@@ -64,6 +64,8 @@ struct Simulation::State {
   std::vector<TrackedPath> paths;
   std::vector<TrackerMemory> memories;
   std::vector<double> steer;               // rad, each car's steering angle
+  std::vector<double> max_curvature;       // 1/m, each model's kappa_max (a tangent: once, not every step)
+  std::vector<double> min_turning_radius;  // m, each model's R_min
   std::vector<VehicleState> states;        // sensed this step
   std::vector<Pose> poses;
   std::vector<TrackerOutput> outputs;      // decided this step
@@ -92,7 +94,8 @@ struct Simulation::State {
 
   void track(double t, bool commit) {
     for (size_t i = 0; i < bodies.size(); ++i) {
-      TrackerOutput out = pure_pursuit(paths[i], scenario.vehicles[i].model, scenario.tracker, states[i], t, memories[i]);
+      TrackerOutput out =
+          pure_pursuit(paths[i], scenario.vehicles[i].model, scenario.tracker, states[i], t, memories[i], max_curvature[i]);
       if (!std::isfinite(out.steer_cmd) || !std::isfinite(out.speed_cmd)) {
         ++result.warnings.non_finite_command;
         out.steer_cmd = steer[i];
@@ -127,7 +130,7 @@ struct Simulation::State {
   void measure(double t) {
     bool all_resting = true;
     for (size_t i = 0; i < bodies.size(); ++i) {
-      tracking[i].add(outputs[i], t, dt, scenario.vehicles[i].model.min_turning_radius());
+      tracking[i].add(outputs[i], t, dt, min_turning_radius[i]);
       tracking[i].path_length += (poses[i].position() - previous_centre[i]).norm();
       previous_centre[i] = poses[i].position();
       all_resting = all_resting && outputs[i].arrived && std::abs(states[i].speed) < kRestingSpeed;
@@ -213,6 +216,8 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
     s.bodies.push_back(add_car_body(*s.world, v, static_cast<int>(i)));
     s.paths.push_back(make_tracked_path(plan.trajectories[i], v.goal.heading));
     s.previous_centre.push_back(v.start.position());
+    s.max_curvature.push_back(v.model.max_curvature());
+    s.min_turning_radius.push_back(v.model.min_turning_radius());
   }
   s.memories.resize(n);
   s.steer.assign(n, 0.0);

@@ -117,4 +117,10 @@ struct TrackerOutput {
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
                            const VehicleState& state, double t, const TrackerMemory& memory);
 
+/// The same with the model's kappa_max = model.max_curvature() (1/m) computed once by the
+/// caller: a simulation calls this for every car at every step, and the tangent is a large
+/// share of the call.
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
+                           const VehicleState& state, double t, const TrackerMemory& memory, double max_curvature);
+
 }  // namespace fleetbed
