@@ -35,6 +35,7 @@ SeparationMeter::SeparationMeter(const Scenario& scenario) : scenario_(scenario)
   cell_x_.resize(n);
   cell_y_.resize(n);
   next_in_bucket_.resize(n);
+  pairs_.resize(n);
   size_t buckets = 16;
   while (buckets < 2 * n) buckets *= 2;
   bucket_head_.resize(buckets);
@@ -45,9 +46,11 @@ void SeparationMeter::consider(const std::vector<Pose>& poses, size_t i, size_t 
   const Pose& b = poses[j];
   const Vec2 offset(a.x - b.x, a.y - b.y);
   if (offset.norm() - radius_[i] - radius_[j] >= minimum_) return;  // bounding circles farther apart
-  const unsigned long long key = (static_cast<unsigned long long>(i) << 32) | static_cast<unsigned long long>(j);
-  auto found = pairs_.find(key);
-  if (found != pairs_.end()) {
+  auto& records = pairs_[i];
+  auto found = std::lower_bound(records.begin(), records.end(), j,
+                                [](const std::pair<size_t, PairRecord>& e, size_t key) { return e.first < key; });
+  const bool known = found != records.end() && found->first == j;
+  if (known) {
     const PairRecord& r = found->second;
     const double shrink = (offset - r.offset).norm() + radius_[i] * std::abs(wrap_angle(a.heading - r.heading_i)) +
                           radius_[j] * std::abs(wrap_angle(b.heading - r.heading_j));
@@ -63,7 +66,10 @@ void SeparationMeter::consider(const std::vector<Pose>& poses, size_t i, size_t 
   record.offset = offset;
   record.heading_i = a.heading;
   record.heading_j = b.heading;
-  pairs_[key] = record;
+  if (known)
+    found->second = record;
+  else
+    records.insert(found, {j, record});
   minimum_ = std::min(minimum_, record.distance);
 }
 

@@ -7,7 +7,7 @@
 #include "fleetbed/tracker.h"
 
 #include <limits>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace fleetbed::sim {
@@ -58,7 +58,9 @@ class SeparationMeter {
   double largest_radius_ = 0.0;
   std::vector<long long> cell_x_, cell_y_;  // grid cell of each vehicle this step
   std::vector<int> bucket_head_, next_in_bucket_;
-  std::unordered_map<unsigned long long, PairRecord> pairs_;
+  // pairs_[i]: the records of pairs (i, j > i), sorted by j. A vehicle has few neighbours,
+  // so a short sorted list beats a hash map (no hashing, no node per pair, one cache line).
+  std::vector<std::vector<std::pair<size_t, PairRecord>>> pairs_;
   std::vector<Vec2> footprint_a_, footprint_b_;  // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
 };
