@@ -102,9 +102,11 @@ void SeparationMeter::add(const std::vector<Pose>& poses) {
     for (long long dx = -1; dx <= 1; ++dx) {
       for (long long dy = -1; dy <= 1; ++dy) {
         const long long cx = cell_x_[i] + dx, cy = cell_y_[i] + dy;
-        for (int k = bucket_head_[bucket_of(cx, cy)]; k >= 0; k = next_in_bucket_[static_cast<size_t>(k)]) {
+        // A bucket lists its vehicles by falling index (each was put at its head): past the
+        // first j <= i there is no pair left that this i has to count.
+        for (int k = bucket_head_[bucket_of(cx, cy)]; k > static_cast<int>(i); k = next_in_bucket_[static_cast<size_t>(k)]) {
           const size_t j = static_cast<size_t>(k);
-          if (j <= i || cell_x_[j] != cx || cell_y_[j] != cy) continue;  // each pair once; other cells sharing the bucket
+          if (cell_x_[j] != cx || cell_y_[j] != cy) continue;  // other cells sharing the bucket
           consider(poses, i, j);
         }
       }
