@@ -56,6 +56,7 @@ PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::si
   const std::size_t segments = path.segment_count();
   hint = std::min(hint, segments - 1);
   best.distance = std::numeric_limits<double>::infinity();
+  double best_dist2 = best.distance;
   const double horizon = path.arc_length[hint] + window;
   for (std::size_t k = hint; k < segments && (k == hint || path.arc_length[k] <= horizon); ++k) {
     const Vec2& a = path.points[k];
@@ -63,9 +64,14 @@ PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::si
     const double len2 = d.squaredNorm();
     const double f = len2 > kDegenerateSegment * kDegenerateSegment ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
     const Vec2 q = a + f * d;
-    const double dist = (p - q).norm();
+    const double dist2 = (p - q).squaredNorm();
+    // The square root only for a candidate: dist < best.distance implies dist2 < best_dist2
+    // (sqrt is monotone), so this picks the same segment as comparing every distance.
+    if (!(dist2 < best_dist2)) continue;
+    const double dist = std::sqrt(dist2);
     // Strictly closer only: on a tie the earlier segment keeps progress from skipping ahead.
     if (dist < best.distance) {
+      best_dist2 = dist2;
       best.segment = k;
       best.point = q;
       best.distance = dist;
