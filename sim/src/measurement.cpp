@@ -45,6 +45,11 @@ void SeparationMeter::consider(const std::vector<Pose>& poses, size_t i, size_t 
   const Pose& a = poses[i];
   const Pose& b = poses[j];
   const Vec2 offset(a.x - b.x, a.y - b.y);
+  // Bounding circles clearly farther apart, without a square root: |offset| exceeds
+  // minimum + r_i + r_j by a relative 5e-10, far more than the rounding of the exact test
+  // below, which therefore skips the pair too.
+  const double reach = minimum_ + radius_[i] + radius_[j];
+  if (reach > 0.0 && offset.squaredNorm() > reach * reach * (1.0 + 1e-9)) return;
   if (offset.norm() - radius_[i] - radius_[j] >= minimum_) return;  // bounding circles farther apart
   auto& records = pairs_[i];
   auto found = std::lower_bound(records.begin(), records.end(), j,
