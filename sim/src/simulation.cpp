@@ -10,7 +10,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace fleetbed::sim {
 
@@ -41,6 +46,23 @@ bool finite_body(const b2Body& body) {
   const b2Vec2 v = body.GetLinearVelocity();
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(body.GetAngle()) && std::isfinite(v.x) &&
          std::isfinite(v.y) && std::isfinite(body.GetAngularVelocity());
+}
+
+/// Asks Linux to back a large, sequentially written buffer with 2 MB pages where it can
+/// (transparent huge pages in "madvise" mode). The trace is written a sample at a time into
+/// fresh memory: with 4 kB pages every 57th sample faults, and on a virtual machine those
+/// faults were most of the trace phase (about 50 us a step at 1000 cars). Only a hint: the
+/// contents and their order are untouched; elsewhere it does nothing.
+void advise_huge_pages(void* data, size_t bytes) {
+#ifdef __linux__
+  constexpr uintptr_t kHugePage = uintptr_t{2} << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHugePage - 1) & ~(kHugePage - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHugePage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
 }
 
 std::string obstacle_name(int index) { return "obstacle[" + std::to_string(index) + "]"; }
@@ -229,6 +251,7 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
   const double samples = std::ceil(s.steps_limit * s.dt / scenario.sim.trace_dt) + 2.0;
   const double capacity = std::min(samples * static_cast<double>(n), 64e6 / sizeof(TraceSample));
   s.result.trace.reserve(static_cast<size_t>(capacity));
+  advise_huge_pages(s.result.trace.data(), s.result.trace.capacity() * sizeof(TraceSample));
   s.result.status = RunStatus::completed;
   s.result.profile.setup_s = std::chrono::duration<double>(Clock::now() - t0).count();
 }
