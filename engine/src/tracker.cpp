@@ -145,6 +145,7 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   out.memory = memory;
   const Vec2 centre = state.pose.position();
   const Vec2 forward = unit_heading(state.pose.heading);
+  out.forward = forward;
 
   // Progress: project the body centre, never behind the last projection.
   out.projection = project_onto_path(path, centre, memory.segment, params.projection_window);

@@ -21,7 +21,13 @@ double speed_toward(double current, double command, const VehicleModel& model, d
 
 void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double steer, double speed_command, double dt) {
   const double heading = body.GetAngle();
-  const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
+  apply_bicycle_impulses(body, model, steer, speed_command, dt, Vec2(std::cos(heading), std::sin(heading)));
+}
+
+void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double steer, double speed_command, double dt,
+                            const Vec2& heading_unit) {
+  const double heading = body.GetAngle();
+  const Eigen::Vector2d forward = heading_unit;
   const Eigen::Vector2d left(-forward.y(), forward.x());
   const Eigen::Vector2d front_left(-std::sin(heading + steer), std::cos(heading + steer));
   const b2Vec2 c = body.GetWorldCenter();

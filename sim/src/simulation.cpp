@@ -166,7 +166,13 @@ struct Simulation::State {
     for (size_t i = 0; i < bodies.size(); ++i) {
       const VehicleModel& model = scenario.vehicles[i].model;
       steer[i] = steer_toward(steer[i], outputs[i].steer_cmd, model, dt);
-      apply_bicycle_impulses(*bodies[i], model, steer[i], outputs[i].speed_cmd, dt);
+      // The tracker's heading unit vector is the impulses' one when the sensed heading is the
+      // body's angle unwrapped (always, unless the body has turned past +/- pi): one sincos less.
+      const double angle = bodies[i]->GetAngle();
+      if (states[i].pose.heading == angle)
+        apply_bicycle_impulses(*bodies[i], model, steer[i], outputs[i].speed_cmd, dt, outputs[i].forward);
+      else
+        apply_bicycle_impulses(*bodies[i], model, steer[i], outputs[i].speed_cmd, dt);
     }
   }
 

@@ -103,6 +103,7 @@ struct TrackerOutput {
   bool saturated = false;           ///< |curvature_demanded| > kappa_max
   double lookahead = 0.0;           ///< m, l_d
   Vec2 lookahead_point = Vec2::Zero();
+  Vec2 forward = Vec2(1.0, 0.0);    ///< unit vector (cos, sin) of state.pose.heading, for reuse
   PathProjection projection;        ///< of the body centre
   double plan_arc_length = 0.0;     ///< m, s_plan(t)
   double schedule_error = 0.0;      ///< m, s_plan(t) - s_vehicle

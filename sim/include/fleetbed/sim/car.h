@@ -26,6 +26,11 @@ double speed_toward(double current, double command, const VehicleModel& model, d
 /// (impulse / dt). The body is the car's rectangle, its centre of mass at its centre.
 void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double steer, double speed_command, double dt);
 
+/// The same with (cos, sin) of the body's angle, as a double, computed by the caller (the
+/// tracker has it): `forward` must be exactly that, or the impulses are wrong.
+void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double steer, double speed_command, double dt,
+                            const Vec2& forward);
+
 /// The car's state as the tracker sees it: centre pose, signed speed along the heading,
 /// and the steering angle the caller keeps.
 VehicleState read_car_state(const b2Body& body, double steer);
