@@ -12,6 +12,20 @@ std::vector<Vec2> footprint_at(const VehicleModel& model, const Pose& pose) {
   return detail::vehicle_footprint(model, pose);
 }
 
+PlanVehicleMetrics plan_curvature_metrics(const Trajectory& trajectory, const VehicleModel& model) {
+  PlanVehicleMetrics vm;
+  const double kappa_max = model.max_curvature();
+  const double r_min = model.min_turning_radius();
+  for (const double signed_kappa : waypoint_curvatures(trajectory)) {
+    const double kappa = std::abs(signed_kappa);
+    vm.curvature_max = std::max(vm.curvature_max, kappa);
+    if (model.point) continue;
+    vm.worst_violation = std::max(vm.worst_violation, kappa * r_min);
+    if (kappa > kappa_max * (1.0 + 1e-9)) ++vm.violations;
+  }
+  return vm;
+}
+
 PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   PlanMetrics m;
@@ -26,17 +40,9 @@ PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan) {
     const Trajectory& tr = plan.trajectories[r];
     const VehicleSpec& v = scenario.vehicles[r];
     const auto headings = waypoint_headings(tr, v.start.heading, v.goal.heading);
-    const auto curvatures = waypoint_curvatures(tr);
-    PlanVehicleMetrics vm;
+    PlanVehicleMetrics vm = plan_curvature_metrics(tr, v.model);
     vm.length = path_length(tr);
-    const double kappa_max = v.model.max_curvature();
     for (size_t k = 0; k < tr.points.size(); ++k) {
-      const double kappa = std::abs(curvatures[k]);
-      vm.curvature_max = std::max(vm.curvature_max, kappa);
-      if (!v.model.point) {
-        vm.worst_violation = std::max(vm.worst_violation, kappa / kappa_max);
-        if (kappa > kappa_max) ++vm.violations;
-      }
       footprints[r].push_back(footprint_at(v.model, {tr.points[k].x(), tr.points[k].y(), headings[k]}));
       for (const Obstacle& o : scenario.world.obstacles) {
         const double d = v.model.point ? signed_distance(o, tr.points[k]).value

@@ -1,5 +1,7 @@
 #include "measurement.h"
 
+#include "fleetbed/plan_metrics.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -153,15 +155,9 @@ void ClearanceMeter::add(const std::vector<Pose>& poses) {
 }
 
 void plan_curvature_violations(const Trajectory& trajectory, const VehicleModel& model, int& count, double& worst_ratio) {
-  count = 0;
-  worst_ratio = 0.0;
-  if (model.point) return;
-  const double kappa_max = model.max_curvature();
-  const double r_min = model.min_turning_radius();
-  for (double kappa : waypoint_curvatures(trajectory)) {
-    if (std::abs(kappa) > kappa_max * (1.0 + 1e-9)) ++count;
-    worst_ratio = std::max(worst_ratio, std::abs(kappa) * r_min);
-  }
+  const PlanVehicleMetrics m = plan_curvature_metrics(trajectory, model);
+  count = m.violations;
+  worst_ratio = m.worst_violation;
 }
 
 }  // namespace fleetbed::sim

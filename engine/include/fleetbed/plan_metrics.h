@@ -27,6 +27,11 @@ struct PlanMetrics {
   std::vector<PlanVehicleMetrics> vehicles;
 };
 
+/// The curvature part of PlanVehicleMetrics for one trajectory (length left 0): a waypoint
+/// violates when |kappa| > kappa_max (1 + 1e-9), the tolerance keeping an arc of exactly
+/// R_min legal despite rounding. The point model never violates.
+PlanVehicleMetrics plan_curvature_metrics(const Trajectory& trajectory, const VehicleModel& model);
+
 /// Measures `plan` (trajectories in the scenario's vehicle order).
 PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan);
 
