@@ -10,14 +10,20 @@
 
 namespace fleetbed {
 
-/// LDL^T factorisation of a symmetric tridiagonal matrix with constant diagonal and
-/// constant off-diagonal (the per-vehicle, per-axis block of the metric).
+/// LDL^T factorisation of a symmetric tridiagonal matrix with constant off-diagonal and a
+/// constant diagonal, optionally raised in its first and last rows (the per-vehicle,
+/// per-axis block of the metric).
 class TridiagonalLdlt {
  public:
   /// Factorises the n x n matrix with `diagonal` on the diagonal and `off_diagonal`
   /// beside it. Returns false (and stays unusable) unless the matrix is positive
   /// definite and n >= 1.
   bool factorize(int n, double diagonal, double off_diagonal);
+
+  /// The same matrix with `end_extra` added to its first and last diagonal entries: the
+  /// metric of a vehicle whose smoothness includes the second differences through the
+  /// virtual waypoints before its start and after its goal (endpoint headings).
+  bool factorize(int n, double diagonal, double off_diagonal, double end_extra);
 
   /// Solves A x = rhs in place for one vector of length size(). `x` may be strided (a
   /// row of a 2 x n block, say).

@@ -103,9 +103,15 @@ PlanResult plan_chomp(const Scenario& scenario) {
     return result;
   }
   const PlannerParams& p = problem.params;
-  // Phase 2: factorise the metric once; every vehicle and axis shares the same block.
+  // Phase 2: factorise the metric once: one block shared by every vehicle and axis, and
+  // one with raised ends for the vehicles whose endpoint headings are planned.
   TridiagonalLdlt metric;
-  if (!metric.factorize(problem.waypoints, 2.0 * problem.metric_scale, -problem.metric_scale)) {
+  TridiagonalLdlt headed_metric;
+  bool any_headed = false;
+  for (int r = 0; r < problem.vehicles; ++r) any_headed = any_headed || problem.endpoint_headings[static_cast<size_t>(r)];
+  if (!metric.factorize(problem.waypoints, 2.0 * problem.metric_scale, -problem.metric_scale) ||
+      (any_headed && !headed_metric.factorize(problem.waypoints, 2.0 * problem.metric_scale, -problem.metric_scale,
+                                              endpoint_metric_extra(problem)))) {
     result.status = PlannerStatus::invalid_input;
     result.message = "the smoothness metric could not be factorised";
     result.wall_time_s = seconds_since(t_start);
@@ -138,7 +144,10 @@ PlanResult plan_chomp(const Scenario& scenario) {
     // Phase 5: covariant step xi -= (1/eta) A^-1 grad U, per vehicle and axis in O(n).
     const auto t_solve = Clock::now();
     state.step = state.gradient;
-    for (int r = 0; r < problem.vehicles; ++r) metric.solve_xy_in_place(state.step.data() + 2 * static_cast<size_t>(r) * n);
+    for (int r = 0; r < problem.vehicles; ++r) {
+      const TridiagonalLdlt& block = problem.endpoint_headings[static_cast<size_t>(r)] ? headed_metric : metric;
+      block.solve_xy_in_place(state.step.data() + 2 * static_cast<size_t>(r) * n);
+    }
     result.profile.solve_s += seconds_since(t_solve);
     state.step /= p.eta;
     if (p.max_step > 0.0) {

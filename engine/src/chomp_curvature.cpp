@@ -49,6 +49,25 @@ double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoint
       gradient.col(problem.column(r, k)) += factor * m.d_b;
       if (k + 1 <= n) gradient.col(problem.column(r, k + 1)) += factor * m.d_c;
     }
+    if (!problem.endpoint_headings[static_cast<size_t>(r)]) continue;
+    // The start (q_{-1}, q_0, q_1) and the goal (q_n, q_{n+1}, q_{n+2}): only q_1 and q_n move.
+    const size_t i = static_cast<size_t>(r);
+    const MengerGradient at_start = menger_curvature_gradient(problem.before_start[i], problem.starts[i], problem.point(xi, r, 1));
+    const MengerGradient at_goal = menger_curvature_gradient(problem.point(xi, r, n), problem.goals[i], problem.after_goal[i]);
+    if (at_start.defined) {
+      const double excess = std::abs(at_start.curvature) - limit;
+      if (excess > 0.0) {
+        cost += 0.5 * excess * excess;
+        gradient.col(problem.column(r, 1)) += (at_start.curvature > 0.0 ? excess : -excess) * at_start.d_c;
+      }
+    }
+    if (at_goal.defined) {
+      const double excess = std::abs(at_goal.curvature) - limit;
+      if (excess > 0.0) {
+        cost += 0.5 * excess * excess;
+        gradient.col(problem.column(r, n)) += (at_goal.curvature > 0.0 ? excess : -excess) * at_goal.d_a;
+      }
+    }
   }
   return cost;
 }

@@ -12,6 +12,13 @@ namespace fleetbed {
 
 namespace {
 
+// m, shortest distance of a virtual waypoint from its endpoint (a trip of zero length).
+constexpr double kMinimumHeadingStep = 0.05;
+
+// The initial route turns on circles this much wider than the tolerated radius, so that
+// CHOMP starts from a path the car can follow with some room to spare.
+constexpr double kRouteTurnRadiusFactor = 1.25;
+
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 bool finite_pose(const Pose& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.heading); }
 
@@ -92,18 +99,59 @@ Bounds route_area(const Scenario& scenario, double pad) {
   return b;
 }
 
+Vec2 unit_heading(double heading) { return Vec2(std::cos(heading), std::sin(heading)); }
+
+// The keepouts that make vehicle r's route leave along its start heading and arrive along
+// its goal heading (none for point vehicles or with endpoint_headings off).
+std::vector<HeadingKeepout> heading_keepouts(const ChompProblem& problem, int r) {
+  const size_t i = static_cast<size_t>(r);
+  if (!problem.endpoint_headings[i]) return {};
+  const double radius = kRouteTurnRadiusFactor / problem.curvature_limits[i];
+  return {HeadingKeepout{problem.starts[i], unit_heading(problem.start_headings[i]), radius, false},
+          HeadingKeepout{problem.goals[i], unit_heading(problem.goal_headings[i]), radius, true}};
+}
+
 // One initial polyline per vehicle (the straight line where clear or nothing is found).
+// With endpoint headings a route first tries to respect the start and goal headings and
+// falls back to the plain route when the keepouts leave no way through.
 void plan_routes(const Scenario& scenario, ChompProblem& problem) {
   const PlannerParams& p = scenario.planner;
   problem.routes.clear();
-  if (scenario.world.obstacles.empty()) {
+  bool straight_enough = scenario.world.obstacles.empty();
+  if (straight_enough) {
+    for (int r = 0; r < problem.vehicles; ++r) {
+      const ClearanceGrid empty_grid({}, Bounds{problem.starts[static_cast<size_t>(r)], problem.starts[static_cast<size_t>(r)]}, 0.25);
+      const std::vector<HeadingKeepout> keepouts = heading_keepouts(problem, r);
+      if (!keepouts.empty() && !empty_grid.segment_clear(problem.starts[static_cast<size_t>(r)], problem.goals[static_cast<size_t>(r)], 0.0, keepouts))
+        straight_enough = false;
+    }
+  }
+  if (straight_enough) {
     for (const VehicleSpec& v : scenario.vehicles) problem.routes.push_back({v.start.position(), v.goal.position()});
     return;
   }
-  const ClearanceGrid grid(scenario.world.obstacles, route_area(scenario, 3.0), 0.25);
-  for (const VehicleSpec& v : scenario.vehicles) {
+  // Without walls the grid must hold a turn round on both sides of every start and goal.
+  double pad = 3.0;
+  for (int r = 0; r < problem.vehicles; ++r)
+    for (const HeadingKeepout& k : heading_keepouts(problem, r)) pad = std::max(pad, 2.0 * k.radius + 2.0);
+  const ClearanceGrid grid(scenario.world.obstacles, route_area(scenario, pad), 0.25);
+  // Routes that turn round near the walls must keep clear of them too.
+  std::optional<ClearanceGrid> walled;
+  for (int r = 0; r < problem.vehicles; ++r)
+    if (problem.endpoint_headings[static_cast<size_t>(r)] && scenario.world.bounds && !walled)
+      walled = ClearanceGrid::walled(scenario.world.obstacles, *scenario.world.bounds, 0.25);
+  const ClearanceGrid& headed_grid = walled ? *walled : grid;
+  for (int r = 0; r < problem.vehicles; ++r) {
+    const VehicleSpec& v = scenario.vehicles[static_cast<size_t>(r)];
     const double half_width = v.model.point || p.distance == DistanceMode::center ? 0.0 : 0.5 * v.model.width;
-    std::vector<Vec2> route = grid.route(v.start.position(), v.goal.position(), half_width + p.safety_margin + 0.1);
+    const double clearance = half_width + p.safety_margin + 0.1;
+    std::vector<Vec2> route;
+    const std::vector<HeadingKeepout> keepouts = heading_keepouts(problem, r);
+    if (!keepouts.empty()) {
+      route = headed_grid.route(v.start.position(), v.goal.position(), clearance, keepouts);
+      route = headed_grid.round_corners(route, keepouts.front().radius, clearance, keepouts);
+    }
+    if (route.size() < 2) route = grid.route(v.start.position(), v.goal.position(), clearance);
     if (route.size() < 2) route = {v.start.position(), v.goal.position()};
     problem.routes.push_back(std::move(route));
   }
@@ -139,11 +187,14 @@ std::optional<std::string> build_problem(const Scenario& scenario, ChompProblem&
     problem.starts.push_back(v.start.position());
     problem.goals.push_back(v.goal.position());
     problem.start_headings.push_back(v.start.heading);
+    problem.goal_headings.push_back(v.goal.heading);
     problem.footprints.push_back(make_footprint(v.model, p.distance));
     widest = std::max(widest, problem.footprints.back().reach());
     problem.speed_limits.push_back(v.model.max_speed);
     problem.curvature_limits.push_back(v.model.point ? std::numeric_limits<double>::infinity()
                                                      : p.curvature_margin * v.model.max_curvature());
+    problem.endpoint_headings.push_back(p.endpoint_headings && std::isfinite(problem.curvature_limits.back()) &&
+                                        problem.curvature_limits.back() > 0.0);
   }
   problem.obstacles = scenario.world.obstacles;
   for (const Obstacle& o : problem.obstacles) problem.obstacle_reach.push_back(obstacle_reach(o));
@@ -164,6 +215,14 @@ std::optional<std::string> build_problem(const Scenario& scenario, ChompProblem&
       const int count = p.metric == MetricScaling::total_waypoints ? problem.vehicles * p.waypoints : p.waypoints;
       problem.metric_scale = metric_scale(problem.dt, count);
     }
+  }
+  // Phase 4: the virtual waypoints one nominal step before the start and after the goal.
+  for (int r = 0; r < problem.vehicles; ++r) {
+    const size_t i = static_cast<size_t>(r);
+    const double trip = i < problem.routes.size() ? polyline_length(problem.routes[i]) : (problem.goals[i] - problem.starts[i]).norm();
+    const double step = std::max(trip / (p.waypoints + 1), kMinimumHeadingStep);
+    problem.before_start.push_back(problem.starts[i] - step * unit_heading(problem.start_headings[i]));
+    problem.after_goal.push_back(problem.goals[i] + step * unit_heading(problem.goal_headings[i]));
   }
   return std::nullopt;
 }

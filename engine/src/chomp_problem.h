@@ -29,6 +29,14 @@ struct ChompProblem {
   std::vector<Vec2> starts;
   std::vector<Vec2> goals;
   std::vector<double> start_headings;  ///< rad
+  std::vector<double> goal_headings;   ///< rad
+  /// Per vehicle: the start and goal headings are planned for (params.endpoint_headings and
+  /// a car-like model with a finite turning radius).
+  std::vector<bool> endpoint_headings;
+  /// Per vehicle: fixed virtual waypoints q_{-1} = start - d h_start and q_{n+2} = goal +
+  /// d h_goal, d the nominal step (route length / (n + 1)); used where endpoint_headings.
+  std::vector<Vec2> before_start;
+  std::vector<Vec2> after_goal;
   std::vector<Footprint> footprints;
   std::vector<double> curvature_limits;  ///< 1/m tolerated by the curvature term; inf = none
   std::vector<double> speed_limits;      ///< m/s tolerated by the speed-limit term

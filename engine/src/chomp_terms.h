@@ -31,8 +31,14 @@ WorkspaceCost footprint_obstacle_cost(const ChompProblem& problem, int r, const 
 WorkspaceCost pair_interference_cost(const ChompProblem& problem, int r, const Vec2& position_r, const Vec2& direction_r,
                                      int s, const Vec2& position_s, const Vec2& direction_s);
 
-/// F_smooth = s/2 sum_{t=0..n} |q_{t+1} - q_t|^2 (thesis eq. 3.2-3.9); exact gradient A xi + b.
+/// F_smooth = s/2 sum_{t=0..n} |q_{t+1} - q_t|^2 (thesis eq. 3.2-3.9), plus, for vehicles
+/// with endpoint headings, the second differences through the virtual waypoints before the
+/// start and after the goal; exact gradient A xi + b.
 double smoothness_term(const ChompProblem& problem, const Waypoints& xi, Waypoints& gradient);
+
+/// What the endpoint second differences add to the first and last diagonal entries of a
+/// vehicle's metric block (per axis) when its endpoint headings are planned.
+double endpoint_metric_extra(const ChompProblem& problem);
 
 /// F_obs = sum_t c(q_t) |v_t| dt with the CHOMP functional gradient |v| (P grad c - c kappa)
 /// (thesis eq. 3.10, 3.11). Waypoints slower than params.min_speed are skipped.
@@ -64,7 +70,10 @@ struct MengerGradient {
 MengerGradient menger_curvature_gradient(const Vec2& a, const Vec2& b, const Vec2& c);
 
 /// F_curv = sum over free waypoints of 1/2 max(0, |kappa_t| - kappa_limit)^2 with kappa_t
-/// the Menger curvature of (q_{t-1}, q_t, q_{t+1}); exact gradient.
+/// the Menger curvature of (q_{t-1}, q_t, q_{t+1}); exact gradient. With endpoint headings
+/// the sum also runs over the start and the goal (t = 0 and n + 1), whose neighbours are
+/// the virtual waypoints q_{-1} and q_{n+2}: the turn from the start heading into the
+/// first step, and from the last step into the goal heading.
 double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoints& gradient);
 
 /// F_speed = sum over every step of 1/2 max(0, |q_{t+1} - q_t| / dt - v_max)^2 (m^2/s^2),

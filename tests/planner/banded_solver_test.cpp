@@ -65,12 +65,45 @@ TEST(BandedSolver, SolvesBothAxesOfAVehicleBlock) {
   }
 }
 
+TEST(BandedSolver, RaisedEndsMatchDenseSolve) {
+  // The metric of a vehicle with endpoint headings: s added to the first and last rows.
+  for (int n : {1, 2, 3, 40}) {
+    const double s = metric_scale(0.4, n);
+    Eigen::MatrixXd a = dense_tridiagonal(n, 2.0 * s, -s);
+    a(0, 0) += s;
+    a(n - 1, n - 1) += s;  // both in the one row when n = 1
+    TridiagonalLdlt solver;
+    ASSERT_TRUE(solver.factorize(n, 2.0 * s, -s, s));
+    Eigen::Matrix2Xd block = Eigen::Matrix2Xd::Random(2, n);
+    const Eigen::Matrix2Xd rhs = block;
+    solver.solve_xy_in_place(block.data());
+    for (int axis = 0; axis < 2; ++axis) {
+      const Eigen::VectorXd expected = a.ldlt().solve(Eigen::VectorXd(rhs.row(axis).transpose()));
+      EXPECT_LT((block.row(axis).transpose() - expected).norm(), 1e-10 * (1.0 + expected.norm())) << "n = " << n;
+    }
+  }
+}
+
+TEST(BandedSolver, ZeroEndExtraIsThePlainFactorisationBitForBit) {
+  TridiagonalLdlt plain;
+  TridiagonalLdlt raised;
+  ASSERT_TRUE(plain.factorize(30, 2.0 / 31.0, -1.0 / 31.0));
+  ASSERT_TRUE(raised.factorize(30, 2.0 / 31.0, -1.0 / 31.0, 0.0));
+  Eigen::Matrix2Xd a = Eigen::Matrix2Xd::Random(2, 30);
+  Eigen::Matrix2Xd b = a;
+  plain.solve_xy_in_place(a.data());
+  raised.solve_xy_in_place(b.data());
+  EXPECT_TRUE((a.array() == b.array()).all());
+}
+
 TEST(BandedSolver, RefusesMatricesThatAreNotPositiveDefinite) {
   TridiagonalLdlt solver;
   EXPECT_FALSE(solver.factorize(0, 2.0, -1.0));
   EXPECT_FALSE(solver.factorize(5, 1.0, -1.0));  // eigenvalues 1 - 2 cos(...) < 0
   EXPECT_FALSE(solver.factorize(3, -2.0, 1.0));
   EXPECT_FALSE(solver.factorize(3, std::nan(""), 1.0));
+  EXPECT_FALSE(solver.factorize(3, 2.0, -1.0, std::nan("")));
+  EXPECT_FALSE(solver.factorize(1, 2.0, -1.0, -1.0));  // 2 - 1 - 1 = 0
   EXPECT_EQ(solver.size(), 0);
 }
 

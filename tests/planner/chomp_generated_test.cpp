@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <cstdio>
 
 namespace fleetbed {
@@ -49,7 +51,11 @@ TEST(ChompGenerated, AntipodalRandomAndIntersectionPlansDoNotCollide) {
     EXPECT_EQ(r.diverged, 0);
     EXPECT_EQ(r.overlapping, 0);
     EXPECT_EQ(r.hitting, 0);
-    EXPECT_LE(r.with_violations, 3);
+    // Random yards draw headings uniformly: with endpoint headings most plans turn round
+    // at the start or the goal, and about half keep a waypoint slightly tighter than R_min
+    // (measured 8 of 15, worst kR 1.25; without endpoint headings 3 of 15, but those
+    // plans left the car to turn on the spot, which this measure does not see).
+    EXPECT_LE(r.with_violations, std::string(kind) == "random" ? 10 : 0);
     EXPECT_EQ(r.speeding, 0);
   }
 }
@@ -63,6 +69,7 @@ TEST(ChompGenerated, TerminalPlansMostlyClearTheStacks) {
   EXPECT_EQ(r.overlapping, 0);
   EXPECT_LE(r.hitting, 2);
   EXPECT_LE(r.speeding, 1);
+  EXPECT_LE(r.with_violations, 2);  // measured 0 of 15 with endpoint headings (4 without)
 }
 
 }  // namespace

@@ -355,6 +355,76 @@ TEST(ChompGradient, CurvatureTermIsExact) {
   }
 }
 
+// AGVs whose start and goal headings are random (not along the trip), so that the
+// endpoint-heading parts of the smoothness and curvature terms are active.
+Scenario random_heading_scenario(int vehicles, unsigned seed) {
+  Scenario s = random_scenario(vehicles, seed, true);
+  std::mt19937 rng(seed + 1000u);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  for (VehicleSpec& v : s.vehicles) {
+    v.start.heading = angle(rng);
+    v.goal.heading = angle(rng);
+  }
+  return s;
+}
+
+TEST(ChompGradient, SmoothnessWithEndpointHeadingsIsExactAndItsHessianIsTheMetric) {
+  for (int vehicles : kFleetSizes) {
+    const Scenario s = random_heading_scenario(vehicles, 90u + static_cast<unsigned>(vehicles));
+    const ChompProblem p = problem_of(s);
+    for (int r = 0; r < vehicles; ++r) ASSERT_TRUE(p.endpoint_headings[static_cast<size_t>(r)]);
+    const Waypoints xi = random_waypoints(p, 31);
+    Waypoints g;
+    smoothness_term(p, xi, g);
+    Waypoints scratch;
+    check_gradient(xi, [&](const Waypoints& x) { return smoothness_term(p, x, scratch); }, g,
+                   "smoothness with endpoint headings, " + std::to_string(vehicles) + " vehicles");
+    // The gradient is affine, A xi + b, with A the block the covariant step factorises:
+    // (2, -1) s plus endpoint_metric_extra in the first and last rows.
+    Waypoints g0;
+    smoothness_term(p, Waypoints::Zero(2, xi.cols()), g0);
+    const int n = p.waypoints;
+    const double sc = p.metric_scale;
+    for (int r = 0; r < vehicles; ++r)
+      for (int k = 1; k <= n; ++k) {
+        Vec2 a_xi = 2.0 * sc * xi.col(p.column(r, k));
+        if (k > 1) a_xi -= sc * xi.col(p.column(r, k - 1));
+        if (k < n) a_xi -= sc * xi.col(p.column(r, k + 1));
+        if (k == 1) a_xi += endpoint_metric_extra(p) * xi.col(p.column(r, k));
+        if (k == n) a_xi += endpoint_metric_extra(p) * xi.col(p.column(r, k));
+        EXPECT_LT((g.col(p.column(r, k)) - g0.col(p.column(r, k)) - a_xi).norm(), 1e-9) << "vehicle " << r << ", k " << k;
+      }
+  }
+}
+
+TEST(ChompGradient, CurvatureTermWithEndpointHeadingsIsExact) {
+  for (int vehicles : kFleetSizes) {
+    const Scenario s = random_heading_scenario(vehicles, 100u + static_cast<unsigned>(vehicles));
+    const ChompProblem p = problem_of(s);
+    const Waypoints xi = random_waypoints(p, 37);
+    Waypoints g;
+    const double with_ends = curvature_term(p, xi, g);
+    ChompProblem without = p;
+    std::fill(without.endpoint_headings.begin(), without.endpoint_headings.end(), false);
+    Waypoints unused;
+    EXPECT_GT(with_ends, curvature_term(without, xi, unused)) << "random headings turn tighter than R_min at an end";
+    check_gradient(xi, [&](const Waypoints& x) { return curvature_term(p, x, unused); }, g,
+                   "curvature with endpoint headings, " + std::to_string(vehicles) + " vehicles", 1e-5, 1e-6, 1e-7);
+  }
+}
+
+TEST(ChompGradient, EndpointHeadingsNeedACarLikeVehicleAndTheKey) {
+  Scenario s = random_heading_scenario(2, 110);
+  s.vehicles[1].model = test::point_model();
+  ChompProblem p = problem_of(s);
+  EXPECT_TRUE(p.endpoint_headings[0]);
+  EXPECT_FALSE(p.endpoint_headings[1]) << "a point vehicle has no turning radius";
+  s.planner.endpoint_headings = false;
+  p = problem_of(s);
+  EXPECT_FALSE(p.endpoint_headings[0]);
+  EXPECT_FALSE(p.endpoint_headings[1]);
+}
+
 TEST(ChompGradient, SpeedTermIsExact) {
   for (int vehicles : kFleetSizes) {
     Scenario s = random_scenario(vehicles, 80u + static_cast<unsigned>(vehicles), true);

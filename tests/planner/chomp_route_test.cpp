@@ -42,6 +42,31 @@ TEST(ChompRoute, EmptyWhenEnclosed) {
   EXPECT_TRUE(grid.route({0, 0}, {8, 8}, 0.5).empty());
 }
 
+TEST(ChompRoute, KeepoutsMakeTheRouteLeaveAndArriveAlongTheHeadings) {
+  // A car at the origin facing +y whose goal lies straight along +x, to be reached facing
+  // +x. Without keepouts the route is the straight line (a 90 deg turn on the spot).
+  const std::vector<Obstacle> none;
+  const ClearanceGrid grid(none, kArea, 0.25);
+  const double radius = 1.2;
+  const std::vector<HeadingKeepout> keepouts = {{Vec2(0, 0), Vec2(0, 1), radius, false},
+                                                {Vec2(6, 0), Vec2(1, 0), radius, true}};
+  EXPECT_EQ(grid.route({0, 0}, {6, 0}, 0.3).size(), 2u);
+  const std::vector<Vec2> r = grid.route({0, 0}, {6, 0}, 0.3, keepouts);
+  ASSERT_GE(r.size(), 3u);
+  EXPECT_EQ(r.front(), Vec2(0, 0));
+  EXPECT_EQ(r.back(), Vec2(6, 0));
+  const Vec2 first = (r[1] - r[0]).normalized();
+  const Vec2 last = (r[r.size() - 1] - r[r.size() - 2]).normalized();
+  EXPECT_GT(first.y(), std::cos(45.0 * kPi / 180.0)) << "leaves within 45 deg of +y";
+  EXPECT_GT(last.x(), std::cos(45.0 * kPi / 180.0)) << "arrives within 45 deg of +x";
+  for (size_t i = 1; i + 1 < r.size(); ++i) EXPECT_FALSE(grid.in_keepout(r[i], keepouts)) << "point " << i;
+  // A car facing away from its goal leaves forward, not backwards through its tail.
+  const std::vector<HeadingKeepout> facing_away = {{Vec2(0, 0), Vec2(-1, 0), radius, false}};
+  const std::vector<Vec2> away = grid.route({0, 0}, {6, 0}, 0.3, facing_away);
+  ASSERT_GE(away.size(), 3u);
+  EXPECT_LT((away[1] - away[0]).x(), 0.0);
+}
+
 TEST(ChompRoute, ResamplesEvenlyByArcLength) {
   const std::vector<Vec2> poly = {{0, 0}, {3, 0}, {3, 4}};
   const std::vector<Vec2> pts = resample_polyline(poly, 8);  // 7 pieces of 1 m

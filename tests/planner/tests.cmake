@@ -14,3 +14,4 @@ fleetbed_add_test(chomp_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/planner/chomp_t
 fleetbed_add_test(chomp_generated_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/planner/chomp_generated_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(chomp_route_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/planner/chomp_route_test.cpp LIBS fleetbed::engine)
 target_include_directories(chomp_route_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fleetbed_add_test(chomp_endpoint_headings_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/planner/chomp_endpoint_headings_test.cpp LIBS fleetbed::engine)

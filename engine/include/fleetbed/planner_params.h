@@ -114,6 +114,7 @@ struct PlannerParams {
   DistanceMode distance = DistanceMode::surface;
   double safety_margin = 0.2;       ///< m subtracted from every surface distance
   InitialTrajectory initial = InitialTrajectory::route;
+  bool endpoint_headings = true;    ///< car-like vehicles leave along the start and arrive along the goal heading
   VelocityScheme velocity = VelocityScheme::forward;
   MetricScaling metric = MetricScaling::per_vehicle;
   double grad_tolerance = 0.01;     ///< stop when ||grad U|| falls below
@@ -121,7 +122,7 @@ struct PlannerParams {
   double grid_cell = 0.0;           ///< m, cell of the pair-search grid; 0 = from the ranges
   double min_speed = 1e-3;          ///< m/s, waypoints slower than this get no obstacle-type gradient
   double interference_side_bias = 0.3;  ///< push to each vehicle's right near another one (0 = off)
-  double curvature_margin = 1.0;    ///< share of kappa_max the curvature term tolerates
+  double curvature_margin = 0.9;    ///< share of kappa_max the curvature term tolerates
   double speed_weight = 100.0;      ///< sigma, weight of the speed-limit term (0 = off)
   double max_step = 0.02;           ///< m, largest waypoint move per iteration (trust region); 0 = unlimited
 };
@@ -161,6 +162,7 @@ void visit_fields(PlannerParams& p, V&& v) {
   v("distance", p.distance, "what distances are measured to");
   v("safety_margin", p.safety_margin, "m subtracted from every surface distance");
   v("initial", p.initial, "initial trajectory");
+  v("endpoint_headings", p.endpoint_headings, "car-like vehicles: plan the start and goal headings (virtual waypoints in the curvature term and the smoothness metric, heading-aware initial route)");
   v("velocity", p.velocity, "finite difference for waypoint velocity");
   v("metric", p.metric, "scaling of the smoothness metric");
   v("grad_tolerance", p.grad_tolerance, "stop when ||grad U|| falls below this");

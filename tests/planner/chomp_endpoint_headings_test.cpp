@@ -1,0 +1,105 @@
+// planner.endpoint_headings: car-like vehicles leave along their start heading and arrive
+// along their goal heading (virtual waypoints in the smoothness and curvature terms and a
+// heading-aware initial route); point vehicles and the thesis preset are unchanged.
+#include "planner_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace fleetbed {
+namespace {
+
+double angle_between(const Vec2& a, const Vec2& b) { return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)); }
+double degrees(double radians) { return radians * 180.0 / kPi; }
+
+// One AGV at the origin facing +y (pi/2); its goal lies straight along +x, facing +x.
+Scenario car_facing_sideways(bool endpoint_headings) {
+  Scenario s;
+  s.name = "car-facing-sideways";
+  VehicleSpec v = test::make_vehicle("agv", {0.0, 0.0}, {10.0, 0.0}, test::agv_model());
+  v.start.heading = 0.5 * kPi;
+  v.goal.heading = 0.0;
+  s.vehicles.push_back(v);
+  s.planner = *planner_preset("default");
+  s.planner.endpoint_headings = endpoint_headings;
+  return s;
+}
+
+struct EndDirections {
+  double first_deg = 0.0;  // first planned step against the start heading
+  double last_deg = 0.0;   // last planned step against the goal heading
+};
+
+EndDirections end_directions(const Scenario& s, const PlanResult& plan) {
+  const std::vector<Vec2>& q = plan.trajectories.at(0).points;
+  const Pose& start = s.vehicles[0].start;
+  const Pose& goal = s.vehicles[0].goal;
+  return {degrees(angle_between(q[1] - q[0], Vec2(std::cos(start.heading), std::sin(start.heading)))),
+          degrees(angle_between(q[q.size() - 1] - q[q.size() - 2], Vec2(std::cos(goal.heading), std::sin(goal.heading))))};
+}
+
+TEST(ChompEndpointHeadings, DefaultPresetPlansHeadingsTheThesisDoesNot) {
+  EXPECT_TRUE(planner_preset("default")->endpoint_headings);
+  EXPECT_FALSE(planner_preset("thesis2015")->endpoint_headings);
+}
+
+TEST(ChompEndpointHeadings, CarLeavesAlongItsStartHeadingAndArrivesAlongItsGoalHeading) {
+  const Scenario on = car_facing_sideways(true);
+  const PlanResult plan = plan_chomp(on);
+  ASSERT_NE(plan.status, PlannerStatus::invalid_input) << plan.message;
+  ASSERT_NE(plan.status, PlannerStatus::diverged) << plan.message;
+  const EndDirections d = end_directions(on, plan);
+  std::cout << "endpoint_headings on: first step " << d.first_deg << " deg off the start heading, last step "
+            << d.last_deg << " deg off the goal heading, " << plan.iterations << " iterations\n";
+  EXPECT_LT(d.first_deg, 25.0);
+  EXPECT_LT(d.last_deg, 25.0);
+  // The turn from +y to +x stays drivable in the plan, ends included.
+  const test::CarPlanMeasure m = test::measure_car_plan(on, plan);
+  EXPECT_LE(m.curvature_violations, 1) << "worst kappa R_min " << m.worst_curvature_ratio;
+}
+
+TEST(ChompEndpointHeadings, WithoutTheKeyTheFirstStepIgnoresTheStartHeading) {
+  const Scenario off = car_facing_sideways(false);
+  const PlanResult plan = plan_chomp(off);
+  const EndDirections d = end_directions(off, plan);
+  std::cout << "endpoint_headings off: first step " << d.first_deg << " deg off the start heading, last step "
+            << d.last_deg << " deg off the goal heading\n";
+  EXPECT_GT(d.first_deg, 60.0) << "the plan leaves along the line to the goal, sideways to the car";
+}
+
+TEST(ChompEndpointHeadings, CarFacingAwayFromItsGoalLeavesForward) {
+  Scenario s = car_facing_sideways(true);
+  s.vehicles[0].start.heading = kPi;  // facing -x, the goal is behind it
+  const PlanResult plan = plan_chomp(s);
+  const EndDirections d = end_directions(s, plan);
+  std::cout << "facing away: first step " << d.first_deg << " deg, last step " << d.last_deg << " deg\n";
+  EXPECT_LT(d.first_deg, 30.0);
+  EXPECT_LT(d.last_deg, 30.0);
+}
+
+TEST(ChompEndpointHeadings, PointVehiclesAreUnchangedBitForBit) {
+  // The key does nothing to vehicles without a turning radius: thesis case 4 (two point
+  // robots swapping past an obstacle) gives the same plan with the key on and off.
+  Scenario s;
+  s.world.obstacles.push_back(Obstacle::circle({0.0, 0.0}, 1.5));
+  s.vehicles.push_back(test::make_vehicle("r1", {-5.0, 0.0}, {5.0, 0.0}, test::point_model()));
+  s.vehicles.push_back(test::make_vehicle("r2", {5.0, 0.0}, {-5.0, 0.0}, test::point_model()));
+  s.vehicles[0].start.heading = 2.0;  // headings a car would have to respect
+  s.vehicles[1].goal.heading = -1.0;
+  for (const char* preset : {"thesis2015", "default"}) {
+    s.planner = *planner_preset(preset);
+    s.planner.max_iterations = 200;
+    s.planner.endpoint_headings = false;
+    const PlanResult off = plan_chomp(s);
+    s.planner.endpoint_headings = true;
+    const PlanResult on = plan_chomp(s);
+    ASSERT_EQ(off.iterations, on.iterations) << preset;
+    for (size_t r = 0; r < s.vehicles.size(); ++r)
+      EXPECT_EQ(std::memcmp(off.trajectories[r].points.data(), on.trajectories[r].points.data(),
+                            off.trajectories[r].points.size() * sizeof(Vec2)), 0) << preset << ", vehicle " << r;
+  }
+}
+
+}  // namespace
+}  // namespace fleetbed
