@@ -1,35 +1,110 @@
 #include "fleetbed/output.h"
 
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace fleetbed {
 
-void write_file_atomic(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+namespace {
+
+/// Closes a file descriptor on every path out of write_file_atomic().
+class FileDescriptor {
+ public:
+  explicit FileDescriptor(int fd) : fd_(fd) {}
+  ~FileDescriptor() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  int get() const { return fd_; }
+  /// Closes now and reports close()'s result: NFS and some disks report a failed write here.
+  bool close() {
+    const int fd = fd_;
+    fd_ = -1;
+    return ::close(fd) == 0;
+  }
+
+ private:
+  int fd_;
+};
+
+/// Writes all `size` bytes, through short writes and signals. False with errno set on failure.
+bool write_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    if (n == 0) {
+      errno = EIO;
+      return false;
     }
+    data += n;
+    size -= static_cast<std::size_t>(n);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + why);
+  return true;
+}
+
+/// The folder that holds `path`, to fsync after the rename: "." for a bare file name.
+std::string parent_folder(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+/// A temporary name next to `path`, unique within this process too (two threads writing
+/// the same file must not share one temporary file).
+std::string temporary_name(const std::string& path) {
+  static std::atomic<unsigned long> counter{0};
+  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+}
+
+/// A failure before the rename: removes the temporary file, so `path` keeps its old content.
+[[noreturn]] void fail_before_rename(const std::string& path, const std::string& tmp, const char* step, int error) {
+  ::unlink(tmp.c_str());
+  throw std::runtime_error("cannot write " + path + " (" + step + " " + tmp + "): " + std::strerror(error));
+}
+
+[[noreturn]] void fail_folder_sync(const std::string& folder, const std::string& path, int error) {
+  throw std::runtime_error("cannot sync the folder " + folder + " after writing " + path + ": " +
+                           std::strerror(error));
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, const std::string& contents) {
+  const std::string tmp = temporary_name(path);
+  auto fail = [&](const char* step, int error) { fail_before_rename(path, tmp, step, error); };
+  {
+    FileDescriptor file(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
+    if (file.get() < 0) fail("creating", errno);
+    if (!write_all(file.get(), contents.data(), contents.size())) fail("writing", errno);
+    // The data must be on disk before the name points at it: otherwise a power cut after the
+    // rename can leave `path` empty or short.
+    if (::fsync(file.get()) != 0) fail("syncing", errno);
+    if (!file.close()) fail("closing", errno);
   }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("renaming", errno);
+  // The rename itself is durable only once the folder's entry is on disk. `path` is complete
+  // by now, so a failure here leaves it in place and only reports that it may not survive a
+  // crash. A folder we may not open for reading (EACCES) or whose file system cannot sync
+  // folders (EINVAL) gives no way to do better and is not an error.
+  const std::string folder = parent_folder(path);
+  FileDescriptor dir(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (dir.get() < 0) {
+    if (errno == EACCES) return;
+    fail_folder_sync(folder, path, errno);
+  }
+  if (::fsync(dir.get()) != 0 && errno != EINVAL) fail_folder_sync(folder, path, errno);
 }
 
 std::string format_double(double value) {

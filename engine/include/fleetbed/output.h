@@ -10,8 +10,12 @@
 
 namespace fleetbed {
 
-/// Writes `contents` to `path` atomically (temporary file in the same folder, then
-/// rename). Throws std::runtime_error naming the path on failure.
+/// Writes `contents` to `path` atomically and durably: a temporary file in the same folder
+/// is written and fsync()ed, renamed to `path`, then the folder is fsync()ed. Readers see
+/// either the old file or the whole new one, also after a crash or a power cut. Safe to call
+/// from several threads, also for the same path. Throws std::runtime_error naming `path` on
+/// failure; a failure before the rename removes the temporary file and leaves `path` as it
+/// was. Costs two fsync() calls: a few milliseconds on a disk.
 void write_file_atomic(const std::string& path, const std::string& contents);
 
 /// plan.csv: `vehicle,k,t,x,y,heading,curvature`, one row per waypoint k = 0 ... n + 1.
