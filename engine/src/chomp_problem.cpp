@@ -197,6 +197,18 @@ std::optional<std::string> build_problem(const Scenario& scenario, ChompProblem&
                                         problem.curvature_limits.back() > 0.0);
   }
   problem.obstacles = scenario.world.obstacles;
+  if (p.walls && p.distance == DistanceMode::surface && scenario.world.bounds) {
+    // Each wall as a slab just outside its edge, longer than the edge by the slab's depth.
+    const Bounds& b = *scenario.world.bounds;
+    const double depth = 1.0;
+    const Vec2 c = 0.5 * (b.min + b.max);
+    const double w = b.width() + 2.0 * depth;
+    const double h = b.height() + 2.0 * depth;
+    problem.obstacles.push_back(Obstacle::box({c.x(), b.min.y() - 0.5 * depth}, {w, depth}, 0.0));
+    problem.obstacles.push_back(Obstacle::box({c.x(), b.max.y() + 0.5 * depth}, {w, depth}, 0.0));
+    problem.obstacles.push_back(Obstacle::box({b.min.x() - 0.5 * depth, c.y()}, {depth, h}, 0.0));
+    problem.obstacles.push_back(Obstacle::box({b.max.x() + 0.5 * depth, c.y()}, {depth, h}, 0.0));
+  }
   for (const Obstacle& o : problem.obstacles) problem.obstacle_reach.push_back(obstacle_reach(o));
   problem.obstacle_cost = {p.obstacle_cost, p.obstacle_gain, p.obstacle_range, p.obstacle_epsilon};
   problem.interference_cost = {p.interference_cost, p.interference_gain, p.interference_range, p.interference_epsilon};

@@ -33,6 +33,7 @@ std::optional<PlannerParams> planner_preset(const std::string& name) {
     p.safety_margin = 0.0;
     p.initial = InitialTrajectory::start;
     p.endpoint_headings = false;   // point robots: the thesis fixes positions only
+    p.walls = false;               // the thesis' obstacles are its only obstacles
     p.velocity = VelocityScheme::forward;
     p.metric = MetricScaling::total_waypoints;
     p.grad_tolerance = 0.1;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <iostream>
 #include <limits>
 
 namespace fleetbed {
@@ -168,6 +169,27 @@ TEST(Chomp, OneVehicleAndPointModelsWork) {
     EXPECT_NE(plan.status, PlannerStatus::invalid_input) << plan.message;
     EXPECT_NE(plan.status, PlannerStatus::diverged) << plan.message;
   }
+}
+
+TEST(Chomp, WallsRepelThePlanWhenAsked) {
+  // A car driving along a wall 0.8 m from it, past a post that pushes it towards the wall.
+  Scenario s;
+  s.world.bounds = Bounds{Vec2(-10, -3), Vec2(10, 3)};
+  s.world.obstacles.push_back(Obstacle::circle({0.0, 0.6}, 0.8));
+  s.vehicles.push_back(test::make_vehicle("agv", {-8.0, 2.2}, {8.0, 2.2}, test::agv_model()));
+  s.planner = *planner_preset("default");
+  ASSERT_TRUE(s.planner.walls);
+  const auto closest_to_wall = [&](const PlanResult& plan) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : plan.trajectories.at(0).points) best = std::min(best, 3.0 - p.y());
+    return best;
+  };
+  const double with_walls = closest_to_wall(plan_chomp(s));
+  s.planner.walls = false;
+  const double without = closest_to_wall(plan_chomp(s));
+  std::cout << "closest waypoint to the wall: " << with_walls << " m with walls, " << without << " m without\n";
+  EXPECT_GT(with_walls, without + 0.1);
+  EXPECT_GT(with_walls, 0.5 * test::agv_model().width);
 }
 
 }  // namespace

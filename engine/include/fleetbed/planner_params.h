@@ -115,6 +115,7 @@ struct PlannerParams {
   double safety_margin = 0.2;       ///< m subtracted from every surface distance
   InitialTrajectory initial = InitialTrajectory::route;
   bool endpoint_headings = true;    ///< car-like vehicles leave along the start and arrive along the goal heading
+  bool walls = true;                ///< the world's walls repel waypoints like obstacles (surface distance only)
   VelocityScheme velocity = VelocityScheme::forward;
   MetricScaling metric = MetricScaling::per_vehicle;
   double grad_tolerance = 0.01;     ///< stop when ||grad U|| falls below
@@ -162,6 +163,7 @@ void visit_fields(PlannerParams& p, V&& v) {
   v("distance", p.distance, "what distances are measured to");
   v("safety_margin", p.safety_margin, "m subtracted from every surface distance");
   v("initial", p.initial, "initial trajectory");
+  v("walls", p.walls, "with surface distances: the world's bounds repel the plan like obstacles");
   v("endpoint_headings", p.endpoint_headings, "car-like vehicles: plan the start and goal headings (virtual waypoints in the curvature term and the smoothness metric, heading-aware initial route)");
   v("velocity", p.velocity, "finite difference for waypoint velocity");
   v("metric", p.metric, "scaling of the smoothness metric");
