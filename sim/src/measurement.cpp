@@ -34,63 +34,62 @@ SeparationMeter::SeparationMeter(const Scenario& scenario) : scenario_(scenario)
     radius_[i] = scenario.vehicles[i].model.bounding_radius();
     largest_radius_ = std::max(largest_radius_, radius_[i]);
   }
+  anchor_.resize(n);
   cell_x_.resize(n);
   cell_y_.resize(n);
   next_in_bucket_.resize(n);
-  pairs_.resize(n);
   size_t buckets = 16;
   while (buckets < 2 * n) buckets *= 2;
   bucket_head_.resize(buckets);
 }
 
-void SeparationMeter::consider(const std::vector<Pose>& poses, size_t i, size_t j) {
-  const Pose& a = poses[i];
-  const Pose& b = poses[j];
+void SeparationMeter::consider(const std::vector<Pose>& poses, Candidate& c) {
+  const Pose& a = poses[c.i];
+  const Pose& b = poses[c.j];
+  const double ri = radius_[c.i];
+  const double rj = radius_[c.j];
   const Vec2 offset(a.x - b.x, a.y - b.y);
   // Bounding circles clearly farther apart, without a square root: |offset| exceeds
   // minimum + r_i + r_j by a relative 5e-10, far more than the rounding of the exact test
   // below, which therefore skips the pair too.
-  const double reach = minimum_ + radius_[i] + radius_[j];
+  const double reach = minimum_ + ri + rj;
   if (reach > 0.0 && offset.squaredNorm() > reach * reach * (1.0 + 1e-9)) return;
-  if (offset.norm() - radius_[i] - radius_[j] >= minimum_) return;  // bounding circles farther apart
-  auto& records = pairs_[i];
-  auto found = std::lower_bound(records.begin(), records.end(), j,
-                                [](const std::pair<size_t, PairRecord>& e, size_t key) { return e.first < key; });
-  const bool known = found != records.end() && found->first == j;
-  if (known) {
-    const PairRecord& r = found->second;
-    const double shrink = (offset - r.offset).norm() + radius_[i] * std::abs(wrap_angle(a.heading - r.heading_i)) +
-                          radius_[j] * std::abs(wrap_angle(b.heading - r.heading_j));
+  if (offset.norm() - ri - rj >= minimum_) return;  // bounding circles farther apart
+  if (c.known) {
+    const double shrink = (offset - c.offset).norm() + ri * std::abs(wrap_angle(a.heading - c.heading_i)) +
+                          rj * std::abs(wrap_angle(b.heading - c.heading_j));
     // Cannot have come closer than the minimum (to within the resolution).
-    if (r.distance - shrink >= minimum_ - kSeparationResolution) return;
+    if (c.distance - shrink >= minimum_ - kSeparationResolution) return;
   }
-  const VehicleModel& mi = scenario_.vehicles[i].model;
-  const VehicleModel& mj = scenario_.vehicles[j].model;
+  const VehicleModel& mi = scenario_.vehicles[c.i].model;
+  const VehicleModel& mj = scenario_.vehicles[c.j].model;
   footprint_a_ = rectangle_corners(a.position(), a.heading, mi.length, mi.width);
   footprint_b_ = rectangle_corners(b.position(), b.heading, mj.length, mj.width);
-  PairRecord record;
-  record.distance = convex_polygon_distance(footprint_a_, footprint_b_);
-  record.offset = offset;
-  record.heading_i = a.heading;
-  record.heading_j = b.heading;
-  if (known)
-    found->second = record;
-  else
-    records.insert(found, {j, record});
-  minimum_ = std::min(minimum_, record.distance);
+  c.known = true;
+  c.distance = convex_polygon_distance(footprint_a_, footprint_b_);
+  c.offset = offset;
+  c.heading_i = a.heading;
+  c.heading_j = b.heading;
+  minimum_ = std::min(minimum_, c.distance);
 }
 
-void SeparationMeter::add(const std::vector<Pose>& poses) {
-  const size_t n = poses.size();
-  if (n < 2) return;
-  if (!std::isfinite(minimum_)) {  // first step: every pair
-    for (size_t i = 0; i < n; ++i)
-      for (size_t j = i + 1; j < n; ++j) consider(poses, i, j);
-    return;
+bool SeparationMeter::list_expired(const std::vector<Pose>& poses) const {
+  const double limit2 = 0.25 * kSkin * kSkin;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const double dx = poses[i].x - anchor_[i].x();
+    const double dy = poses[i].y - anchor_[i].y();
+    if (dx * dx + dy * dy > limit2) return true;
   }
-  // Pairs that can beat the minimum have centres closer than 2 r_max + minimum: they lie in
-  // the same or neighbouring cells of a grid of that size. Cells are hashed into buckets.
-  const double cell = 2.0 * largest_radius_ + std::max(minimum_, 0.0) + 1e-9;
+  return false;
+}
+
+void SeparationMeter::rebuild(const std::vector<Pose>& poses) {
+  ++rebuilds_;
+  const size_t n = poses.size();
+  // Pairs closer than r_i + r_j + minimum + skin lie in the same or neighbouring cells of a
+  // grid of 2 r_max + minimum + skin. Cells are hashed into buckets.
+  const double reach = std::max(minimum_, 0.0) + kSkin;
+  const double cell = 2.0 * largest_radius_ + reach + 1e-9;
   const size_t mask = bucket_head_.size() - 1;
   auto bucket_of = [mask](long long cx, long long cy) {
     const unsigned long long h = static_cast<unsigned long long>(cx) * 0x9E3779B97F4A7C15ull ^
@@ -99,26 +98,61 @@ void SeparationMeter::add(const std::vector<Pose>& poses) {
   };
   std::fill(bucket_head_.begin(), bucket_head_.end(), -1);
   for (size_t i = 0; i < n; ++i) {
+    anchor_[i] = poses[i].position();
     cell_x_[i] = static_cast<long long>(std::floor(poses[i].x / cell));
     cell_y_[i] = static_cast<long long>(std::floor(poses[i].y / cell));
     const size_t b = bucket_of(cell_x_[i], cell_y_[i]);
     next_in_bucket_[i] = bucket_head_[b];
     bucket_head_[b] = static_cast<int>(i);
   }
+  previous_.swap(candidates_);
+  candidates_.clear();
+  size_t old = 0;  // walks previous_ (sorted by (i, j)) to carry the records over
   for (size_t i = 0; i < n; ++i) {
+    const size_t first = candidates_.size();
     for (long long dx = -1; dx <= 1; ++dx) {
       for (long long dy = -1; dy <= 1; ++dy) {
         const long long cx = cell_x_[i] + dx, cy = cell_y_[i] + dy;
         // A bucket lists its vehicles by falling index (each was put at its head): past the
-        // first j <= i there is no pair left that this i has to count.
+        // first j <= i there is no pair left that this i has to list.
         for (int k = bucket_head_[bucket_of(cx, cy)]; k > static_cast<int>(i); k = next_in_bucket_[static_cast<size_t>(k)]) {
           const size_t j = static_cast<size_t>(k);
           if (cell_x_[j] != cx || cell_y_[j] != cy) continue;  // other cells sharing the bucket
-          consider(poses, i, j);
+          const double limit = radius_[i] + radius_[j] + reach;
+          if ((anchor_[i] - anchor_[j]).squaredNorm() >= limit * limit) continue;
+          Candidate c;
+          c.i = static_cast<unsigned>(i);
+          c.j = static_cast<unsigned>(j);
+          candidates_.push_back(c);
         }
       }
     }
+    std::sort(candidates_.begin() + static_cast<std::ptrdiff_t>(first), candidates_.end(),
+              [](const Candidate& a, const Candidate& b) { return a.j < b.j; });
+    for (auto c = candidates_.begin() + static_cast<std::ptrdiff_t>(first); c != candidates_.end(); ++c) {
+      while (old < previous_.size() && (previous_[old].i < c->i || (previous_[old].i == c->i && previous_[old].j < c->j)))
+        ++old;
+      if (old < previous_.size() && previous_[old].i == c->i && previous_[old].j == c->j) *c = previous_[old];
+    }
   }
+}
+
+void SeparationMeter::add(const std::vector<Pose>& poses) {
+  const size_t n = poses.size();
+  if (n < 2) return;
+  if (!std::isfinite(minimum_)) {  // first step: every pair, then the first list
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j) {
+        Candidate c;
+        c.i = static_cast<unsigned>(i);
+        c.j = static_cast<unsigned>(j);
+        consider(poses, c);
+      }
+    rebuild(poses);
+    return;
+  }
+  if (list_expired(poses)) rebuild(poses);
+  for (Candidate& c : candidates_) consider(poses, c);
 }
 
 ClearanceMeter::ClearanceMeter(const Scenario& scenario) : scenario_(scenario) {

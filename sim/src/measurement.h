@@ -28,14 +28,20 @@ struct TrackingAccumulator {
   void add(const TrackerOutput& out, double t, double dt, double min_turning_radius);
 };
 
-/// Smallest distance between two vehicle footprints, over all steps. Candidate pairs come
-/// from a uniform grid whose cell is the largest footprint diameter plus the current
-/// minimum (only pairs in neighbouring cells can beat it; the first step checks all
-/// pairs). A pair's exact footprint distance is recomputed only when a bound says it might
-/// have fallen below the minimum: since its last exact value d0 the distance can have
-/// shrunk by at most |change of c_i - c_j| + r_i |change of heading_i| + r_j |change of
-/// heading_j| (rigid bodies). Cars moving together are thus never recomputed. The minimum
-/// is exact to 0.1 mm.
+/// Smallest distance between two vehicle footprints, over all steps (the first step checks
+/// every pair).
+///
+/// Candidates: a Verlet list, as in molecular dynamics. Only a pair whose bounding circles
+/// are closer than the current minimum can beat it, i.e. centres closer than r_i + r_j +
+/// minimum. The list holds the pairs closer than that plus a skin, found on a uniform grid
+/// when it is built; it stays complete while no vehicle has moved more than half the skin
+/// from where it was then (the minimum only falls), and is rebuilt when one has.
+///
+/// A candidate's exact footprint distance is recomputed only when a bound says it might have
+/// fallen below the minimum: since its last exact value d0 the distance can have shrunk by
+/// at most |change of c_i - c_j| + r_i |change of heading_i| + r_j |change of heading_j|
+/// (rigid bodies). Cars moving together are thus never recomputed. The minimum is exact to
+/// 0.1 mm.
 class SeparationMeter {
  public:
   explicit SeparationMeter(const Scenario& scenario);
@@ -43,26 +49,37 @@ class SeparationMeter {
   void add(const std::vector<Pose>& poses);
   /// The minimum so far (m), or infinity with fewer than two vehicles.
   double minimum() const { return minimum_; }
+  /// How often the candidate list was built (for tests and profiles).
+  long rebuilds() const { return rebuilds_; }
+  /// The candidate pairs now.
+  size_t candidates() const { return candidates_.size(); }
+
+  /// m: the list's skin. Larger means fewer rebuilds and more candidates per step.
+  static constexpr double kSkin = 1.0;
 
  private:
-  struct PairRecord {
-    double distance = 0.0;   // exact footprint distance when last computed
+  struct Candidate {
+    unsigned i = 0, j = 0;   // i < j
+    bool known = false;      // the fields below hold the last exact computation
+    double distance = 0.0;   // exact footprint distance then
     Vec2 offset = Vec2::Zero();  // c_i - c_j then
     double heading_i = 0.0;
     double heading_j = 0.0;
   };
-  void consider(const std::vector<Pose>& poses, size_t i, size_t j);
+  void consider(const std::vector<Pose>& poses, Candidate& c);
+  bool list_expired(const std::vector<Pose>& poses) const;
+  void rebuild(const std::vector<Pose>& poses);
 
   const Scenario& scenario_;
   std::vector<double> radius_;          // bounding radius of each footprint
   double largest_radius_ = 0.0;
-  std::vector<long long> cell_x_, cell_y_;  // grid cell of each vehicle this step
+  std::vector<Candidate> candidates_, previous_;  // sorted by (i, j); previous_: scratch
+  std::vector<Vec2> anchor_;            // each centre when the list was built
+  std::vector<long long> cell_x_, cell_y_;  // grid cell of each vehicle (rebuilds)
   std::vector<int> bucket_head_, next_in_bucket_;
-  // pairs_[i]: the records of pairs (i, j > i), sorted by j. A vehicle has few neighbours,
-  // so a short sorted list beats a hash map (no hashing, no node per pair, one cache line).
-  std::vector<std::vector<std::pair<size_t, PairRecord>>> pairs_;
   std::vector<Vec2> footprint_a_, footprint_b_;  // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
+  long rebuilds_ = 0;
 };
 
 /// Smallest distance between a vehicle footprint and an obstacle, over all steps. Pairs
