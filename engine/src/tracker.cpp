@@ -17,14 +17,15 @@ Vec2 unit_heading(double heading) { return {std::cos(heading), std::sin(heading)
 // from there instead of searching the whole path (the lookahead point is a few segments
 // past the projection).
 Vec2 point_at_arc_length_from(const TrackedPath& path, double s, std::size_t from) {
-  const std::size_t segments = path.segment_count();
-  if (segments == 0 || s >= path.length() || from >= segments || s < path.arc_length[from])
+  const std::size_t segments = path.segments.size();
+  if (segments == 0 || s >= path.total_length || from >= segments || s < path.segments[from].arc_start)
     return point_at_arc_length(path, s);
   std::size_t k = from;
-  while (k + 1 < segments && path.arc_length[k + 1] <= s) ++k;
-  const double len = path.arc_length[k + 1] - path.arc_length[k];
-  const double f = len > 0.0 ? (s - path.arc_length[k]) / len : 0.0;
-  return path.points[k] + f * (path.points[k + 1] - path.points[k]);
+  while (k + 1 < segments && path.segments[k + 1].arc_start <= s) ++k;
+  const PathSegment& g = path.segments[k];
+  // (s - s_k) / |delta| without a division: |delta| / |delta|^2 (0 for a degenerate segment).
+  const double f = (s - g.arc_start) * g.length * g.inverse_squared_length;
+  return g.start + f * g.delta;
 }
 
 }  // namespace
@@ -35,6 +36,21 @@ TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading)
   path.dt = trajectory.dt;
   path.arc_length = cumulative_arc_length(trajectory);
   path.end_direction = unit_heading(goal_heading);
+  if (!path.points.empty()) {
+    path.total_length = path.arc_length.back();
+    path.end_point = path.points.back();
+  }
+  path.segments.reserve(path.points.size());
+  for (std::size_t k = 0; k + 1 < path.points.size(); ++k) {
+    PathSegment g;
+    g.arc_start = path.arc_length[k];
+    g.start = path.points[k];
+    g.delta = path.points[k + 1] - path.points[k];
+    const double len2 = g.delta.squaredNorm();
+    if (len2 > kDegenerateSegment * kDegenerateSegment) g.inverse_squared_length = 1.0 / len2;
+    g.length = std::sqrt(len2);
+    path.segments.push_back(g);
+  }
   for (std::size_t k = path.points.size(); k-- > 1;) {
     const Vec2 d = path.points[k] - path.points[k - 1];
     if (d.norm() > kDegenerateSegment) {
@@ -55,29 +71,26 @@ PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::si
   }
   const std::size_t segments = path.segment_count();
   hint = std::min(hint, segments - 1);
-  best.distance = std::numeric_limits<double>::infinity();
-  double best_dist2 = best.distance;
-  const double horizon = path.arc_length[hint] + window;
-  for (std::size_t k = hint; k < segments && (k == hint || path.arc_length[k] <= horizon); ++k) {
-    const Vec2& a = path.points[k];
-    const Vec2 d = path.points[k + 1] - a;
-    const double len2 = d.squaredNorm();
-    const double f = len2 > kDegenerateSegment * kDegenerateSegment ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 q = a + f * d;
-    const double dist2 = (p - q).squaredNorm();
-    // The square root only for a candidate: dist < best.distance implies dist2 < best_dist2
-    // (sqrt is monotone), so this picks the same segment as comparing every distance.
-    if (!(dist2 < best_dist2)) continue;
-    const double dist = std::sqrt(dist2);
+  double best_dist2 = std::numeric_limits<double>::infinity();
+  double best_f = 0.0;
+  const double horizon = path.segments[hint].arc_start + window;
+  for (std::size_t k = hint; k < segments; ++k) {
+    const PathSegment& g = path.segments[k];
+    if (k > hint && g.arc_start > horizon) break;
+    const double f = std::clamp((p - g.start).dot(g.delta) * g.inverse_squared_length, 0.0, 1.0);
+    const double dist2 = (p - (g.start + f * g.delta)).squaredNorm();
     // Strictly closer only: on a tie the earlier segment keeps progress from skipping ahead.
-    if (dist < best.distance) {
+    // (Squared distances order the segments as distances do: one square root, at the end.)
+    if (dist2 < best_dist2) {
       best_dist2 = dist2;
       best.segment = k;
-      best.point = q;
-      best.distance = dist;
-      best.arc_length = path.arc_length[k] + f * std::sqrt(len2);
+      best_f = f;
     }
   }
+  const PathSegment& g = path.segments[best.segment];
+  best.point = g.start + best_f * g.delta;
+  best.distance = std::sqrt(best_dist2);
+  best.arc_length = g.arc_start + best_f * g.length;
   return best;
 }
 
@@ -96,17 +109,17 @@ Vec2 point_at_arc_length(const TrackedPath& path, double s) {
 
 PlanSchedule plan_schedule_at(const TrackedPath& path, double t) {
   PlanSchedule schedule;
-  if (path.points.size() < 2 || t <= 0.0) return schedule;
+  const std::size_t segments = path.segments.size();
+  if (segments == 0 || !(t > 0.0)) return schedule;
   const double u = t / path.dt;
-  const std::size_t k = static_cast<std::size_t>(std::floor(u));
-  if (k + 1 >= path.points.size()) {
+  if (!(u < static_cast<double>(segments))) {  // at or past the last waypoint
     schedule.arc_length = path.length();
     return schedule;
   }
-  const double f = u - static_cast<double>(k);
-  const double len = path.arc_length[k + 1] - path.arc_length[k];
-  schedule.arc_length = path.arc_length[k] + f * len;
-  schedule.speed = len / path.dt;
+  const std::size_t k = static_cast<std::size_t>(u);  // 0 < u < segments: truncation is the floor, and cheaper
+  const PathSegment& g = path.segments[k];
+  schedule.arc_length = g.arc_start + (u - static_cast<double>(k)) * g.length;
+  schedule.speed = g.length / path.dt;
   return schedule;
 }
 
@@ -136,16 +149,15 @@ double stopping_speed(double remaining, double decel) {
 
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
                            const VehicleState& state, double t, const TrackerMemory& memory) {
-  return pure_pursuit(path, model, params, state, t, memory, model.max_curvature());
+  return pure_pursuit(path, model, params, state, unit_heading(state.pose.heading), t, memory, model.max_curvature());
 }
 
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
-                           const VehicleState& state, double t, const TrackerMemory& memory, double max_curvature) {
+                           const VehicleState& state, const Vec2& forward, double t, const TrackerMemory& memory,
+                           double max_curvature) {
   TrackerOutput out;
   out.memory = memory;
   const Vec2 centre = state.pose.position();
-  const Vec2 forward = unit_heading(state.pose.heading);
-  out.forward = forward;
 
   // Progress: project the body centre, never behind the last projection.
   out.projection = project_onto_path(path, centre, memory.segment, params.projection_window);
@@ -155,9 +167,10 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   out.schedule_error = schedule.arc_length - out.projection.arc_length;
 
   // Goal: latch arrival once the centre is within tolerance, along the path and in the plane.
-  const Vec2 goal = path.points.empty() ? centre : path.points.back();
+  const Vec2 goal = path.points.empty() ? centre : path.end_point;
   const double remaining = path.length() - out.projection.arc_length;
-  if (!memory.arrived && (goal - centre).norm() <= params.goal_tolerance && remaining <= params.goal_tolerance)
+  if (!memory.arrived && remaining <= params.goal_tolerance &&
+      (goal - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance)
     out.memory.arrived = true;
   out.arrived = out.memory.arrived;
   if (out.arrived) {
@@ -172,10 +185,11 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   out.lookahead_point = point_at_arc_length_from(path, out.projection.arc_length + out.lookahead, out.projection.segment);
   const Vec2 rear_axle = centre - 0.5 * model.wheelbase * forward;
   const Vec2 to_target = out.lookahead_point - rear_axle;
-  // sin(alpha) = (forward x to_target) / |to_target|, so kappa = 2 sin(alpha) / D needs no angle.
-  const double distance = to_target.norm();
-  const double sin_alpha = distance > 0.0 ? (forward.x() * to_target.y() - forward.y() * to_target.x()) / distance : 0.0;
-  out.curvature_demanded = distance > 0.0 ? 2.0 * sin_alpha / distance : 0.0;
+  // sin(alpha) = (forward x to_target) / D, so kappa = 2 sin(alpha) / D = 2 (forward x
+  // to_target) / D^2: no angle, no square root.
+  const double distance2 = to_target.squaredNorm();
+  const double cross = forward.x() * to_target.y() - forward.y() * to_target.x();
+  out.curvature_demanded = distance2 > 0.0 ? 2.0 * cross / distance2 : 0.0;
   out.steer_demanded = std::atan(model.wheelbase * out.curvature_demanded);
   out.saturated = std::abs(out.curvature_demanded) > max_curvature;
   out.steer_cmd = std::clamp(out.steer_demanded, -model.max_steer, model.max_steer);
@@ -183,8 +197,12 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   // Speed: keep the schedule, but never faster than braking for the goal allows.
   const double v_schedule =
       schedule_speed(schedule.speed, schedule.arc_length, out.projection.arc_length, params.speed_gain, model.max_speed);
-  const double v_stop = stopping_speed(remaining, params.goal_decel_fraction * model.max_accel);
-  out.speed_cmd = std::min(v_schedule, v_stop);
+  // v_schedule >= 0, so it exceeds sqrt(2 a r) exactly when its square exceeds 2 a r: the
+  // square root only when braking.
+  const double decel = params.goal_decel_fraction * model.max_accel;
+  out.speed_cmd = v_schedule;
+  if (v_schedule * v_schedule > 2.0 * decel * remaining || v_schedule == 0.0)
+    out.speed_cmd = std::min(v_schedule, stopping_speed(remaining, decel));
   return out;
 }
 

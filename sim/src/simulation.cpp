@@ -13,6 +13,10 @@
 #include <cstdint>
 #include <stdexcept>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <x86intrin.h>
+#endif
+
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
@@ -23,29 +27,65 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Splits a step's wall time into phases: each lap() adds the time since the previous lap
-/// (or the start) to a profile field. One clock read per phase boundary instead of two per
-/// phase: on a virtual machine a read costs about 30 ns, a fifth of a 10-car step's overhead.
+/// A cheap monotone tick counter for the step profile: the time-stamp counter where there
+/// is one (x86-64; constant and non-stop on current CPUs), read in about 15 ns on a virtual
+/// machine against about 40 ns for steady_clock, which matters at 7 reads a step; the
+/// steady clock's own ticks elsewhere. Ticks become seconds with a rate measured against
+/// steady_clock over the whole run (TickRate).
+std::uint64_t ticks() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  return __rdtsc();
+#else
+  return static_cast<std::uint64_t>(Clock::now().time_since_epoch().count());
+#endif
+}
+
+/// Seconds per tick, from two readings of both clocks: one when the simulation is built,
+/// one when it finishes.
+class TickRate {
+ public:
+  TickRate() : ticks_(ticks()), time_(Clock::now()) {}
+  double seconds_per_tick() const {
+    const std::uint64_t dt = ticks() - ticks_;
+    const double ds = std::chrono::duration<double>(Clock::now() - time_).count();
+    return dt > 0 ? ds / static_cast<double>(dt) : 0.0;
+  }
+
+ private:
+  std::uint64_t ticks_;
+  Clock::time_point time_;
+};
+
+/// Splits a step's time into phases: each lap() adds the ticks since the previous lap (or
+/// the start) to a phase's sum. One read per phase boundary instead of two per phase.
 class PhaseClock {
  public:
-  PhaseClock() : last_(Clock::now()) {}
-  void lap(double& sink) {
-    const Clock::time_point now = Clock::now();
-    sink += std::chrono::duration<double>(now - last_).count();
+  PhaseClock() : last_(ticks()) {}
+  void lap(std::uint64_t& sink) {
+    const std::uint64_t now = ticks();
+    sink += now - last_;
     last_ = now;
   }
 
  private:
-  Clock::time_point last_;
+  std::uint64_t last_;
+};
+
+/// Ticks spent in each phase of step(), turned into RunProfile seconds at the end.
+struct PhaseTicks {
+  std::uint64_t track = 0, trace = 0, measure = 0, actuate = 0, step = 0, contacts = 0;
 };
 
 constexpr double kRestingSpeed = 0.01;  // m/s: slower than this a vehicle at its goal rests
 
 bool finite_body(const b2Body& body) {
+  // One test instead of six: no float is above 3.4e38, so a sum of finite ones is finite in
+  // double, and an infinity or a NaN among them makes the sum infinite or NaN.
   const b2Vec2 p = body.GetPosition();
   const b2Vec2 v = body.GetLinearVelocity();
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(body.GetAngle()) && std::isfinite(v.x) &&
-         std::isfinite(v.y) && std::isfinite(body.GetAngularVelocity());
+  const double sum = static_cast<double>(p.x) + static_cast<double>(p.y) + static_cast<double>(body.GetAngle()) +
+                     static_cast<double>(v.x) + static_cast<double>(v.y) + static_cast<double>(body.GetAngularVelocity());
+  return std::isfinite(sum);
 }
 
 /// Asks Linux to back a large, sequentially written buffer with 2 MB pages where it can
@@ -89,6 +129,7 @@ struct Simulation::State {
   std::vector<double> max_curvature;       // 1/m, each model's kappa_max (a tangent: once, not every step)
   std::vector<double> min_turning_radius;  // m, each model's R_min
   std::vector<VehicleState> states;        // sensed this step
+  std::vector<Vec2> forwards;              // (cos, sin) of each body's angle, from its rotation
   std::vector<Pose> poses;
   std::vector<TrackerOutput> outputs;      // decided this step
   std::vector<Vec2> previous_centre;
@@ -104,20 +145,24 @@ struct Simulation::State {
   bool failed = false;
   bool resting = false;
   Clock::time_point started;
+  TickRate tick_rate;
+  PhaseTicks phase;
 
   double now() const { return static_cast<double>(step_index) * dt; }
 
   void sense() {
     for (size_t i = 0; i < bodies.size(); ++i) {
       states[i] = read_car_state(*bodies[i], steer[i]);
+      const b2Rot& q = bodies[i]->GetTransform().q;
+      forwards[i] = Vec2(q.c, q.s);
       poses[i] = states[i].pose;
     }
   }
 
   void track(double t, bool commit) {
     for (size_t i = 0; i < bodies.size(); ++i) {
-      TrackerOutput out =
-          pure_pursuit(paths[i], scenario.vehicles[i].model, scenario.tracker, states[i], t, memories[i], max_curvature[i]);
+      TrackerOutput out = pure_pursuit(paths[i], scenario.vehicles[i].model, scenario.tracker, states[i], forwards[i], t,
+                                       memories[i], max_curvature[i]);
       if (!std::isfinite(out.steer_cmd) || !std::isfinite(out.speed_cmd)) {
         ++result.warnings.non_finite_command;
         out.steer_cmd = steer[i];
@@ -166,13 +211,7 @@ struct Simulation::State {
     for (size_t i = 0; i < bodies.size(); ++i) {
       const VehicleModel& model = scenario.vehicles[i].model;
       steer[i] = steer_toward(steer[i], outputs[i].steer_cmd, model, dt);
-      // The tracker's heading unit vector is the impulses' one when the sensed heading is the
-      // body's angle unwrapped (always, unless the body has turned past +/- pi): one sincos less.
-      const double angle = bodies[i]->GetAngle();
-      if (states[i].pose.heading == angle)
-        apply_bicycle_impulses(*bodies[i], model, steer[i], outputs[i].speed_cmd, dt, outputs[i].forward);
-      else
-        apply_bicycle_impulses(*bodies[i], model, steer[i], outputs[i].speed_cmd, dt);
+      apply_bicycle_impulses(*bodies[i], model, steer[i], outputs[i].speed_cmd, dt);
     }
   }
 
@@ -250,6 +289,7 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
   s.memories.resize(n);
   s.steer.assign(n, 0.0);
   s.states.resize(n);
+  s.forwards.resize(n);
   s.poses.resize(n);
   s.outputs.resize(n);
   s.tracking.resize(n);
@@ -276,35 +316,35 @@ long Simulation::max_steps() const { return state_->steps_limit; }
 void Simulation::step() {
   if (finished()) return;
   State& s = *state_;
-  RunProfile& prof = s.result.profile;
+  PhaseTicks& prof = s.phase;
   const double t = s.now();
   PhaseClock clock;
   // sense and track: every car's pure-pursuit command from its state at t
   s.sense();
   s.track(t, true);
-  clock.lap(prof.track_s);
+  clock.lap(prof.track);
   if (s.sample_due(t)) {  // trace: the state at t and the commands just decided
     s.sample_trace(t);
     s.next_sample = static_cast<long>(std::floor(t / s.scenario.sim.trace_dt + 1e-9)) + 1;
-    clock.lap(prof.trace_s);
+    clock.lap(prof.trace);
   }
   // measure: tracking errors and separations at t
   s.measure(t);
-  clock.lap(prof.measure_s);
+  clock.lap(prof.measure);
   // actuate: steering within lock and rate, then the bicycle's impulses
   s.actuate();
-  clock.lap(prof.actuate_s);
+  clock.lap(prof.actuate);
   // world step: contacts begin at the positions of time t
   s.world->Step(static_cast<float>(s.dt), s.scenario.sim.velocity_iterations, s.scenario.sim.position_iterations);
-  clock.lap(prof.step_s);
+  clock.lap(prof.step);
   // contacts: the buffer filled in BeginContact becomes collision events
   s.record_collisions(t);
-  clock.lap(prof.contacts_s);
+  clock.lap(prof.contacts);
   ++s.step_index;
-  ++prof.steps;
+  ++s.result.profile.steps;
   // finiteness: a non-finite body stops the run with a status
   s.check_finite(s.now());
-  clock.lap(prof.measure_s);
+  clock.lap(prof.measure);
 }
 
 RunResult Simulation::finish() {
@@ -342,6 +382,14 @@ RunResult Simulation::finish() {
   bool all_arrived = true;
   for (const VehicleMetrics& m : r.vehicles) all_arrived = all_arrived && m.reached_goal;
   r.success = r.status == RunStatus::completed && all_arrived && r.collisions.empty();
+  const double per_tick = s.tick_rate.seconds_per_tick();
+  const PhaseTicks& ph = s.phase;
+  r.profile.track_s = per_tick * static_cast<double>(ph.track);
+  r.profile.trace_s = per_tick * static_cast<double>(ph.trace);
+  r.profile.measure_s = per_tick * static_cast<double>(ph.measure);
+  r.profile.actuate_s = per_tick * static_cast<double>(ph.actuate);
+  r.profile.step_s = per_tick * static_cast<double>(ph.step);
+  r.profile.contacts_s = per_tick * static_cast<double>(ph.contacts);
   r.profile.total_s = std::chrono::duration<double>(Clock::now() - s.started).count();
   return std::move(r);
 }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace fleetbed::sim {
@@ -92,6 +93,48 @@ TEST(Car, AccelerationLimitAndNoSideSlip) {
   const double lateral = -std::sin(0.4) * s.pose.x + std::cos(0.4) * s.pose.y;
   EXPECT_NEAR(lateral, 0.0, 1e-4);
   EXPECT_NEAR(s.pose.heading, 0.4, 1e-5);
+}
+
+
+// The three constraints of eq. CAR-1 hold right after the call, from any velocity the body
+// had (contacts can leave it anything): no lateral velocity at the rear axle, none across
+// the front wheel, and the rear axle's speed along the heading moved toward the command by
+// at most max_accel dt. Checked on the body's velocity with the point-velocity formula
+// v + w x r, not with the closed form the code uses.
+TEST(Car, AfterTheCallTheBodyMovesAsTheBicycle) {
+  Scenario scenario;
+  VehicleSpec v = spec_at_origin();
+  auto world = make_world(scenario);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double dt = 0.01;
+  for (int trial = 0; trial < 200; ++trial) {
+    v.start = {5.0 * u(rng), 5.0 * u(rng), 3.1 * u(rng)};
+    b2Body* body = add_car_body(*world, v, trial);
+    const b2Vec2 v0(static_cast<float>(2.0 * u(rng)), static_cast<float>(2.0 * u(rng)));
+    body->SetLinearVelocity(v0);
+    body->SetAngularVelocity(static_cast<float>(u(rng)));
+    const double steer = 0.95 * v.model.max_steer * u(rng);
+    const double command = v.model.max_speed * (0.5 + 0.5 * u(rng));
+    const double heading = body->GetAngle();
+    const Vec2 f(std::cos(heading), std::sin(heading));
+    const Vec2 n(-f.y(), f.x());
+    const double rear_speed_before = f.dot(Vec2(v0.x, v0.y));
+    apply_bicycle_impulses(*body, v.model, steer, command, dt);
+    const Vec2 vc(body->GetLinearVelocity().x, body->GetLinearVelocity().y);
+    const double w = body->GetAngularVelocity();
+    auto point_velocity = [&](const Vec2& r) { return Vec2(vc.x() - w * r.y(), vc.y() + w * r.x()); };
+    const double half = 0.5 * v.model.wheelbase;
+    const Vec2 rear = point_velocity(-half * f);
+    const Vec2 front = point_velocity(half * f);
+    const Vec2 across_front(-std::sin(heading + steer), std::cos(heading + steer));
+    EXPECT_NEAR(rear.dot(n), 0.0, 1e-5) << trial;
+    EXPECT_NEAR(front.dot(across_front), 0.0, 1e-5) << trial;
+    const double expected = speed_toward(rear_speed_before, command, v.model, dt);
+    EXPECT_NEAR(rear.dot(f), expected, 1e-5) << trial;
+    EXPECT_LE(std::abs(rear.dot(f) - rear_speed_before), v.model.max_accel * dt + 1e-5) << trial;
+    world->DestroyBody(body);
+  }
 }
 
 }  // namespace

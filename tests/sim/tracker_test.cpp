@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 
 namespace fleetbed {
 namespace {
@@ -177,6 +180,89 @@ TEST(PurePursuit, SpeedKeepsTheSchedule) {
   const TrackerOutput out = pure_pursuit(path, model, params, state, 5.0, TrackerMemory{4, false});
   EXPECT_NEAR(out.schedule_error, 0.3, 1e-12);
   EXPECT_NEAR(out.speed_cmd, 1.0 + params.speed_gain * 0.3, 1e-12);
+}
+
+
+// The projection and the schedule read the path's segment table (start, delta, 1/|delta|^2,
+// length, arc start). Checked against the definitions on the raw waypoints: the closest
+// point over every segment the window admits, by brute force, and the schedule by
+// interpolating the waypoints' arc lengths in time.
+TEST(Projection, MatchesABruteForceSearchOverTheWindow) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> step(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    Trajectory tr;
+    tr.dt = 0.5;
+    Vec2 p(0.0, 0.0);
+    for (int k = 0; k < 30; ++k) {
+      tr.points.push_back(p);
+      p += Vec2(0.6 + 0.5 * step(rng), 0.8 * step(rng));
+      if (k == 10 || k == 20) tr.points.push_back(tr.points.back());  // a degenerate segment
+    }
+    const TrackedPath path = make_tracked_path(tr, 0.0);
+    ASSERT_EQ(path.segments.size(), tr.points.size() - 1);
+    EXPECT_DOUBLE_EQ(path.length(), path.arc_length.back());
+    EXPECT_EQ(path.end_point, tr.points.back());
+    for (int q = 0; q < 20; ++q) {
+      const std::size_t hint = static_cast<std::size_t>(q) % (tr.points.size() - 1);
+      const Vec2 query = tr.points[hint] + Vec2(2.0 * step(rng), 2.0 * step(rng));
+      const double window = 3.0;
+      // Brute force: every segment from the hint that starts within the window, exact distance.
+      double best = std::numeric_limits<double>::infinity();
+      std::size_t best_k = hint;
+      double best_s = 0.0;
+      for (std::size_t k = hint; k + 1 < tr.points.size(); ++k) {
+        if (k > hint && path.arc_length[k] > path.arc_length[hint] + window) break;
+        const Vec2 a = tr.points[k], b = tr.points[k + 1];
+        const double len = (b - a).norm();
+        const double f = len > 1e-9 ? std::clamp((query - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
+        const double d = (query - (a + f * (b - a))).norm();
+        if (d < best - 1e-12) {
+          best = d;
+          best_k = k;
+          best_s = path.arc_length[k] + f * len;
+        }
+      }
+      const PathProjection got = project_onto_path(path, query, hint, window);
+      EXPECT_NEAR(got.distance, best, 1e-12);
+      EXPECT_NEAR(got.arc_length, best_s, 1e-9);
+      EXPECT_EQ(got.segment, best_k);
+    }
+    for (double t = 0.05; t < 16.0; t += 0.37) {
+      const double u = t / tr.dt;
+      const std::size_t k = static_cast<std::size_t>(std::floor(u));
+      const PlanSchedule got = plan_schedule_at(path, t);
+      if (k + 1 >= tr.points.size()) {
+        EXPECT_DOUBLE_EQ(got.arc_length, path.length());
+        EXPECT_EQ(got.speed, 0.0);
+        continue;
+      }
+      const double len = path.arc_length[k + 1] - path.arc_length[k];
+      EXPECT_NEAR(got.arc_length, path.arc_length[k] + (u - static_cast<double>(k)) * len, 1e-12);
+      EXPECT_NEAR(got.speed, len / tr.dt, 1e-12);
+    }
+  }
+}
+
+// The overload a simulation calls, with the heading's unit vector and kappa_max supplied,
+// decides exactly as the plain one.
+TEST(PurePursuit, TheOverloadWithPrecomputedValuesAgrees) {
+  VehicleModel model;
+  TrackerParams params;
+  Trajectory tr = line_trajectory({0, 0}, {10, 3}, 20, 0.5);
+  const TrackedPath path = make_tracked_path(tr, 0.0);
+  for (double heading : {-2.0, -0.3, 0.0, 0.4, 1.2, 3.0}) {
+    VehicleState state;
+    state.pose = {0.3, -0.2, heading};
+    state.speed = 0.7;
+    const TrackerOutput plain = pure_pursuit(path, model, params, state, 1.3, {});
+    const Vec2 forward(std::cos(heading), std::sin(heading));
+    const TrackerOutput fast = pure_pursuit(path, model, params, state, forward, 1.3, {}, model.max_curvature());
+    EXPECT_EQ(plain.steer_cmd, fast.steer_cmd);
+    EXPECT_EQ(plain.speed_cmd, fast.speed_cmd);
+    EXPECT_EQ(plain.curvature_demanded, fast.curvature_demanded);
+    EXPECT_EQ(plain.saturated, fast.saturated);
+  }
 }
 
 }  // namespace

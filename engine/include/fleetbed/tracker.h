@@ -15,23 +15,39 @@
 
 namespace fleetbed {
 
+/// One segment of a tracked path, laid out for the projection that every car runs at
+/// every step: the segment is start + f delta, f in [0, 1].
+struct PathSegment {
+  Vec2 start = Vec2::Zero();
+  Vec2 delta = Vec2::Zero();          ///< m, end - start
+  double inverse_squared_length = 0;  ///< 1/m^2, 1 / |delta|^2; 0 for a degenerate segment
+  double length = 0.0;                ///< m, |delta|
+  double arc_start = 0.0;             ///< m, arc length of the path at start
+};
+
 /// A planned trajectory prepared for tracking: the waypoints with their arc length, the
 /// time step and the direction in which the path is continued past its end (the last
 /// non-degenerate segment's, else the goal heading).
 struct TrackedPath {
   std::vector<Vec2> points;
   std::vector<double> arc_length;  ///< m, cumulative, arc_length[0] = 0
+  std::vector<PathSegment> segments;  ///< segment k joins points[k] and points[k + 1]
   double dt = 1.0;                 ///< s between waypoints
   Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector
 
+  double total_length = 0.0;           ///< m, arc_length.back() (0 without points)
+  Vec2 end_point = Vec2::Zero();       ///< points.back() (zero without points)
+
   /// Total length (m).
-  double length() const { return arc_length.empty() ? 0.0 : arc_length.back(); }
+  double length() const { return total_length; }
   /// Number of segments (points.size() - 1, or 0).
   std::size_t segment_count() const { return points.size() > 1 ? points.size() - 1 : 0; }
 };
 
 /// Prepares `trajectory` for tracking. `goal_heading` (rad) continues a path whose every
-/// segment has zero length.
+/// segment has zero length. The fields that repeat others (segments, total_length,
+/// end_point: laid out for a tracker that runs at every step) are filled in here: build a
+/// TrackedPath with this function, not by hand.
 TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading);
 
 /// Where a point projects onto a path.
@@ -103,7 +119,6 @@ struct TrackerOutput {
   bool saturated = false;           ///< |curvature_demanded| > kappa_max
   double lookahead = 0.0;           ///< m, l_d
   Vec2 lookahead_point = Vec2::Zero();
-  Vec2 forward = Vec2(1.0, 0.0);    ///< unit vector (cos, sin) of state.pose.heading, for reuse
   PathProjection projection;        ///< of the body centre
   double plan_arc_length = 0.0;     ///< m, s_plan(t)
   double schedule_error = 0.0;      ///< m, s_plan(t) - s_vehicle
@@ -118,10 +133,12 @@ struct TrackerOutput {
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
                            const VehicleState& state, double t, const TrackerMemory& memory);
 
-/// The same with the model's kappa_max = model.max_curvature() (1/m) computed once by the
-/// caller: a simulation calls this for every car at every step, and the tangent is a large
-/// share of the call.
+/// The same for a caller that tracks at every step and has at hand what the call would
+/// otherwise compute: `forward`, the unit vector (cos, sin) of state.pose.heading (a
+/// physics engine keeps it with the body's rotation), and the model's kappa_max =
+/// model.max_curvature() (1/m). Both must be exactly those, or the steering is wrong.
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
-                           const VehicleState& state, double t, const TrackerMemory& memory, double max_curvature);
+                           const VehicleState& state, const Vec2& forward, double t, const TrackerMemory& memory,
+                           double max_curvature);
 
 }  // namespace fleetbed

@@ -19,17 +19,15 @@ double steer_toward(double current, double command, const VehicleModel& model, d
 /// max_accel dt.
 double speed_toward(double current, double command, const VehicleModel& model, double dt);
 
-/// Applies, before a world step, the three impulses of the bicycle at once (one 3x3
-/// solve): they cancel the lateral velocity at the rear axle and at the front axle (along
-/// the front wheel turned by `steer`, rad), and set the rear axle's speed along the
-/// heading to speed_toward(current, speed_command). The last one is the drive force
-/// (impulse / dt). The body is the car's rectangle, its centre of mass at its centre.
+/// Applies, before a world step, the three constraints of the bicycle at once: no lateral
+/// velocity at the rear axle, none at the front axle (across the front wheel turned by
+/// `steer`, rad), and the rear axle's speed along the heading brought to
+/// speed_toward(current, speed_command). Three constraints on the three velocities of a
+/// planar body leave exactly one velocity, the kinematic bicycle's (docs/execution.md, eq.
+/// CAR-1 and CAR-2): the body's linear and angular velocity are set to it, which is what
+/// the constraint impulses would do, without solving for them. The body is the car's
+/// rectangle, its centre of mass at its centre; |steer| < 90 deg.
 void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double steer, double speed_command, double dt);
-
-/// The same with (cos, sin) of the body's angle, as a double, computed by the caller (the
-/// tracker has it): `forward` must be exactly that, or the impulses are wrong.
-void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double steer, double speed_command, double dt,
-                            const Vec2& forward);
 
 /// The car's state as the tracker sees it: centre pose, signed speed along the heading,
 /// and the steering angle the caller keeps.
