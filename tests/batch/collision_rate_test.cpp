@@ -81,8 +81,8 @@ TEST(CollisionRate, ChompDefaultDoesFarBetterOnTheSameAntipodalScenarios) {
   Proportion success;
   const Proportion chomp = collision_rate("antipodal", 4, PlannerChoice::chomp, "", &success);
   EXPECT_LT(chomp.upper, straight.lower);
-  EXPECT_LT(chomp.upper, 0.2);
-  EXPECT_GT(success.lower, 0.8);
+  EXPECT_LT(chomp.upper, 0.1);   // measured 0/60, [0.000, 0.060]: at most one collision passes
+  EXPECT_GT(success.lower, 0.9);  // measured 60/60, [0.940, 1.000]
 }
 
 TEST(CollisionRate, InterferenceMethodsComparedOnADenseAntipodalRing) {

@@ -52,8 +52,8 @@ TEST(ChompGenerated, AntipodalRandomAndIntersectionPlansDoNotCollide) {
     EXPECT_EQ(r.overlapping, 0);
     EXPECT_EQ(r.hitting, 0);
     // Random yards draw headings uniformly: with endpoint headings most plans turn round
-    // at the start or the goal, and about half keep a waypoint slightly tighter than R_min
-    // (measured 8 of 15, worst kR 1.25; without endpoint headings 3 of 15, but those
+    // at the start or the goal, and some keep a waypoint slightly tighter than R_min
+    // (measured 6 of 15; 8 without walls; without endpoint headings 3 of 15, but those
     // plans left the car to turn on the spot, which this measure does not see).
     EXPECT_LE(r.with_violations, std::string(kind) == "random" ? 10 : 0);
     EXPECT_EQ(r.speeding, 0);
