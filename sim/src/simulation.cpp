@@ -210,8 +210,13 @@ struct Simulation::State {
   void actuate() {
     for (size_t i = 0; i < bodies.size(); ++i) {
       const VehicleModel& model = scenario.vehicles[i].model;
-      steer[i] = steer_toward(steer[i], outputs[i].steer_cmd, model, dt);
-      apply_bicycle_impulses(*bodies[i], model, steer[i], outputs[i].speed_cmd, dt);
+      const TrackerOutput& out = outputs[i];
+      steer[i] = steer_toward(steer[i], out.steer_cmd, model, dt);
+      // At the demanded angle atan(L kappa) (not held back by rate or lock), tan is L kappa:
+      // one tan less per car and step, most of the time.
+      const double tan_steer =
+          steer[i] == out.steer_demanded ? model.wheelbase * out.curvature_demanded : std::tan(steer[i]);
+      apply_bicycle_velocity(*bodies[i], model, tan_steer, out.speed_cmd, dt);
     }
   }
 

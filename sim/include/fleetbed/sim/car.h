@@ -29,6 +29,11 @@ double speed_toward(double current, double command, const VehicleModel& model, d
 /// rectangle, its centre of mass at its centre; |steer| < 90 deg.
 void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double steer, double speed_command, double dt);
 
+/// The same with tan(steer) given: a tracker that demanded the curvature kappa has tan of
+/// its steering command at hand, L kappa, and the steering actuator is at that command
+/// whenever neither its rate nor the lock held it back.
+void apply_bicycle_velocity(b2Body& body, const VehicleModel& model, double tan_steer, double speed_command, double dt);
+
 /// The car's state as the tracker sees it: centre pose, signed speed along the heading,
 /// and the steering angle the caller keeps.
 VehicleState read_car_state(const b2Body& body, double steer);
