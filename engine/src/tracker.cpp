@@ -72,24 +72,31 @@ PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::si
   const std::size_t segments = path.segment_count();
   hint = std::min(hint, segments - 1);
   double best_dist2 = std::numeric_limits<double>::infinity();
+  double best_dist = best_dist2;
   double best_f = 0.0;
   const double horizon = path.segments[hint].arc_start + window;
   for (std::size_t k = hint; k < segments; ++k) {
     const PathSegment& g = path.segments[k];
     if (k > hint && g.arc_start > horizon) break;
+    // Every point of the segment is within |delta| / 2 of its middle m: when |p - m| exceeds
+    // the best distance by more than that, no point of it is closer (four flops instead of
+    // the projection).
+    const double reach = best_dist + 0.5 * g.length;
+    if ((p - (g.start + 0.5 * g.delta)).squaredNorm() > reach * reach) continue;
     const double f = std::clamp((p - g.start).dot(g.delta) * g.inverse_squared_length, 0.0, 1.0);
     const double dist2 = (p - (g.start + f * g.delta)).squaredNorm();
     // Strictly closer only: on a tie the earlier segment keeps progress from skipping ahead.
-    // (Squared distances order the segments as distances do: one square root, at the end.)
+    // (Squared distances order the segments as distances do.)
     if (dist2 < best_dist2) {
       best_dist2 = dist2;
+      best_dist = std::sqrt(dist2);
       best.segment = k;
       best_f = f;
     }
   }
   const PathSegment& g = path.segments[best.segment];
   best.point = g.start + best_f * g.delta;
-  best.distance = std::sqrt(best_dist2);
+  best.distance = best_dist;
   best.arc_length = g.arc_start + best_f * g.length;
   return best;
 }

@@ -49,12 +49,10 @@ void SeparationMeter::consider(const std::vector<Pose>& poses, Candidate& c) {
   const double ri = radius_[c.i];
   const double rj = radius_[c.j];
   const Vec2 offset(a.x - b.x, a.y - b.y);
-  // Bounding circles clearly farther apart, without a square root: |offset| exceeds
-  // minimum + r_i + r_j by a relative 5e-10, far more than the rounding of the exact test
-  // below, which therefore skips the pair too.
+  // Bounding circles at least the minimum apart (|offset| >= minimum + r_i + r_j, compared
+  // squared): the footprints cannot beat the minimum.
   const double reach = minimum_ + ri + rj;
-  if (reach > 0.0 && offset.squaredNorm() > reach * reach * (1.0 + 1e-9)) return;
-  if (offset.norm() - ri - rj >= minimum_) return;  // bounding circles farther apart
+  if (reach > 0.0 && offset.squaredNorm() >= reach * reach) return;
   if (c.known) {
     const double shrink = (offset - c.offset).norm() + ri * std::abs(wrap_angle(a.heading - c.heading_i)) +
                           rj * std::abs(wrap_angle(b.heading - c.heading_j));
