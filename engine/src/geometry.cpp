@@ -6,8 +6,7 @@
 
 namespace fleetbed {
 
-double wrap_angle(double radians) {
-  if (radians >= -kPi && radians < kPi) return radians;  // keep in-range values bit-exact
+double detail::wrap_angle_out_of_range(double radians) {
   double a = std::fmod(radians + kPi, 2.0 * kPi);
   if (a < 0.0) a += 2.0 * kPi;
   return a - kPi;

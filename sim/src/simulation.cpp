@@ -161,15 +161,15 @@ struct Simulation::State {
 
   void track(double t, bool commit) {
     for (size_t i = 0; i < bodies.size(); ++i) {
-      TrackerOutput out = pure_pursuit(paths[i], scenario.vehicles[i].model, scenario.tracker, states[i], forwards[i], t,
-                                       memories[i], max_curvature[i]);
+      TrackerOutput& out = outputs[i];  // decided in place: no copy of the whole output per car
+      out = pure_pursuit(paths[i], scenario.vehicles[i].model, scenario.tracker, states[i], forwards[i], t, memories[i],
+                         max_curvature[i]);
       if (!std::isfinite(out.steer_cmd) || !std::isfinite(out.speed_cmd)) {
         ++result.warnings.non_finite_command;
         out.steer_cmd = steer[i];
         out.speed_cmd = 0.0;
       }
       if (commit) memories[i] = out.memory;
-      outputs[i] = out;
     }
   }
 

@@ -21,13 +21,21 @@ struct Pose {
   Vec2 position() const { return {x, y}; }
 };
 
-/// Wraps an angle into [-pi, pi).
-double wrap_angle(double radians);
-
 /// Degrees to radians and back.
 constexpr double kPi = 3.14159265358979323846;
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+
+namespace detail {
+double wrap_angle_out_of_range(double radians);
+}  // namespace detail
+
+/// Wraps an angle into [-pi, pi). In-range angles come back bit-exact (and inline: the
+/// simulation wraps every body's angle at every step).
+inline double wrap_angle(double radians) {
+  if (radians >= -kPi && radians < kPi) return radians;
+  return detail::wrap_angle_out_of_range(radians);
+}
 
 /// Axis-aligned rectangle [min, max], metres.
 struct Bounds {
