@@ -160,7 +160,16 @@ struct Simulation::State {
   }
 
   void track(double t, bool commit) {
-    for (size_t i = 0; i < bodies.size(); ++i) {
+    const size_t n = bodies.size();
+    constexpr size_t kAhead = 4;  // cars: fetch a later car's path while this one is tracked
+    for (size_t i = 0; i < n; ++i) {
+      if (i + kAhead < n) {
+        // Each car's path lives in its own allocation: at a thousand cars the segment under
+        // the car is a cache (and TLB) miss per car and step unless asked for early.
+        const TrackedPath& later = paths[i + kAhead];
+        const size_t k = memories[i + kAhead].segment;
+        if (k < later.segments.size()) __builtin_prefetch(&later.segments[k]);
+      }
       TrackerOutput& out = outputs[i];  // decided in place: no copy of the whole output per car
       out = pure_pursuit(paths[i], scenario.vehicles[i].model, scenario.tracker, states[i], forwards[i], t, memories[i],
                          max_curvature[i]);
