@@ -30,8 +30,11 @@ Vec2 point_at_arc_length_from(const TrackedPath& path, double s, std::size_t fro
 
 }  // namespace
 
-TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading) {
-  TrackedPath path;
+TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
+                              std::pmr::memory_resource* segment_memory) {
+  // The segment table's memory is fixed when the vector is built (a polymorphic allocator
+  // does not follow assignment), so it is built in place.
+  TrackedPath path{std::vector<Vec2>{}, std::vector<double>{}, std::pmr::vector<PathSegment>(segment_memory)};
   path.points = trajectory.points;
   path.dt = trajectory.dt;
   path.arc_length = cumulative_arc_length(trajectory);

@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <memory_resource>
 #include <stdexcept>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -123,6 +125,14 @@ struct Simulation::State {
   std::unique_ptr<b2World> world;
   ContactRecorder contacts;
   std::vector<b2Body*> bodies;
+  // Every car's path segment table in one block backed by huge pages where Linux grants
+  // them: a step reads one segment of each car, and with a table per allocation a thousand
+  // cars touch a thousand 4 kB pages. Declared before `paths`, so it outlives them.
+  struct FreeBlock {
+    void operator()(void* p) const { std::free(p); }
+  };
+  std::unique_ptr<void, FreeBlock> segment_block;
+  std::unique_ptr<std::pmr::monotonic_buffer_resource> segment_arena;
   std::vector<TrackedPath> paths;
   std::vector<TrackerMemory> memories;
   std::vector<double> steer;               // rad, each car's steering angle
@@ -292,10 +302,27 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
   s.world = make_world(scenario);
   s.world->SetContactListener(&s.contacts);
   const size_t n = scenario.vehicles.size();
+  {
+    constexpr size_t kHugePage = size_t{2} << 20;
+    size_t bytes = 0;
+    for (const Trajectory& tr : plan.trajectories) bytes += (tr.points.size() + 1) * sizeof(PathSegment);
+    const bool huge = bytes >= kHugePage;  // smaller tables fit a few pages anyway
+    const size_t align = huge ? kHugePage : 64;
+    bytes = (bytes + align - 1) / align * align;
+    s.segment_block.reset(std::aligned_alloc(align, bytes));
+    if (s.segment_block) {
+      if (huge) advise_huge_pages(s.segment_block.get(), bytes);
+      // More than the block holds (it cannot, by the sum above) would come from the heap.
+      s.segment_arena = std::make_unique<std::pmr::monotonic_buffer_resource>(s.segment_block.get(), bytes);
+    }
+  }
+  std::pmr::memory_resource* segment_memory =
+      s.segment_arena ? static_cast<std::pmr::memory_resource*>(s.segment_arena.get()) : std::pmr::get_default_resource();
+  s.paths.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const VehicleSpec& v = scenario.vehicles[i];
     s.bodies.push_back(add_car_body(*s.world, v, static_cast<int>(i)));
-    s.paths.push_back(make_tracked_path(plan.trajectories[i], v.goal.heading));
+    s.paths.push_back(make_tracked_path(plan.trajectories[i], v.goal.heading, segment_memory));
     s.previous_centre.push_back(v.start.position());
     s.max_curvature.push_back(v.model.max_curvature());
     s.min_turning_radius.push_back(v.model.min_turning_radius());

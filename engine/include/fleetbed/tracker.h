@@ -11,6 +11,7 @@
 #include "fleetbed/vehicle_model.h"
 
 #include <cstddef>
+#include <memory_resource>
 #include <vector>
 
 namespace fleetbed {
@@ -31,7 +32,9 @@ struct PathSegment {
 struct TrackedPath {
   std::vector<Vec2> points;
   std::vector<double> arc_length;  ///< m, cumulative, arc_length[0] = 0
-  std::vector<PathSegment> segments;  ///< segment k joins points[k] and points[k + 1]
+  /// Segment k joins points[k] and points[k + 1]. Polymorphic memory, so that a simulation
+  /// can keep every car's table in one arena (it reads one segment of each car per step).
+  std::pmr::vector<PathSegment> segments;
   double dt = 1.0;                 ///< s between waypoints
   Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector
 
@@ -48,7 +51,9 @@ struct TrackedPath {
 /// segment has zero length. The fields that repeat others (segments, total_length,
 /// end_point: laid out for a tracker that runs at every step) are filled in here: build a
 /// TrackedPath with this function, not by hand.
-TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading);
+/// `segment_memory` holds the segment table (the default resource unless given).
+TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
+                              std::pmr::memory_resource* segment_memory = std::pmr::get_default_resource());
 
 /// Where a point projects onto a path.
 struct PathProjection {
