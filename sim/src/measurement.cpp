@@ -13,19 +13,6 @@ namespace {
 constexpr double kSeparationResolution = 1e-4;
 }  // namespace
 
-void TrackingAccumulator::add(const TrackerOutput& out, double t, double dt, double min_turning_radius) {
-  if (out.arrived) {
-    if (time_to_goal < 0.0) time_to_goal = t;
-    return;
-  }
-  const double e = out.projection.distance;
-  cross_track_sq_sum += e * e;
-  ++cross_track_samples;
-  cross_track_max = std::max(cross_track_max, e);
-  schedule_error_max = std::max(schedule_error_max, std::abs(out.schedule_error));
-  if (out.saturated) steer_saturation_s += dt;
-  demanded_ratio_max = std::max(demanded_ratio_max, std::abs(out.curvature_demanded) * min_turning_radius);
-}
 
 SeparationMeter::SeparationMeter(const Scenario& scenario) : scenario_(scenario) {
   const size_t n = scenario.vehicles.size();

@@ -6,6 +6,8 @@
 #include "fleetbed/sim/runner.h"
 #include "fleetbed/tracker.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -27,6 +29,20 @@ struct TrackingAccumulator {
   /// only mark the arrival time.
   void add(const TrackerOutput& out, double t, double dt, double min_turning_radius);
 };
+
+inline void TrackingAccumulator::add(const TrackerOutput& out, double t, double dt, double min_turning_radius) {
+  if (out.arrived) {
+    if (time_to_goal < 0.0) time_to_goal = t;
+    return;
+  }
+  const double e = out.projection.distance;
+  cross_track_sq_sum += e * e;
+  ++cross_track_samples;
+  cross_track_max = std::max(cross_track_max, e);
+  schedule_error_max = std::max(schedule_error_max, std::abs(out.schedule_error));
+  if (out.saturated) steer_saturation_s += dt;
+  demanded_ratio_max = std::max(demanded_ratio_max, std::abs(out.curvature_demanded) * min_turning_radius);
+}
 
 /// Smallest distance between two vehicle footprints, over all steps (the first step checks
 /// every pair).

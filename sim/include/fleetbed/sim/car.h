@@ -35,7 +35,18 @@ void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double stee
 void apply_bicycle_velocity(b2Body& body, const VehicleModel& model, double tan_steer, double speed_command, double dt);
 
 /// The car's state as the tracker sees it: centre pose, signed speed along the heading,
-/// and the steering angle the caller keeps.
-VehicleState read_car_state(const b2Body& body, double steer);
+/// and the steering angle the caller keeps. Inline: a simulation reads every car every step.
+inline VehicleState read_car_state(const b2Body& body, double steer) {
+  VehicleState s;
+  const b2Vec2 p = body.GetPosition();
+  s.pose.x = p.x;
+  s.pose.y = p.y;
+  s.pose.heading = wrap_angle(body.GetAngle());
+  const b2Rot& q = body.GetTransform().q;  // (cos, sin) of the angle, kept by Box2D
+  const b2Vec2 v = body.GetLinearVelocity();
+  s.speed = static_cast<double>(q.c) * v.x + static_cast<double>(q.s) * v.y;
+  s.steer = steer;
+  return s;
+}
 
 }  // namespace fleetbed::sim
