@@ -211,7 +211,7 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   // square root only when braking.
   const double decel = params.goal_decel_fraction * model.max_accel;
   out.speed_cmd = v_schedule;
-  if (v_schedule * v_schedule > 2.0 * decel * remaining || v_schedule == 0.0)
+  if (v_schedule * v_schedule > 2.0 * decel * remaining)
     out.speed_cmd = std::min(v_schedule, stopping_speed(remaining, decel));
   return out;
 }
