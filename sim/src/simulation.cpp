@@ -75,7 +75,7 @@ class PhaseClock {
 
 /// Ticks spent in each phase of step(), turned into RunProfile seconds at the end.
 struct PhaseTicks {
-  std::uint64_t track = 0, trace = 0, measure = 0, actuate = 0, step = 0, contacts = 0;
+  std::uint64_t vehicles = 0, measure = 0, step = 0, contacts = 0;
 };
 
 constexpr double kRestingSpeed = 0.01;  // m/s: slower than this a vehicle at its goal rests
@@ -138,10 +138,8 @@ struct Simulation::State {
   std::vector<double> steer;               // rad, each car's steering angle
   std::vector<double> max_curvature;       // 1/m, each model's kappa_max (a tangent: once, not every step)
   std::vector<double> min_turning_radius;  // m, each model's R_min
-  std::vector<VehicleState> states;        // sensed this step
-  std::vector<Vec2> forwards;              // (cos, sin) of each body's angle, from its rotation
-  std::vector<Pose> poses;
-  std::vector<TrackerOutput> outputs;      // decided this step
+  std::vector<VehicleModel> models;        // each car's model, side by side (read every step)
+  std::vector<Pose> poses;                 // sensed this step, for the separation meters
   std::vector<Vec2> previous_centre;
   std::vector<TrackingAccumulator> tracking;
   SeparationMeter separation;
@@ -160,76 +158,66 @@ struct Simulation::State {
 
   double now() const { return static_cast<double>(step_index) * dt; }
 
-  void sense() {
-    for (size_t i = 0; i < bodies.size(); ++i) {
-      states[i] = read_car_state(*bodies[i], steer[i]);
-      const b2Rot& q = bodies[i]->GetTransform().q;
-      forwards[i] = Vec2(q.c, q.s);
-      poses[i] = states[i].pose;
+  /// Car i's sensed state and its pure-pursuit decision at time t (the memory not yet
+  /// committed). A non-finite command becomes a stop, counted.
+  TrackerOutput decide(size_t i, double t, VehicleState& state) {
+    const b2Body& body = *bodies[i];
+    state = read_car_state(body, steer[i]);
+    const b2Rot& q = body.GetTransform().q;  // (cos, sin) of the heading, kept by Box2D
+    TrackerOutput out = pure_pursuit(paths[i], models[i], scenario.tracker, state, Vec2(q.c, q.s), t, memories[i],
+                                     max_curvature[i]);
+    if (!std::isfinite(out.steer_cmd) || !std::isfinite(out.speed_cmd)) {
+      ++result.warnings.non_finite_command;
+      out.steer_cmd = steer[i];
+      out.speed_cmd = 0.0;
     }
+    return out;
   }
 
-  void track(double t, bool commit) {
-    const size_t n = bodies.size();
-    constexpr size_t kAhead = 4;  // cars: fetch a later car's path while this one is tracked
-    for (size_t i = 0; i < n; ++i) {
-      if (i + kAhead < n) {
-        // Each car's path lives in its own allocation: at a thousand cars the segment under
-        // the car is a cache (and TLB) miss per car and step unless asked for early.
-        const TrackedPath& later = paths[i + kAhead];
-        const size_t k = memories[i + kAhead].segment;
-        if (k < later.segments.size()) __builtin_prefetch(&later.segments[k]);
-      }
-      TrackerOutput& out = outputs[i];  // decided in place: no copy of the whole output per car
-      out = pure_pursuit(paths[i], scenario.vehicles[i].model, scenario.tracker, states[i], forwards[i], t, memories[i],
-                         max_curvature[i]);
-      if (!std::isfinite(out.steer_cmd) || !std::isfinite(out.speed_cmd)) {
-        ++result.warnings.non_finite_command;
-        out.steer_cmd = steer[i];
-        out.speed_cmd = 0.0;
-      }
-      if (commit) memories[i] = out.memory;
-    }
-  }
-
-  void sample_trace(double t) {
-    for (size_t i = 0; i < bodies.size(); ++i) {
-      TraceSample s;
-      s.t = t;
-      s.vehicle = static_cast<int>(i);
-      s.x = states[i].pose.x;
-      s.y = states[i].pose.y;
-      s.heading = states[i].pose.heading;
-      s.speed = states[i].speed;
-      s.steer = steer[i];
-      s.steer_cmd = outputs[i].steer_cmd;
-      s.speed_cmd = outputs[i].speed_cmd;
-      result.trace.push_back(s);
-    }
-    last_sample_t = t;
+  void add_sample(size_t i, double t, const VehicleState& state, const TrackerOutput& out) {
+    TraceSample& s = result.trace.emplace_back();
+    s.t = t;
+    s.vehicle = static_cast<int>(i);
+    s.x = state.pose.x;
+    s.y = state.pose.y;
+    s.heading = state.pose.heading;
+    s.speed = state.speed;
+    s.steer = steer[i];
+    s.steer_cmd = out.steer_cmd;
+    s.speed_cmd = out.speed_cmd;
   }
 
   bool sample_due(double t) const {
     return t >= static_cast<double>(next_sample) * scenario.sim.trace_dt - 1e-9;
   }
 
-  void measure(double t) {
+  /// The per-car phases in one pass over the cars, each car's in the order of a step: sense,
+  /// track, trace (when `sample`), tracking measurements, actuate. A car's phases touch only
+  /// its own body and records, so one pass gives what a pass per phase gives, bit for bit,
+  /// and reads each car's data once instead of five times.
+  void drive_cars(double t, bool sample) {
+    const size_t n = bodies.size();
+    constexpr size_t kAhead = 4;  // cars: fetch a later car's path segment while this one is tracked
     bool all_resting = true;
-    for (size_t i = 0; i < bodies.size(); ++i) {
-      tracking[i].add(outputs[i], t, dt, min_turning_radius[i]);
-      tracking[i].path_length += (poses[i].position() - previous_centre[i]).norm();
-      previous_centre[i] = poses[i].position();
-      all_resting = all_resting && outputs[i].arrived && std::abs(states[i].speed) < kRestingSpeed;
-    }
-    resting = all_resting;
-    separation.add(poses);
-    clearance.add(poses);
-  }
-
-  void actuate() {
-    for (size_t i = 0; i < bodies.size(); ++i) {
-      const VehicleModel& model = scenario.vehicles[i].model;
-      const TrackerOutput& out = outputs[i];
+    for (size_t i = 0; i < n; ++i) {
+      if (i + kAhead < n) {
+        const TrackedPath& later = paths[i + kAhead];
+        const size_t k = memories[i + kAhead].segment;
+        if (k < later.segments.size()) __builtin_prefetch(&later.segments[k]);
+      }
+      VehicleState state;
+      const TrackerOutput out = decide(i, t, state);
+      memories[i] = out.memory;
+      if (sample) add_sample(i, t, state, out);
+      // measure: this car's tracking errors
+      const Vec2 centre = state.pose.position();
+      poses[i] = state.pose;
+      tracking[i].add(out, t, dt, min_turning_radius[i]);
+      tracking[i].path_length += (centre - previous_centre[i]).norm();
+      previous_centre[i] = centre;
+      all_resting = all_resting && out.arrived && std::abs(state.speed) < kRestingSpeed;
+      // actuate: steering within lock and rate, then the bicycle's velocity
+      const VehicleModel& model = models[i];
       steer[i] = steer_toward(steer[i], out.steer_cmd, model, dt);
       // At the demanded angle atan(L kappa) (not held back by rate or lock), tan is L kappa:
       // one tan less per car and step, most of the time.
@@ -237,6 +225,7 @@ struct Simulation::State {
           steer[i] == out.steer_demanded ? model.wheelbase * out.curvature_demanded : std::tan(steer[i]);
       apply_bicycle_velocity(*bodies[i], model, tan_steer, out.speed_cmd, dt);
     }
+    resting = all_resting;
   }
 
   void record_collisions(double t) {
@@ -324,15 +313,13 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
     s.bodies.push_back(add_car_body(*s.world, v, static_cast<int>(i)));
     s.paths.push_back(make_tracked_path(plan.trajectories[i], v.goal.heading, segment_memory));
     s.previous_centre.push_back(v.start.position());
+    s.models.push_back(v.model);
     s.max_curvature.push_back(v.model.max_curvature());
     s.min_turning_radius.push_back(v.model.min_turning_radius());
   }
   s.memories.resize(n);
   s.steer.assign(n, 0.0);
-  s.states.resize(n);
-  s.forwards.resize(n);
   s.poses.resize(n);
-  s.outputs.resize(n);
   s.tracking.resize(n);
   // Room for the whole trace up front (up to 64 MB): growing it copies every sample.
   const double samples = std::ceil(s.steps_limit * s.dt / scenario.sim.trace_dt) + 2.0;
@@ -360,21 +347,18 @@ void Simulation::step() {
   PhaseTicks& prof = s.phase;
   const double t = s.now();
   PhaseClock clock;
-  // sense and track: every car's pure-pursuit command from its state at t
-  s.sense();
-  s.track(t, true);
-  clock.lap(prof.track);
-  if (s.sample_due(t)) {  // trace: the state at t and the commands just decided
-    s.sample_trace(t);
+  // the cars: sense, track, trace (every sim.trace_dt), tracking measurements, actuate
+  const bool sample = s.sample_due(t);
+  s.drive_cars(t, sample);
+  if (sample) {
+    s.last_sample_t = t;
     s.next_sample = static_cast<long>(std::floor(t / s.scenario.sim.trace_dt + 1e-9)) + 1;
-    clock.lap(prof.trace);
   }
-  // measure: tracking errors and separations at t
-  s.measure(t);
+  clock.lap(prof.vehicles);
+  // measure: separations at t, from the poses just sensed
+  s.separation.add(s.poses);
+  s.clearance.add(s.poses);
   clock.lap(prof.measure);
-  // actuate: steering within lock and rate, then the bicycle's impulses
-  s.actuate();
-  clock.lap(prof.actuate);
   // world step: contacts begin at the positions of time t
   s.world->Step(static_cast<float>(s.dt), s.scenario.sim.velocity_iterations, s.scenario.sim.position_iterations);
   clock.lap(prof.step);
@@ -392,13 +376,16 @@ RunResult Simulation::finish() {
   State& s = *state_;
   const double t = s.now();
   if (!s.failed) {
-    s.sense();
-    s.track(t, false);
+    // The state at the end: arrivals, the last stretch of path, the last trace sample.
+    const bool sample = s.last_sample_t < t - 1e-12;
     for (size_t i = 0; i < s.bodies.size(); ++i) {
-      if (s.outputs[i].arrived && s.tracking[i].time_to_goal < 0.0) s.tracking[i].time_to_goal = t;
-      s.tracking[i].path_length += (s.poses[i].position() - s.previous_centre[i]).norm();
+      VehicleState state;
+      const TrackerOutput out = s.decide(i, t, state);
+      if (out.arrived && s.tracking[i].time_to_goal < 0.0) s.tracking[i].time_to_goal = t;
+      s.tracking[i].path_length += (state.pose.position() - s.previous_centre[i]).norm();
+      if (sample) s.add_sample(i, t, state, out);
     }
-    if (s.last_sample_t < t - 1e-12) s.sample_trace(t);
+    if (sample) s.last_sample_t = t;
   }
   RunResult& r = s.result;
   r.simulated_time = t;
@@ -425,10 +412,8 @@ RunResult Simulation::finish() {
   r.success = r.status == RunStatus::completed && all_arrived && r.collisions.empty();
   const double per_tick = s.tick_rate.seconds_per_tick();
   const PhaseTicks& ph = s.phase;
-  r.profile.track_s = per_tick * static_cast<double>(ph.track);
-  r.profile.trace_s = per_tick * static_cast<double>(ph.trace);
+  r.profile.vehicles_s = per_tick * static_cast<double>(ph.vehicles);
   r.profile.measure_s = per_tick * static_cast<double>(ph.measure);
-  r.profile.actuate_s = per_tick * static_cast<double>(ph.actuate);
   r.profile.step_s = per_tick * static_cast<double>(ph.step);
   r.profile.contacts_s = per_tick * static_cast<double>(ph.contacts);
   r.profile.total_s = std::chrono::duration<double>(Clock::now() - s.started).count();

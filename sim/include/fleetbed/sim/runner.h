@@ -43,12 +43,12 @@ struct RunWarnings {
 struct RunProfile {
   double plan_s = 0.0;      ///< planning (run_scenario only)
   double setup_s = 0.0;     ///< building the world and the tracked paths
-  double track_s = 0.0;     ///< pure-pursuit commands
-  double actuate_s = 0.0;   ///< steering actuators, axle and drive impulses
+  /// The per-car pass of every step: sensing, pure pursuit, trace sampling, tracking
+  /// errors, steering actuators and the bicycle's velocity (one pass, so not split further).
+  double vehicles_s = 0.0;
   double step_s = 0.0;      ///< b2World::Step
   double contacts_s = 0.0;  ///< turning recorded contacts into collision events
-  double measure_s = 0.0;   ///< tracking errors, separations, finiteness checks
-  double trace_s = 0.0;     ///< trace sampling
+  double measure_s = 0.0;   ///< separations, obstacle clearances, finiteness checks
   double total_s = 0.0;     ///< the whole of execute_plan() (plus plan_s for run_scenario)
   long steps = 0;           ///< physics steps taken
 };
