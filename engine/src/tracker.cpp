@@ -64,7 +64,12 @@ TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
   return path;
 }
 
-PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint, double window) {
+namespace {
+
+// project_onto_path(), in a form the tracker below inlines: it runs for every car at every
+// step, and a call returning the projection through memory cost a tenth of the tracker.
+inline PathProjection project_segments(const TrackedPath& path, const Vec2& p,
+                                      std::size_t hint, double window) {
   PathProjection best;
   if (path.points.empty()) return best;
   if (path.points.size() == 1) {
@@ -102,6 +107,12 @@ PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::si
   best.distance = best_dist;
   best.arc_length = g.arc_start + best_f * g.length;
   return best;
+}
+
+}  // namespace
+
+PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint, double window) {
+  return project_segments(path, p, hint, window);
 }
 
 Vec2 point_at_arc_length(const TrackedPath& path, double s) {
@@ -170,7 +181,7 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   const Vec2 centre = state.pose.position();
 
   // Progress: project the body centre, never behind the last projection.
-  out.projection = project_onto_path(path, centre, memory.segment, params.projection_window);
+  out.projection = project_segments(path, centre, memory.segment, params.projection_window);
   out.memory.segment = std::max(memory.segment, out.projection.segment);
   const PlanSchedule schedule = plan_schedule_at(path, t);
   out.plan_arc_length = schedule.arc_length;
