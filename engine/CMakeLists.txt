@@ -11,6 +11,7 @@ add_library(fleetbed_engine
   src/scenario_checks.cpp
   src/scenario_writer.cpp
   src/trace.cpp
+  src/large_buffer.cpp
   src/plan_metrics.cpp
 )
 add_library(fleetbed::engine ALIAS fleetbed_engine)

@@ -3,6 +3,7 @@
 
 #include "contact_recorder.h"
 #include "fleetbed/sim/car.h"
+#include "fleetbed/large_buffer.h"
 #include "fleetbed/sim/world.h"
 #include "fleetbed/tracker.h"
 #include "measurement.h"
@@ -11,16 +12,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <memory_resource>
 #include <stdexcept>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <x86intrin.h>
-#endif
-
-#ifdef __linux__
-#include <sys/mman.h>
 #endif
 
 namespace fleetbed::sim {
@@ -90,22 +86,11 @@ bool finite_body(const b2Body& body) {
   return std::isfinite(sum);
 }
 
-/// Asks Linux to back a large, sequentially written buffer with 2 MB pages where it can
-/// (transparent huge pages in "madvise" mode). The trace is written a sample at a time into
-/// fresh memory: with 4 kB pages every 57th sample faults, and on a virtual machine those
-/// faults were most of the trace phase (about 50 us a step at 1000 cars). Only a hint: the
-/// contents and their order are untouched; elsewhere it does nothing.
-void advise_huge_pages(void* data, size_t bytes) {
-#ifdef __linux__
-  constexpr uintptr_t kHugePage = uintptr_t{2} << 20;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHugePage - 1) & ~(kHugePage - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHugePage - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
+/// Frees a block from allocate_large_buffer() (of `bytes`).
+struct FreeLargeBuffer {
+  std::size_t bytes = 0;
+  void operator()(void* p) const { free_large_buffer(p, bytes); }
+};
 
 std::string obstacle_name(int index) { return "obstacle[" + std::to_string(index) + "]"; }
 
@@ -128,10 +113,7 @@ struct Simulation::State {
   // Every car's path segment table in one block backed by huge pages where Linux grants
   // them: a step reads one segment of each car, and with a table per allocation a thousand
   // cars touch a thousand 4 kB pages. Declared before `paths`, so it outlives them.
-  struct FreeBlock {
-    void operator()(void* p) const { std::free(p); }
-  };
-  std::unique_ptr<void, FreeBlock> segment_block;
+  std::unique_ptr<void, FreeLargeBuffer> segment_block;
   std::unique_ptr<std::pmr::monotonic_buffer_resource> segment_arena;
   std::vector<TrackedPath> paths;
   std::vector<TrackerMemory> memories;
@@ -292,21 +274,13 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
   s.world->SetContactListener(&s.contacts);
   const size_t n = scenario.vehicles.size();
   {
-    constexpr size_t kHugePage = size_t{2} << 20;
     size_t bytes = 0;
     for (const Trajectory& tr : plan.trajectories) bytes += (tr.points.size() + 1) * sizeof(PathSegment);
-    const bool huge = bytes >= kHugePage;  // smaller tables fit a few pages anyway
-    const size_t align = huge ? kHugePage : 64;
-    bytes = (bytes + align - 1) / align * align;
-    s.segment_block.reset(std::aligned_alloc(align, bytes));
-    if (s.segment_block) {
-      if (huge) advise_huge_pages(s.segment_block.get(), bytes);
-      // More than the block holds (it cannot, by the sum above) would come from the heap.
-      s.segment_arena = std::make_unique<std::pmr::monotonic_buffer_resource>(s.segment_block.get(), bytes);
-    }
+    s.segment_block = std::unique_ptr<void, FreeLargeBuffer>(allocate_large_buffer(bytes), FreeLargeBuffer{bytes});
+    // More than the block holds (it cannot, by the sum above) would come from the heap.
+    s.segment_arena = std::make_unique<std::pmr::monotonic_buffer_resource>(s.segment_block.get(), bytes);
   }
-  std::pmr::memory_resource* segment_memory =
-      s.segment_arena ? static_cast<std::pmr::memory_resource*>(s.segment_arena.get()) : std::pmr::get_default_resource();
+  std::pmr::memory_resource* segment_memory = s.segment_arena.get();
   s.paths.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const VehicleSpec& v = scenario.vehicles[i];
@@ -324,8 +298,7 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
   // Room for the whole trace up front (up to 64 MB): growing it copies every sample.
   const double samples = std::ceil(s.steps_limit * s.dt / scenario.sim.trace_dt) + 2.0;
   const double capacity = std::min(samples * static_cast<double>(n), 64e6 / sizeof(TraceSample));
-  s.result.trace.reserve(static_cast<size_t>(capacity));
-  advise_huge_pages(s.result.trace.data(), s.result.trace.capacity() * sizeof(TraceSample));
+  s.result.trace.reserve(static_cast<size_t>(capacity));  // in huge pages (Trace's allocator)
   s.result.status = RunStatus::completed;
   s.result.profile.setup_s = std::chrono::duration<double>(Clock::now() - t0).count();
 }
