@@ -9,15 +9,28 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace fleetbed::sim {
 
 /// The steering angle after one step of dt (s): it moves toward `command` (rad) by at most
-/// max_steer_rate dt and stays within +/- max_steer.
-double steer_toward(double current, double command, const VehicleModel& model, double dt);
+/// max_steer_rate dt and stays within +/- max_steer. Inline, as the two below: a simulation
+/// runs them for every car at every step.
+inline double steer_toward(double current, double command, const VehicleModel& model, double dt) {
+  const double max_change = model.max_steer_rate * dt;
+  const double change = command - current;
+  // Within reach the command itself (current + (command - current) need not round to it).
+  const double next = std::abs(change) <= max_change ? command : current + std::clamp(change, -max_change, max_change);
+  return std::clamp(next, -model.max_steer, model.max_steer);
+}
 
 /// The speed along the heading after one step (m/s): it moves toward `command` by at most
 /// max_accel dt.
-double speed_toward(double current, double command, const VehicleModel& model, double dt);
+inline double speed_toward(double current, double command, const VehicleModel& model, double dt) {
+  const double max_change = model.max_accel * dt;
+  return current + std::clamp(command - current, -max_change, max_change);
+}
 
 /// Applies, before a world step, the three constraints of the bicycle at once: no lateral
 /// velocity at the rear axle, none at the front axle (across the front wheel turned by
@@ -32,7 +45,24 @@ void apply_bicycle_impulses(b2Body& body, const VehicleModel& model, double stee
 /// The same with tan(steer) given: a tracker that demanded the curvature kappa has tan of
 /// its steering command at hand, L kappa, and the steering actuator is at that command
 /// whenever neither its rate nor the lock held it back.
-void apply_bicycle_velocity(b2Body& body, const VehicleModel& model, double tan_steer, double speed_command, double dt);
+inline void apply_bicycle_velocity(b2Body& body, const VehicleModel& model, double tan_steer, double speed_command,
+                                   double dt) {
+  // The body's rotation holds (cos, sin) of its angle already: no trigonometry here.
+  const b2Rot& q = body.GetTransform().q;
+  const double fx = q.c;
+  const double fy = q.s;
+  const b2Vec2 lv = body.GetLinearVelocity();
+  // Drive: the rear axle's speed along the heading (w x r adds only a lateral part there).
+  const double u = speed_toward(fx * lv.x + fy * lv.y, speed_command, model, dt);
+  // The three constraints of eq. CAR-1 leave one velocity, the kinematic bicycle's (eq.
+  // CAR-2): rear axle along f at u, w = u tan(delta) / L, so the centre, L/2 ahead of the
+  // rear axle, moves at u f + w (L/2) n with n = (-fy, fx). Their impulses change the
+  // velocity to exactly that, whatever the mass and inertia.
+  const double w = u * tan_steer / model.wheelbase;
+  const double lateral = 0.5 * model.wheelbase * w;
+  body.SetLinearVelocity(b2Vec2(static_cast<float>(u * fx - lateral * fy), static_cast<float>(u * fy + lateral * fx)));
+  body.SetAngularVelocity(static_cast<float>(w));
+}
 
 /// The car's state as the tracker sees it: centre pose, signed speed along the heading,
 /// and the steering angle the caller keeps. Inline: a simulation reads every car every step.
