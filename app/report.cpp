@@ -51,6 +51,10 @@ nlohmann::json plan_vehicle_entries(const Scenario& scenario, const PlanResult& 
     e["plan_curvature_max"] = m.vehicles[r].curvature_max;
     e["plan_violations"] = m.vehicles[r].violations;
     e["plan_curvature_ratio_max"] = m.vehicles[r].worst_violation;
+    e["plan_end_headings"] = m.vehicles[r].ends_counted;
+    const double r_min = v.model.min_turning_radius();
+    e["plan_start_curvature_ratio"] = m.vehicles[r].start_curvature * r_min;
+    e["plan_goal_curvature_ratio"] = m.vehicles[r].goal_curvature * r_min;
     e["max_curvature"] = finite_or_null(v.model.max_curvature());
     e["plan_length"] = m.vehicles[r].length;
     list.push_back(e);

@@ -84,6 +84,8 @@ std::vector<Trajectory> trajectories_of(const Scenario& scenario, const ChompPro
     tr.dt = problem.dt;
     tr.points.reserve(static_cast<size_t>(problem.waypoints) + 2);
     for (int k = 0; k <= problem.waypoints + 1; ++k) tr.points.push_back(problem.point(xi, r, k));
+    const size_t i = static_cast<size_t>(r);
+    if (problem.endpoint_headings[i]) tr.end_headings = EndHeadings{problem.start_headings[i], problem.goal_headings[i]};
     out.push_back(std::move(tr));
   }
   return out;

@@ -182,4 +182,16 @@ double menger_curvature(const Vec2& a, const Vec2& b, const Vec2& c) {
   return 2.0 * cross(b - a, c - b) / denom;
 }
 
+// Circle through `to` tangent to the heading at `from`: the chord d subtends twice the
+// tangent-chord angle alpha, so d = 2 R sin(alpha).
+double tangent_arc_curvature(const Vec2& from, double heading, const Vec2& to) {
+  const Vec2 chord = to - from;
+  const double d = chord.norm();
+  if (d < 1e-12) return 0.0;
+  const Vec2 h(std::cos(heading), std::sin(heading));
+  double sin_alpha = (h.x() * chord.y() - h.y() * chord.x()) / d;
+  if (h.dot(chord) < 0.0) sin_alpha = sin_alpha < 0.0 ? -1.0 : 1.0;  // behind: hold the 90 deg bound
+  return 2.0 * sin_alpha / d;
+}
+
 }  // namespace fleetbed

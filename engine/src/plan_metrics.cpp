@@ -23,6 +23,12 @@ PlanVehicleMetrics plan_curvature_metrics(const Trajectory& trajectory, const Ve
     vm.worst_violation = std::max(vm.worst_violation, kappa * r_min);
     if (kappa > kappa_max * (1.0 + 1e-9)) ++vm.violations;
   }
+  if (trajectory.end_headings) {
+    const EndCurvatures ends = end_curvatures(trajectory, trajectory.end_headings->start, trajectory.end_headings->goal);
+    vm.ends_counted = true;
+    vm.start_curvature = std::abs(ends.start);
+    vm.goal_curvature = std::abs(ends.goal);
+  }
   return vm;
 }
 
@@ -41,6 +47,11 @@ PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan) {
     const VehicleSpec& v = scenario.vehicles[r];
     const auto headings = waypoint_headings(tr, v.start.heading, v.goal.heading);
     PlanVehicleMetrics vm = plan_curvature_metrics(tr, v.model);
+    if (!vm.ends_counted) {
+      const EndCurvatures ends = end_curvatures(tr, v.start.heading, v.goal.heading);
+      vm.start_curvature = std::abs(ends.start);
+      vm.goal_curvature = std::abs(ends.goal);
+    }
     vm.length = path_length(tr);
     for (size_t k = 0; k < tr.points.size(); ++k) {
       footprints[r].push_back(footprint_at(v.model, {tr.points[k].x(), tr.points[k].y(), headings[k]}));

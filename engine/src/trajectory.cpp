@@ -20,10 +20,36 @@ std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading
   return h;
 }
 
+// A waypoint closer than this to an end (m) is the vehicle still standing there.
+constexpr double kSamePoint = 1e-9;
+
+EndCurvatures end_curvatures(const Trajectory& tr, double start_heading, double goal_heading) {
+  EndCurvatures c;
+  const std::vector<Vec2>& q = tr.points;
+  if (q.size() < 2) return c;
+  for (size_t k = 1; k < q.size(); ++k) {
+    if ((q[k] - q.front()).norm() <= kSamePoint) continue;
+    c.start = tangent_arc_curvature(q.front(), start_heading, q[k]);
+    break;
+  }
+  // Driven backwards from the goal the arc turns the other way.
+  for (size_t k = q.size() - 1; k-- > 0;) {
+    if ((q[k] - q.back()).norm() <= kSamePoint) continue;
+    c.goal = -tangent_arc_curvature(q.back(), goal_heading + kPi, q[k]);
+    break;
+  }
+  return c;
+}
+
 std::vector<double> waypoint_curvatures(const Trajectory& tr) {
   const size_t n = tr.points.size();
   std::vector<double> c(n, 0.0);
   for (size_t k = 1; k + 1 < n; ++k) c[k] = menger_curvature(tr.points[k - 1], tr.points[k], tr.points[k + 1]);
+  if (tr.end_headings && n >= 2) {
+    const EndCurvatures ends = end_curvatures(tr, tr.end_headings->start, tr.end_headings->goal);
+    c.front() = ends.start;
+    c.back() = ends.goal;
+  }
   return c;
 }
 

@@ -86,6 +86,42 @@ TEST(Geometry, MengerCurvature) {
   EXPECT_DOUBLE_EQ(menger_curvature({0, 0}, {0, 0}, {2, 0}), 0.0);
 }
 
+TEST(Geometry, TangentArcCurvatureByHand) {
+  // Heading +x, through (1, 1): alpha 45 deg, d sqrt 2, kappa = 2 sin 45 / sqrt 2 = 1 (the
+  // circle of radius 1 about (0, 1)); mirrored it is a right turn.
+  EXPECT_NEAR(tangent_arc_curvature({0, 0}, 0.0, {1, 1}), 1.0, 1e-12);
+  EXPECT_NEAR(tangent_arc_curvature({0, 0}, 0.0, {1, -1}), -1.0, 1e-12);
+  // Straight ahead: no turn. Square beside the heading: half a circle of diameter 2.
+  EXPECT_NEAR(tangent_arc_curvature({0, 0}, 0.0, {3, 0}), 0.0, 1e-12);
+  EXPECT_NEAR(tangent_arc_curvature({0, 0}, 0.0, {0, 2}), 1.0, 1e-12);
+  // The same 45 deg case turned and moved: heading +y from (2, 3) to (1, 4) is a left turn.
+  EXPECT_NEAR(tangent_arc_curvature({2, 3}, 0.5 * kPi, {1, 4}), 1.0, 1e-12);
+  // Behind: 2 sin(135 deg) / sqrt 2 would be 1, the bound at 90 deg is 2 / sqrt 2.
+  EXPECT_NEAR(tangent_arc_curvature({0, 0}, 0.0, {-1, 1}), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(tangent_arc_curvature({0, 0}, 0.0, {-1, -1}), -std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(std::abs(tangent_arc_curvature({0, 0}, 0.0, {-2, 0})), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(tangent_arc_curvature({1, 1}, 0.3, {1, 1}), 0.0);
+}
+
+TEST(Geometry, TangentArcIsTheCircleTangentToTheHeading) {
+  // For points ahead, the circle of radius 1/|kappa| whose centre lies on the left (kappa > 0)
+  // or right normal of the heading at `from` passes through `to`.
+  const Vec2 from(0.5, -1.0);
+  const double heading = 0.7;
+  const Vec2 left(-std::sin(heading), std::cos(heading));
+  for (double chord_angle : {-1.4, -0.8, -0.2, 0.1, 0.6, 1.3}) {
+    for (double d : {0.3, 1.0, 4.0}) {
+      const Vec2 to = from + d * Vec2(std::cos(heading + chord_angle), std::sin(heading + chord_angle));
+      const double kappa = tangent_arc_curvature(from, heading, to);
+      const Vec2 centre = from + left / kappa;
+      EXPECT_NEAR((to - centre).norm(), 1.0 / std::abs(kappa), 1e-9) << chord_angle << ' ' << d;
+      EXPECT_NEAR(menger_curvature(from + 1e-5 * Vec2(-std::cos(heading), -std::sin(heading)), from, to), kappa,
+                  1e-4 * std::abs(kappa))
+          << "a third point just behind along the heading gives the same circle";
+    }
+  }
+}
+
 TEST(Geometry, RectangleCorners) {
   const auto c = rectangle_corners({1, 1}, kPi / 2, 4.0, 2.0);
   EXPECT_NEAR(c[0].x(), 2.0, 1e-12);  // rear-right corner

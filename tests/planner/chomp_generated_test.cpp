@@ -15,6 +15,7 @@ namespace {
 
 struct Rates {
   int plans = 0, overlapping = 0, hitting = 0, with_violations = 0, speeding = 0, diverged = 0;
+  int with_end_violations = 0;  // plans whose start or goal turn is tighter than R_min (reported only)
 };
 
 Rates plan_seeds(const std::string& kind, int seeds) {
@@ -34,12 +35,14 @@ Rates plan_seeds(const std::string& kind, int seeds) {
     if (m.footprint_separation < 0.0) ++rates.overlapping;
     if (m.obstacle_clearance < 0.0) ++rates.hitting;
     if (m.curvature_violations > 0) ++rates.with_violations;
+    if (m.end_violations > 0) ++rates.with_end_violations;
     double fastest = 0.0;
     for (const VehicleSpec& v : s.vehicles) fastest = std::max(fastest, v.model.max_speed);
     if (m.worst_goal_gap > 1.01 * fastest * plan.trajectories.front().dt) ++rates.speeding;
   }
-  std::printf("%-12s %2d plans: footprints overlapping %d, obstacle hit %d, with curvature violations %d, faster than max_speed %d, diverged %d\n",
-              kind.c_str(), rates.plans, rates.overlapping, rates.hitting, rates.with_violations, rates.speeding, rates.diverged);
+  std::printf("%-12s %2d plans: footprints overlapping %d, obstacle hit %d, with curvature violations %d (at the start or goal %d), faster than max_speed %d, diverged %d\n",
+              kind.c_str(), rates.plans, rates.overlapping, rates.hitting, rates.with_violations, rates.with_end_violations,
+              rates.speeding, rates.diverged);
   return rates;
 }
 

@@ -55,8 +55,13 @@ namespace fleetbed::test {
 struct CarPlanMeasure {
   double footprint_separation = std::numeric_limits<double>::infinity();  // m, between rectangles at equal k
   double obstacle_clearance = std::numeric_limits<double>::infinity();    // m, rectangle to obstacle surface
-  int curvature_violations = 0;                                           // waypoints with |kappa| > kappa_max
-  double worst_curvature_ratio = 0.0;                                     // max |kappa| R_min
+  int curvature_violations = 0;                                           // interior waypoints with |kappa| > kappa_max
+  double worst_curvature_ratio = 0.0;                                     // max |kappa| R_min over those
+  // The start and goal against the planned headings (waypoint_curvatures: 0 for a plan
+  // without end headings). Kept apart: the planner's end term measures a weaker curvature
+  // than this arc (docs/planner.md, "The ends in the plan measure").
+  int end_violations = 0;
+  double worst_end_ratio = 0.0;
   double worst_goal_gap = 0.0;                                            // m, longest step (a stuck plan jumps)
 };
 
@@ -74,10 +79,17 @@ inline CarPlanMeasure measure_car_plan(const Scenario& s, const PlanResult& plan
       for (const Obstacle& o : s.world.obstacles) m.obstacle_clearance = std::min(m.obstacle_clearance, polygon_obstacle_distance(b, o));
     bodies.push_back(std::move(body));
     if (!v.model.point) {
-      for (double kappa : waypoint_curvatures(tr)) {
-        const double ratio = std::abs(kappa) * v.model.min_turning_radius();
-        m.worst_curvature_ratio = std::max(m.worst_curvature_ratio, ratio);
-        if (std::abs(kappa) > v.model.max_curvature()) ++m.curvature_violations;
+      const std::vector<double> kappas = waypoint_curvatures(tr);
+      for (size_t k = 0; k < kappas.size(); ++k) {
+        const double ratio = std::abs(kappas[k]) * v.model.min_turning_radius();
+        const bool violates = std::abs(kappas[k]) > v.model.max_curvature();
+        if (k == 0 || k + 1 == kappas.size()) {
+          m.worst_end_ratio = std::max(m.worst_end_ratio, ratio);
+          if (violates) ++m.end_violations;
+        } else {
+          m.worst_curvature_ratio = std::max(m.worst_curvature_ratio, ratio);
+          if (violates) ++m.curvature_violations;
+        }
       }
     }
     for (size_t k = 1; k < tr.points.size(); ++k)

@@ -109,4 +109,12 @@ double polygon_obstacle_distance(const std::vector<Vec2>& ccw_vertices, const Ob
 /// (positive for a left turn). Zero when two points coincide.
 double menger_curvature(const Vec2& a, const Vec2& b, const Vec2& c);
 
+/// Curvature of the circular arc that leaves `from` along `heading` (rad) and passes through
+/// `to`: 2 sin(alpha) / d, alpha the angle from the heading to the chord, d the chord length
+/// (1/m, signed, positive for a left turn). The arc of a car that starts exactly at that
+/// heading and reaches `to` on one steering angle. Beyond |alpha| = 90 deg that arc would be
+/// a loop longer than half a turn, so the value stays at its 90 deg bound 2/d (a point
+/// behind never counts as easier than one beside). Zero when the two points coincide.
+double tangent_arc_curvature(const Vec2& from, double heading, const Vec2& to);
+
 }  // namespace fleetbed
