@@ -34,7 +34,7 @@ TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
                               std::pmr::memory_resource* segment_memory) {
   // The segment table's memory is fixed when the vector is built (a polymorphic allocator
   // does not follow assignment), so it is built in place.
-  TrackedPath path{std::vector<Vec2>{}, std::vector<double>{}, std::pmr::vector<PathSegment>(segment_memory)};
+  TrackedPath path{std::pmr::vector<PathSegment>(segment_memory), 0.0, 1.0, Vec2::Zero(), {}, {}, Vec2(1.0, 0.0)};
   path.points = trajectory.points;
   path.dt = trajectory.dt;
   path.arc_length = cumulative_arc_length(trajectory);
@@ -66,22 +66,30 @@ TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
 
 namespace {
 
+constexpr double kCertificateSlack = 1e-9;  // m kept off a margin for rounding
+
 // project_onto_path(), in a form the tracker below inlines: it runs for every car at every
 // step, and a call returning the projection through memory cost a tenth of the tracker.
-inline PathProjection project_segments(const TrackedPath& path, const Vec2& p,
-                                      std::size_t hint, double window) {
+// With `margin`, it also certifies the result (TrackerMemory::margin): *margin = (a lower
+// bound on the distance from p to every other segment searched) - (the best distance), or
+// -1 when the best is not strictly closest. Each segment's bound is its exact distance when
+// it was projected on, and |p - m| - |delta| / 2 when the midpoint test skipped it.
+inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, std::size_t hint, double window,
+                                       double* margin = nullptr) {
+  if (margin) *margin = -1.0;
   PathProjection best;
-  if (path.points.empty()) return best;
-  if (path.points.size() == 1) {
+  const std::size_t segments = path.segments.size();  // points.size() - 1 (the first cache line)
+  if (segments == 0) {
+    if (path.points.empty()) return best;
     best.point = path.points.front();
     best.distance = (p - best.point).norm();
     return best;
   }
-  const std::size_t segments = path.segment_count();
   hint = std::min(hint, segments - 1);
   double best_dist2 = std::numeric_limits<double>::infinity();
   double best_dist = best_dist2;
   double best_f = 0.0;
+  double others = std::numeric_limits<double>::infinity();  // bound on the other segments
   const double horizon = path.segments[hint].arc_start + window;
   for (std::size_t k = hint; k < segments; ++k) {
     const PathSegment& g = path.segments[k];
@@ -90,23 +98,59 @@ inline PathProjection project_segments(const TrackedPath& path, const Vec2& p,
     // the best distance by more than that, no point of it is closer (four flops instead of
     // the projection).
     const double reach = best_dist + 0.5 * g.length;
-    if ((p - (g.start + 0.5 * g.delta)).squaredNorm() > reach * reach) continue;
+    const double to_middle2 = (p - (g.start + 0.5 * g.delta)).squaredNorm();
+    if (to_middle2 > reach * reach) {
+      if (margin) others = std::min(others, std::sqrt(to_middle2) - 0.5 * g.length);
+      continue;
+    }
     const double f = std::clamp((p - g.start).dot(g.delta) * g.inverse_squared_length, 0.0, 1.0);
     const double dist2 = (p - (g.start + f * g.delta)).squaredNorm();
     // Strictly closer only: on a tie the earlier segment keeps progress from skipping ahead.
     // (Squared distances order the segments as distances do.)
     if (dist2 < best_dist2) {
+      if (margin) others = std::min(others, best_dist);  // the former best is an other now
       best_dist2 = dist2;
       best_dist = std::sqrt(dist2);
       best.segment = k;
       best_f = f;
+    } else if (margin) {
+      others = std::min(others, std::sqrt(dist2));
     }
   }
+  if (margin && others > best_dist) *margin = others - best_dist;
   const PathSegment& g = path.segments[best.segment];
   best.point = g.start + best_f * g.delta;
   best.distance = best_dist;
   best.arc_length = g.arc_start + best_f * g.length;
   return best;
+}
+
+// The projection onto segment k alone, computed as project_segments() computes it for its
+// first segment (so with the same bits when k is its hint and the result).
+inline PathProjection project_on_segment(const TrackedPath& path, const Vec2& p, std::size_t k) {
+  const PathSegment& g = path.segments[k];
+  const double f = std::clamp((p - g.start).dot(g.delta) * g.inverse_squared_length, 0.0, 1.0);
+  PathProjection out;
+  out.segment = k;
+  out.distance = std::sqrt((p - (g.start + f * g.delta)).squaredNorm());
+  out.point = g.start + f * g.delta;
+  out.arc_length = g.arc_start + f * g.length;
+  return out;
+}
+
+// The tracker's projection: certified (TrackerMemory::margin) when it can be, searched and
+// certified anew otherwise.
+inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centre, const TrackerMemory& memory,
+                                      double window, TrackerMemory& next) {
+  if (memory.margin > 0.0 && memory.segment < path.segments.size() &&
+      4.0 * (centre - memory.anchor).squaredNorm() < memory.margin * memory.margin)
+    return project_on_segment(path, centre, memory.segment);
+  double margin = -1.0;
+  const PathProjection found = project_segments(path, centre, memory.segment, window, &margin);
+  // Only a result at the hint is certified: the next search starts there, over the same window.
+  next.anchor = centre;
+  next.margin = found.segment == memory.segment && margin > kCertificateSlack ? margin - kCertificateSlack : -1.0;
+  return found;
 }
 
 }  // namespace
@@ -181,14 +225,14 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   const Vec2 centre = state.pose.position();
 
   // Progress: project the body centre, never behind the last projection.
-  out.projection = project_segments(path, centre, memory.segment, params.projection_window);
+  out.projection = project_tracked(path, centre, memory, params.projection_window, out.memory);
   out.memory.segment = std::max(memory.segment, out.projection.segment);
   const PlanSchedule schedule = plan_schedule_at(path, t);
   out.plan_arc_length = schedule.arc_length;
   out.schedule_error = schedule.arc_length - out.projection.arc_length;
 
   // Goal: latch arrival once the centre is within tolerance, along the path and in the plane.
-  const Vec2 goal = path.points.empty() ? centre : path.end_point;
+  const Vec2 goal = path.segments.empty() && path.points.empty() ? centre : path.end_point;
   const double remaining = path.length() - out.projection.arc_length;
   if (!memory.arrived && remaining <= params.goal_tolerance &&
       (goal - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance)

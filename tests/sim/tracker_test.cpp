@@ -265,5 +265,103 @@ TEST(PurePursuit, TheOverloadWithPrecomputedValuesAgrees) {
   }
 }
 
+// The tracker keeps a certificate (TrackerMemory::margin) that spares the projection its
+// search while the vehicle stays near where it last searched. Along drives over random
+// paths (zigzags with short and degenerate segments, self-crossings, a circle walked around
+// twice), every decision taken with the certificates must equal, bit for bit, the one taken
+// with a memory whose certificate was dropped (a full search every call), and most calls
+// must have used one.
+TEST(PurePursuit, CertifiedProjectionDecidesAsTheFullSearch) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  VehicleModel model;
+  TrackerParams params;
+  long calls = 0, certified = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Trajectory tr;
+    tr.dt = 0.4;
+    Vec2 p(0.0, 0.0);
+    const int kind = trial % 4;
+    for (int k = 0; k < 60; ++k) {
+      tr.points.push_back(p);
+      if (kind == 0) {
+        p += Vec2(0.5 + 0.4 * unit(rng), 0.6 * unit(rng));  // zigzag
+      } else if (kind == 1) {
+        p += Vec2(0.05 + 0.05 * unit(rng), 0.05 * unit(rng));  // dense, centimetre segments
+      } else if (kind == 2) {
+        const double a = 0.25 * k;  // a circle of radius 2.4 m walked around twice
+        p = Vec2(2.4 * std::sin(a), 2.4 - 2.4 * std::cos(a));
+      } else {
+        p += Vec2(0.7 * std::cos(0.4 * k), 0.7 * std::sin(0.9 * k));  // loops that cross
+      }
+      if (k % 17 == 5) tr.points.push_back(tr.points.back());  // a degenerate segment
+    }
+    const TrackedPath path = make_tracked_path(tr, 0.0);
+    // A point that drives along the path at 1-3 cm a call with lateral wander and, now and
+    // then, a jump (a collision shove).
+    TrackerMemory kept;
+    VehicleState state;
+    state.pose = {tr.points[0].x(), tr.points[0].y(), 0.0};
+    state.speed = 0.8;
+    double s = 0.0;
+    Vec2 wander(0.0, 0.0);
+    for (int call = 0; call < 3000 && s < path.length(); ++call) {
+      s += 0.02 + 0.01 * unit(rng);
+      wander = (0.98 * wander + 0.01 * Vec2(unit(rng), unit(rng))).eval();
+      Vec2 q = point_at_arc_length(path, s) + wander;
+      if (call % 400 == 399) q += Vec2(1.5 * unit(rng), 1.5 * unit(rng));
+      state.pose.x = q.x();
+      state.pose.y = q.y();
+      state.pose.heading = 0.3 * unit(rng);
+      const double t = 0.01 * call;
+      TrackerMemory searched = kept;
+      searched.margin = -1.0;  // the same memory without its certificate
+      const TrackerOutput with = pure_pursuit(path, model, params, state, t, kept);
+      const TrackerOutput without = pure_pursuit(path, model, params, state, t, searched);
+      ++calls;
+      if (kept.margin > 0.0 && with.memory.anchor == kept.anchor) ++certified;
+      ASSERT_EQ(with.projection.segment, without.projection.segment) << trial << " " << call;
+      ASSERT_EQ(with.projection.distance, without.projection.distance) << trial << " " << call;
+      ASSERT_EQ(with.projection.arc_length, without.projection.arc_length) << trial << " " << call;
+      ASSERT_EQ(with.projection.point, without.projection.point) << trial << " " << call;
+      ASSERT_EQ(with.steer_cmd, without.steer_cmd) << trial << " " << call;
+      ASSERT_EQ(with.speed_cmd, without.speed_cmd) << trial << " " << call;
+      ASSERT_EQ(with.curvature_demanded, without.curvature_demanded) << trial << " " << call;
+      ASSERT_EQ(with.memory.segment, without.memory.segment) << trial << " " << call;
+      ASSERT_EQ(with.arrived, without.arrived) << trial << " " << call;
+      kept = with.memory;
+    }
+  }
+  EXPECT_GT(calls, 40000);
+  EXPECT_GT(certified, calls / 2) << certified << " of " << calls << " calls certified";
+}
+
+// A certificate holds only near its anchor: a point moved past half the margin is searched
+// for again (here it is closer to another segment of the window by then).
+TEST(PurePursuit, CertificateLapsesAwayFromItsAnchor) {
+  VehicleModel model;
+  TrackerParams params;
+  params.projection_window = 5.0;  // both legs in the window
+  // An L: (0,0) -> (4,0) -> (4,4); a point near the first leg, then one near the second.
+  Trajectory tr;
+  tr.dt = 1.0;
+  tr.points = {{0, 0}, {4, 0}, {4, 4}};
+  const TrackedPath path = make_tracked_path(tr, 0.0);
+  VehicleState state;
+  state.pose = {1.0, 0.5, 0.0};
+  const TrackerOutput first = pure_pursuit(path, model, params, state, 0.0, {});
+  EXPECT_EQ(first.projection.segment, 0u);
+  // Hand-computed: distance 0.5 to the first leg. The second (x = 4) is 3.0 m away, but the
+  // midpoint test skipped it, so its bound is |p - m| - |delta| / 2 = sqrt(3^2 + 1.5^2) - 2;
+  // the margin is that less 0.5 (and the 1e-9 m kept for rounding), below the true 2.5.
+  EXPECT_NEAR(first.memory.margin, std::sqrt(11.25) - 2.0 - 0.5 - 1e-9, 1e-12);
+  EXPECT_LT(first.memory.margin, 2.5);
+  EXPECT_EQ(first.memory.anchor, Vec2(1.0, 0.5));
+  state.pose = {3.9, 3.0, 0.0};  // 3.5 m from the anchor, closer to the second leg
+  const TrackerOutput second = pure_pursuit(path, model, params, state, 1.0, first.memory);
+  EXPECT_EQ(second.projection.segment, 1u);
+  EXPECT_NEAR(second.projection.distance, 0.1, 1e-12);
+}
+
 }  // namespace
 }  // namespace fleetbed

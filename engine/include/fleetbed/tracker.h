@@ -30,16 +30,19 @@ struct PathSegment {
 /// time step and the direction in which the path is continued past its end (the last
 /// non-degenerate segment's, else the goal heading).
 struct TrackedPath {
-  std::vector<Vec2> points;
-  std::vector<double> arc_length;  ///< m, cumulative, arc_length[0] = 0
+  // What the tracker reads at every step comes first, in one cache line: a simulation
+  // tracks a thousand paths a step, and each line less is a miss less per car.
+
   /// Segment k joins points[k] and points[k + 1]. Polymorphic memory, so that a simulation
   /// can keep every car's table in one arena (it reads one segment of each car per step).
   std::pmr::vector<PathSegment> segments;
-  double dt = 1.0;                 ///< s between waypoints
-  Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector
-
   double total_length = 0.0;           ///< m, arc_length.back() (0 without points)
+  double dt = 1.0;                     ///< s between waypoints
   Vec2 end_point = Vec2::Zero();       ///< points.back() (zero without points)
+
+  std::vector<Vec2> points;
+  std::vector<double> arc_length;  ///< m, cumulative, arc_length[0] = 0
+  Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector
 
   /// Total length (m).
   double length() const { return total_length; }
@@ -109,10 +112,19 @@ struct VehicleState {
   double steer = 0.0;  ///< rad, current steering angle
 };
 
-/// What the tracker remembers between calls; start from a default-constructed one.
+/// What the tracker remembers between calls; start from a default-constructed one. Valid
+/// for one path and one set of TrackerParams.
 struct TrackerMemory {
   std::size_t segment = 0;  ///< segment of the last projection (progress hint, never decreases)
   bool arrived = false;     ///< latched once the vehicle reached its goal
+  /// A certificate that spares the projection its search (docs/execution.md, "Projection"):
+  /// when the last full search, from `anchor`, found `segment` strictly closest, every other
+  /// segment of the window was at least `margin` (m) farther. Distances to segments move by
+  /// at most as much as the point, so while the centre stays within margin / 2 of the
+  /// anchor no other segment can come as close, and only `segment` is projected on. The
+  /// result is the full search's, bit for bit. Negative: no certificate.
+  Vec2 anchor = Vec2::Zero();
+  double margin = -1.0;
 };
 
 /// One tracker decision and what it measured on the way.
