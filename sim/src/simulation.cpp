@@ -86,6 +86,15 @@ bool finite_body(const b2Body& body) {
   return std::isfinite(sum);
 }
 
+/// Whether two models drive the same: every field equal (a model has no operator==).
+bool same_model(const VehicleModel& a, const VehicleModel& b) {
+  static_assert(sizeof(VehicleModel) == sizeof(std::string) + 9 * sizeof(double),
+                "VehicleModel gained a field: compare it here");
+  return a.name == b.name && a.point == b.point && a.length == b.length && a.width == b.width &&
+         a.wheelbase == b.wheelbase && a.max_steer == b.max_steer && a.max_speed == b.max_speed &&
+         a.max_accel == b.max_accel && a.max_steer_rate == b.max_steer_rate && a.mass == b.mass;
+}
+
 /// Frees a block from allocate_large_buffer() (of `bytes`).
 struct FreeLargeBuffer {
   std::size_t bytes = 0;
@@ -120,7 +129,11 @@ struct Simulation::State {
   std::vector<double> steer;               // rad, each car's steering angle
   std::vector<double> max_curvature;       // 1/m, each model's kappa_max (a tangent: once, not every step)
   std::vector<double> min_turning_radius;  // m, each model's R_min
-  std::vector<VehicleModel> models;        // each car's model, side by side (read every step)
+  // The fleet's distinct vehicle models and each car's among them: a fleet has few models,
+  // so the ones read at every step stay in the first-level cache (a copy per car was two
+  // cache lines per car and step at a thousand cars).
+  std::vector<VehicleModel> distinct_models;
+  std::vector<const VehicleModel*> models;
   std::vector<Pose> poses;                 // sensed this step, for the separation meters
   std::vector<Vec2> previous_centre;
   std::vector<TrackingAccumulator> tracking;
@@ -146,7 +159,7 @@ struct Simulation::State {
     const b2Body& body = *bodies[i];
     state = read_car_state(body, steer[i]);
     const b2Rot& q = body.GetTransform().q;  // (cos, sin) of the heading, kept by Box2D
-    TrackerOutput out = pure_pursuit(paths[i], models[i], scenario.tracker, state, Vec2(q.c, q.s), t, memories[i],
+    TrackerOutput out = pure_pursuit(paths[i], *models[i], scenario.tracker, state, Vec2(q.c, q.s), t, memories[i],
                                      max_curvature[i]);
     if (!std::isfinite(out.steer_cmd) || !std::isfinite(out.speed_cmd)) {
       ++result.warnings.non_finite_command;
@@ -183,9 +196,14 @@ struct Simulation::State {
     bool all_resting = true;
     for (size_t i = 0; i < n; ++i) {
       if (i + kAhead < n) {
+        // At a thousand cars the segments under a car (the one it is on and the next, where
+        // the lookahead point usually lies) are a cache miss each unless asked for early.
         const TrackedPath& later = paths[i + kAhead];
         const size_t k = memories[i + kAhead].segment;
-        if (k < later.segments.size()) __builtin_prefetch(&later.segments[k]);
+        if (k + 1 < later.segments.size()) {
+          __builtin_prefetch(&later.segments[k]);
+          __builtin_prefetch(&later.segments[k + 1]);
+        }
       }
       VehicleState state;
       const TrackerOutput out = decide(i, t, state);
@@ -199,7 +217,7 @@ struct Simulation::State {
       previous_centre[i] = centre;
       all_resting = all_resting && out.arrived && std::abs(state.speed) < kRestingSpeed;
       // actuate: steering within lock and rate, then the bicycle's velocity
-      const VehicleModel& model = models[i];
+      const VehicleModel& model = *models[i];
       steer[i] = steer_toward(steer[i], out.steer_cmd, model, dt);
       // At the demanded angle atan(L kappa) (not held back by rate or lock), tan is L kappa:
       // one tan less per car and step, most of the time.
@@ -287,9 +305,15 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
     s.bodies.push_back(add_car_body(*s.world, v, static_cast<int>(i)));
     s.paths.push_back(make_tracked_path(plan.trajectories[i], v.goal.heading, segment_memory));
     s.previous_centre.push_back(v.start.position());
-    s.models.push_back(v.model);
     s.max_curvature.push_back(v.model.max_curvature());
     s.min_turning_radius.push_back(v.model.min_turning_radius());
+  }
+  s.distinct_models.reserve(n);  // never reallocated below: `models` points into it
+  for (const VehicleSpec& v : scenario.vehicles) {
+    auto same = std::find_if(s.distinct_models.begin(), s.distinct_models.end(),
+                             [&](const VehicleModel& m) { return same_model(m, v.model); });
+    if (same == s.distinct_models.end()) same = s.distinct_models.insert(same, v.model);
+    s.models.push_back(&*same);
   }
   s.memories.resize(n);
   s.steer.assign(n, 0.0);
