@@ -1,15 +1,12 @@
 #include "common.h"
 
+#include "fleetbed/output.h"
 #include "fleetbed/scenario_loader.h"
 
 #include "default_scenario.h"  // generated from scenarios/port-terminal.yaml
 
-#include <cerrno>
-#include <cstring>
 #include <iostream>
 #include <stdexcept>
-
-#include <sys/stat.h>
 
 namespace fleetbed::app {
 
@@ -65,16 +62,7 @@ std::optional<Scenario> load_scenario_for_command(const std::string& path, const
 
 void ensure_directory(const std::string& dir) {
   if (dir.empty()) return;
-  std::string partial;
-  for (size_t i = 0; i <= dir.size(); ++i) {
-    if (i == dir.size() || dir[i] == '/') {
-      partial = dir.substr(0, i);
-      if (!partial.empty() && ::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
-        throw std::runtime_error("cannot create folder " + partial + ": " + std::strerror(errno));
-    }
-  }
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw std::runtime_error(dir + " is not a folder");
+  create_folders(dir);
 }
 
 std::string join_path(const std::string& dir, const std::string& file) {

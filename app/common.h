@@ -33,7 +33,8 @@ std::optional<Scenario> load_scenario_for_command(const std::string& path, const
 /// The YAML text of the built-in default scenario (scenarios/port-terminal.yaml, compiled in).
 const char* builtin_default_scenario_yaml();
 
-/// Creates `dir` (and parents) if missing. Throws std::runtime_error on failure.
+/// Creates `dir` (and parents) if missing, durably (create_folders); nothing for "". Throws
+/// std::runtime_error on failure.
 void ensure_directory(const std::string& dir);
 
 /// Joins a folder and a file name.

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fleetbed {
@@ -61,28 +62,59 @@ std::string parent_folder(const std::string& path) {
   return path.substr(0, slash);
 }
 
-/// A temporary name next to `path`, unique within this process too (two threads writing
-/// the same file must not share one temporary file).
-std::string temporary_name(const std::string& path) {
-  static std::atomic<unsigned long> counter{0};
-  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-}
-
 /// A failure before the rename: removes the temporary file, so `path` keeps its old content.
 [[noreturn]] void fail_before_rename(const std::string& path, const std::string& tmp, const char* step, int error) {
   ::unlink(tmp.c_str());
   throw std::runtime_error("cannot write " + path + " (" + step + " " + tmp + "): " + std::strerror(error));
 }
 
-[[noreturn]] void fail_folder_sync(const std::string& folder, const std::string& path, int error) {
-  throw std::runtime_error("cannot sync the folder " + folder + " after writing " + path + ": " +
-                           std::strerror(error));
+/// Renames the synced temporary file into place, then makes the rename durable.
+void rename_durably(const std::string& tmp, const std::string& path) {
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail_before_rename(path, tmp, "renaming", errno);
+  // The rename itself is durable only once the folder's entry is on disk. `path` is complete
+  // by now, so a failure here leaves it in place and only reports that it may not survive a
+  // crash.
+  sync_parent_folder(path);
 }
 
 }  // namespace
 
+std::string temporary_path(const std::string& path) {
+  // Unique within this process too: two threads writing the same file must not share one
+  // temporary file.
+  static std::atomic<unsigned long> counter{0};
+  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+}
+
+void sync_parent_folder(const std::string& path) {
+  const std::string folder = parent_folder(path);
+  auto fail = [&](int error) {
+    throw std::runtime_error("cannot sync the folder " + folder + " holding " + path + ": " + std::strerror(error));
+  };
+  FileDescriptor dir(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (dir.get() < 0) {
+    if (errno == EACCES) return;
+    fail(errno);
+  }
+  if (::fsync(dir.get()) != 0 && errno != EINVAL) fail(errno);
+}
+
+void create_folders(const std::string& dir) {
+  for (std::size_t i = 1; i <= dir.size(); ++i) {
+    if (i != dir.size() && dir[i] != '/') continue;
+    const std::string partial = dir.substr(0, i);
+    if (::mkdir(partial.c_str(), 0755) == 0) {
+      sync_parent_folder(partial);
+    } else if (errno != EEXIST) {
+      throw std::runtime_error("cannot create folder " + partial + ": " + std::strerror(errno));
+    }
+  }
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw std::runtime_error(dir + " is not a folder");
+}
+
 void write_file_atomic(const std::string& path, const std::string& contents) {
-  const std::string tmp = temporary_name(path);
+  const std::string tmp = temporary_path(path);
   auto fail = [&](const char* step, int error) { fail_before_rename(path, tmp, step, error); };
   {
     FileDescriptor file(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
@@ -93,18 +125,20 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
     if (::fsync(file.get()) != 0) fail("syncing", errno);
     if (!file.close()) fail("closing", errno);
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("renaming", errno);
-  // The rename itself is durable only once the folder's entry is on disk. `path` is complete
-  // by now, so a failure here leaves it in place and only reports that it may not survive a
-  // crash. A folder we may not open for reading (EACCES) or whose file system cannot sync
-  // folders (EINVAL) gives no way to do better and is not an error.
-  const std::string folder = parent_folder(path);
-  FileDescriptor dir(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
-  if (dir.get() < 0) {
-    if (errno == EACCES) return;
-    fail_folder_sync(folder, path, errno);
+  rename_durably(tmp, path);
+}
+
+void commit_file_atomic(const std::string& temporary, const std::string& path) {
+  auto fail = [&](const char* step, int error) { fail_before_rename(path, temporary, step, error); };
+  {
+    // fsync() through a read-only descriptor flushes the file's data like any other: what
+    // matters is the file, not how it was opened.
+    FileDescriptor file(::open(temporary.c_str(), O_RDONLY | O_CLOEXEC));
+    if (file.get() < 0) fail("opening", errno);
+    if (::fsync(file.get()) != 0) fail("syncing", errno);
+    if (!file.close()) fail("closing", errno);
   }
-  if (::fsync(dir.get()) != 0 && errno != EINVAL) fail_folder_sync(folder, path, errno);
+  rename_durably(temporary, path);
 }
 
 std::string format_double(double value) {

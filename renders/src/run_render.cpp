@@ -1,5 +1,7 @@
 #include "fleetbed/renders/run_render.h"
 
+#include "fleetbed/output.h"
+
 #include "fleetbed/renders/gl_context.h"
 #include "fleetbed/renders/gl_painter.h"
 #include "fleetbed/renders/image_io.h"
@@ -102,7 +104,7 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
     }
     const std::string frames_dir = join(request.out_dir, "frames");
     if (write_frames) {
-      std::filesystem::create_directories(frames_dir);
+      create_folders(frames_dir);
       remove_old_frames(frames_dir);
     }
 

@@ -1,9 +1,12 @@
 #include "fleetbed/renders/video_writer.h"
 
+#include "fleetbed/output.h"
+
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -58,7 +61,7 @@ VideoOpenStatus VideoWriter::open(const std::string& path, const VideoSettings& 
   }
   settings_ = settings;
   path_ = path;
-  temp_path_ = path + ".tmp." + std::to_string(::getpid());
+  temp_path_ = temporary_path(path);
   frames_ = 0;
 
   int fds[2];
@@ -135,9 +138,12 @@ bool VideoWriter::finish(std::string& error) {
     std::remove(temp_path_.c_str());
     return false;
   }
-  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    error = "cannot rename " + temp_path_ + " to " + path_ + ": " + std::strerror(errno);
-    std::remove(temp_path_.c_str());
+  // Like every other output file: ffmpeg's data and then the rename reach the disk before
+  // the video counts as written (a failure before the rename removes the temporary file).
+  try {
+    commit_file_atomic(temp_path_, path_);
+  } catch (const std::runtime_error& e) {
+    error = e.what();
     return false;
   }
   return true;

@@ -1,8 +1,8 @@
 #include "batch_files.h"
 
+#include "fleetbed/output.h"
 #include "fleetbed/sim/batch.h"
 
-#include <sys/stat.h>
 
 #include <cerrno>
 #include <cstring>
@@ -12,16 +12,7 @@
 
 namespace fleetbed::sim::detail {
 
-void make_directories(const std::string& dir) {
-  for (std::size_t i = 1; i <= dir.size(); ++i) {
-    if (i != dir.size() && dir[i] != '/') continue;
-    const std::string partial = dir.substr(0, i);
-    if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
-      throw std::runtime_error("cannot create folder " + partial + ": " + std::strerror(errno));
-  }
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw std::runtime_error(dir + " is not a folder");
-}
+void make_directories(const std::string& dir) { create_folders(dir); }
 
 std::string join_path(const std::string& dir, const std::string& file) {
   if (dir.empty()) return file;

@@ -8,7 +8,8 @@
 
 namespace fleetbed::sim::detail {
 
-/// Creates `dir` and its parents if missing. Throws std::runtime_error on failure.
+/// Creates `dir` and its parents if missing, each new folder synced into its parent
+/// (create_folders). Throws std::runtime_error on failure.
 void make_directories(const std::string& dir);
 
 /// Joins a folder and a file name.

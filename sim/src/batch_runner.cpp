@@ -52,6 +52,14 @@ class ResultsAppender {
   explicit ResultsAppender(const std::string& path) : path_(path) {
     fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+    // The rows' fsync() makes their bytes durable, not the name of a file this open() may
+    // just have created: without this, a crash could lose results.csv with every row in it.
+    try {
+      sync_parent_folder(path);
+    } catch (...) {
+      ::close(fd_);
+      throw;
+    }
   }
   ~ResultsAppender() {
     if (fd_ >= 0) ::close(fd_);

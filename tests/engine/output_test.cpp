@@ -1,6 +1,6 @@
-// write_file_atomic(): the file holds exactly what was written, no temporary file is ever
-// left behind (after success or after a failure), a failure keeps the old file, and the
-// error names the file. That the data reaches the disk (fsync) cannot be observed from a
+// write_file_atomic() and commit_file_atomic(): the file holds exactly what was written, no
+// temporary file is ever left behind (after success or after a failure), a failure keeps
+// the old file, and the error names the file; create_folders() and sync_parent_folder(). That the data reaches the disk (fsync) cannot be observed from a
 // test without cutting the power; these tests cover everything around it.
 #include "fleetbed/output.h"
 
@@ -184,6 +184,99 @@ TEST(WriteFileAtomic, ConcurrentWritersOfOneFileLeaveOneWholeVersion) {
   for (int t = 0; t < kThreads; ++t) whole = whole || final_contents == version(t);
   EXPECT_TRUE(whole) << final_contents.size() << " bytes";
   EXPECT_EQ(entries(folder.path), std::vector<std::string>{"batch.json"});
+}
+
+// commit_file_atomic(): a file another program wrote (ffmpeg's video) moved into place.
+std::string commit_failure_message(const std::string& temporary, const std::string& path) {
+  try {
+    commit_file_atomic(temporary, path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "commit_file_atomic(" << temporary << ", " << path << ") did not throw";
+  return {};
+}
+
+void write_plain(const std::string& path, const std::string& contents) {
+  std::ofstream out(path, std::ios::binary);
+  out << contents;
+}
+
+TEST(CommitFileAtomic, MovesTheWholeFileIntoPlace) {
+  ScratchFolder folder("commit");
+  const std::string path = folder.file("video.mp4");
+  write_file_atomic(path, "old video\n");
+  const std::string tmp = temporary_path(path);
+  const std::string contents = std::string(3 << 20, 'v') + "end";
+  write_plain(tmp, contents);
+  commit_file_atomic(tmp, path);
+  EXPECT_EQ(read_all(path), contents);
+  EXPECT_EQ(entries(folder.path), std::vector<std::string>{"video.mp4"});
+}
+
+TEST(CommitFileAtomic, MissingTemporaryFileKeepsTheOldFile) {
+  ScratchFolder folder("commit_missing");
+  const std::string path = folder.file("video.mp4");
+  write_file_atomic(path, "old video\n");
+  const std::string message = commit_failure_message(temporary_path(path), path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("opening"), std::string::npos) << message;
+  EXPECT_EQ(read_all(path), "old video\n");
+  EXPECT_EQ(entries(folder.path), std::vector<std::string>{"video.mp4"});
+}
+
+TEST(CommitFileAtomic, FailedRenameRemovesTheTemporaryFile) {
+  ScratchFolder folder("commit_rename");
+  fs::create_directories(folder.path / "video.mp4" / "inside");
+  const std::string tmp = temporary_path(folder.file("video.mp4"));
+  write_plain(tmp, "frames");
+  const std::string message = commit_failure_message(tmp, folder.file("video.mp4"));
+  EXPECT_NE(message.find("renaming"), std::string::npos) << message;
+  EXPECT_EQ(entries(folder.path), std::vector<std::string>{"video.mp4"});
+  EXPECT_TRUE(fs::is_directory(folder.path / "video.mp4" / "inside"));
+}
+
+TEST(TemporaryPath, FreshNameBesideTheFile) {
+  const std::string a = temporary_path("runs/x/video.mp4");
+  const std::string b = temporary_path("runs/x/video.mp4");
+  EXPECT_NE(a, b);
+  EXPECT_EQ(fs::path(a).parent_path(), fs::path("runs/x"));
+  EXPECT_EQ(a.rfind("runs/x/video.mp4.tmp." + std::to_string(::getpid()) + ".", 0), 0u) << a;
+}
+
+TEST(SyncParentFolder, ExistingFoldersAndAMissingOne) {
+  ScratchFolder folder("sync");
+  EXPECT_NO_THROW(sync_parent_folder(folder.file("results.csv")));  // the file need not exist
+  EXPECT_NO_THROW(sync_parent_folder("bare-name.csv"));             // the working folder
+  const std::string missing = folder.file("gone/results.csv");
+  try {
+    sync_parent_folder(missing);
+    ADD_FAILURE() << "a missing folder must be an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+}
+
+TEST(CreateFolders, CreatesParentsAndAcceptsExistingOnes) {
+  ScratchFolder folder("mkdir");
+  const std::string deep = folder.file("a/b/c");
+  create_folders(deep);
+  EXPECT_TRUE(fs::is_directory(deep));
+  EXPECT_NO_THROW(create_folders(deep));
+  EXPECT_NO_THROW(create_folders(deep + "/"));
+  write_file_atomic(folder.file("a/file"), "x");
+  try {
+    create_folders(folder.file("a/file/d"));
+    ADD_FAILURE() << "a file in the way must be an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(folder.file("a/file")), std::string::npos) << e.what();
+  }
+  try {
+    create_folders(folder.file("a/file"));
+    ADD_FAILURE() << "an existing file is not a folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not a folder"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

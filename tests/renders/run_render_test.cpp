@@ -1,5 +1,6 @@
 // render_run(): video through ffmpeg (checked with ffprobe), the PNG fallback without
-// ffmpeg, the figures, and re-rendering a saved run from its files.
+// ffmpeg, the figures, and re-rendering a saved run from its files; VideoWriter's file
+// handling with a stand-in encoder.
 #include "fleetbed/output.h"
 #include "fleetbed/renders/run_render.h"
 #include "fleetbed/renders/video_writer.h"
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -182,6 +184,89 @@ TEST(VideoWriter, ArgumentsAreTheDocumentedOnes) {
   EXPECT_NE(joined.find("-c:v libx264"), std::string::npos) << joined;
   EXPECT_NE(joined.find("-pix_fmt yuv420p"), std::string::npos) << joined;
   EXPECT_EQ(args.back(), "out.mp4");
+}
+
+// A stand-in for ffmpeg: a shell script that copies the raw frames from its stdin to its last
+// argument (the output file) and then exits with `status`. Lets the file handling be tested
+// byte for byte, without an encoder.
+std::string fake_ffmpeg(const test::TempDir& dir, int status) {
+  const std::string path = dir.file("fake-ffmpeg-" + std::to_string(status));
+  {
+    std::ofstream script(path);
+    script << "#!/bin/sh\nfor last; do :; done\ncat > \"$last\"\nexit " << status << "\n";
+  }
+  fs::permissions(path, fs::perms::owner_all);
+  return path;
+}
+
+std::vector<std::string> names_in(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Three 2x2 frames, each a different byte.
+std::string write_three_frames(VideoWriter& w) {
+  std::string all;
+  std::string error;
+  for (int i = 0; i < 3; ++i) {
+    const std::vector<std::uint8_t> frame(2 * 2 * 3, static_cast<std::uint8_t>('a' + i));
+    EXPECT_TRUE(w.write_frame(frame, error)) << error;
+    all += std::string(frame.begin(), frame.end());
+  }
+  return all;
+}
+
+TEST(VideoWriter, FinishedVideoIsCompleteAndNoTemporaryFileRemains) {
+  test::TempDir tools("video_tools"), out("video_out");
+  VideoSettings s;
+  s.width = 2;
+  s.height = 2;
+  s.ffmpeg = fake_ffmpeg(tools, 0);
+  VideoWriter w;
+  std::string error;
+  ASSERT_EQ(w.open(out.file("video.mp4"), s, error), VideoOpenStatus::ok) << error;
+  const std::string frames = write_three_frames(w);
+  ASSERT_TRUE(w.finish(error)) << error;
+  EXPECT_EQ(read_all(out.path / "video.mp4"), frames);
+  EXPECT_EQ(names_in(out.path), std::vector<std::string>{"video.mp4"});
+}
+
+TEST(VideoWriter, FailingEncoderLeavesNoFileBehind) {
+  // The encoder wrote everything to the temporary file, then failed: neither that file nor
+  // a video may remain, and an older video stays as it was.
+  test::TempDir tools("video_tools_fail"), out("video_out_fail");
+  write_file_atomic(out.file("video.mp4"), "older video");
+  VideoSettings s;
+  s.width = 2;
+  s.height = 2;
+  s.ffmpeg = fake_ffmpeg(tools, 3);
+  VideoWriter w;
+  std::string error;
+  ASSERT_EQ(w.open(out.file("video.mp4"), s, error), VideoOpenStatus::ok) << error;
+  write_three_frames(w);
+  EXPECT_FALSE(w.finish(error));
+  EXPECT_NE(error.find("exit status 3"), std::string::npos) << error;
+  EXPECT_EQ(read_all(out.path / "video.mp4"), "older video");
+  EXPECT_EQ(names_in(out.path), std::vector<std::string>{"video.mp4"});
+}
+
+TEST(VideoWriter, FailedRenameLeavesNoTemporaryFile) {
+  test::TempDir tools("video_tools_rename"), out("video_out_rename");
+  fs::create_directories(out.path / "video.mp4" / "inside");  // a folder in the way
+  VideoSettings s;
+  s.width = 2;
+  s.height = 2;
+  s.ffmpeg = fake_ffmpeg(tools, 0);
+  VideoWriter w;
+  std::string error;
+  ASSERT_EQ(w.open(out.file("video.mp4"), s, error), VideoOpenStatus::ok) << error;
+  write_three_frames(w);
+  EXPECT_FALSE(w.finish(error));
+  EXPECT_NE(error.find("renaming"), std::string::npos) << error;
+  EXPECT_EQ(names_in(out.path), std::vector<std::string>{"video.mp4"});
+  EXPECT_TRUE(fs::is_directory(out.path / "video.mp4" / "inside"));
 }
 
 TEST(VideoWriter, OddSizesAreRefused) {

@@ -18,6 +18,31 @@ namespace fleetbed {
 /// was. Costs two fsync() calls: a few milliseconds on a disk.
 void write_file_atomic(const std::string& path, const std::string& contents);
 
+/// A fresh temporary name beside `path` (same folder, so a rename stays atomic), unique
+/// within this process and across processes: `path.tmp.PID.COUNTER`. For a file another
+/// program writes (ffmpeg's video) before commit_file_atomic().
+std::string temporary_path(const std::string& path);
+
+/// Makes the finished file `temporary` the file `path`, atomically and durably, like the
+/// end of write_file_atomic(): fsync()s its data, renames it to `path` (both in the same
+/// folder), then fsync()s the folder. Throws std::runtime_error naming `path` on failure; a
+/// failure before the rename removes `temporary` and leaves `path` as it was, a failure of
+/// the folder sync leaves the complete `path` in place.
+void commit_file_atomic(const std::string& temporary, const std::string& path);
+
+/// fsync()s the folder holding `path`, so that the file's name (a creation, a rename)
+/// survives a crash, not only its data. A folder that may not be opened for reading
+/// (EACCES) or whose file system cannot sync folders (EINVAL) is skipped: there is no way
+/// to do better. Throws std::runtime_error naming `path` otherwise.
+void sync_parent_folder(const std::string& path);
+
+/// Creates the folder `dir` and any missing parents (like `mkdir -p`, mode 0755), each new
+/// folder synced into its parent (sync_parent_folder), so that files written durably inside
+/// do not vanish with their folder in a crash. An existing folder is fine. Throws
+/// std::runtime_error naming the folder that could not be created, or `dir` when it exists
+/// but is not a folder.
+void create_folders(const std::string& dir);
+
 /// plan.csv: `vehicle,k,t,x,y,heading,curvature`, one row per waypoint k = 0 ... n + 1.
 std::string plan_csv(const Scenario& scenario, const PlanResult& plan);
 

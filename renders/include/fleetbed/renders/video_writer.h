@@ -46,8 +46,10 @@ class VideoWriter {
   /// (and fills `error`) if ffmpeg stopped reading.
   bool write_frame(const std::vector<std::uint8_t>& rgb, std::string& error);
 
-  /// Closes the pipe, waits for ffmpeg and renames the file into place. Returns false
-  /// (and fills `error`, with ffmpeg's exit status) on failure.
+  /// Closes the pipe, waits for ffmpeg and moves the file into place durably
+  /// (commit_file_atomic: the video's data, the rename and the folder are synced). Returns
+  /// false (and fills `error`, with ffmpeg's exit status) on failure; a failure before the
+  /// rename leaves no new file at `path` and no temporary file.
   bool finish(std::string& error);
 
   /// The ffmpeg argument vector used for `output` (for tests and messages).
