@@ -127,15 +127,19 @@ struct Simulation::State {
   std::vector<TrackedPath> paths;
   std::vector<TrackerMemory> memories;
   std::vector<double> steer;               // rad, each car's steering angle
-  std::vector<double> max_curvature;       // 1/m, each model's kappa_max (a tangent: once, not every step)
-  std::vector<double> min_turning_radius;  // m, each model's R_min
   // The fleet's distinct vehicle models and each car's among them: a fleet has few models,
   // so the ones read at every step stay in the first-level cache (a copy per car was two
   // cache lines per car and step at a thousand cars).
-  std::vector<VehicleModel> distinct_models;
-  std::vector<const VehicleModel*> models;
-  std::vector<Pose> poses;                 // sensed this step, for the separation meters
-  std::vector<Vec2> previous_centre;
+  struct Model {
+    VehicleModel model;
+    double max_curvature = 0.0;       // 1/m, kappa_max (a tangent: once, not every step)
+    double min_turning_radius = 0.0;  // m, R_min
+  };
+  std::vector<Model> distinct_models;
+  std::vector<const Model*> models;
+  // Sensed this step, for the separation meters; until then the last step's, whose centre
+  // the path length is measured from (the start pose before the first step).
+  std::vector<Pose> poses;
   std::vector<TrackingAccumulator> tracking;
   SeparationMeter separation;
   ClearanceMeter clearance;
@@ -159,8 +163,8 @@ struct Simulation::State {
     const b2Body& body = *bodies[i];
     state = read_car_state(body, steer[i]);
     const b2Rot& q = body.GetTransform().q;  // (cos, sin) of the heading, kept by Box2D
-    TrackerOutput out = pure_pursuit(paths[i], *models[i], scenario.tracker, state, Vec2(q.c, q.s), t, memories[i],
-                                     max_curvature[i]);
+    TrackerOutput out = pure_pursuit(paths[i], models[i]->model, scenario.tracker, state, Vec2(q.c, q.s), t,
+                                     memories[i], models[i]->max_curvature);
     if (!std::isfinite(out.steer_cmd) || !std::isfinite(out.speed_cmd)) {
       ++result.warnings.non_finite_command;
       out.steer_cmd = steer[i];
@@ -211,13 +215,12 @@ struct Simulation::State {
       if (sample) add_sample(i, t, state, out);
       // measure: this car's tracking errors
       const Vec2 centre = state.pose.position();
+      tracking[i].add(out, t, dt, models[i]->min_turning_radius);
+      tracking[i].path_length += (centre - poses[i].position()).norm();
       poses[i] = state.pose;
-      tracking[i].add(out, t, dt, min_turning_radius[i]);
-      tracking[i].path_length += (centre - previous_centre[i]).norm();
-      previous_centre[i] = centre;
       all_resting = all_resting && out.arrived && std::abs(state.speed) < kRestingSpeed;
       // actuate: steering within lock and rate, then the bicycle's velocity
-      const VehicleModel& model = *models[i];
+      const VehicleModel& model = models[i]->model;
       steer[i] = steer_toward(steer[i], out.steer_cmd, model, dt);
       // At the demanded angle atan(L kappa) (not held back by rate or lock), tan is L kappa:
       // one tan less per car and step, most of the time.
@@ -304,20 +307,18 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
     const VehicleSpec& v = scenario.vehicles[i];
     s.bodies.push_back(add_car_body(*s.world, v, static_cast<int>(i)));
     s.paths.push_back(make_tracked_path(plan.trajectories[i], v.goal.heading, segment_memory));
-    s.previous_centre.push_back(v.start.position());
-    s.max_curvature.push_back(v.model.max_curvature());
-    s.min_turning_radius.push_back(v.model.min_turning_radius());
+    s.poses.push_back(v.start);
   }
   s.distinct_models.reserve(n);  // never reallocated below: `models` points into it
   for (const VehicleSpec& v : scenario.vehicles) {
     auto same = std::find_if(s.distinct_models.begin(), s.distinct_models.end(),
-                             [&](const VehicleModel& m) { return same_model(m, v.model); });
-    if (same == s.distinct_models.end()) same = s.distinct_models.insert(same, v.model);
+                             [&](const State::Model& m) { return same_model(m.model, v.model); });
+    if (same == s.distinct_models.end())
+      same = s.distinct_models.insert(same, {v.model, v.model.max_curvature(), v.model.min_turning_radius()});
     s.models.push_back(&*same);
   }
   s.memories.resize(n);
   s.steer.assign(n, 0.0);
-  s.poses.resize(n);
   s.tracking.resize(n);
   // Room for the whole trace up front (up to 64 MB): growing it copies every sample.
   const double samples = std::ceil(s.steps_limit * s.dt / scenario.sim.trace_dt) + 2.0;
@@ -379,7 +380,7 @@ RunResult Simulation::finish() {
       VehicleState state;
       const TrackerOutput out = s.decide(i, t, state);
       if (out.arrived && s.tracking[i].time_to_goal < 0.0) s.tracking[i].time_to_goal = t;
-      s.tracking[i].path_length += (state.pose.position() - s.previous_centre[i]).norm();
+      s.tracking[i].path_length += (state.pose.position() - s.poses[i].position()).norm();
       if (sample) s.add_sample(i, t, state, out);
     }
     if (sample) s.last_sample_t = t;
