@@ -311,5 +311,32 @@ TEST(Execution, EndsEarlyOnceEveryVehicleRestsAtItsGoal) {
   EXPECT_NEAR(full.trace.back().x, 5.0, sc.tracker.goal_tolerance);
 }
 
+// Bad numbers are a status, not a crash (DESIGN.md): a runaway speed controller (gain 1e300,
+// no speed or acceleration limit to speak of) drives the body's velocity to infinity in
+// float, Box2D's translation clamp turns it into NaN, and the run stops with
+// numerical_failure, the vehicle named, the warning counted and the trace kept up to the
+// failure.
+TEST(NumericalFailure, ARunawayControllerStopsTheRunWithAStatus) {
+  Scenario sc;
+  sc.vehicles.push_back(agv("runaway", {0.0, 0.0, 0.0}, {20.0, 0.0, 0.0}));
+  sc.vehicles[0].model.max_speed = 1e300;
+  sc.vehicles[0].model.max_accel = 1e300;
+  sc.tracker.speed_gain = 1e300;
+  sc.sim.duration = 5.0;
+  const RunResult run = execute_plan(sc, plan_straight(sc));
+  EXPECT_EQ(run.status, sim::RunStatus::numerical_failure);
+  EXPECT_FALSE(run.success);
+  EXPECT_GE(run.warnings.non_finite_state, 1);
+  EXPECT_NE(run.message.find("vehicle runaway: non-finite body state"), std::string::npos) << run.message;
+  EXPECT_LT(run.simulated_time, 1.0);  // stopped at once, not run to its 5 s
+  ASSERT_FALSE(run.trace.empty());
+  for (const TraceSample& s : run.trace) EXPECT_TRUE(std::isfinite(s.x) && std::isfinite(s.y)) << s.t;
+  ASSERT_EQ(run.vehicles.size(), 1u);
+  EXPECT_FALSE(run.vehicles[0].reached_goal);
+  // The same run with a sane gain completes.
+  sc.tracker.speed_gain = TrackerParams{}.speed_gain;
+  EXPECT_EQ(execute_plan(sc, plan_straight(sc)).status, sim::RunStatus::completed);
+}
+
 }  // namespace
 }  // namespace fleetbed
