@@ -93,7 +93,9 @@ inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, s
   const double horizon = path.segments[hint].arc_start + window;
   for (std::size_t k = hint; k < segments; ++k) {
     const PathSegment& g = path.segments[k];
-    if (k > hint && g.arc_start > horizon) break;
+    // The window, but always the next segment: a hint segment longer than the window would
+    // otherwise hold progress at its end forever.
+    if (k > hint + 1 && g.arc_start > horizon) break;
     // Every point of the segment is within |delta| / 2 of its middle m: when |p - m| exceeds
     // the best distance by more than that, no point of it is closer (four flops instead of
     // the projection).

@@ -311,6 +311,21 @@ TEST(Execution, EndsEarlyOnceEveryVehicleRestsAtItsGoal) {
   EXPECT_NEAR(full.trace.back().x, 5.0, sc.tracker.goal_tolerance);
 }
 
+// A long trip planned in few waypoints has segments longer than the tracker's window (200 m
+// in 40 waypoints: 4.9 m each, window 3 m). The car drives it to the goal on the line.
+TEST(Tracking, ALongTripWithSegmentsLongerThanTheWindowReachesItsGoal) {
+  Scenario sc;
+  sc.vehicles.push_back(agv("far", {0.0, 0.0, 0.0}, {200.0, 0.0, 0.0}));
+  const PlanResult plan = plan_straight(sc);
+  ASSERT_GT(plan.trajectories[0].points[1].x(), sc.tracker.projection_window);
+  const RunResult run = execute_plan(sc, plan);
+  test::expect_clean(run);
+  ASSERT_EQ(run.vehicles.size(), 1u);
+  EXPECT_TRUE(run.vehicles[0].reached_goal);
+  EXPECT_LT(run.vehicles[0].cross_track_max, 0.01);
+  EXPECT_NEAR(run.vehicles[0].path_length, 200.0, sc.tracker.goal_tolerance + 0.05);
+}
+
 // Bad numbers are a status, not a crash (DESIGN.md): a runaway speed controller (gain 1e300,
 // no speed or acceleration limit to speak of) drives the body's velocity to infinity in
 // float, Box2D's translation clamp turns it into NaN, and the run stops with

@@ -170,6 +170,32 @@ TEST(PurePursuit, ProgressIsSearchedOnlyWithinTheWindowAheadOfTheHint) {
   EXPECT_EQ(out.memory.segment, 10u);  // the hint moves on with the vehicle
 }
 
+// Segments longer than the window (a 200 m trip in 40 waypoints: 4.9 m each, window 3 m):
+// the next segment is searched all the same, so progress passes every waypoint. (It did
+// not: progress stopped at the end of the first segment and the car drove on past its goal.)
+TEST(PurePursuit, ProgressPassesSegmentsLongerThanTheWindow) {
+  VehicleModel model;
+  TrackerParams params;  // projection_window 3 m
+  const TrackedPath path = make_tracked_path(line_trajectory({0, 0}, {200, 0}, 41, 1.0), 0.0);
+  ASSERT_GT(path.segments[0].length, params.projection_window);
+  TrackerMemory memory;
+  VehicleState state;
+  for (double x = 0.0; x <= 199.0; x += 0.25) {
+    state.pose = {x, 0.1, 0.0};
+    const TrackerOutput out = pure_pursuit(path, model, params, state, 0.0, memory);
+    ASSERT_NEAR(out.projection.arc_length, x, 1e-9) << x;
+    ASSERT_NEAR(out.projection.distance, 0.1, 1e-9) << x;
+    memory = out.memory;
+  }
+  EXPECT_EQ(memory.segment, path.segments.size() - 1);
+  // The window still bounds the search beyond the next segment: from segment 0, a point at
+  // x = 12 projects onto the end of segment 1 (at 9.76 m), not onto segment 2 beneath it.
+  state.pose = {12.0, 0.0, 0.0};
+  const TrackerOutput far = pure_pursuit(path, model, params, state, 0.0, {});
+  EXPECT_EQ(far.projection.segment, 1u);
+  EXPECT_NEAR(far.projection.arc_length, 2 * 200.0 / 41.0, 1e-9);
+}
+
 TEST(PurePursuit, SpeedKeepsTheSchedule) {
   VehicleModel model;
   TrackerParams params;
@@ -207,12 +233,13 @@ TEST(Projection, MatchesABruteForceSearchOverTheWindow) {
       const std::size_t hint = static_cast<std::size_t>(q) % (tr.points.size() - 1);
       const Vec2 query = tr.points[hint] + Vec2(2.0 * step(rng), 2.0 * step(rng));
       const double window = 3.0;
-      // Brute force: every segment from the hint that starts within the window, exact distance.
+      // Brute force: every segment from the hint that starts within the window (and the next
+      // one in any case), exact distance.
       double best = std::numeric_limits<double>::infinity();
       std::size_t best_k = hint;
       double best_s = 0.0;
       for (std::size_t k = hint; k + 1 < tr.points.size(); ++k) {
-        if (k > hint && path.arc_length[k] > path.arc_length[hint] + window) break;
+        if (k > hint + 1 && path.arc_length[k] > path.arc_length[hint] + window) break;
         const Vec2 a = tr.points[k], b = tr.points[k + 1];
         const double len = (b - a).norm();
         const double f = len > 1e-9 ? std::clamp((query - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;

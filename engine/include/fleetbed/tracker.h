@@ -67,8 +67,10 @@ struct PathProjection {
 };
 
 /// Closest point of the path to `p`, searched only from segment `hint` forward and only
-/// over segments that begin within `window` metres of path after the hint's start. This
-/// keeps progress monotone: a vehicle on a self-crossing path never jumps to a later pass.
+/// over segments that begin within `window` metres of path after the hint's start, and
+/// always the segment after the hint (so that a segment longer than the window cannot stop
+/// progress). This keeps progress monotone: a vehicle on a self-crossing path never jumps to
+/// a later pass.
 PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint, double window);
 
 /// The point at arc length `s` (m) on the path, interpolated along its segment; before the
