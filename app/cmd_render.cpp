@@ -8,6 +8,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -92,6 +93,15 @@ int run_render_command(const RenderCommandOptions& opt) {
     auto read = parse_report_collisions(text, report_path);
     if (!read.ok()) return bad(read.error);
     collisions = std::move(read.value);
+    // plan.csv does not say which plans had their end headings planned; the report does,
+    // and the scenario holds the headings (the ends' curvature markers depend on it).
+    auto ends = parse_report_end_headings(text, report_path);
+    if (!ends.ok()) return bad(ends.error);
+    for (Trajectory& tr : plan) {
+      if (std::find(ends.value.begin(), ends.value.end(), tr.vehicle) == ends.value.end()) continue;
+      for (const VehicleSpec& v : scenario.vehicles)
+        if (v.name == tr.vehicle) tr.end_headings = EndHeadings{v.start.heading, v.goal.heading};
+    }
   }
   if (plan.empty() && trace.empty()) std::cerr << "fleetbed render: no plan.csv or trace.csv in " << opt.run_dir
                                                << ": drawing the world and the vehicles at their starts\n";

@@ -191,6 +191,36 @@ RunFileRead<std::vector<IterationRecord>> parse_convergence_csv(const std::strin
   return result;
 }
 
+RunFileRead<std::vector<std::string>> parse_report_end_headings(const std::string& text, const std::string& source) {
+  RunFileRead<std::vector<std::string>> result;
+  const nlohmann::json report = nlohmann::json::parse(text, nullptr, false);
+  if (report.is_discarded() || !report.is_object()) {
+    result.error = source + ": not a JSON object";
+    return result;
+  }
+  if (!report.contains("vehicles")) return result;
+  const nlohmann::json& list = report["vehicles"];
+  if (!list.is_array()) {
+    result.error = source + ": vehicles is not an array";
+    return result;
+  }
+  for (size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& v = list[i];
+    const std::string where = source + ": vehicles[" + std::to_string(i) + "]";
+    if (!v.is_object() || !v.contains("name") || !v["name"].is_string()) {
+      result.error = where + " has no name";
+      return result;
+    }
+    if (!v.contains("plan_end_headings")) continue;
+    if (!v["plan_end_headings"].is_boolean()) {
+      result.error = where + ".plan_end_headings is not true or false";
+      return result;
+    }
+    if (v["plan_end_headings"].get<bool>()) result.value.push_back(v["name"].get<std::string>());
+  }
+  return result;
+}
+
 RunFileRead<std::vector<CollisionEvent>> parse_report_collisions(const std::string& text, const std::string& source) {
   RunFileRead<std::vector<CollisionEvent>> result;
   const nlohmann::json report = nlohmann::json::parse(text, nullptr, false);

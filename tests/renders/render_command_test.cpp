@@ -37,8 +37,9 @@ int exit_status(const std::string& command) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-// Writes the files `fleetbed run` leaves behind for the test run.
-void write_run_folder(const test::TestRun& run, const std::string& dir) {
+// Writes the files `fleetbed run` leaves behind for the test run; `vehicles`, when given,
+// is report.json's per-vehicle array (JSON text).
+void write_run_folder(const test::TestRun& run, const std::string& dir, const std::string& vehicles = "") {
   PlanResult plan;
   plan.trajectories = run.plan;
   plan.history = run.history;
@@ -56,7 +57,9 @@ void write_run_folder(const test::TestRun& run, const std::string& dir) {
            << "\", \"kind\": \"" << collision_kind_name(e.kind) << "\", \"x\": " << format_double(e.x)
            << ", \"y\": " << format_double(e.y) << ", \"relative_speed\": " << format_double(e.relative_speed) << "}";
   }
-  report << "]}}\n";
+  report << "]}";
+  if (!vehicles.empty()) report << ", \"vehicles\": " << vehicles;
+  report << "}\n";
   write_file_atomic(dir + "/report.json", report.str());
 }
 
@@ -83,6 +86,46 @@ TEST(RenderCommand, SavedRunGivesTheFramesOfTheLiveRun) {
                         " > /dev/null"),
             0);
   ASSERT_EQ(live.frames, 21);
+  for (int i = 0; i < live.frames; ++i)
+    EXPECT_EQ(read_all(renders::frame_file_name(out + "/frames", i)),
+              read_all(renders::frame_file_name(live_dir.file("frames"), i)))
+        << "frame " << i;
+}
+
+// A plan made with its end headings marks a start that leaves sideways as a violation (the
+// tangent arc is tighter than R_min). plan.csv loses that mark; `fleetbed render` takes it
+// back from report.json, so a saved run still draws what the live run drew.
+TEST(RenderCommand, SavedRunKeepsTheEndHeadingsOfItsPlans) {
+  test::TestRun made = test::make_test_run(20, 0.1);
+  made.scenario.vehicles[0].start.heading = 1.2;  // alpha's plan leaves along +x: 69 deg off
+  made.plan[0].end_headings = EndHeadings{1.2, 0.0};
+  test::TempDir run_dir("render_cmd_ends"), live_dir("render_cmd_ends_live"), unmarked_dir("render_cmd_unmarked");
+  write_run_folder(made, run_dir.path.string(),
+                   R"([{"name": "alpha", "plan_end_headings": true}, {"name": "bravo", "plan_end_headings": false}])");
+  const ScenarioLoad load = load_scenario_file(run_dir.file("scenario.yaml"));
+  ASSERT_TRUE(load.ok()) << load.error->to_string();
+
+  renders::RenderRequest request;
+  request.frames = true;
+  request.params.width = 160;
+  request.params.height = 120;
+  request.params.fps = 10;
+  request.out_dir = live_dir.path.string();
+  const auto live = renders::render_run(request, {*load.scenario, made.plan, made.history, made.trace, made.collisions});
+  ASSERT_EQ(live.status, renders::RenderStatus::ok) << live.message;
+  // The mark shows: without it the first frame differs (no ring at alpha's start).
+  std::vector<Trajectory> unmarked = made.plan;
+  unmarked[0].end_headings.reset();
+  request.out_dir = unmarked_dir.path.string();
+  ASSERT_EQ(renders::render_run(request, {*load.scenario, unmarked, made.history, made.trace, made.collisions}).status,
+            renders::RenderStatus::ok);
+  ASSERT_NE(read_all(renders::frame_file_name(unmarked_dir.file("frames"), 0)),
+            read_all(renders::frame_file_name(live_dir.file("frames"), 0)));
+
+  const std::string out = run_dir.file("out");
+  ASSERT_EQ(exit_status(kProgram + " render " + run_dir.path.string() + " --frames --size 160x120 --fps 10 --out " + out +
+                        " > /dev/null"),
+            0);
   for (int i = 0; i < live.frames; ++i)
     EXPECT_EQ(read_all(renders::frame_file_name(out + "/frames", i)),
               read_all(renders::frame_file_name(live_dir.file("frames"), i)))

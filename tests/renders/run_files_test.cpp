@@ -59,6 +59,23 @@ TEST(RunFiles, ErrorsNameFileAndLine) {
   EXPECT_FALSE(parse_report_collisions("not json").ok());
 }
 
+// Which plans had their end headings planned, from report.json's vehicles.
+TEST(RunFiles, ReportEndHeadingsNameThePlansThatHadThem) {
+  const auto read = parse_report_end_headings(
+      R"({"vehicles": [{"name": "a", "plan_end_headings": true}, {"name": "b", "plan_end_headings": false},
+                       {"name": "c"}, {"name": "d", "plan_end_headings": true}]})");
+  ASSERT_TRUE(read.ok()) << read.error;
+  EXPECT_EQ(read.value, (std::vector<std::string>{"a", "d"}));
+  EXPECT_TRUE(parse_report_end_headings(R"({"planner": {}})").value.empty());  // an old report
+  EXPECT_FALSE(parse_report_end_headings("[1, 2]").ok());
+  EXPECT_NE(parse_report_end_headings(R"({"vehicles": {}})").error.find("vehicles is not an array"), std::string::npos);
+  EXPECT_NE(parse_report_end_headings(R"({"vehicles": [{"plan_end_headings": true}]})").error.find("vehicles[0] has no name"),
+            std::string::npos);
+  EXPECT_NE(parse_report_end_headings(R"({"vehicles": [{"name": "a", "plan_end_headings": 1}]})")
+                .error.find("vehicles[0].plan_end_headings is not true or false"),
+            std::string::npos);
+}
+
 TEST(RunFiles, ReportCollisionsTopLevelOrInASection) {
   const std::string event =
       R"({"t": 1.5, "a": "agv1", "b": "wall", "kind": "vehicle-wall", "x": 2, "y": -3, "relative_speed": 0.5})";

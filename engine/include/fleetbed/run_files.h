@@ -46,6 +46,13 @@ RunFileRead<std::vector<IterationRecord>> parse_convergence_csv(const std::strin
 RunFileRead<std::vector<CollisionEvent>> parse_report_collisions(const std::string& text,
                                                                  const std::string& source = "report.json");
 
+/// The vehicles whose plan was made with its start and goal headings as boundary
+/// conditions: the names of the objects of report.json's `vehicles` array whose
+/// `plan_end_headings` is true (a plan read back from plan.csv has lost that mark; see
+/// Trajectory::end_headings). A report without the array or the keys gives none.
+RunFileRead<std::vector<std::string>> parse_report_end_headings(const std::string& text,
+                                                                const std::string& source = "report.json");
+
 /// Reads a whole file. Returns false and fills `error` ("cannot read PATH: reason").
 bool read_text_file(const std::string& path, std::string& contents, std::string& error);
 
