@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -20,6 +21,10 @@ using fleetbed::bench::step_bare;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kStepsPerRebuild = 2000;  // bounds the trace's memory
+// Steps per block for the least-disturbed estimate: the mean step of each world over a
+// block of consecutive steps (20 trace samples, about two rebuilds of the separation list
+// at 1 m/s), and the smallest such mean over the run.
+constexpr int kStepsPerBlock = 100;
 
 // Both worlds stepped alternately in one loop, so that load from other processes hits both.
 void BM_StepOverhead(benchmark::State& state) {
@@ -31,8 +36,13 @@ void BM_StepOverhead(benchmark::State& state) {
   int steps_left = 0;
   double ours_s = 0.0, bare_s = 0.0;
   long measured = 0;
+  double block_ours = 0.0, block_bare = 0.0;  // s, the current block's sums
+  int block_steps = 0;
+  double ours_min = INFINITY, bare_min = INFINITY;  // s, smallest block means
   for (auto _ : state) {
     if (steps_left == 0) {
+      block_ours = block_bare = 0.0;  // a block never spans a rebuild
+      block_steps = 0;
       state.PauseTiming();
       ours = std::make_unique<fleetbed::sim::Simulation>(sc, fleet.plan);
       bare = make_bare_world(sc);
@@ -48,8 +58,18 @@ void BM_StepOverhead(benchmark::State& state) {
     const auto t1 = Clock::now();
     step_bare(*bare, sc.sim);
     const auto t2 = Clock::now();
-    ours_s += std::chrono::duration<double>(t1 - t0).count();
-    bare_s += std::chrono::duration<double>(t2 - t1).count();
+    const double ours_step = std::chrono::duration<double>(t1 - t0).count();
+    const double bare_step = std::chrono::duration<double>(t2 - t1).count();
+    ours_s += ours_step;
+    bare_s += bare_step;
+    block_ours += ours_step;
+    block_bare += bare_step;
+    if (++block_steps == kStepsPerBlock) {
+      ours_min = std::min(ours_min, block_ours / kStepsPerBlock);
+      bare_min = std::min(bare_min, block_bare / kStepsPerBlock);
+      block_ours = block_bare = 0.0;
+      block_steps = 0;
+    }
     ++measured;
     --steps_left;
   }
@@ -58,6 +78,9 @@ void BM_StepOverhead(benchmark::State& state) {
   state.counters["ours_us"] = 1e6 * ours_step;
   state.counters["bare_us"] = 1e6 * bare_step;
   state.counters["overhead"] = ours_step / bare_step;
+  // The least-disturbed blocks of each world: on a shared machine the sums above take every
+  // interruption, these only the steadiest stretch (bench/README.md).
+  state.counters["overhead_min"] = ours_min / bare_min;
   state.counters["real_time_x"] = sc.sim.dt / ours_step;
   // Where fleetbed's step spends its time, per step, from the run's own profile.
   const fleetbed::sim::RunResult run = ours->finish();
