@@ -141,35 +141,108 @@ void SeparationMeter::add(const std::vector<Pose>& poses) {
 }
 
 ClearanceMeter::ClearanceMeter(const Scenario& scenario) : scenario_(scenario) {
-  for (const Obstacle& o : scenario.world.obstacles) {
+  const auto& obstacles = scenario.world.obstacles;
+  if (obstacles.empty()) return;
+  Bounds all{Vec2::Constant(std::numeric_limits<double>::infinity()),
+             Vec2::Constant(-std::numeric_limits<double>::infinity())};
+  double extent_sum = 0.0;
+  for (const Obstacle& o : obstacles) {
     Bounds box{o.center - Vec2::Constant(o.radius), o.center + Vec2::Constant(o.radius)};
     for (const Vec2& p : o.vertices) {
       box.min = box.min.cwiseMin(p);
       box.max = box.max.cwiseMax(p);
     }
     obstacle_box_.push_back(box);
+    all.min = all.min.cwiseMin(box.min);
+    all.max = all.max.cwiseMax(box.max);
+    extent_sum += (box.max - box.min).maxCoeff();
   }
+  // Cells about the size of a typical obstacle (an obstacle then sits in a few), and no
+  // more than about 64 per obstacle over the whole grid.
+  const Vec2 size = (all.max - all.min).cwiseMax(Vec2::Constant(1e-6));
+  cell_ = std::max(extent_sum / static_cast<double>(obstacles.size()), 1e-3);
+  const double most_cells = 64.0 * static_cast<double>(obstacles.size()) + 16.0;
+  if (size.x() / cell_ * (size.y() / cell_) > most_cells) cell_ = std::sqrt(size.x() * size.y() / most_cells);
+  origin_ = all.min;
+  columns_ = std::max(1L, static_cast<long>(std::ceil(size.x() / cell_)));
+  rows_ = std::max(1L, static_cast<long>(std::ceil(size.y() / cell_)));
+  auto cell_range = [&](const Bounds& b, long& x0, long& x1, long& y0, long& y1) {
+    x0 = std::clamp(static_cast<long>(std::floor((b.min.x() - origin_.x()) / cell_)), 0L, columns_ - 1);
+    x1 = std::clamp(static_cast<long>(std::floor((b.max.x() - origin_.x()) / cell_)), 0L, columns_ - 1);
+    y0 = std::clamp(static_cast<long>(std::floor((b.min.y() - origin_.y()) / cell_)), 0L, rows_ - 1);
+    y1 = std::clamp(static_cast<long>(std::floor((b.max.y() - origin_.y()) / cell_)), 0L, rows_ - 1);
+  };
+  // Counting sort of (cell, obstacle) pairs: counts, prefix sums, fill.
+  cell_start_.assign(static_cast<size_t>(columns_ * rows_) + 1, 0);
+  for (const Bounds& b : obstacle_box_) {
+    long x0, x1, y0, y1;
+    cell_range(b, x0, x1, y0, y1);
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) ++cell_start_[static_cast<size_t>(y * columns_ + x) + 1];
+  }
+  for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_obstacles_.resize(cell_start_.back());
+  std::vector<size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (size_t k = 0; k < obstacle_box_.size(); ++k) {
+    long x0, x1, y0, y1;
+    cell_range(obstacle_box_[k], x0, x1, y0, y1);
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) cell_obstacles_[fill[static_cast<size_t>(y * columns_ + x)]++] = static_cast<unsigned>(k);
+  }
+  seen_.assign(obstacles.size(), 0);
+}
+
+void ClearanceMeter::consider(const Pose& pose, const VehicleModel& m, size_t k, bool& have_footprint) {
+  // Distance from the vehicle's bounding circle to the obstacle's bounding box: a lower
+  // bound on the footprint's distance while it is positive. (Not once the circle reaches
+  // the box: the footprint may then lie deep inside the obstacle, whatever its radius.)
+  const Vec2 centre = pose.position();
+  const Bounds& box = obstacle_box_[k];
+  const Vec2 outside = (box.min - centre).cwiseMax(centre - box.max).cwiseMax(Vec2::Zero());
+  const double bound = outside.norm() - m.bounding_radius();
+  if (bound > 0.0 && bound >= minimum_) return;
+  if (!have_footprint) {
+    footprint_ = rectangle_corners(centre, pose.heading, m.length, m.width);
+    have_footprint = true;
+  }
+  minimum_ = std::min(minimum_, polygon_obstacle_distance(footprint_, scenario_.world.obstacles[k]));
 }
 
 void ClearanceMeter::add(const std::vector<Pose>& poses) {
-  const auto& obstacles = scenario_.world.obstacles;
-  if (obstacles.empty()) return;
+  if (obstacle_box_.empty()) return;
   for (size_t i = 0; i < poses.size(); ++i) {
     const VehicleModel& m = scenario_.vehicles[i].model;
     const Vec2 centre = poses[i].position();
-    const double r = m.bounding_radius();
-    bool have_footprint = false;
-    for (size_t k = 0; k < obstacles.size(); ++k) {
-      // Distance from the vehicle's bounding circle to the obstacle's bounding box.
-      const Bounds& box = obstacle_box_[k];
-      const Vec2 outside = (box.min - centre).cwiseMax(centre - box.max).cwiseMax(Vec2::Zero());
-      if (outside.norm() - r >= minimum_) continue;
-      if (!have_footprint) {
-        footprint_ = rectangle_corners(centre, poses[i].heading, m.length, m.width);
-        have_footprint = true;
-      }
-      minimum_ = std::min(minimum_, polygon_obstacle_distance(footprint_, obstacles[k]));
+    // Boxes farther than reach from the centre cannot beat the minimum, nor overlap (the
+    // test in consider()); a square of that half-width holds every nearer one.
+    const double reach = m.bounding_radius() + std::max(minimum_, 0.0);
+    long x0 = 0, x1 = columns_ - 1, y0 = 0, y1 = rows_ - 1;
+    if (std::isfinite(reach)) {
+      const double fx0 = std::floor((centre.x() - reach - origin_.x()) / cell_);
+      const double fx1 = std::floor((centre.x() + reach - origin_.x()) / cell_);
+      const double fy0 = std::floor((centre.y() - reach - origin_.y()) / cell_);
+      const double fy1 = std::floor((centre.y() + reach - origin_.y()) / cell_);
+      if (fx1 < 0.0 || fy1 < 0.0 || fx0 >= static_cast<double>(columns_) || fy0 >= static_cast<double>(rows_)) continue;
+      x0 = static_cast<long>(std::max(fx0, 0.0));
+      x1 = static_cast<long>(std::min(fx1, static_cast<double>(columns_ - 1)));
+      y0 = static_cast<long>(std::max(fy0, 0.0));
+      y1 = static_cast<long>(std::min(fy1, static_cast<double>(rows_ - 1)));
     }
+    if (++query_ == 0) {  // the stamp wrapped around: forget every visit
+      std::fill(seen_.begin(), seen_.end(), 0u);
+      query_ = 1;
+    }
+    bool have_footprint = false;
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) {
+        const size_t c = static_cast<size_t>(y * columns_ + x);
+        for (size_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
+          const unsigned k = cell_obstacles_[e];
+          if (seen_[k] == query_) continue;
+          seen_[k] = query_;
+          consider(poses[i], m, k, have_footprint);
+        }
+      }
   }
 }
 

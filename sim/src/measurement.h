@@ -98,9 +98,14 @@ class SeparationMeter {
   long rebuilds_ = 0;
 };
 
-/// Smallest distance between a vehicle footprint and an obstacle, over all steps. Pairs
-/// whose bounding boxes are already farther apart than the minimum are skipped (a box
-/// prunes long container stacks far better than a bounding circle).
+/// Smallest distance between a vehicle footprint and an obstacle, over all steps (negative:
+/// the overlap depth). Only an obstacle whose bounding box is closer than r + max(minimum,
+/// 0) to a vehicle's centre (r its bounding radius) can beat the minimum or overlap the
+/// footprint, and the minimum only falls: each vehicle asks a uniform grid of the
+/// obstacles' bounding boxes for the cells within that reach of its centre (all of them
+/// while there is no minimum yet), and of those obstacles computes only the ones whose box
+/// passes that test. A yard of hundreds of container stacks thus
+/// costs each vehicle the few stacks near it, not all of them.
 class ClearanceMeter {
  public:
   explicit ClearanceMeter(const Scenario& scenario);
@@ -109,8 +114,19 @@ class ClearanceMeter {
   double minimum() const { return minimum_; }
 
  private:
+  void consider(const Pose& pose, const VehicleModel& model, size_t obstacle, bool& have_footprint);
+
   const Scenario& scenario_;
   std::vector<Bounds> obstacle_box_;  // axis-aligned bounding box of each obstacle
+  // The grid: cells of cell_ m from origin_, columns_ x rows_, each listing the obstacles
+  // whose box overlaps it (cell_start_[c] .. cell_start_[c + 1] in cell_obstacles_).
+  Vec2 origin_ = Vec2::Zero();
+  double cell_ = 1.0;
+  long columns_ = 0, rows_ = 0;
+  std::vector<size_t> cell_start_;
+  std::vector<unsigned> cell_obstacles_;
+  std::vector<unsigned> seen_;  // per obstacle: the query that last visited it (dedup)
+  unsigned query_ = 0;
   std::vector<Vec2> footprint_;       // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
 };
