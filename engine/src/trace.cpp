@@ -2,7 +2,7 @@
 
 #include "fleetbed/output.h"
 
-#include <sstream>
+#include <string>
 
 namespace fleetbed {
 
@@ -16,15 +16,19 @@ const char* collision_kind_name(CollisionKind kind) {
 }
 
 std::string trace_csv(const Trace& trace, const std::vector<std::string>& names) {
-  std::ostringstream out;
-  out << "t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n";
+  std::string out = "t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n";
+  out.reserve(out.size() + trace.size() * 180);  // about 9 numbers of up to 24 characters a row
   for (const TraceSample& s : trace) {
-    out << format_double(s.t) << ',' << names.at(static_cast<size_t>(s.vehicle)) << ',' << format_double(s.x)
-        << ',' << format_double(s.y) << ',' << format_double(s.heading) << ',' << format_double(s.speed) << ','
-        << format_double(s.steer) << ',' << format_double(s.steer_cmd) << ',' << format_double(s.speed_cmd)
-        << '\n';
+    append_double(out, s.t);
+    out += ',';
+    out += names.at(static_cast<size_t>(s.vehicle));
+    for (double v : {s.x, s.y, s.heading, s.speed, s.steer, s.steer_cmd, s.speed_cmd}) {
+      out += ',';
+      append_double(out, v);
+    }
+    out += '\n';
   }
-  return out.str();
+  return out;
 }
 
 }  // namespace fleetbed

@@ -11,9 +11,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -144,6 +149,38 @@ TEST(WriteFileAtomic, FailedWriteKeepsTheOldFileAndRemovesTheTemporaryFile) {
   EXPECT_NE(message.find("writing"), std::string::npos) << message;
   EXPECT_EQ(read_all(path), "old\n");
   EXPECT_EQ(entries(folder.path), std::vector<std::string>{"results.csv"});
+}
+
+// format_double() is "%.17g" in the C locale (now by std::to_chars, which is specified as
+// that printf): the same text as snprintf over random bit patterns of every magnitude, the
+// edge values, infinities and NaNs of both signs; append_double() appends the same.
+TEST(FormatDouble, IsPrintfsSeventeenSignificantDigits) {
+  auto printf17 = [](double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1e21, 1e-7, 123456789012345678.0, 5e-324,
+                                2.2250738585072014e-308, 1.7976931348623157e308, 1e16, 9007199254740993.0,
+                                std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::quiet_NaN()};
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 200000; ++i) {
+    const std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    values.push_back(v);
+  }
+  std::uniform_real_distribution<double> metres(-500.0, 500.0);
+  for (int i = 0; i < 100000; ++i) values.push_back(metres(rng));
+  std::string appended, expected;
+  for (double v : values) {
+    ASSERT_EQ(format_double(v), printf17(v)) << printf17(v);
+    append_double(appended, v);
+    appended += ';';
+    expected += printf17(v) + ';';
+  }
+  EXPECT_EQ(appended, expected);
 }
 
 TEST(WriteFileAtomic, ReadOnlyFolderIsAnErrorAndLeavesNothing) {

@@ -50,8 +50,13 @@ std::string plan_csv(const Scenario& scenario, const PlanResult& plan);
 /// cost_interference,cost_curvature,cost_speed`, one row per iteration.
 std::string convergence_csv(const PlanResult& plan);
 
-/// Formats a double with enough digits to read it back bit-identically.
+/// Formats a double with enough digits to read it back bit-identically: the text of
+/// printf's "%.17g" in the C locale.
 std::string format_double(double value);
+
+/// Appends format_double(value) to `out`, without a temporary string (trace.csv writes nine
+/// numbers per sample).
+void append_double(std::string& out, double value);
 
 /// The shortest text that reads back as exactly `value` (integers without exponent: "100").
 std::string format_shortest(double value);
