@@ -2,8 +2,8 @@
 #include "fleetbed/sim/simulation.h"
 
 #include "contact_recorder.h"
-#include "fleetbed/sim/car.h"
 #include "fleetbed/large_buffer.h"
+#include "fleetbed/sim/car.h"
 #include "fleetbed/sim/world.h"
 #include "fleetbed/tracker.h"
 #include "measurement.h"
