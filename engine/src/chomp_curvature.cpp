@@ -29,6 +29,38 @@ MengerGradient menger_curvature_gradient(const Vec2& a, const Vec2& b, const Vec
   return m;
 }
 
+// The tangent arc (tangent_arc_curvature in geometry.h, the plan measure at a plan's ends):
+// with c = to - from, d = |c|, h the unit heading and n = (-h_y, h_x) its left normal, the
+// circle tangent to h at `from` through `to` has kappa = 2 (h x c) / d^2 = 2 sin(alpha) / d, so
+// d kappa / d c = 2 n / d^2 - 2 kappa c / d^2. Behind (h . c < 0) the measure holds its 90 deg
+// bound 2 / d; here |kappa| = 2 (1 - cos alpha) / d = 2 / d - 2 (h . c) / d^2 instead, equal at
+// 90 deg and growing to 4 / d straight behind, so that a waypoint behind the car is pulled
+// round to the front, not only pushed farther back. Never below the measure's |kappa|.
+TangentArcGradient tangent_arc_gradient(const Vec2& from, const Vec2& heading, const Vec2& to) {
+  TangentArcGradient arc;
+  const Vec2 c = to - from;
+  const double d2 = c.squaredNorm();
+  if (d2 < 1e-24) return arc;
+  const double along = heading.dot(c);
+  if (along >= 0.0) {
+    const Vec2 normal(-heading.y(), heading.x());
+    const double kappa = 2.0 * normal.dot(c) / d2;
+    const Vec2 d_kappa = (2.0 * normal - 2.0 * kappa * c) / d2;
+    arc.curvature = std::abs(kappa);
+    arc.d_to = kappa < 0.0 ? Vec2(-d_kappa) : d_kappa;
+  } else {
+    const double d = std::sqrt(d2);
+    arc.curvature = 2.0 / d - 2.0 * along / d2;
+    arc.d_to = -2.0 * c / (d2 * d) - 2.0 * heading / d2 + 4.0 * along * c / (d2 * d2);
+  }
+  arc.defined = true;
+  return arc;
+}
+
+// A waypoint closer than this to an end (m) is the vehicle still standing there; the plan
+// measure (trajectory.cpp, end_curvatures) uses the same distance.
+constexpr double kStandingStill = 1e-9;
+
 // The turning-radius term: zero while |kappa| <= kappa_limit, quadratic in the excess.
 double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoints& gradient) {
   gradient.setZero(2, xi.cols());
@@ -50,23 +82,37 @@ double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoint
       if (k + 1 <= n) gradient.col(problem.column(r, k + 1)) += factor * m.d_c;
     }
     if (!problem.endpoint_headings[static_cast<size_t>(r)]) continue;
-    // The start (q_{-1}, q_0, q_1) and the goal (q_n, q_{n+1}, q_{n+2}): only q_1 and q_n move.
+    // The start: the arc tangent to the start heading through the first waypoint that moved
+    // away (the plan measure's choice, end_curvatures). The goal: with goal_heading_arc the
+    // same arc driven backwards from the goal through the last waypoint that differs from it;
+    // otherwise the Menger curvature of (q_n, q_{n+1}, q_{n+2}), about half of that arc.
+    // Only a free waypoint has a gradient.
     const size_t i = static_cast<size_t>(r);
-    const MengerGradient at_start = menger_curvature_gradient(problem.before_start[i], problem.starts[i], problem.point(xi, r, 1));
-    const MengerGradient at_goal = menger_curvature_gradient(problem.point(xi, r, n), problem.goals[i], problem.after_goal[i]);
-    if (at_start.defined) {
-      const double excess = std::abs(at_start.curvature) - limit;
-      if (excess > 0.0) {
-        cost += 0.5 * excess * excess;
-        gradient.col(problem.column(r, 1)) += (at_start.curvature > 0.0 ? excess : -excess) * at_start.d_c;
+    const auto add_arc = [&](const Vec2& end, double heading, int k) {
+      const TangentArcGradient arc = tangent_arc_gradient(end, Vec2(std::cos(heading), std::sin(heading)), problem.point(xi, r, k));
+      const double excess = arc.curvature - limit;
+      if (!arc.defined || excess <= 0.0) return;
+      cost += 0.5 * excess * excess;
+      if (k >= 1 && k <= n) gradient.col(problem.column(r, k)) += excess * arc.d_to;
+    };
+    for (int k = 1; k <= n + 1; ++k)
+      if ((problem.point(xi, r, k) - problem.starts[i]).norm() > kStandingStill) {
+        add_arc(problem.starts[i], problem.start_headings[i], k);
+        break;
       }
+    if (problem.params.goal_heading_arc) {
+      for (int k = n; k >= 0; --k)
+        if ((problem.point(xi, r, k) - problem.goals[i]).norm() > kStandingStill) {
+          add_arc(problem.goals[i], problem.goal_headings[i] + kPi, k);
+          break;
+        }
+      continue;
     }
-    if (at_goal.defined) {
-      const double excess = std::abs(at_goal.curvature) - limit;
-      if (excess > 0.0) {
-        cost += 0.5 * excess * excess;
-        gradient.col(problem.column(r, n)) += (at_goal.curvature > 0.0 ? excess : -excess) * at_goal.d_a;
-      }
+    const MengerGradient at_goal = menger_curvature_gradient(problem.point(xi, r, n), problem.goals[i], problem.after_goal[i]);
+    const double excess = std::abs(at_goal.curvature) - limit;
+    if (at_goal.defined && excess > 0.0) {
+      cost += 0.5 * excess * excess;
+      gradient.col(problem.column(r, n)) += (at_goal.curvature > 0.0 ? excess : -excess) * at_goal.d_a;
     }
   }
   return cost;

@@ -69,11 +69,23 @@ struct MengerGradient {
 };
 MengerGradient menger_curvature_gradient(const Vec2& a, const Vec2& b, const Vec2& c);
 
+/// |kappa| of the arc that leaves `from` along the unit `heading` and passes through `to`
+/// (the plan measure's tangent_arc_curvature, 2 |sin alpha| / d, while `to` lies ahead; behind
+/// it 2 (1 - cos alpha) / d, which is at least the measure's 2 / d and grows towards straight
+/// behind), 1/m, and its gradient with respect to `to`.
+struct TangentArcGradient {
+  double curvature = 0.0;
+  Vec2 d_to = Vec2::Zero();
+  bool defined = false;  ///< false when `to` (nearly) coincides with `from`; gradient then zero
+};
+TangentArcGradient tangent_arc_gradient(const Vec2& from, const Vec2& heading, const Vec2& to);
+
 /// F_curv = sum over free waypoints of 1/2 max(0, |kappa_t| - kappa_limit)^2 with kappa_t
 /// the Menger curvature of (q_{t-1}, q_t, q_{t+1}); exact gradient. With endpoint headings
-/// the sum also runs over the start and the goal (t = 0 and n + 1), whose neighbours are
-/// the virtual waypoints q_{-1} and q_{n+2}: the turn from the start heading into the
-/// first step, and from the last step into the goal heading.
+/// the sum also holds the start and the goal: the arc tangent to the start heading through
+/// the first waypoint that moved away from the start, and the arc tangent to the goal
+/// heading through the last waypoint that differs from the goal (tangent_arc_gradient):
+/// the curvatures the plan measure gives waypoints 0 and n + 1 (docs/planner.md).
 double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoints& gradient);
 
 /// F_speed = sum over every step of 1/2 max(0, |q_{t+1} - q_t| / dt - v_max)^2 (m^2/s^2),

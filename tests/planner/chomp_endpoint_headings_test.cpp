@@ -1,6 +1,7 @@
 // planner.endpoint_headings: car-like vehicles leave along their start heading and arrive
-// along their goal heading (virtual waypoints in the smoothness and curvature terms and a
-// heading-aware initial route); point vehicles and the thesis preset are unchanged.
+// along their goal heading (virtual waypoints in the smoothness term, the arc from the start
+// heading -- and with goal_heading_arc the arc into the goal heading -- in the curvature
+// term, a heading-aware initial route); point vehicles and the thesis preset are unchanged.
 #include "planner_test_support.h"
 
 #include <gtest/gtest.h>
@@ -79,12 +80,36 @@ TEST(ChompEndpointHeadings, CarLeavesAlongItsStartHeadingAndArrivesAlongItsGoalH
             << d.last_deg << " deg off the goal heading, " << plan.iterations << " iterations\n";
   EXPECT_LT(d.first_deg, 25.0);
   EXPECT_LT(d.last_deg, 25.0);
-  // The turn from +y to +x stays drivable between the ends. At the ends the arcs from the
-  // headings are printed, not asserted: the planner's end term holds a weaker measure
-  // (docs/planner.md, "The ends in the plan measure").
+  // The turn from +y to +x stays drivable between the ends, and the car can drive from its
+  // start heading into the plan: the arc tangent to it through the first waypoint is no
+  // tighter than R_min (until 2026-12-15 the end term held a weaker measure and this arc
+  // was 1.7 R_min). The goal arc is held only with goal_heading_arc (next test).
   const test::CarPlanMeasure m = test::measure_car_plan(on, plan);
   EXPECT_LE(m.curvature_violations, 1) << "worst kappa R_min " << m.worst_curvature_ratio;
-  std::cout << "ends: " << m.end_violations << " tighter than R_min, worst kappa R_min " << m.worst_end_ratio << "\n";
+  std::cout << "start arc kappa R_min " << m.worst_start_ratio << ", goal arc " << m.worst_goal_ratio << "\n";
+  EXPECT_EQ(m.start_violations, 0);
+  EXPECT_LE(m.worst_start_ratio, 1.0);
+}
+
+TEST(ChompEndpointHeadings, WithGoalHeadingArcTheGoalArcIsHeldToo) {
+  for (double start_heading : {0.5 * kPi, kPi}) {  // sideways to the trip, facing away from it
+    Scenario s = car_facing_sideways(true);
+    s.vehicles[0].start.heading = start_heading;
+    s.vehicles[0].goal.heading = -0.5 * kPi;  // arrive facing -y: a turn into the goal
+    const test::CarPlanMeasure without = test::measure_car_plan(s, plan_chomp(s));
+    s.planner.goal_heading_arc = true;
+    const PlanResult plan = plan_chomp(s);
+    ASSERT_NE(plan.status, PlannerStatus::diverged) << plan.message;
+    const test::CarPlanMeasure m = test::measure_car_plan(s, plan);
+    std::cout << "goal_heading_arc, start heading " << degrees(start_heading) << " deg: start arc kappa R_min "
+              << m.worst_start_ratio << ", goal arc " << m.worst_goal_ratio << " (without the key "
+              << without.worst_goal_ratio << "), interior " << m.worst_curvature_ratio << "\n";
+    EXPECT_EQ(m.start_violations, 0);
+    // Measured 0.86 and 1.05 (facing away: the loop round to the goal leaves little room).
+    EXPECT_LT(m.worst_goal_ratio, 1.1);
+    EXPECT_LT(m.worst_goal_ratio, without.worst_goal_ratio);
+    EXPECT_LE(m.curvature_violations, 1);
+  }
 }
 
 TEST(ChompEndpointHeadings, WithoutTheKeyTheFirstStepIgnoresTheStartHeading) {
@@ -104,6 +129,9 @@ TEST(ChompEndpointHeadings, CarFacingAwayFromItsGoalLeavesForward) {
   std::cout << "facing away: first step " << d.first_deg << " deg, last step " << d.last_deg << " deg\n";
   EXPECT_LT(d.first_deg, 30.0);
   EXPECT_LT(d.last_deg, 30.0);
+  const test::CarPlanMeasure m = test::measure_car_plan(s, plan);
+  std::cout << "facing away: start arc kappa R_min " << m.worst_start_ratio << "\n";
+  EXPECT_EQ(m.start_violations, 0);
 }
 
 TEST(ChompEndpointHeadings, PointVehiclesAreUnchangedBitForBit) {

@@ -58,10 +58,15 @@ struct CarPlanMeasure {
   int curvature_violations = 0;                                           // interior waypoints with |kappa| > kappa_max
   double worst_curvature_ratio = 0.0;                                     // max |kappa| R_min over those
   // The start and goal against the planned headings (waypoint_curvatures: 0 for a plan
-  // without end headings). Kept apart: the planner's end term measures a weaker curvature
-  // than this arc (docs/planner.md, "The ends in the plan measure").
+  // without end headings), kept apart from the interior: the planner holds the start arc to
+  // the limit, the goal arc only with planner.goal_heading_arc (docs/planner.md, "The ends
+  // in the plan measure"). end_* are both ends together.
   int end_violations = 0;
   double worst_end_ratio = 0.0;
+  int start_violations = 0;
+  double worst_start_ratio = 0.0;
+  int goal_violations = 0;
+  double worst_goal_ratio = 0.0;
   double worst_goal_gap = 0.0;                                            // m, longest step (a stuck plan jumps)
 };
 
@@ -86,6 +91,8 @@ inline CarPlanMeasure measure_car_plan(const Scenario& s, const PlanResult& plan
         if (k == 0 || k + 1 == kappas.size()) {
           m.worst_end_ratio = std::max(m.worst_end_ratio, ratio);
           if (violates) ++m.end_violations;
+          (k == 0 ? m.worst_start_ratio : m.worst_goal_ratio) = std::max(k == 0 ? m.worst_start_ratio : m.worst_goal_ratio, ratio);
+          if (violates) ++(k == 0 ? m.start_violations : m.goal_violations);
         } else {
           m.worst_curvature_ratio = std::max(m.worst_curvature_ratio, ratio);
           if (violates) ++m.curvature_violations;

@@ -115,6 +115,7 @@ struct PlannerParams {
   double safety_margin = 0.2;       ///< m subtracted from every surface distance
   InitialTrajectory initial = InitialTrajectory::route;
   bool endpoint_headings = true;    ///< car-like vehicles leave along the start and arrive along the goal heading
+  bool goal_heading_arc = false;    ///< with endpoint_headings: hold the arc into the goal heading to the curvature limit too
   bool walls = true;                ///< the world's walls repel waypoints like obstacles (surface distance only)
   VelocityScheme velocity = VelocityScheme::forward;
   MetricScaling metric = MetricScaling::per_vehicle;
@@ -164,7 +165,8 @@ void visit_fields(PlannerParams& p, V&& v) {
   v("safety_margin", p.safety_margin, "m subtracted from every surface distance");
   v("initial", p.initial, "initial trajectory");
   v("walls", p.walls, "with surface distances: the world's bounds repel the plan like obstacles");
-  v("endpoint_headings", p.endpoint_headings, "car-like vehicles: plan the start and goal headings (virtual waypoints in the curvature term and the smoothness metric, heading-aware initial route)");
+  v("endpoint_headings", p.endpoint_headings, "car-like vehicles: plan the start and goal headings (the arc from the start heading in the curvature term, virtual waypoints in the smoothness metric, heading-aware initial route)");
+  v("goal_heading_arc", p.goal_heading_arc, "with endpoint_headings: the curvature term holds the arc into the goal heading (tangent to it through the last waypoint) to the limit, as the start's; false: the Menger curvature through the virtual waypoint past the goal, about half that arc");
   v("velocity", p.velocity, "finite difference for waypoint velocity");
   v("metric", p.metric, "scaling of the smoothness metric");
   v("grad_tolerance", p.grad_tolerance, "stop when ||grad U|| falls below this");
