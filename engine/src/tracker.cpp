@@ -68,6 +68,14 @@ namespace {
 
 constexpr double kCertificateSlack = 1e-9;  // m kept off a margin for rounding
 
+// The foot of p on segment g: the parameter f in [0, 1] of the closest point and its
+// squared distance. The one formula of both the search and the certified projection, so
+// that they give the same bits.
+inline double segment_foot(const PathSegment& g, const Vec2& p, double& f) {
+  f = std::clamp((p - g.start).dot(g.delta) * g.inverse_squared_length, 0.0, 1.0);
+  return (p - (g.start + f * g.delta)).squaredNorm();
+}
+
 // project_onto_path(), in a form the tracker below inlines: it runs for every car at every
 // step, and a call returning the projection through memory cost a tenth of the tracker.
 // With `margin`, it also certifies the result (TrackerMemory::margin): *margin = (a lower
@@ -105,8 +113,8 @@ inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, s
       if (margin) others = std::min(others, std::sqrt(to_middle2) - 0.5 * g.length);
       continue;
     }
-    const double f = std::clamp((p - g.start).dot(g.delta) * g.inverse_squared_length, 0.0, 1.0);
-    const double dist2 = (p - (g.start + f * g.delta)).squaredNorm();
+    double f = 0.0;
+    const double dist2 = segment_foot(g, p, f);
     // Strictly closer only: on a tie the earlier segment keeps progress from skipping ahead.
     // (Squared distances order the segments as distances do.)
     if (dist2 < best_dist2) {
@@ -127,14 +135,14 @@ inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, s
   return best;
 }
 
-// The projection onto segment k alone, computed as project_segments() computes it for its
-// first segment (so with the same bits when k is its hint and the result).
+// The projection onto segment k alone, computed as project_segments() computes it (so with
+// the same bits when k is its hint and the result).
 inline PathProjection project_on_segment(const TrackedPath& path, const Vec2& p, std::size_t k) {
   const PathSegment& g = path.segments[k];
-  const double f = std::clamp((p - g.start).dot(g.delta) * g.inverse_squared_length, 0.0, 1.0);
+  double f = 0.0;
   PathProjection out;
   out.segment = k;
-  out.distance = std::sqrt((p - (g.start + f * g.delta)).squaredNorm());
+  out.distance = std::sqrt(segment_foot(g, p, f));
   out.point = g.start + f * g.delta;
   out.arc_length = g.arc_start + f * g.length;
   return out;
