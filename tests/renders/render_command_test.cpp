@@ -63,6 +63,30 @@ void write_run_folder(const test::TestRun& run, const std::string& dir, const st
   write_file_atomic(dir + "/report.json", report.str());
 }
 
+// The small frames-only render both saved-run tests compare with `--frames --size 160x120
+// --fps 10`.
+renders::RenderRequest small_frames(const std::string& out_dir) {
+  renders::RenderRequest request;
+  request.frames = true;
+  request.params.width = 160;
+  request.params.height = 120;
+  request.params.fps = 10;
+  request.out_dir = out_dir;
+  return request;
+}
+
+// Renders `run_dir` with the built program into run_dir/out and expects its `frames` frames
+// to equal those in live_frames, byte for byte.
+void expect_render_command_matches(const test::TempDir& run_dir, const std::string& live_frames, int frames) {
+  const std::string out = run_dir.file("out");
+  ASSERT_EQ(exit_status(kProgram + " render " + run_dir.path.string() + " --frames --size 160x120 --fps 10 --out " + out +
+                        " > /dev/null"),
+            0);
+  for (int i = 0; i < frames; ++i)
+    EXPECT_EQ(read_all(renders::frame_file_name(out + "/frames", i)), read_all(renders::frame_file_name(live_frames, i)))
+        << "frame " << i;
+}
+
 TEST(RenderCommand, SavedRunGivesTheFramesOfTheLiveRun) {
   const test::TestRun made = test::make_test_run(20, 0.1);
   test::TempDir run_dir("render_cmd_run"), live_dir("render_cmd_live");
@@ -72,24 +96,11 @@ TEST(RenderCommand, SavedRunGivesTheFramesOfTheLiveRun) {
   const ScenarioLoad load = load_scenario_file(run_dir.file("scenario.yaml"));
   ASSERT_TRUE(load.ok()) << load.error->to_string();
 
-  renders::RenderRequest request;
-  request.frames = true;
-  request.params.width = 160;
-  request.params.height = 120;
-  request.params.fps = 10;
-  request.out_dir = live_dir.path.string();
+  renders::RenderRequest request = small_frames(live_dir.path.string());
   const auto live = renders::render_run(request, {*load.scenario, made.plan, made.history, made.trace, made.collisions});
   ASSERT_EQ(live.status, renders::RenderStatus::ok) << live.message;
-
-  const std::string out = run_dir.file("out");
-  ASSERT_EQ(exit_status(kProgram + " render " + run_dir.path.string() + " --frames --size 160x120 --fps 10 --out " + out +
-                        " > /dev/null"),
-            0);
   ASSERT_EQ(live.frames, 21);
-  for (int i = 0; i < live.frames; ++i)
-    EXPECT_EQ(read_all(renders::frame_file_name(out + "/frames", i)),
-              read_all(renders::frame_file_name(live_dir.file("frames"), i)))
-        << "frame " << i;
+  expect_render_command_matches(run_dir, live_dir.file("frames"), live.frames);
 }
 
 // A plan made with its end headings marks a start that leaves sideways as a violation (the
@@ -105,12 +116,7 @@ TEST(RenderCommand, SavedRunKeepsTheEndHeadingsOfItsPlans) {
   const ScenarioLoad load = load_scenario_file(run_dir.file("scenario.yaml"));
   ASSERT_TRUE(load.ok()) << load.error->to_string();
 
-  renders::RenderRequest request;
-  request.frames = true;
-  request.params.width = 160;
-  request.params.height = 120;
-  request.params.fps = 10;
-  request.out_dir = live_dir.path.string();
+  renders::RenderRequest request = small_frames(live_dir.path.string());
   const auto live = renders::render_run(request, {*load.scenario, made.plan, made.history, made.trace, made.collisions});
   ASSERT_EQ(live.status, renders::RenderStatus::ok) << live.message;
   // The mark shows: without it the first frame differs (no ring at alpha's start).
@@ -122,14 +128,7 @@ TEST(RenderCommand, SavedRunKeepsTheEndHeadingsOfItsPlans) {
   ASSERT_NE(read_all(renders::frame_file_name(unmarked_dir.file("frames"), 0)),
             read_all(renders::frame_file_name(live_dir.file("frames"), 0)));
 
-  const std::string out = run_dir.file("out");
-  ASSERT_EQ(exit_status(kProgram + " render " + run_dir.path.string() + " --frames --size 160x120 --fps 10 --out " + out +
-                        " > /dev/null"),
-            0);
-  for (int i = 0; i < live.frames; ++i)
-    EXPECT_EQ(read_all(renders::frame_file_name(out + "/frames", i)),
-              read_all(renders::frame_file_name(live_dir.file("frames"), i)))
-        << "frame " << i;
+  expect_render_command_matches(run_dir, live_dir.file("frames"), live.frames);
 }
 
 TEST(RenderCommand, MissingFfmpegExitsWithThreeAndKeepsTheFrames) {
