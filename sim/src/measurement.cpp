@@ -166,17 +166,11 @@ ClearanceMeter::ClearanceMeter(const Scenario& scenario) : scenario_(scenario) {
   origin_ = all.min;
   columns_ = std::max(1L, static_cast<long>(std::ceil(size.x() / cell_)));
   rows_ = std::max(1L, static_cast<long>(std::ceil(size.y() / cell_)));
-  auto cell_range = [&](const Bounds& b, long& x0, long& x1, long& y0, long& y1) {
-    x0 = std::clamp(static_cast<long>(std::floor((b.min.x() - origin_.x()) / cell_)), 0L, columns_ - 1);
-    x1 = std::clamp(static_cast<long>(std::floor((b.max.x() - origin_.x()) / cell_)), 0L, columns_ - 1);
-    y0 = std::clamp(static_cast<long>(std::floor((b.min.y() - origin_.y()) / cell_)), 0L, rows_ - 1);
-    y1 = std::clamp(static_cast<long>(std::floor((b.max.y() - origin_.y()) / cell_)), 0L, rows_ - 1);
-  };
   // Counting sort of (cell, obstacle) pairs: counts, prefix sums, fill.
   cell_start_.assign(static_cast<size_t>(columns_ * rows_) + 1, 0);
   for (const Bounds& b : obstacle_box_) {
     long x0, x1, y0, y1;
-    cell_range(b, x0, x1, y0, y1);
+    cells_of(b, x0, x1, y0, y1);
     for (long y = y0; y <= y1; ++y)
       for (long x = x0; x <= x1; ++x) ++cell_start_[static_cast<size_t>(y * columns_ + x) + 1];
   }
@@ -185,11 +179,25 @@ ClearanceMeter::ClearanceMeter(const Scenario& scenario) : scenario_(scenario) {
   std::vector<size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (size_t k = 0; k < obstacle_box_.size(); ++k) {
     long x0, x1, y0, y1;
-    cell_range(obstacle_box_[k], x0, x1, y0, y1);
+    cells_of(obstacle_box_[k], x0, x1, y0, y1);
     for (long y = y0; y <= y1; ++y)
       for (long x = x0; x <= x1; ++x) cell_obstacles_[fill[static_cast<size_t>(y * columns_ + x)]++] = static_cast<unsigned>(k);
   }
   seen_.assign(obstacles.size(), 0);
+}
+
+bool ClearanceMeter::cells_of(const Bounds& b, long& x0, long& x1, long& y0, long& y1) const {
+  // In doubles until clamped: a far-away square must not overflow a long.
+  const double fx0 = std::floor((b.min.x() - origin_.x()) / cell_);
+  const double fx1 = std::floor((b.max.x() - origin_.x()) / cell_);
+  const double fy0 = std::floor((b.min.y() - origin_.y()) / cell_);
+  const double fy1 = std::floor((b.max.y() - origin_.y()) / cell_);
+  if (fx1 < 0.0 || fy1 < 0.0 || fx0 >= static_cast<double>(columns_) || fy0 >= static_cast<double>(rows_)) return false;
+  x0 = static_cast<long>(std::max(fx0, 0.0));
+  x1 = static_cast<long>(std::min(fx1, static_cast<double>(columns_ - 1)));
+  y0 = static_cast<long>(std::max(fy0, 0.0));
+  y1 = static_cast<long>(std::min(fy1, static_cast<double>(rows_ - 1)));
+  return true;
 }
 
 void ClearanceMeter::consider(const Pose& pose, const VehicleModel& m, size_t k, bool& have_footprint) {
@@ -217,17 +225,9 @@ void ClearanceMeter::add(const std::vector<Pose>& poses) {
     // test in consider()); a square of that half-width holds every nearer one.
     const double reach = m.bounding_radius() + std::max(minimum_, 0.0);
     long x0 = 0, x1 = columns_ - 1, y0 = 0, y1 = rows_ - 1;
-    if (std::isfinite(reach)) {
-      const double fx0 = std::floor((centre.x() - reach - origin_.x()) / cell_);
-      const double fx1 = std::floor((centre.x() + reach - origin_.x()) / cell_);
-      const double fy0 = std::floor((centre.y() - reach - origin_.y()) / cell_);
-      const double fy1 = std::floor((centre.y() + reach - origin_.y()) / cell_);
-      if (fx1 < 0.0 || fy1 < 0.0 || fx0 >= static_cast<double>(columns_) || fy0 >= static_cast<double>(rows_)) continue;
-      x0 = static_cast<long>(std::max(fx0, 0.0));
-      x1 = static_cast<long>(std::min(fx1, static_cast<double>(columns_ - 1)));
-      y0 = static_cast<long>(std::max(fy0, 0.0));
-      y1 = static_cast<long>(std::min(fy1, static_cast<double>(rows_ - 1)));
-    }
+    if (std::isfinite(reach) &&
+        !cells_of(Bounds{centre - Vec2::Constant(reach), centre + Vec2::Constant(reach)}, x0, x1, y0, y1))
+      continue;  // the square misses the grid, so every box
     if (++query_ == 0) {  // the stamp wrapped around: forget every visit
       std::fill(seen_.begin(), seen_.end(), 0u);
       query_ = 1;

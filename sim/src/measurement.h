@@ -115,6 +115,9 @@ class ClearanceMeter {
 
  private:
   void consider(const Pose& pose, const VehicleModel& model, size_t obstacle, bool& have_footprint);
+  /// The grid cells [x0, x1] x [y0, y1] that `b` overlaps, clamped to the grid; false when
+  /// it overlaps none.
+  bool cells_of(const Bounds& b, long& x0, long& x1, long& y0, long& y1) const;
 
   const Scenario& scenario_;
   std::vector<Bounds> obstacle_box_;  // axis-aligned bounding box of each obstacle
