@@ -3,3 +3,6 @@ fleetbed_add_test(scenarios_readme_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/
 fleetbed_add_test(cli_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.cpp LIBS fleetbed::engine)
 add_dependencies(cli_test fleetbed)
 fleetbed_add_test(hello_world_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/hello_world_test.cpp LIBS fleetbed::sim)
+fleetbed_add_test(golden_outputs_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/golden_outputs_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(golden_outputs_test fleetbed)
