@@ -6,9 +6,9 @@
 #include "report.h"
 #include "run_report.h"
 
-#include "fleetbed/generators.h"
-#include "fleetbed/output.h"
-#include "fleetbed/scenario_loader.h"
+#include "fleetbed/scenario/generators.h"
+#include "fleetbed/record/output.h"
+#include "fleetbed/scenario/scenario_loader.h"
 #include "fleetbed/sim/batch.h"
 
 #include <cstdint>

@@ -2,9 +2,9 @@
 // random, terminal); docs/batch.md lists every generator's keys.
 #include "commands.h"
 
-#include "fleetbed/generators.h"
-#include "fleetbed/output.h"
-#include "fleetbed/scenario_loader.h"
+#include "fleetbed/scenario/generators.h"
+#include "fleetbed/record/output.h"
+#include "fleetbed/scenario/scenario_loader.h"
 
 #include <iostream>
 #include <memory>

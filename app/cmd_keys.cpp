@@ -2,8 +2,8 @@
 // Markdown tables of scenarios/README.md (a test keeps that file in step with this).
 #include "commands.h"
 
-#include "fleetbed/output.h"
-#include "fleetbed/scenario.h"
+#include "fleetbed/record/output.h"
+#include "fleetbed/scenario/scenario.h"
 
 #include <cstdio>
 #include <iostream>

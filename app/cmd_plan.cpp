@@ -4,9 +4,9 @@
 #include "common.h"
 #include "report.h"
 
-#include "fleetbed/chomp.h"
-#include "fleetbed/output.h"
-#include "fleetbed/scenario_loader.h"
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/record/output.h"
+#include "fleetbed/scenario/scenario_loader.h"
 
 #include <cstdio>
 #include <iostream>

@@ -2,8 +2,8 @@
 // plan.csv, trace.csv, report.json, convergence.csv) without planning or simulating.
 #include "commands.h"
 #include "common.h"
-#include "fleetbed/run_files.h"
-#include "fleetbed/scenario_loader.h"
+#include "fleetbed/record/run_files.h"
+#include "fleetbed/scenario/scenario_loader.h"
 #include "render_options.h"
 
 #include <sys/stat.h>

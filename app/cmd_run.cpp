@@ -7,8 +7,8 @@
 #include "report.h"
 #include "run_report.h"
 
-#include "fleetbed/output.h"
-#include "fleetbed/scenario_loader.h"
+#include "fleetbed/record/output.h"
+#include "fleetbed/scenario/scenario_loader.h"
 #include "fleetbed/sim/runner.h"
 
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include "common.h"
 
-#include "fleetbed/output.h"
-#include "fleetbed/scenario_loader.h"
+#include "fleetbed/record/output.h"
+#include "fleetbed/scenario/scenario_loader.h"
 
 #include "default_scenario.h"  // generated from scenarios/port-terminal.yaml
 

@@ -2,7 +2,7 @@
 // Helpers shared by the subcommands: loading a scenario with the command-line overrides,
 // the built-in default scenario, output folders.
 
-#include "fleetbed/scenario.h"
+#include "fleetbed/scenario/scenario.h"
 
 #include <CLI/CLI.hpp>
 

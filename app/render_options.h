@@ -2,10 +2,10 @@
 // The rendering flags shared by `fleetbed run` and `fleetbed render` (--video, --frames,
 // --figures, --fps, --size), and the one call that renders a run's outputs with them.
 
-#include "fleetbed/chomp.h"
-#include "fleetbed/scenario.h"
-#include "fleetbed/trace.h"
-#include "fleetbed/trajectory.h"
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/scenario/scenario.h"
+#include "fleetbed/record/trace.h"
+#include "fleetbed/core/trajectory.h"
 
 #include <CLI/CLI.hpp>
 

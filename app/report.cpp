@@ -1,6 +1,6 @@
 #include "report.h"
 
-#include "fleetbed/plan_metrics.h"
+#include "fleetbed/plan/plan_metrics.h"
 
 #include <cmath>
 

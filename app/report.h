@@ -1,8 +1,8 @@
 #pragma once
 // report.json sections shared by `fleetbed plan` and `fleetbed run`.
 
-#include "fleetbed/chomp.h"
-#include "fleetbed/scenario.h"
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/scenario/scenario.h"
 
 #include <nlohmann/json.hpp>
 

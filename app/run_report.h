@@ -2,7 +2,7 @@
 // report.json of `fleetbed run`: the planner part (report.h) and the measured execution
 // (fleetbed/sim/run_report.h) in one document.
 
-#include "fleetbed/scenario.h"
+#include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/runner.h"
 
 #include <nlohmann/json.hpp>

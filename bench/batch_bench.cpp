@@ -3,7 +3,7 @@
 // Each iteration is a whole batch of kRuns runs into a fresh folder, so the figures
 // include what a real batch pays: generation, planning, simulation, results.csv fsyncs
 // and summary.json.
-#include "fleetbed/generators.h"
+#include "fleetbed/scenario/generators.h"
 #include "fleetbed/sim/batch.h"
 
 #include <benchmark/benchmark.h>

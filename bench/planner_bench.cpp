@@ -1,11 +1,11 @@
 // Planner benchmarks (bench/README.md, planner section): time per CHOMP iteration against
 // waypoints and fleet size, the banded metric solve against the dense-inverse baseline,
 // and the grid pair search against all pairs, each baseline in the same run.
-#include "banded_solver.h"
-#include "chomp_problem.h"
-#include "chomp_terms.h"
-#include "fleetbed/chomp.h"
-#include "pair_grid.h"
+#include "plan/banded_solver.h"
+#include "plan/chomp_problem.h"
+#include "plan/chomp_terms.h"
+#include "fleetbed/plan/chomp.h"
+#include "core/pair_grid.h"
 
 #include <Eigen/Dense>
 #include <benchmark/benchmark.h>

@@ -1,28 +1,54 @@
-# fleetbed::engine — geometry, scenario model and loader, vehicle model, trajectories,
-# the CHOMP planner and the pure-pursuit tracker. Knows nothing of Box2D or OpenGL.
-add_library(fleetbed_engine
-  src/geometry.cpp
-  src/vehicle_model.cpp
-  src/trajectory.cpp
-  src/output.cpp
-  src/planner_presets.cpp
-  src/straight_planner.cpp
-  src/scenario_loader.cpp
-  src/scenario_checks.cpp
-  src/scenario_writer.cpp
-  src/trace.cpp
-  src/large_buffer.cpp
-  src/plan_metrics.cpp
+# fleetbed::engine — everything before physics and pixels, in rooms by pipeline stage.
+# Dependencies run one way: core -> scenario -> plan / track -> record. Knows nothing of
+# Box2D or OpenGL. Public headers are under include/fleetbed/ROOM/, sources and private
+# headers under src/ROOM/.
+add_library(fleetbed_engine)
+# core/: geometry, trajectories, vehicle models, scenario fields, grids, large buffers
+target_sources(fleetbed_engine PRIVATE
+  src/core/geometry.cpp
+  src/core/large_buffer.cpp
+  src/core/pair_grid.cpp
+  src/core/trajectory.cpp
+  src/core/vehicle_model.cpp
+)
+# scenario/: scenario model, loader and its checks, writer, planner presets, generators
+target_sources(fleetbed_engine PRIVATE
+  src/scenario/generators.cpp
+  src/scenario/planner_presets.cpp
+  src/scenario/scenario_checks.cpp
+  src/scenario/scenario_loader.cpp
+  src/scenario/scenario_writer.cpp
+)
+# plan/: plans: multi-vehicle CHOMP (problem, iteration, one file per objective term, banded solver, route), straight baseline, plan metrics
+target_sources(fleetbed_engine PRIVATE
+  src/plan/banded_solver.cpp
+  src/plan/chomp.cpp
+  src/plan/chomp_costs.cpp
+  src/plan/chomp_curvature.cpp
+  src/plan/chomp_footprint.cpp
+  src/plan/chomp_interference.cpp
+  src/plan/chomp_obstacle.cpp
+  src/plan/chomp_problem.cpp
+  src/plan/chomp_route.cpp
+  src/plan/chomp_smoothness.cpp
+  src/plan/chomp_speed.cpp
+  src/plan/plan_metrics.cpp
+  src/plan/straight_planner.cpp
+)
+# track/: pure pursuit and its projection onto the plan
+target_sources(fleetbed_engine PRIVATE
+  src/track/tracker.cpp
+)
+# record/: trace, run files (one reader and one writer per file), number formatting
+target_sources(fleetbed_engine PRIVATE
+  src/record/output.cpp
+  src/record/run_files.cpp
+  src/record/trace.cpp
 )
 add_library(fleetbed::engine ALIAS fleetbed_engine)
 target_include_directories(fleetbed_engine
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fleetbed_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+# report.json is read back with nlohmann_json (record/run_files.cpp); it stays private.
+target_link_libraries(fleetbed_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 fleetbed_warnings(fleetbed_engine)
-
-# Each part's sources are listed in its own file (explicitly, no globbing).
-include(${CMAKE_CURRENT_SOURCE_DIR}/planner_sources.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/tracker_sources.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/run_files_sources.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/generators_sources.cmake)

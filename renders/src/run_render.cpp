@@ -1,6 +1,6 @@
 #include "fleetbed/renders/run_render.h"
 
-#include "fleetbed/output.h"
+#include "fleetbed/record/output.h"
 
 #include "fleetbed/renders/gl_context.h"
 #include "fleetbed/renders/gl_painter.h"

@@ -1,7 +1,7 @@
 #pragma once
 // Small constructors of Shapes shared by the picture builders (private to renders).
 
-#include "fleetbed/geometry.h"
+#include "fleetbed/core/geometry.h"
 #include "fleetbed/renders/picture.h"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "fleetbed/renders/video_writer.h"
 
-#include "fleetbed/output.h"
+#include "fleetbed/record/output.h"
 
 #include <cerrno>
 #include <csignal>

@@ -1,6 +1,6 @@
 #include "batch_files.h"
 
-#include "fleetbed/output.h"
+#include "fleetbed/record/output.h"
 #include "fleetbed/sim/batch.h"
 
 

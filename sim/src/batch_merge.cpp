@@ -3,7 +3,7 @@
 
 #include "batch_files.h"
 
-#include "fleetbed/output.h"
+#include "fleetbed/record/output.h"
 
 #include <algorithm>
 #include <map>

@@ -2,7 +2,7 @@
 // the columns).
 #include "fleetbed/sim/batch.h"
 
-#include "fleetbed/output.h"
+#include "fleetbed/record/output.h"
 
 #include <cerrno>
 #include <cmath>

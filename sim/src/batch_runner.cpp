@@ -5,7 +5,7 @@
 
 #include "batch_files.h"
 
-#include "fleetbed/output.h"
+#include "fleetbed/record/output.h"
 
 #include <fcntl.h>
 #include <unistd.h>

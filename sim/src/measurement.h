@@ -2,9 +2,9 @@
 // Measurements taken every step (DESIGN.md, Measurement): the per-vehicle tracking
 // figures and the smallest separations. Private to fleetbed::sim.
 
-#include "fleetbed/scenario.h"
+#include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/runner.h"
-#include "fleetbed/tracker.h"
+#include "fleetbed/track/tracker.h"
 
 #include <algorithm>
 #include <cmath>

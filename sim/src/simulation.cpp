@@ -2,10 +2,10 @@
 #include "fleetbed/sim/simulation.h"
 
 #include "contact_recorder.h"
-#include "fleetbed/large_buffer.h"
+#include "fleetbed/core/large_buffer.h"
 #include "fleetbed/sim/car.h"
 #include "fleetbed/sim/world.h"
-#include "fleetbed/tracker.h"
+#include "fleetbed/track/tracker.h"
 #include "measurement.h"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
 // Hello world: the whole pipeline on the smallest interesting scenario, step by step.
 // Read this first to see how the parts fit together.
-#include "fleetbed/chomp.h"
-#include "fleetbed/plan_metrics.h"
-#include "fleetbed/scenario_loader.h"
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/plan/plan_metrics.h"
+#include "fleetbed/scenario/scenario_loader.h"
 #include "fleetbed/sim/runner.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Tests of sim/src/batch_*.cpp: results.csv rows, determinism across --jobs, resume after
 // a cut row and after a SIGKILL'ed process, shard + merge equal to one unsharded batch.
-#include "fleetbed/generators.h"
+#include "fleetbed/scenario/generators.h"
 #include "fleetbed/sim/batch.h"
 
 #include <gtest/gtest.h>

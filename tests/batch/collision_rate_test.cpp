@@ -3,8 +3,8 @@
 //  - the straight baseline collides in nearly every antipodal run;
 //  - CHOMP's `default` preset does far better on the same scenarios;
 //  - the `unit` and `obstacle` interference methods compared on a denser antipodal ring.
-#include "fleetbed/generators.h"
-#include "fleetbed/scenario_loader.h"
+#include "fleetbed/scenario/generators.h"
+#include "fleetbed/scenario/scenario_loader.h"
 #include "fleetbed/sim/batch.h"
 
 #include <gtest/gtest.h>

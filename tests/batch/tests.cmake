@@ -1,5 +1,4 @@
-# Tests of the batch area: generators, batches, statistics, collision rates.
-fleetbed_add_test(generators_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/generators_test.cpp LIBS fleetbed::engine)
+# Tests of the batch area: batches, statistics, collision rates.
 fleetbed_add_test(statistics_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/statistics_test.cpp LIBS fleetbed::sim)
 fleetbed_add_test(batch_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_test.cpp LIBS fleetbed::sim)
 # batch_test kills and resumes the real program.

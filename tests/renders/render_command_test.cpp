@@ -1,12 +1,12 @@
 // `fleetbed render RUN_DIR` end to end (the built program on a saved run folder), and
 // render_run_outputs(), the call `fleetbed run` makes: exit statuses and the PNG
 // fallback when ffmpeg is not on the PATH.
-#include "fleetbed/output.h"
+#include "fleetbed/record/output.h"
 #include "fleetbed/renders/run_render.h"
-#include "fleetbed/scenario_loader.h"
+#include "fleetbed/scenario/scenario_loader.h"
 #include "commands.h"
 #include "render_options.h"
-#include "test_scene.h"
+#include "record/test_scene.h"
 
 #include <gtest/gtest.h>
 

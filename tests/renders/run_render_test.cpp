@@ -1,11 +1,11 @@
 // render_run(): video through ffmpeg (checked with ffprobe), the PNG fallback without
 // ffmpeg, the figures, and re-rendering a saved run from its files; VideoWriter's file
 // handling with a stand-in encoder.
-#include "fleetbed/output.h"
+#include "fleetbed/record/output.h"
 #include "fleetbed/renders/run_render.h"
 #include "fleetbed/renders/video_writer.h"
-#include "fleetbed/run_files.h"
-#include "test_scene.h"
+#include "fleetbed/record/run_files.h"
+#include "record/test_scene.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include "fleetbed/renders/scene_data.h"
 #include "fleetbed/renders/scene_pictures.h"
 #include "fleetbed/renders/view.h"
-#include "test_scene.h"
+#include "record/test_scene.h"
 
 #include <gtest/gtest.h>
 

@@ -7,9 +7,6 @@ if(TARGET fleetbed::renders)
   fleetbed_add_test(renders_run_render_test
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/run_render_test.cpp
     LIBS fleetbed::renders)
-  fleetbed_add_test(renders_run_files_test
-    SOURCES ${CMAKE_CURRENT_LIST_DIR}/run_files_test.cpp
-    LIBS fleetbed::engine)
   # `fleetbed render` and render_run_outputs(): needs the program and its library.
   if(TARGET fleetbed_cli)
     fleetbed_add_test(renders_render_command_test

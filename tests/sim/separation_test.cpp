@@ -3,7 +3,7 @@
 // vehicle and an obstacle) and all steps so far, by brute force.
 #include "measurement.h"
 
-#include "fleetbed/geometry.h"
+#include "fleetbed/core/geometry.h"
 
 #include <gtest/gtest.h>
 

@@ -2,10 +2,10 @@
 // Small scenarios and plans built in code for the sim tests, and measurements taken back
 // from a trace.
 
-#include "fleetbed/chomp.h"
-#include "fleetbed/scenario.h"
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/runner.h"
-#include "fleetbed/tracker.h"
+#include "fleetbed/track/tracker.h"
 
 #include <gtest/gtest.h>
 

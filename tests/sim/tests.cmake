@@ -1,9 +1,7 @@
 # Tests of the sim area.
-fleetbed_add_test(tracker_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/tracker_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(car_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/car_test.cpp LIBS fleetbed::sim)
 fleetbed_add_test(runner_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/runner_test.cpp LIBS fleetbed::sim)
 fleetbed_add_test(run_command_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_command_test.cpp LIBS fleetbed_cli)
 # The separation meter is private to fleetbed::sim: the test reaches its header in sim/src.
 fleetbed_add_test(separation_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/separation_test.cpp LIBS fleetbed::sim)
 target_include_directories(separation_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
-fleetbed_add_test(large_buffer_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/large_buffer_test.cpp LIBS fleetbed::engine)

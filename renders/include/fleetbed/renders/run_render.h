@@ -4,11 +4,11 @@
 /// figures (plan.png, convergence.png, curvature.png). One GL context per call, reused
 /// for every frame and figure. Used by `fleetbed run` and `fleetbed render`.
 
-#include "fleetbed/chomp.h"
-#include "fleetbed/run_params.h"
-#include "fleetbed/scenario.h"
-#include "fleetbed/trace.h"
-#include "fleetbed/trajectory.h"
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/scenario/run_params.h"
+#include "fleetbed/scenario/scenario.h"
+#include "fleetbed/record/trace.h"
+#include "fleetbed/core/trajectory.h"
 
 #include <string>
 #include <vector>

@@ -5,9 +5,9 @@
 /// look things up in it (DESIGN.md, Rendering: build the picture's data first, then draw).
 
 #include "fleetbed/renders/picture.h"
-#include "fleetbed/scenario.h"
-#include "fleetbed/trace.h"
-#include "fleetbed/trajectory.h"
+#include "fleetbed/scenario/scenario.h"
+#include "fleetbed/record/trace.h"
+#include "fleetbed/core/trajectory.h"
 
 #include <cstddef>
 #include <optional>

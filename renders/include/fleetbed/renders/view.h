@@ -3,9 +3,9 @@
 /// The top-down orthographic view: which part of the world a frame shows and how world
 /// points map to pixels.
 
-#include "fleetbed/geometry.h"
+#include "fleetbed/core/geometry.h"
 #include "fleetbed/renders/picture.h"
-#include "fleetbed/scenario.h"
+#include "fleetbed/scenario/scenario.h"
 
 namespace fleetbed::renders {
 

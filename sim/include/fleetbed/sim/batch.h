@@ -8,7 +8,7 @@
 /// (one row per run, appended and fsync'ed as runs finish, rewritten in index order once
 /// the batch or shard is complete) and summary.json (written atomically at the end).
 
-#include "fleetbed/scenario.h"
+#include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/runner.h"
 #include "fleetbed/sim/statistics.h"
 

@@ -4,8 +4,8 @@
 /// actuator, and the impulses that make a Box2D rectangle roll on its axles and follow
 /// the commanded speed within the acceleration limit.
 
-#include "fleetbed/tracker.h"
-#include "fleetbed/vehicle_model.h"
+#include "fleetbed/track/tracker.h"
+#include "fleetbed/core/vehicle_model.h"
 
 #include <box2d/box2d.h>
 

@@ -3,7 +3,7 @@
 /// The execution part of report.json (DESIGN.md, Measurement), as JSON. The app adds the
 /// planner part (app/report.h) and writes the file.
 
-#include "fleetbed/scenario.h"
+#include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/runner.h"
 
 #include <nlohmann/json.hpp>

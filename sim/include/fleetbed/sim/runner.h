@@ -5,10 +5,10 @@
 /// (DESIGN.md, Execution and Measurement). This header knows nothing of Box2D: the app,
 /// the batch runner and the renderer use it as plain data.
 
-#include "fleetbed/chomp.h"
-#include "fleetbed/fields.h"
-#include "fleetbed/scenario.h"
-#include "fleetbed/trace.h"
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/core/fields.h"
+#include "fleetbed/scenario/scenario.h"
+#include "fleetbed/record/trace.h"
 
 #include <optional>
 #include <string>

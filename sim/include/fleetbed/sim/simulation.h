@@ -4,8 +4,8 @@
 /// measurements (DESIGN.md, Execution and Measurement). execute_plan() is a loop over
 /// step(); benchmarks and tools that want to time or watch single steps use this class.
 
-#include "fleetbed/chomp.h"
-#include "fleetbed/scenario.h"
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/runner.h"
 
 #include <memory>

@@ -4,7 +4,7 @@
 /// for the obstacles and the walls, one dynamic rectangle body per car. Every fixture
 /// carries a BodyTag in its user data so that contacts can name their parties.
 
-#include "fleetbed/scenario.h"
+#include "fleetbed/scenario/scenario.h"
 
 #include <box2d/box2d.h>
 

@@ -1,0 +1,71 @@
+#pragma once
+/// \file run_params.h
+/// Settings of the tracker, the physics simulation and the renderer. Plain data: the
+/// engine stores and loads them; `fleetbed::sim` and `fleetbed::renders` act on them.
+
+#include "fleetbed/core/fields.h"
+
+namespace fleetbed {
+
+/// Pure-pursuit tracker settings (DESIGN.md, Tracking).
+struct TrackerParams {
+  double lookahead = 0.6;        ///< m, l_min: lookahead distance at low speed
+  double lookahead_max = 2.0;    ///< m, l_max
+  double lookahead_gain = 0.8;   ///< s, k_v: lookahead = clamp(k_v v, l_min, l_max)
+  double speed_gain = 1.0;       ///< 1/s, k_s: v_cmd = v_plan + k_s (s_plan - s_vehicle)
+  double goal_tolerance = 0.15;  ///< m, the vehicle stops within this distance of its goal
+  double goal_decel_fraction = 0.8;  ///< share of max_accel the tracker plans to brake with for the goal
+  double projection_window = 3.0;    ///< m of path searched ahead of the last projection (monotone progress)
+};
+
+/// Physics settings (DESIGN.md, Execution).
+struct SimParams {
+  double dt = 0.01;              ///< s, fixed physics step (100 Hz)
+  double duration = 0.0;         ///< s simulated; 0 = the plan's duration plus 20 s
+  int velocity_iterations = 8;   ///< Box2D velocity iterations
+  int position_iterations = 3;   ///< Box2D position iterations
+  double trace_dt = 0.05;        ///< s between rows of trace.csv
+  bool stop_when_arrived = true; ///< end the run early once every vehicle rests at its goal
+};
+
+/// Rendering settings (DESIGN.md, Rendering).
+struct RenderParams {
+  int width = 1280;              ///< px
+  int height = 720;              ///< px
+  double fps = 30.0;             ///< frames per simulated second
+  double margin = 0.05;          ///< share of the world added around it in the view
+};
+
+/// Visits every scenario key of the tracker section (see fields.h).
+template <class V>
+void visit_fields(TrackerParams& p, V&& v) {
+  v("lookahead", p.lookahead, "m, l_min: lookahead distance at low speed");
+  v("lookahead_max", p.lookahead_max, "m, l_max: longest lookahead");
+  v("lookahead_gain", p.lookahead_gain, "s, k_v: lookahead = clamp(k_v v, l_min, l_max)");
+  v("speed_gain", p.speed_gain, "1/s, k_s: schedule-keeping gain");
+  v("goal_tolerance", p.goal_tolerance, "m, stop within this distance of the goal");
+  v("goal_decel_fraction", p.goal_decel_fraction, "share of max_accel used to brake for the goal");
+  v("projection_window", p.projection_window, "m of path searched ahead of the last projection");
+}
+
+/// Visits every scenario key of the sim section (see fields.h).
+template <class V>
+void visit_fields(SimParams& p, V&& v) {
+  v("dt", p.dt, "s, fixed physics step");
+  v("duration", p.duration, "s simulated; 0 = the plan's duration plus 20 s");
+  v("velocity_iterations", p.velocity_iterations, "Box2D velocity iterations");
+  v("position_iterations", p.position_iterations, "Box2D position iterations");
+  v("trace_dt", p.trace_dt, "s between rows of trace.csv");
+  v("stop_when_arrived", p.stop_when_arrived, "end the run once every vehicle rests at its goal");
+}
+
+/// Visits every scenario key of the render section (see fields.h).
+template <class V>
+void visit_fields(RenderParams& p, V&& v) {
+  v("width", p.width, "px, frame width");
+  v("height", p.height, "px, frame height");
+  v("fps", p.fps, "frames per simulated second");
+  v("margin", p.margin, "share of the world added around it in the view");
+}
+
+}  // namespace fleetbed

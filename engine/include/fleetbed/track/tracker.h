@@ -1,0 +1,163 @@
+#pragma once
+/// \file tracker.h
+/// Pure-pursuit tracking of a planned trajectory by a car-like vehicle (DESIGN.md,
+/// Tracking; docs/execution.md). A pure function of the vehicle's state, its plan, the
+/// time and the parameters: no physics engine here. The only memory between calls is a
+/// TrackerMemory (monotone progress along the path, goal latch) that the caller keeps.
+
+#include "fleetbed/core/geometry.h"
+#include "fleetbed/scenario/run_params.h"
+#include "fleetbed/core/trajectory.h"
+#include "fleetbed/core/vehicle_model.h"
+
+#include <cstddef>
+#include <memory_resource>
+#include <vector>
+
+namespace fleetbed {
+
+/// One segment of a tracked path, laid out for the projection that every car runs at
+/// every step: the segment is start + f delta, f in [0, 1].
+struct PathSegment {
+  Vec2 start = Vec2::Zero();
+  Vec2 delta = Vec2::Zero();          ///< m, end - start
+  double inverse_squared_length = 0;  ///< 1/m^2, 1 / |delta|^2; 0 for a degenerate segment
+  double length = 0.0;                ///< m, |delta|
+  double arc_start = 0.0;             ///< m, arc length of the path at start
+};
+
+/// A planned trajectory prepared for tracking: the waypoints with their arc length, the
+/// time step and the direction in which the path is continued past its end (the last
+/// non-degenerate segment's, else the goal heading).
+struct TrackedPath {
+  // What the tracker reads at every step comes first, in one cache line: a simulation
+  // tracks a thousand paths a step, and each line less is a miss less per car.
+
+  /// Segment k joins points[k] and points[k + 1]. Polymorphic memory, so that a simulation
+  /// can keep every car's table in one arena (it reads one segment of each car per step).
+  std::pmr::vector<PathSegment> segments;
+  double total_length = 0.0;           ///< m, arc_length.back() (0 without points)
+  double dt = 1.0;                     ///< s between waypoints
+  Vec2 end_point = Vec2::Zero();       ///< points.back() (zero without points)
+
+  std::vector<Vec2> points;
+  std::vector<double> arc_length;  ///< m, cumulative, arc_length[0] = 0
+  Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector
+
+  /// Total length (m).
+  double length() const { return total_length; }
+  /// Number of segments (points.size() - 1, or 0).
+  std::size_t segment_count() const { return points.size() > 1 ? points.size() - 1 : 0; }
+};
+
+/// Prepares `trajectory` for tracking. `goal_heading` (rad) continues a path whose every
+/// segment has zero length. The fields that repeat others (segments, total_length,
+/// end_point: laid out for a tracker that runs at every step) are filled in here: build a
+/// TrackedPath with this function, not by hand.
+/// `segment_memory` holds the segment table (the default resource unless given).
+TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
+                              std::pmr::memory_resource* segment_memory = std::pmr::get_default_resource());
+
+/// Where a point projects onto a path.
+struct PathProjection {
+  std::size_t segment = 0;  ///< index of the segment (points[segment] .. points[segment + 1])
+  double arc_length = 0.0;  ///< m from the path's start to the projected point
+  Vec2 point = Vec2::Zero();
+  double distance = 0.0;    ///< m from the query point to the projected point (cross-track)
+};
+
+/// Closest point of the path to `p`, searched only from segment `hint` forward and only
+/// over segments that begin within `window` metres of path after the hint's start, and
+/// always the segment after the hint (so that a segment longer than the window cannot stop
+/// progress). This keeps progress monotone: a vehicle on a self-crossing path never jumps to
+/// a later pass.
+PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint, double window);
+
+/// The point at arc length `s` (m) on the path, interpolated along its segment; before the
+/// start it is the start, past the end it continues along end_direction.
+Vec2 point_at_arc_length(const TrackedPath& path, double s);
+
+/// Where the plan wants the vehicle at time t: arc length s_plan (m) and speed v_plan
+/// (m/s), both linear-in-time between waypoints; v_plan = 0 before 0 and after the end.
+struct PlanSchedule {
+  double arc_length = 0.0;
+  double speed = 0.0;
+};
+
+/// The plan's schedule at time t (s).
+PlanSchedule plan_schedule_at(const TrackedPath& path, double t);
+
+/// Lookahead distance l_d = clamp(k_v |v|, l_min, l_max) (m) for speed v (m/s).
+double lookahead_distance(double speed, const TrackerParams& params);
+
+/// Pure-pursuit curvature of the arc from the rear axle, tangent to the heading, through a
+/// point at distance `distance` (m) and bearing `alpha` (rad, in the vehicle frame):
+/// kappa = 2 sin(alpha) / distance (1/m). Zero for a non-positive distance.
+double pure_pursuit_curvature(double alpha, double distance);
+
+/// Steering angle of a bicycle of wheelbase L (m) that drives that arc:
+/// delta = atan(2 L sin(alpha) / distance) (rad), not yet clamped to the lock.
+double pure_pursuit_steer(double alpha, double distance, double wheelbase);
+
+/// Schedule-keeping speed: v_plan + k_s (s_plan - s_vehicle), clamped to [0, v_max] (m/s).
+double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length, double speed_gain,
+                      double max_speed);
+
+/// Highest speed from which braking at `decel` (m/s^2) stops within `remaining` metres:
+/// sqrt(2 decel remaining) (m/s); 0 when nothing remains.
+double stopping_speed(double remaining, double decel);
+
+/// The state of a vehicle as the tracker sees it. Pose of the body centre.
+struct VehicleState {
+  Pose pose;
+  double speed = 0.0;  ///< m/s along the heading, signed
+  double steer = 0.0;  ///< rad, current steering angle
+};
+
+/// What the tracker remembers between calls; start from a default-constructed one. Valid
+/// for one path and one set of TrackerParams.
+struct TrackerMemory {
+  std::size_t segment = 0;  ///< segment of the last projection (progress hint, never decreases)
+  bool arrived = false;     ///< latched once the vehicle reached its goal
+  /// A certificate that spares the projection its search (docs/execution.md, "Projection"):
+  /// when the last full search, from `anchor`, found `segment` strictly closest, every other
+  /// segment of the window was at least `margin` (m) farther. Distances to segments move by
+  /// at most as much as the point, so while the centre stays within margin / 2 of the
+  /// anchor no other segment can come as close, and only `segment` is projected on. The
+  /// result is the full search's, bit for bit. Negative: no certificate.
+  Vec2 anchor = Vec2::Zero();
+  double margin = -1.0;
+};
+
+/// One tracker decision and what it measured on the way.
+struct TrackerOutput {
+  double steer_cmd = 0.0;           ///< rad, demanded steering clamped to +/- max_steer
+  double speed_cmd = 0.0;           ///< m/s, in [0, max_speed]
+  double steer_demanded = 0.0;      ///< rad, before the clamp
+  double curvature_demanded = 0.0;  ///< 1/m, signed, pure_pursuit_curvature()
+  bool saturated = false;           ///< |curvature_demanded| > kappa_max
+  double lookahead = 0.0;           ///< m, l_d
+  Vec2 lookahead_point = Vec2::Zero();
+  PathProjection projection;        ///< of the body centre
+  double plan_arc_length = 0.0;     ///< m, s_plan(t)
+  double schedule_error = 0.0;      ///< m, s_plan(t) - s_vehicle
+  bool arrived = false;             ///< at the goal: speed_cmd is 0, steering held
+  TrackerMemory memory;             ///< to pass to the next call
+};
+
+/// One pure-pursuit step for a vehicle of `model` at time t (s) (DESIGN.md, Tracking):
+/// project the centre onto the path (monotone), put the lookahead point l_d further along
+/// it, steer the rear-axle arc through it, keep the schedule with the speed, brake for the
+/// goal and stop within tracker.goal_tolerance of it. `model` must not be a point model.
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
+                           const VehicleState& state, double t, const TrackerMemory& memory);
+
+/// The same for a caller that tracks at every step and has at hand what the call would
+/// otherwise compute: `forward`, the unit vector (cos, sin) of state.pose.heading (a
+/// physics engine keeps it with the body's rotation), and the model's kappa_max =
+/// model.max_curvature() (1/m). Both must be exactly those, or the steering is wrong.
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
+                           const VehicleState& state, const Vec2& forward, double t, const TrackerMemory& memory,
+                           double max_curvature);
+
+}  // namespace fleetbed

@@ -1,0 +1,77 @@
+#include "fleetbed/core/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fleetbed {
+
+std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading, double goal_heading) {
+  const size_t n = tr.points.size();
+  std::vector<double> h(n, start_heading);
+  if (n == 0) return h;
+  double previous = start_heading;
+  for (size_t k = 1; k + 1 < n; ++k) {
+    const Vec2 chord = tr.points[k + 1] - tr.points[k - 1];
+    if (chord.norm() > 1e-9) previous = std::atan2(chord.y(), chord.x());
+    h[k] = previous;
+  }
+  h.back() = goal_heading;
+  h.front() = start_heading;
+  return h;
+}
+
+// A waypoint closer than this to an end (m) is the vehicle still standing there.
+constexpr double kSamePoint = 1e-9;
+
+EndCurvatures end_curvatures(const Trajectory& tr, double start_heading, double goal_heading) {
+  EndCurvatures c;
+  const std::vector<Vec2>& q = tr.points;
+  if (q.size() < 2) return c;
+  for (size_t k = 1; k < q.size(); ++k) {
+    if ((q[k] - q.front()).norm() <= kSamePoint) continue;
+    c.start = tangent_arc_curvature(q.front(), start_heading, q[k]);
+    break;
+  }
+  // Driven backwards from the goal the arc turns the other way.
+  for (size_t k = q.size() - 1; k-- > 0;) {
+    if ((q[k] - q.back()).norm() <= kSamePoint) continue;
+    c.goal = -tangent_arc_curvature(q.back(), goal_heading + kPi, q[k]);
+    break;
+  }
+  return c;
+}
+
+std::vector<double> waypoint_curvatures(const Trajectory& tr) {
+  const size_t n = tr.points.size();
+  std::vector<double> c(n, 0.0);
+  for (size_t k = 1; k + 1 < n; ++k) c[k] = menger_curvature(tr.points[k - 1], tr.points[k], tr.points[k + 1]);
+  if (tr.end_headings && n >= 2) {
+    const EndCurvatures ends = end_curvatures(tr, tr.end_headings->start, tr.end_headings->goal);
+    c.front() = ends.start;
+    c.back() = ends.goal;
+  }
+  return c;
+}
+
+std::vector<double> cumulative_arc_length(const Trajectory& tr) {
+  std::vector<double> s(tr.points.size(), 0.0);
+  for (size_t k = 1; k < tr.points.size(); ++k) s[k] = s[k - 1] + (tr.points[k] - tr.points[k - 1]).norm();
+  return s;
+}
+
+double path_length(const Trajectory& tr) {
+  const auto s = cumulative_arc_length(tr);
+  return s.empty() ? 0.0 : s.back();
+}
+
+Vec2 position_at_time(const Trajectory& tr, double t) {
+  if (tr.points.empty()) return Vec2::Zero();
+  if (t <= 0.0 || tr.points.size() == 1) return tr.points.front();
+  const double u = t / tr.dt;
+  const size_t k = static_cast<size_t>(std::floor(u));
+  if (k + 1 >= tr.points.size()) return tr.points.back();
+  const double f = u - static_cast<double>(k);
+  return (1.0 - f) * tr.points[k] + f * tr.points[k + 1];
+}
+
+}  // namespace fleetbed

@@ -1,0 +1,375 @@
+#include "fleetbed/scenario/scenario_loader.h"
+
+#include "scenario/scenario_checks.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <type_traits>
+
+namespace fleetbed {
+
+std::string ScenarioError::to_string() const {
+  std::ostringstream out;
+  out << file << ':' << line << ':' << column << ": " << (key.empty() ? "(file)" : key) << ": " << message;
+  return out.str();
+}
+
+namespace {
+
+/// Thrown inside the loader only; turned into a ScenarioError at the API boundary.
+struct LoadFailure {
+  ScenarioError error;
+};
+
+/// Reads YAML nodes into the scenario model, remembering where every key path was found
+/// so that later checks can point at a line and column.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& key, const std::string& message) const {
+    ScenarioError e;
+    e.file = file_;
+    e.line = mark.line >= 0 ? mark.line + 1 : 0;
+    e.column = mark.column >= 0 ? mark.column + 1 : 0;
+    e.key = key;
+    e.message = message;
+    throw LoadFailure{e};
+  }
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& message) const {
+    fail(node.Mark(), key, message);
+  }
+
+  void remember(const std::string& key, const YAML::Mark& mark) { marks_[key] = mark; }
+
+  /// The mark of a key path, or of its longest remembered prefix.
+  YAML::Mark mark_of(std::string key) const {
+    while (true) {
+      auto it = marks_.find(key);
+      if (it != marks_.end()) return it->second;
+      const size_t cut = key.find_last_of(".[");
+      if (cut == std::string::npos || cut == 0) break;
+      key.resize(cut);
+    }
+    auto root = marks_.find("");
+    return root != marks_.end() ? root->second : YAML::Mark();
+  }
+
+  /// Checks that `node` is a map whose keys are all in `allowed`, without duplicates;
+  /// remembers each key's mark under `path.key`.
+  void check_map(const YAML::Node& node, const std::string& path, const std::set<std::string>& allowed) {
+    if (!node.IsMap()) fail(node, path, "expected a map of keys");
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string k = kv.first.Scalar();
+      const std::string full = path.empty() ? k : path + "." + k;
+      if (!allowed.count(k)) {
+        std::string choices;
+        for (const auto& a : allowed) choices += (choices.empty() ? "" : ", ") + a;
+        fail(kv.first, full, "unknown key (expected one of: " + choices + ")");
+      }
+      if (!seen.insert(k).second) fail(kv.first, full, "duplicate key");
+      remember(full, kv.first.Mark());
+    }
+  }
+
+  double number(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(node, key, "expected a number");
+    double v = 0.0;
+    if (!YAML::convert<double>::decode(node, v)) fail(node, key, "expected a number, got '" + node.Scalar() + "'");
+    if (!std::isfinite(v)) fail(node, key, "must be a finite number");
+    return v;
+  }
+
+  int integer(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(node, key, "expected an integer");
+    long long v = 0;
+    if (!YAML::convert<long long>::decode(node, v)) fail(node, key, "expected an integer, got '" + node.Scalar() + "'");
+    if (v < -1000000000LL || v > 1000000000LL) fail(node, key, "integer out of range");
+    return static_cast<int>(v);
+  }
+
+  bool boolean(const YAML::Node& node, const std::string& key) const {
+    bool v = false;
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v)) fail(node, key, "expected true or false");
+    return v;
+  }
+
+  std::string string(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(node, key, "expected a string");
+    return node.Scalar();
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, const std::string& key, size_t count, const char* what) const {
+    if (!node.IsSequence() || node.size() != count) fail(node, key, std::string("expected ") + what);
+    std::vector<double> out;
+    for (size_t i = 0; i < count; ++i) out.push_back(number(node[i], key + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  Vec2 point(const YAML::Node& node, const std::string& key) const {
+    const auto v = numbers(node, key, 2, "a point [x, y]");
+    return {v[0], v[1]};
+  }
+
+  Pose pose(const YAML::Node& node, const std::string& key) const {
+    const auto v = numbers(node, key, 3, "a pose [x, y, heading_deg]");
+    return {v[0], v[1], wrap_angle(deg_to_rad(v[2]))};
+  }
+
+  /// Reads the keys of a configuration struct through its visit_fields().
+  template <class Params>
+  void fields(const YAML::Node& node, const std::string& path, Params& params, std::set<std::string> extra = {}) {
+    std::set<std::string> allowed = std::move(extra);
+    visit_fields(params, [&](const char* key, auto&&, const char*) { allowed.insert(key); });
+    check_map(node, path, allowed);
+    visit_fields(params, [&](const char* key, auto&& value, const char*) {
+      const YAML::Node child = node[key];
+      if (!child) return;
+      assign(child, path + "." + key, value);
+    });
+  }
+
+ private:
+  void assign(const YAML::Node& n, const std::string& key, double& v) { v = number(n, key); }
+  void assign(const YAML::Node& n, const std::string& key, int& v) { v = integer(n, key); }
+  void assign(const YAML::Node& n, const std::string& key, bool& v) { v = boolean(n, key); }
+  void assign(const YAML::Node& n, const std::string& key, std::string& v) { v = string(n, key); }
+  void assign(const YAML::Node& n, const std::string& key, Degrees d) { d.radians = deg_to_rad(number(n, key)); }
+  template <class E, class = std::enable_if_t<std::is_enum_v<E>>>
+  void assign(const YAML::Node& n, const std::string& key, E& v) {
+    const std::string name = string(n, key);
+    if (!parse_enum(name, v)) fail(n, key, "unknown value '" + name + "' (expected " + enum_choices<E>() + ")");
+  }
+
+  std::string file_;
+  std::map<std::string, YAML::Mark> marks_;
+};
+
+Obstacle read_obstacle(Reader& r, const YAML::Node& node, const std::string& key) {
+  r.check_map(node, key, {"circle", "box", "polygon"});
+  if (node.size() != 1) r.fail(node, key, "an obstacle is exactly one of circle, box or polygon");
+  const auto kv = *node.begin();
+  const std::string kind = kv.first.Scalar();
+  const YAML::Node body = kv.second;
+  const std::string path = key + "." + kind;
+  Obstacle o;
+  if (kind == "circle") {
+    r.check_map(body, path, {"center", "radius"});
+    if (!body["center"] || !body["radius"]) r.fail(body, path, "a circle needs center and radius");
+    o = Obstacle::circle(r.point(body["center"], path + ".center"), r.number(body["radius"], path + ".radius"));
+    if (!(o.radius > 0.0)) r.fail(body["radius"], path + ".radius", "must be greater than 0");
+  } else if (kind == "box") {
+    r.check_map(body, path, {"center", "size", "angle_deg"});
+    if (!body["center"] || !body["size"]) r.fail(body, path, "a box needs center and size");
+    const Vec2 size = r.point(body["size"], path + ".size");
+    if (!(size.x() > 0.0) || !(size.y() > 0.0)) r.fail(body["size"], path + ".size", "both sides must be greater than 0");
+    const double angle = body["angle_deg"] ? deg_to_rad(r.number(body["angle_deg"], path + ".angle_deg")) : 0.0;
+    o = Obstacle::box(r.point(body["center"], path + ".center"), size, angle);
+  } else {
+    r.check_map(body, path, {"points"});
+    const YAML::Node pts = body["points"];
+    if (!pts || !pts.IsSequence()) r.fail(body, path + ".points", "a polygon needs a list of points [[x, y], ...]");
+    std::vector<Vec2> points;
+    for (size_t i = 0; i < pts.size(); ++i) points.push_back(r.point(pts[i], path + ".points[" + std::to_string(i) + "]"));
+    if (points.size() < 3) r.fail(pts, path + ".points", "a polygon needs at least 3 points");
+    if (!is_convex_polygon(points)) r.fail(pts, path + ".points", "the polygon must be convex, with no repeated or collinear points");
+    o = Obstacle::polygon(std::move(points));
+  }
+  return o;
+}
+
+VehicleModel read_model(Reader& r, const YAML::Node& node, const std::string& key) {
+  if (node.IsScalar()) {
+    auto named = named_vehicle_model(node.Scalar());
+    if (!named) {
+      std::string choices;
+      for (const auto& n : named_vehicle_model_names()) choices += (choices.empty() ? "" : ", ") + n;
+      r.fail(node, key, "unknown vehicle model '" + node.Scalar() + "' (expected one of: " + choices + ")");
+    }
+    return *named;
+  }
+  if (!node.IsMap()) r.fail(node, key, "expected a model name or a map of model keys");
+  // An inline model starts from a named one (`base`, default agv) and overrides its keys.
+  VehicleModel m = *named_vehicle_model("agv");
+  if (const YAML::Node base = node["base"]) {
+    auto named = named_vehicle_model(r.string(base, key + ".base"));
+    if (!named) r.fail(base, key + ".base", "unknown vehicle model '" + base.Scalar() + "'");
+    m = *named;
+  }
+  m.name = "custom";
+  r.fields(node, key, m, {"base", "name", "point"});
+  if (const YAML::Node name = node["name"]) m.name = r.string(name, key + ".name");
+  if (const YAML::Node point = node["point"]) m.point = r.boolean(point, key + ".point");
+  if (auto issue = detail::check_vehicle_model(m, key)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
+  return m;
+}
+
+void read_planner(Reader& r, const YAML::Node& node, const std::string& key, PlannerParams& planner) {
+  if (!node.IsMap()) r.fail(node, key, "expected a map of planner keys");
+  // The preset is applied first so that the other keys override it.
+  if (const YAML::Node preset = node["preset"]) {
+    const std::string name = r.string(preset, key + ".preset");
+    auto p = planner_preset(name);
+    if (!p) {
+      std::string choices;
+      for (const auto& n : planner_preset_names()) choices += (choices.empty() ? "" : ", ") + n;
+      r.fail(preset, key + ".preset", "unknown preset '" + name + "' (expected one of: " + choices + ")");
+    }
+    planner = *p;
+  }
+  r.fields(node, key, planner, {"preset"});
+  // A method without its own cost takes the one its preset pairs with it.
+  if (node["interference"] && !node["interference_cost"]) select_interference_method(planner, planner.interference);
+}
+
+/// Reads a whole scenario document.
+Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& file) {
+  Scenario s;
+  s.source = file;
+  r.remember("", root.Mark());
+  if (!root.IsMap()) r.fail(root, "", "a scenario file is a map with keys name, world, vehicles, ...");
+  r.check_map(root, "", {"name", "world", "vehicles", "planner", "tracker", "sim", "render"});
+  if (const YAML::Node name = root["name"]) s.name = r.string(name, "name");
+
+  if (const YAML::Node world = root["world"]) {
+    r.check_map(world, "world", {"bounds", "obstacles"});
+    if (const YAML::Node b = world["bounds"]) {
+      const auto v = r.numbers(b, "world.bounds", 4, "bounds [xmin, ymin, xmax, ymax]");
+      if (!(v[2] > v[0]) || !(v[3] > v[1])) r.fail(b, "world.bounds", "must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+      s.world.bounds = Bounds{{v[0], v[1]}, {v[2], v[3]}};
+    }
+    if (const YAML::Node obs = world["obstacles"]) {
+      if (!obs.IsSequence()) r.fail(obs, "world.obstacles", "expected a list of obstacles");
+      for (size_t i = 0; i < obs.size(); ++i) {
+        const std::string key = "world.obstacles[" + std::to_string(i) + "]";
+        r.remember(key, obs[i].Mark());
+        s.world.obstacles.push_back(read_obstacle(r, obs[i], key));
+      }
+    }
+  }
+
+  const YAML::Node vehicles = root["vehicles"];
+  if (!vehicles) r.fail(root, "vehicles", "missing: a scenario needs a list of vehicles");
+  if (!vehicles.IsSequence() || vehicles.size() == 0) r.fail(vehicles, "vehicles", "expected a non-empty list of vehicles");
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    const YAML::Node v = vehicles[i];
+    const std::string key = "vehicles[" + std::to_string(i) + "]";
+    r.remember(key, v.Mark());
+    r.check_map(v, key, {"name", "start", "goal", "model"});
+    VehicleSpec spec;
+    spec.name = v["name"] ? r.string(v["name"], key + ".name") : "vehicle" + std::to_string(i + 1);
+    if (!v["start"]) r.fail(v, key + ".start", "missing: every vehicle needs a start pose [x, y, heading_deg]");
+    if (!v["goal"]) r.fail(v, key + ".goal", "missing: every vehicle needs a goal pose [x, y, heading_deg]");
+    spec.start = r.pose(v["start"], key + ".start");
+    spec.goal = r.pose(v["goal"], key + ".goal");
+    spec.model = v["model"] ? read_model(r, v["model"], key + ".model") : *named_vehicle_model("agv");
+    s.vehicles.push_back(std::move(spec));
+  }
+
+  if (const YAML::Node planner = root["planner"]) read_planner(r, planner, "planner", s.planner);
+  if (const YAML::Node tracker = root["tracker"]) r.fields(tracker, "tracker", s.tracker);
+  if (const YAML::Node sim = root["sim"]) r.fields(sim, "sim", s.sim);
+  if (const YAML::Node render = root["render"]) r.fields(render, "render", s.render);
+
+  if (auto issue = detail::check_settings(s)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
+  if (auto issue = detail::check_geometry(s)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
+  return s;
+}
+
+ScenarioLoad load_from(const std::string& text, const std::string& file) {
+  ScenarioLoad result;
+  Reader reader(file);
+  try {
+    const YAML::Node root = YAML::Load(text);
+    if (!root || root.IsNull()) {
+      result.error = ScenarioError{file, 1, 1, "", "the file is empty"};
+      return result;
+    }
+    result.scenario = read_scenario(reader, root, file);
+  } catch (const LoadFailure& f) {
+    result.error = f.error;
+  } catch (const YAML::Exception& e) {
+    result.error = ScenarioError{file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
+                                 "(syntax)", e.msg};
+  }
+  return result;
+}
+
+}  // namespace
+
+ScenarioLoad load_scenario_text(const std::string& text, const std::string& file) { return load_from(text, file); }
+
+ScenarioLoad load_scenario_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ScenarioLoad result;
+    result.error = ScenarioError{path, 0, 0, "", "cannot open the file"};
+    return result;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_from(text.str(), path);
+}
+
+bool apply_planner_preset(Scenario& scenario, const std::string& preset) {
+  auto p = planner_preset(preset);
+  if (!p) return false;
+  scenario.planner = *p;
+  return true;
+}
+
+std::optional<ScenarioError> apply_override(Scenario& scenario, const std::string& assignment) {
+  const std::string file = "--set " + assignment;
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    return ScenarioError{file, 1, 1, assignment, "expected key=value, e.g. planner.eta=50"};
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  const int value_column = static_cast<int>(eq) + 2;
+  const size_t dot = key.find('.');
+  const std::string section = key.substr(0, dot);
+  const std::string field = dot == std::string::npos ? "" : key.substr(dot + 1);
+  Scenario updated = scenario;
+  Reader r(file);
+  try {
+    YAML::Node node = YAML::Load(value);
+    if (section == "name" && field.empty()) {
+      updated.name = r.string(node, "name");
+    } else if (field.empty() || field.find('.') != std::string::npos ||
+               (section != "planner" && section != "tracker" && section != "sim" && section != "render")) {
+      return ScenarioError{file, 1, 1, key, "unknown key (expected name or planner.KEY, tracker.KEY, sim.KEY, render.KEY)"};
+    } else {
+      YAML::Node map;
+      map[field] = node;
+      if (section == "planner") read_planner(r, map, "planner", updated.planner);
+      if (section == "tracker") r.fields(map, "tracker", updated.tracker);
+      if (section == "sim") r.fields(map, "sim", updated.sim);
+      if (section == "render") r.fields(map, "render", updated.render);
+    }
+    if (auto issue = detail::check_settings(updated)) return ScenarioError{file, 1, value_column, issue->key, issue->message};
+  } catch (const LoadFailure& f) {
+    ScenarioError e = f.error;
+    e.line = 1;
+    e.column = e.key == key ? value_column : 1;
+    return e;
+  } catch (const YAML::Exception& e) {
+    return ScenarioError{file, 1, value_column, key, "cannot parse the value: " + e.msg};
+  }
+  scenario = std::move(updated);
+  return std::nullopt;
+}
+
+std::optional<ScenarioError> validate_scenario(const Scenario& scenario) {
+  auto issue = detail::check_settings(scenario);
+  if (!issue) issue = detail::check_geometry(scenario);
+  if (!issue) return std::nullopt;
+  return ScenarioError{scenario.source.empty() ? "<scenario>" : scenario.source, 0, 0, issue->key, issue->message};
+}
+
+}  // namespace fleetbed

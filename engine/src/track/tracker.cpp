@@ -1,0 +1,284 @@
+// Pure pursuit (DESIGN.md, Tracking; the equations are in docs/execution.md).
+#include "fleetbed/track/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fleetbed {
+
+namespace {
+
+constexpr double kDegenerateSegment = 1e-9;  // m: shorter segments carry no direction
+
+Vec2 unit_heading(double heading) { return {std::cos(heading), std::sin(heading)}; }
+
+// point_at_arc_length() for an s at or after the start of segment `from`: walks forward
+// from there instead of searching the whole path (the lookahead point is a few segments
+// past the projection).
+Vec2 point_at_arc_length_from(const TrackedPath& path, double s, std::size_t from) {
+  const std::size_t segments = path.segments.size();
+  if (segments == 0 || s >= path.total_length || from >= segments || s < path.segments[from].arc_start)
+    return point_at_arc_length(path, s);
+  std::size_t k = from;
+  while (k + 1 < segments && path.segments[k + 1].arc_start <= s) ++k;
+  const PathSegment& g = path.segments[k];
+  // (s - s_k) / |delta| without a division: |delta| / |delta|^2 (0 for a degenerate segment).
+  const double f = (s - g.arc_start) * g.length * g.inverse_squared_length;
+  return g.start + f * g.delta;
+}
+
+}  // namespace
+
+TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
+                              std::pmr::memory_resource* segment_memory) {
+  // The segment table's memory is fixed when the vector is built (a polymorphic allocator
+  // does not follow assignment), so it is built in place.
+  TrackedPath path{std::pmr::vector<PathSegment>(segment_memory), 0.0, 1.0, Vec2::Zero(), {}, {}, Vec2(1.0, 0.0)};
+  path.points = trajectory.points;
+  path.dt = trajectory.dt;
+  path.arc_length = cumulative_arc_length(trajectory);
+  path.end_direction = unit_heading(goal_heading);
+  if (!path.points.empty()) {
+    path.total_length = path.arc_length.back();
+    path.end_point = path.points.back();
+  }
+  path.segments.reserve(path.points.size());
+  for (std::size_t k = 0; k + 1 < path.points.size(); ++k) {
+    PathSegment g;
+    g.arc_start = path.arc_length[k];
+    g.start = path.points[k];
+    g.delta = path.points[k + 1] - path.points[k];
+    const double len2 = g.delta.squaredNorm();
+    if (len2 > kDegenerateSegment * kDegenerateSegment) g.inverse_squared_length = 1.0 / len2;
+    g.length = std::sqrt(len2);
+    path.segments.push_back(g);
+  }
+  for (std::size_t k = path.points.size(); k-- > 1;) {
+    const Vec2 d = path.points[k] - path.points[k - 1];
+    if (d.norm() > kDegenerateSegment) {
+      path.end_direction = d.normalized();
+      break;
+    }
+  }
+  return path;
+}
+
+namespace {
+
+constexpr double kCertificateSlack = 1e-9;  // m kept off a margin for rounding
+
+// The foot of p on segment g: the parameter f in [0, 1] of the closest point and its
+// squared distance. The one formula of both the search and the certified projection, so
+// that they give the same bits.
+inline double segment_foot(const PathSegment& g, const Vec2& p, double& f) {
+  f = std::clamp((p - g.start).dot(g.delta) * g.inverse_squared_length, 0.0, 1.0);
+  return (p - (g.start + f * g.delta)).squaredNorm();
+}
+
+// project_onto_path(), in a form the tracker below inlines: it runs for every car at every
+// step, and a call returning the projection through memory cost a tenth of the tracker.
+// With `margin`, it also certifies the result (TrackerMemory::margin): *margin = (a lower
+// bound on the distance from p to every other segment searched) - (the best distance), or
+// -1 when the best is not strictly closest. Each segment's bound is its exact distance when
+// it was projected on, and |p - m| - |delta| / 2 when the midpoint test skipped it.
+inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, std::size_t hint, double window,
+                                       double* margin = nullptr) {
+  if (margin) *margin = -1.0;
+  PathProjection best;
+  const std::size_t segments = path.segments.size();  // points.size() - 1 (the first cache line)
+  if (segments == 0) {
+    if (path.points.empty()) return best;
+    best.point = path.points.front();
+    best.distance = (p - best.point).norm();
+    return best;
+  }
+  hint = std::min(hint, segments - 1);
+  double best_dist2 = std::numeric_limits<double>::infinity();
+  double best_dist = best_dist2;
+  double best_f = 0.0;
+  double others = std::numeric_limits<double>::infinity();  // bound on the other segments
+  const double horizon = path.segments[hint].arc_start + window;
+  for (std::size_t k = hint; k < segments; ++k) {
+    const PathSegment& g = path.segments[k];
+    // The window, but always the next segment: a hint segment longer than the window would
+    // otherwise hold progress at its end forever.
+    if (k > hint + 1 && g.arc_start > horizon) break;
+    // Every point of the segment is within |delta| / 2 of its middle m: when |p - m| exceeds
+    // the best distance by more than that, no point of it is closer (four flops instead of
+    // the projection).
+    const double reach = best_dist + 0.5 * g.length;
+    const double to_middle2 = (p - (g.start + 0.5 * g.delta)).squaredNorm();
+    if (to_middle2 > reach * reach) {
+      if (margin) others = std::min(others, std::sqrt(to_middle2) - 0.5 * g.length);
+      continue;
+    }
+    double f = 0.0;
+    const double dist2 = segment_foot(g, p, f);
+    // Strictly closer only: on a tie the earlier segment keeps progress from skipping ahead.
+    // (Squared distances order the segments as distances do.)
+    if (dist2 < best_dist2) {
+      if (margin) others = std::min(others, best_dist);  // the former best is an other now
+      best_dist2 = dist2;
+      best_dist = std::sqrt(dist2);
+      best.segment = k;
+      best_f = f;
+    } else if (margin) {
+      others = std::min(others, std::sqrt(dist2));
+    }
+  }
+  if (margin && others > best_dist) *margin = others - best_dist;
+  const PathSegment& g = path.segments[best.segment];
+  best.point = g.start + best_f * g.delta;
+  best.distance = best_dist;
+  best.arc_length = g.arc_start + best_f * g.length;
+  return best;
+}
+
+// The projection onto segment k alone, computed as project_segments() computes it (so with
+// the same bits when k is its hint and the result).
+inline PathProjection project_on_segment(const TrackedPath& path, const Vec2& p, std::size_t k) {
+  const PathSegment& g = path.segments[k];
+  double f = 0.0;
+  PathProjection out;
+  out.segment = k;
+  out.distance = std::sqrt(segment_foot(g, p, f));
+  out.point = g.start + f * g.delta;
+  out.arc_length = g.arc_start + f * g.length;
+  return out;
+}
+
+// The tracker's projection: certified (TrackerMemory::margin) when it can be, searched and
+// certified anew otherwise.
+inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centre, const TrackerMemory& memory,
+                                      double window, TrackerMemory& next) {
+  if (memory.margin > 0.0 && memory.segment < path.segments.size() &&
+      4.0 * (centre - memory.anchor).squaredNorm() < memory.margin * memory.margin)
+    return project_on_segment(path, centre, memory.segment);
+  double margin = -1.0;
+  const PathProjection found = project_segments(path, centre, memory.segment, window, &margin);
+  // Only a result at the hint is certified: the next search starts there, over the same window.
+  next.anchor = centre;
+  next.margin = found.segment == memory.segment && margin > kCertificateSlack ? margin - kCertificateSlack : -1.0;
+  return found;
+}
+
+}  // namespace
+
+PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint, double window) {
+  return project_segments(path, p, hint, window);
+}
+
+Vec2 point_at_arc_length(const TrackedPath& path, double s) {
+  if (path.points.empty()) return Vec2::Zero();
+  if (s <= 0.0) return path.points.front();
+  const double total = path.length();
+  if (s >= total) return path.points.back() + (s - total) * path.end_direction;
+  // First waypoint whose arc length exceeds s; the segment before it contains s.
+  const auto it = std::upper_bound(path.arc_length.begin(), path.arc_length.end(), s);
+  const std::size_t k = static_cast<std::size_t>(it - path.arc_length.begin()) - 1;
+  const double len = path.arc_length[k + 1] - path.arc_length[k];
+  const double f = len > 0.0 ? (s - path.arc_length[k]) / len : 0.0;
+  return path.points[k] + f * (path.points[k + 1] - path.points[k]);
+}
+
+PlanSchedule plan_schedule_at(const TrackedPath& path, double t) {
+  PlanSchedule schedule;
+  const std::size_t segments = path.segments.size();
+  if (segments == 0 || !(t > 0.0)) return schedule;
+  const double u = t / path.dt;
+  if (!(u < static_cast<double>(segments))) {  // at or past the last waypoint
+    schedule.arc_length = path.length();
+    return schedule;
+  }
+  const std::size_t k = static_cast<std::size_t>(u);  // 0 < u < segments: truncation is the floor, and cheaper
+  const PathSegment& g = path.segments[k];
+  schedule.arc_length = g.arc_start + (u - static_cast<double>(k)) * g.length;
+  schedule.speed = g.length / path.dt;
+  return schedule;
+}
+
+double lookahead_distance(double speed, const TrackerParams& params) {
+  return std::clamp(params.lookahead_gain * std::abs(speed), params.lookahead, params.lookahead_max);
+}
+
+double pure_pursuit_curvature(double alpha, double distance) {
+  if (!(distance > 0.0)) return 0.0;
+  return 2.0 * std::sin(alpha) / distance;
+}
+
+double pure_pursuit_steer(double alpha, double distance, double wheelbase) {
+  return std::atan(wheelbase * pure_pursuit_curvature(alpha, distance));
+}
+
+double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length, double speed_gain,
+                      double max_speed) {
+  const double v = plan_speed + speed_gain * (plan_arc_length - vehicle_arc_length);
+  return std::clamp(v, 0.0, max_speed);
+}
+
+double stopping_speed(double remaining, double decel) {
+  if (!(remaining > 0.0) || !(decel > 0.0)) return 0.0;
+  return std::sqrt(2.0 * decel * remaining);
+}
+
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
+                           const VehicleState& state, double t, const TrackerMemory& memory) {
+  return pure_pursuit(path, model, params, state, unit_heading(state.pose.heading), t, memory, model.max_curvature());
+}
+
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
+                           const VehicleState& state, const Vec2& forward, double t, const TrackerMemory& memory,
+                           double max_curvature) {
+  TrackerOutput out;
+  out.memory = memory;
+  const Vec2 centre = state.pose.position();
+
+  // Progress: project the body centre, never behind the last projection.
+  out.projection = project_tracked(path, centre, memory, params.projection_window, out.memory);
+  out.memory.segment = std::max(memory.segment, out.projection.segment);
+  const PlanSchedule schedule = plan_schedule_at(path, t);
+  out.plan_arc_length = schedule.arc_length;
+  out.schedule_error = schedule.arc_length - out.projection.arc_length;
+
+  // Goal: latch arrival once the centre is within tolerance, along the path and in the plane.
+  const Vec2 goal = path.segments.empty() && path.points.empty() ? centre : path.end_point;
+  const double remaining = path.length() - out.projection.arc_length;
+  if (!memory.arrived && remaining <= params.goal_tolerance &&
+      (goal - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance)
+    out.memory.arrived = true;
+  out.arrived = out.memory.arrived;
+  if (out.arrived) {
+    out.steer_cmd = state.steer;
+    out.steer_demanded = state.steer;
+    out.speed_cmd = 0.0;
+    return out;
+  }
+
+  // Steering: the rear-axle arc through the lookahead point (DESIGN.md; docs eq. PP-1..3).
+  out.lookahead = lookahead_distance(state.speed, params);
+  out.lookahead_point = point_at_arc_length_from(path, out.projection.arc_length + out.lookahead, out.projection.segment);
+  const Vec2 rear_axle = centre - 0.5 * model.wheelbase * forward;
+  const Vec2 to_target = out.lookahead_point - rear_axle;
+  // sin(alpha) = (forward x to_target) / D, so kappa = 2 sin(alpha) / D = 2 (forward x
+  // to_target) / D^2: no angle, no square root.
+  const double distance2 = to_target.squaredNorm();
+  const double cross = forward.x() * to_target.y() - forward.y() * to_target.x();
+  out.curvature_demanded = distance2 > 0.0 ? 2.0 * cross / distance2 : 0.0;
+  out.steer_demanded = std::atan(model.wheelbase * out.curvature_demanded);
+  out.saturated = std::abs(out.curvature_demanded) > max_curvature;
+  out.steer_cmd = std::clamp(out.steer_demanded, -model.max_steer, model.max_steer);
+
+  // Speed: keep the schedule, but never faster than braking for the goal allows.
+  const double v_schedule =
+      schedule_speed(schedule.speed, schedule.arc_length, out.projection.arc_length, params.speed_gain, model.max_speed);
+  // v_schedule >= 0, so it exceeds sqrt(2 a r) exactly when its square exceeds 2 a r: the
+  // square root only when braking.
+  const double decel = params.goal_decel_fraction * model.max_accel;
+  out.speed_cmd = v_schedule;
+  if (v_schedule * v_schedule > 2.0 * decel * remaining)
+    out.speed_cmd = std::min(v_schedule, stopping_speed(remaining, decel));
+  return out;
+}
+
+}  // namespace fleetbed

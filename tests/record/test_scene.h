@@ -1,0 +1,105 @@
+#pragma once
+// A small known scene shared by the record and renders tests: a walled 20 m x 20 m world, a circle
+// in the middle, a box at the top, two vehicles with straight-line plans and a synthetic
+// trace that follows them, and one collision.
+
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/scenario/scenario.h"
+#include "fleetbed/record/trace.h"
+#include "fleetbed/core/trajectory.h"
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace fleetbed::test {
+
+struct TestRun {
+  Scenario scenario;
+  std::vector<Trajectory> plan;
+  std::vector<IterationRecord> history;
+  Trace trace;
+  std::vector<CollisionEvent> collisions;
+};
+
+inline TestRun make_test_run(int trace_steps = 40, double trace_dt = 0.1) {
+  TestRun run;
+  Scenario& s = run.scenario;
+  s.name = "render-test";
+  s.world.bounds = Bounds{Vec2(-10, -10), Vec2(10, 10)};
+  s.world.obstacles.push_back(Obstacle::circle(Vec2(0, 0), 2.0));
+  s.world.obstacles.push_back(Obstacle::box(Vec2(0, 8), Vec2(4, 1.5), 0.0));
+  VehicleSpec a;
+  a.name = "alpha";
+  a.start = {-7, -6, 0};
+  a.goal = {7, -6, 0};
+  VehicleSpec b;
+  b.name = "bravo";
+  b.start = {-7, 4, 0};
+  b.goal = {7, 4, 0};
+  s.vehicles = {a, b};
+  const double duration = trace_steps * trace_dt;
+  for (const VehicleSpec& v : s.vehicles) {
+    Trajectory tr;
+    tr.vehicle = v.name;
+    tr.dt = duration / 20.0;
+    for (int k = 0; k <= 20; ++k) {
+      const double f = k / 20.0;
+      // A bump in the middle of bravo's plan makes sharp corners: turning-radius violations.
+      const double bump = (v.name == "bravo" && k == 10) ? 0.7 : 0.0;
+      tr.points.emplace_back(v.start.x + f * (v.goal.x - v.start.x), v.start.y + bump);
+    }
+    run.plan.push_back(tr);
+  }
+  for (int i = 0; i <= trace_steps; ++i) {
+    const double t = i * trace_dt;
+    for (int r = 0; r < 2; ++r) {
+      TraceSample smp;
+      smp.t = t;
+      smp.vehicle = r;
+      const Vec2 p = position_at_time(run.plan[static_cast<size_t>(r)], t);
+      smp.x = p.x();
+      smp.y = s.vehicles[static_cast<size_t>(r)].start.y;
+      smp.heading = 0.05 * std::sin(t);
+      smp.speed = 14.0 / duration;
+      smp.steer = 0.3 * std::sin(2.0 * t);
+      run.trace.push_back(smp);
+    }
+  }
+  for (int k = 0; k < 30; ++k) {
+    IterationRecord rec;
+    rec.iteration = k;
+    rec.grad_norm = 50.0 * std::exp(-0.25 * k);
+    rec.cost_total = rec.grad_norm;
+    run.history.push_back(rec);
+  }
+  CollisionEvent e;
+  e.t = 0.5 * duration;
+  e.kind = CollisionKind::vehicle_wall;
+  e.a = "alpha";
+  e.b = "wall";
+  e.x = 0.0;
+  e.y = -9.9;
+  e.relative_speed = 0.7;
+  run.collisions.push_back(e);
+  return run;
+}
+
+/// A fresh empty folder under the system temp folder, removed by the destructor.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& tag) {
+    path = std::filesystem::temp_directory_path() /
+           ("fleetbed_" + tag + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() {
+    if (std::getenv("FLEETBED_KEEP_TEST_OUTPUT") == nullptr) std::filesystem::remove_all(path);
+  }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+}  // namespace fleetbed::test
