@@ -3,7 +3,7 @@
 /// Measurements of a plan before it is executed: separation between vehicles at equal
 /// time indices, clearance from obstacles, and turning-radius violations.
 
-#include "fleetbed/plan/chomp.h"
+#include "fleetbed/plan/plan_result.h"
 #include "fleetbed/scenario/scenario.h"
 
 #include <vector>

@@ -4,7 +4,7 @@
 /// linear or logarithmic y axis, dashed reference lines, a legend. Used for the planner's
 /// convergence and the plans' curvature.
 
-#include "fleetbed/plan/chomp.h"
+#include "fleetbed/plan/plan_result.h"
 #include "fleetbed/renders/picture.h"
 #include "fleetbed/renders/scene_data.h"
 
