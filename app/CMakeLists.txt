@@ -2,10 +2,8 @@
 # Everything but main() is a library, so that tests can call the commands' parts.
 add_library(fleetbed_cli STATIC
   common.cpp
-  report.cpp
   cmd_plan.cpp
   cmd_run.cpp
-  run_report.cpp
   cmd_render.cpp
   render_options.cpp
   cmd_generate.cpp

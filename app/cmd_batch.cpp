@@ -3,13 +3,13 @@
 #include "commands.h"
 #include "common.h"
 #include "render_options.h"
-#include "report.h"
-#include "run_report.h"
 
+#include "fleetbed/record/files.h"
+#include "fleetbed/record/run_folder.h"
 #include "fleetbed/scenario/generators.h"
-#include "fleetbed/record/output.h"
-#include "fleetbed/scenario/scenario_loader.h"
+#include "fleetbed/scenario/overrides.h"
 #include "fleetbed/sim/batch.h"
+#include "fleetbed/sim/run_report.h"
 
 #include <cstdint>
 #include <cstdio>
@@ -34,23 +34,6 @@ struct BatchCommandOptions {
   int render_failures = 0;
   bool quiet = false;
 };
-
-/// Applies the command line's planner overrides to a generated scenario (the files get
-/// them through load_scenario_for_command()). Returns an error message or nullopt.
-std::optional<std::string> apply_overrides(Scenario& s, const ScenarioOverrides& o) {
-  if (!o.preset.empty() && !apply_planner_preset(s, o.preset))
-    return "--preset: unknown preset '" + o.preset + "' (expected default or thesis2015)";
-  if (!o.interference.empty()) {
-    InterferenceMethod method{};
-    if (!parse_enum(o.interference, method)) return "--interference: unknown method '" + o.interference + "'";
-    select_interference_method(s.planner, method);  // as `fleetbed run` does
-  }
-  if (o.max_iterations >= 0) s.planner.max_iterations = o.max_iterations;
-  for (const std::string& assignment : o.sets)
-    if (auto error = apply_override(s, assignment)) return error->to_string();
-  if (auto error = validate_scenario(s)) return error->to_string();
-  return std::nullopt;
-}
 
 /// The planner settings of the command line, for batch.json.
 nlohmann::json overrides_json(const ScenarioOverrides& o) {
@@ -89,22 +72,14 @@ int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& 
     if (!input.scenario) continue;
     ++rendered;
     const Scenario& scenario = *input.scenario;
-    const sim::RunResult run = sim::run_scenario(scenario, spec.planner);
     char name[32];
     std::snprintf(name, sizeof name, "run-%05ld", row.index);
     const std::string dir = join_path(join_path(out, "failures"), name);
-    ensure_directory(dir);
-    std::vector<std::string> names;
-    for (const VehicleSpec& v : scenario.vehicles) names.push_back(v.name);
-    write_file_atomic(join_path(dir, "scenario.yaml"), scenario_to_yaml(scenario));
-    write_file_atomic(join_path(dir, "plan.csv"), plan_csv(scenario, run.plan));
-    write_file_atomic(join_path(dir, "convergence.csv"), convergence_csv(run.plan));
-    write_file_atomic(join_path(dir, "trace.csv"), trace_csv(run.trace, names));
-    write_file_atomic(join_path(dir, "report.json"), dump_report(run_report(scenario, run)));
+    const RunRecord record = sim::run_record(scenario, sim::run_scenario(scenario, spec.planner));
+    write_run_folder(dir, record);
     RenderOptions video;
     video.video = true;
-    const int rc = render_run_outputs(video, scenario, run.plan.trajectories, run.plan.history, run.trace,
-                                      run.collisions, dir);
+    const int rc = render_run_outputs(video, record, dir);
     if (rc != kExitOk && status == kExitOk) status = rc;
   }
   return status;
@@ -140,10 +115,10 @@ int run_batch_command(const BatchCommandOptions& opt) {
       input.scenario_id = request.kind + "-s" + std::to_string(request.seed);
       GeneratorResult generated = generate_scenario(request);
       if (!generated.ok()) {
-        input.error = generated.error;
+        input.error = "command line: --generator: " + generated.error;
         return input;
       }
-      if (auto error = apply_overrides(*generated.scenario, overrides)) {
+      if (auto error = apply_scenario_overrides(*generated.scenario, overrides)) {
         input.error = *error;
         return input;
       }
@@ -153,7 +128,10 @@ int run_batch_command(const BatchCommandOptions& opt) {
     };
     // Keys, values and overrides are the same for every run: check them once, up front.
     const sim::RunInput probe = spec.make_run(0);
-    if (!probe.scenario) return fail(probe.error);
+    if (!probe.scenario) {
+      std::cerr << probe.error << '\n';  // the overrides' messages name the command line
+      return kExitBadInput;
+    }
     if (auto problem = sim::execution_problem(*probe.scenario)) return fail(*problem);
     nlohmann::json settings = nlohmann::json::array();
     for (const auto& [key, value] : base.settings) settings.push_back({key, value});

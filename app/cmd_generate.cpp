@@ -3,7 +3,7 @@
 #include "commands.h"
 
 #include "fleetbed/scenario/generators.h"
-#include "fleetbed/record/output.h"
+#include "fleetbed/record/files.h"
 #include "fleetbed/scenario/scenario_loader.h"
 
 #include <iostream>

@@ -2,15 +2,16 @@
 // convergence.csv, scenario.yaml and report.json, without executing anything.
 #include "commands.h"
 #include "common.h"
-#include "report.h"
 
 #include "fleetbed/plan/chomp.h"
-#include "fleetbed/record/output.h"
-#include "fleetbed/scenario/scenario_loader.h"
+#include "fleetbed/plan/plan_metrics.h"
+#include "fleetbed/record/run_folder.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
 
 namespace fleetbed::app {
 namespace {
@@ -21,36 +22,32 @@ struct PlanOptions {
   ScenarioOverrides overrides;
 };
 
+/// A measured distance, or "-" when there was nothing to measure.
+std::string distance_text(double v) { return std::isfinite(v) ? std::to_string(v) : std::string("-"); }
+
 int run_plan(const PlanOptions& opt) {
   const auto scenario = load_scenario_for_command(opt.scenario, opt.overrides);
   if (!scenario) return kExitBadInput;
 
-  const PlanResult plan = plan_chomp(*scenario);
+  RunRecord record;
+  record.scenario = *scenario;
+  record.plan = plan_chomp(*scenario);
+  const PlanResult& plan = record.plan;
   if (plan.status == PlannerStatus::invalid_input) {
     std::cerr << scenario->source << ": planner: " << plan.message << '\n';
     return kExitBadInput;
   }
+  write_run_folder(opt.out, record);
 
-  nlohmann::json report;
-  report["scenario"] = scenario->name;
-  report["planner"] = planner_section(*scenario, plan);
-  report["plan"] = plan_section(*scenario, plan);
-  report["vehicles"] = plan_vehicle_entries(*scenario, plan);
-
-  ensure_directory(opt.out);
-  write_file_atomic(join_path(opt.out, "scenario.yaml"), scenario_to_yaml(*scenario));
-  write_file_atomic(join_path(opt.out, "plan.csv"), plan_csv(*scenario, plan));
-  write_file_atomic(join_path(opt.out, "convergence.csv"), convergence_csv(plan));
-  write_file_atomic(join_path(opt.out, "report.json"), dump_report(report));
-
-  const auto& m = report["plan"];
+  const PlanMetrics m = measure_plan(*scenario, plan);
+  int violations = 0;
+  for (const PlanVehicleMetrics& v : m.vehicles) violations += v.violations;
   std::printf("%s: %zu vehicles, preset %s, interference %s\n", scenario->name.c_str(), scenario->vehicles.size(),
               scenario->planner.preset.c_str(), enum_name(scenario->planner.interference));
   std::printf("planner: %s after %d iterations, |grad U| = %.4g, %.3f s\n", enum_name(plan.status), plan.iterations,
               plan.final_grad_norm, plan.wall_time_s);
-  auto show = [](const nlohmann::json& v) { return v.is_null() ? std::string("-") : std::to_string(v.get<double>()); };
   std::printf("plan: min separation %s m, min obstacle clearance %s m, %d curvature violations\n",
-              show(m["min_separation"]).c_str(), show(m["min_obstacle_clearance"]).c_str(), m["violations"].get<int>());
+              distance_text(m.min_separation).c_str(), distance_text(m.min_obstacle_clearance).c_str(), violations);
   std::printf("wrote %s/{plan.csv,convergence.csv,scenario.yaml,report.json}\n", opt.out.c_str());
   return kExitOk;
 }

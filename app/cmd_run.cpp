@@ -4,17 +4,17 @@
 #include "commands.h"
 #include "common.h"
 #include "render_options.h"
-#include "report.h"
-#include "run_report.h"
 
-#include "fleetbed/record/output.h"
-#include "fleetbed/scenario/scenario_loader.h"
+#include "fleetbed/record/run_folder.h"
+#include "fleetbed/sim/run_report.h"
 #include "fleetbed/sim/runner.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace fleetbed::app {
 namespace {
@@ -27,42 +27,42 @@ struct RunOptions {
   RenderOptions render;  ///< --video, --frames, --figures, --fps, --size
 };
 
-/// Renders what was asked for, after every other file is written; returns an exit status
-/// (kExitNoVideo when ffmpeg is missing and the frames were written as PNG instead).
-int render_outputs(const RunOptions& opt, const Scenario& scenario, const sim::RunResult& run) {
-  return render_run_outputs(opt.render, scenario, run.plan.trajectories, run.plan.history, run.trace, run.collisions,
-                            opt.out);
-}
-
-std::string metres(const nlohmann::json& v) {
-  if (v.is_null()) return "-";
+std::string metres(const std::optional<double>& v) {
+  if (!v) return "-";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f m", v.get<double>());
+  std::snprintf(buf, sizeof buf, "%.3f m", *v);
   return buf;
 }
 
-void print_summary(const Scenario& scenario, const sim::RunResult& run, const nlohmann::json& report,
-                   const std::string& out) {
-  const PlanResult& plan = run.plan;
+int collisions_of_kind(const ExecutionReport& e, CollisionKind kind) {
+  return static_cast<int>(std::count_if(e.collisions.begin(), e.collisions.end(),
+                                        [kind](const CollisionEvent& c) { return c.kind == kind; }));
+}
+
+void print_summary(const RunRecord& record, const std::string& out) {
+  const Scenario& scenario = record.scenario;
+  const PlanResult& plan = record.plan;
+  const ExecutionReport& run = *record.execution;
   std::printf("%s: %zu vehicles, planner %s (preset %s): %s after %d iterations, %.3f s\n", scenario.name.c_str(),
-              scenario.vehicles.size(), enum_name(run.planner), scenario.planner.preset.c_str(), enum_name(plan.status),
-              plan.iterations, plan.wall_time_s);
-  const double sim_wall = run.profile.total_s - run.profile.plan_s;
-  std::printf("run: %s, %.2f s simulated in %.3f s (%.0fx real time)%s%s\n", enum_name(run.status), run.simulated_time,
+              scenario.vehicles.size(), run.planner_choice.c_str(), scenario.planner.preset.c_str(),
+              enum_name(plan.status), plan.iterations, plan.wall_time_s);
+  const double sim_wall = run.timing.total_s - run.timing.plan_s;
+  std::printf("run: %s, %.2f s simulated in %.3f s (%.0fx real time)%s%s\n", run.status.c_str(), run.simulated_time,
               sim_wall, sim_wall > 0.0 ? run.simulated_time / sim_wall : 0.0, run.message.empty() ? "" : ": ",
               run.message.c_str());
   std::printf("collisions: %zu (vehicle-vehicle %d, vehicle-obstacle %d, vehicle-wall %d)\n", run.collisions.size(),
-              run.collision_count(CollisionKind::vehicle_vehicle), run.collision_count(CollisionKind::vehicle_obstacle),
-              run.collision_count(CollisionKind::vehicle_wall));
+              collisions_of_kind(run, CollisionKind::vehicle_vehicle),
+              collisions_of_kind(run, CollisionKind::vehicle_obstacle),
+              collisions_of_kind(run, CollisionKind::vehicle_wall));
   for (const CollisionEvent& e : run.collisions)
     std::printf("  t = %.2f s  %s  %s / %s at (%.2f, %.2f), %.2f m/s\n", e.t, collision_kind_name(e.kind), e.a.c_str(),
                 e.b.c_str(), e.x, e.y, e.relative_speed);
-  std::printf("min vehicle separation %s, min obstacle clearance %s\n", metres(report["min_vehicle_separation"]).c_str(),
-              metres(report["min_obstacle_clearance"]).c_str());
-  for (const sim::VehicleMetrics& v : run.vehicles) {
+  std::printf("min vehicle separation %s, min obstacle clearance %s\n", metres(run.min_vehicle_separation).c_str(),
+              metres(run.min_obstacle_clearance).c_str());
+  for (const VehicleExecution& v : run.vehicles) {
     char goal[48];
-    if (v.reached_goal)
-      std::snprintf(goal, sizeof goal, "goal at %.2f s", v.time_to_goal);
+    if (v.time_to_goal)
+      std::snprintf(goal, sizeof goal, "goal at %.2f s", *v.time_to_goal);
     else
       std::snprintf(goal, sizeof goal, "goal NOT reached");
     std::printf("  %-12s %s, cross-track rms %.3f max %.3f m, schedule error max %.3f m, plan violations %d, "
@@ -70,7 +70,8 @@ void print_summary(const Scenario& scenario, const sim::RunResult& run, const nl
                 v.name.c_str(), goal, v.cross_track_rms, v.cross_track_max, v.schedule_error_max, v.plan_violations,
                 v.steer_saturation_s, v.demanded_curvature_max);
   }
-  if (run.warnings.total() > 0) std::printf("warnings: %d numerical (see report.json)\n", run.warnings.total());
+  const int warnings = run.non_finite_state + run.non_finite_command;
+  if (warnings > 0) std::printf("warnings: %d numerical (see report.json)\n", warnings);
   std::printf("success: %s\n", run.success ? "yes" : "no");
   std::printf("wrote %s/{scenario.yaml,plan.csv,convergence.csv,trace.csv,report.json}\n", out.c_str());
 }
@@ -85,26 +86,17 @@ int run_run(const RunOptions& opt) {
 
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
   parse_enum(opt.planner, planner);  // checked by the option
-  const sim::RunResult run = sim::run_scenario(*scenario, planner);
+  sim::RunResult run = sim::run_scenario(*scenario, planner);
   if (run.status == sim::RunStatus::plan_failed || run.status == sim::RunStatus::invalid_input) {
     std::cerr << scenario->source << ": " << run.message << '\n';
     return kExitBadInput;
   }
 
-  std::vector<std::string> names;
-  for (const VehicleSpec& v : scenario->vehicles) names.push_back(v.name);
-  const nlohmann::json report = run_report(*scenario, run);
-
-  ensure_directory(opt.out);
-  write_file_atomic(join_path(opt.out, "scenario.yaml"), scenario_to_yaml(*scenario));
-  write_file_atomic(join_path(opt.out, "plan.csv"), plan_csv(*scenario, run.plan));
-  write_file_atomic(join_path(opt.out, "convergence.csv"), convergence_csv(run.plan));
-  write_file_atomic(join_path(opt.out, "trace.csv"), trace_csv(run.trace, names));
-  write_file_atomic(join_path(opt.out, "report.json"), dump_report(report));
-  print_summary(*scenario, run, report, opt.out);
-
+  const RunRecord record = sim::run_record(*scenario, std::move(run));
+  write_run_folder(opt.out, record);
+  print_summary(record, opt.out);
   // A collision or a missed goal is a result, not an error: exit 0 unless rendering failed.
-  return render_outputs(opt, *scenario, run);
+  return render_run_outputs(opt.render, record, opt.out);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "fleetbed/record/files.h"
 // The renderer is optional (FLEETBED_BUILD_RENDERS): without it the flags still parse
 // and asking for output is an error.
 #if __has_include("fleetbed/renders/run_render.h")
@@ -43,15 +44,14 @@ void add_render_flags(CLI::App* sub, RenderOptions& o) {
           "WxH"));
 }
 
-int render_run_outputs(const RenderOptions& options, const Scenario& scenario, const std::vector<Trajectory>& plan,
-                       const std::vector<IterationRecord>& history, const Trace& trace,
-                       const std::vector<CollisionEvent>& collisions, const std::string& out_dir) {
+int render_run_outputs(const RenderOptions& options, const RunRecord& run, const std::string& out_dir) {
   if (!options.any()) return kExitOk;
 #ifndef FLEETBED_HAVE_RENDERS
-  (void)scenario, (void)plan, (void)history, (void)trace, (void)collisions, (void)out_dir;
+  (void)run, (void)out_dir;
   std::cerr << "fleetbed: this build has no renderer (configured with FLEETBED_BUILD_RENDERS=OFF)\n";
   return kExitFailure;
 #else
+  const Scenario& scenario = run.scenario;
   renders::RenderRequest request;
   request.video = options.video;
   request.frames = options.frames;
@@ -69,8 +69,12 @@ int render_run_outputs(const RenderOptions& options, const Scenario& scenario, c
               << " (set --size)\n";
     return kExitBadInput;
   }
-  ensure_directory(out_dir);
-  const renders::RenderOutcome outcome = renders::render_run(request, {scenario, plan, history, trace, collisions});
+  create_folders(out_dir);
+  remove_stale_run_temporaries(out_dir);
+  static const std::vector<CollisionEvent> no_collisions;
+  const std::vector<CollisionEvent>& collisions = run.execution ? run.execution->collisions : no_collisions;
+  const renders::RenderOutcome outcome =
+      renders::render_run(request, {scenario, run.plan.trajectories, run.plan.history, run.trace, collisions});
   for (const std::string& file : outcome.files) std::printf("wrote %s\n", file.c_str());
   if (outcome.frames > 0) std::printf("rendered %d frames at %g fps\n", outcome.frames, request.params.fps);
   switch (outcome.status) {

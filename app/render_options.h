@@ -2,15 +2,11 @@
 // The rendering flags shared by `fleetbed run` and `fleetbed render` (--video, --frames,
 // --figures, --fps, --size), and the one call that renders a run's outputs with them.
 
-#include "fleetbed/plan/chomp.h"
-#include "fleetbed/scenario/scenario.h"
-#include "fleetbed/record/trace.h"
-#include "fleetbed/core/trajectory.h"
+#include "fleetbed/record/run_folder.h"
 
 #include <CLI/CLI.hpp>
 
 #include <string>
-#include <vector>
 
 namespace fleetbed::app {
 
@@ -34,13 +30,12 @@ void add_render_flags(CLI::App* sub, RenderOptions& options);
 /// Parses "WIDTHxHEIGHT" (positive, even, at most 8192). Returns false on bad text.
 bool parse_frame_size(const std::string& text, int& width, int& height);
 
-/// Renders the outputs asked for in `options` from a run's plain data into `out_dir`
-/// (created if missing), printing what was written. Returns the exit status: kExitOk;
+/// Renders the outputs asked for in `options` from a run's record (its scenario, plan,
+/// history, trace and collisions) into `out_dir` (created if missing, stale temporaries of
+/// a killed render removed), printing what was written. Returns the exit status: kExitOk;
 /// kExitNoVideo when --video was asked but ffmpeg is missing (the frames were then written
 /// as PNG, and a message says so on stderr); kExitBadInput for a bad --size; kExitFailure
 /// on a rendering or file error. Nothing asked for: returns kExitOk at once.
-int render_run_outputs(const RenderOptions& options, const Scenario& scenario, const std::vector<Trajectory>& plan,
-                       const std::vector<IterationRecord>& history, const Trace& trace,
-                       const std::vector<CollisionEvent>& collisions, const std::string& out_dir);
+int render_run_outputs(const RenderOptions& options, const RunRecord& run, const std::string& out_dir);
 
 }  // namespace fleetbed::app

@@ -14,6 +14,7 @@ target_sources(fleetbed_engine PRIVATE
 # scenario/: scenario model, loader and its checks, writer, planner presets, generators
 target_sources(fleetbed_engine PRIVATE
   src/scenario/generators.cpp
+  src/scenario/overrides.cpp
   src/scenario/planner_presets.cpp
   src/scenario/scenario_checks.cpp
   src/scenario/scenario_loader.cpp
@@ -39,16 +40,19 @@ target_sources(fleetbed_engine PRIVATE
 target_sources(fleetbed_engine PRIVATE
   src/track/tracker.cpp
 )
-# record/: trace, run files (one reader and one writer per file), number formatting
+# record/: file helpers, trace, run folder (one reader and one writer per file), report.json,
+# number formatting
 target_sources(fleetbed_engine PRIVATE
+  src/record/files.cpp
   src/record/output.cpp
-  src/record/run_files.cpp
+  src/record/report_json.cpp
+  src/record/run_folder.cpp
   src/record/trace.cpp
 )
 add_library(fleetbed::engine ALIAS fleetbed_engine)
 target_include_directories(fleetbed_engine
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# report.json is read back with nlohmann_json (record/run_files.cpp); it stays private.
+# report.json is written and read with nlohmann_json (record/report_json.cpp); it stays private.
 target_link_libraries(fleetbed_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 fleetbed_warnings(fleetbed_engine)

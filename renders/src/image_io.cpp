@@ -1,6 +1,6 @@
 #include "fleetbed/renders/image_io.h"
 
-#include "fleetbed/record/output.h"
+#include "fleetbed/record/files.h"
 
 #include <stdexcept>
 

@@ -1,6 +1,6 @@
 #include "fleetbed/renders/run_render.h"
 
-#include "fleetbed/record/output.h"
+#include "fleetbed/record/files.h"
 
 #include "fleetbed/renders/gl_context.h"
 #include "fleetbed/renders/gl_painter.h"
@@ -20,10 +20,6 @@
 
 namespace fleetbed::renders {
 namespace {
-
-std::string join(const std::string& dir, const std::string& name) {
-  return (std::filesystem::path(dir) / name).string();
-}
 
 // Paints a picture and reads it back; false with `error` on a GL failure.
 bool draw(GlContext& context, const Picture& picture, std::vector<std::uint8_t>& rgb, std::string& error) {
@@ -51,7 +47,7 @@ RenderOutcome failure(RenderOutcome outcome, const std::string& message) {
 std::string frame_file_name(const std::string& frames_dir, int index) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05d.png", index);
-  return join(frames_dir, name);
+  return join_path(frames_dir, name);
 }
 
 RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
@@ -78,8 +74,8 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
           {"curvature.png", build_plot_picture(curvature_plot(scene), p.width, p.height)}};
       for (const auto& [name, picture] : figures) {
         if (!draw(*context, picture, rgb, error)) return failure(outcome, name + ": " + error);
-        write_png(join(request.out_dir, name), p.width, p.height, rgb);
-        outcome.files.push_back(join(request.out_dir, name));
+        write_png(join_path(request.out_dir, name), p.width, p.height, rgb);
+        outcome.files.push_back(join_path(request.out_dir, name));
       }
     }
     if (!request.video && !request.frames) return outcome;
@@ -87,7 +83,7 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
     // Phase 3: the video encoder, if asked for; without ffmpeg the frames go to PNG.
     VideoWriter video;
     bool write_frames = request.frames;
-    const std::string video_path = join(request.out_dir, "video.mp4");
+    const std::string video_path = join_path(request.out_dir, "video.mp4");
     if (request.video) {
       VideoSettings settings;
       settings.width = p.width;
@@ -102,7 +98,7 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
         return failure(outcome, "cannot write " + video_path + ": " + error);
       }
     }
-    const std::string frames_dir = join(request.out_dir, "frames");
+    const std::string frames_dir = join_path(request.out_dir, "frames");
     if (write_frames) {
       create_folders(frames_dir);
       remove_old_frames(frames_dir);

@@ -1,6 +1,6 @@
 #include "fleetbed/renders/video_writer.h"
 
-#include "fleetbed/record/output.h"
+#include "fleetbed/record/files.h"
 
 #include <cerrno>
 #include <csignal>

@@ -1,5 +1,6 @@
 #pragma once
-// File helpers of the batch runner and merge: folders, whole-file reads, batch.json.
+// batch.json of the batch runner and merge: its reader and the JSON text of the batch files
+// (paths, reads and writes are fleetbed/record/files.h).
 
 #include <nlohmann/json.hpp>
 
@@ -7,16 +8,6 @@
 #include <string>
 
 namespace fleetbed::sim::detail {
-
-/// Creates `dir` and its parents if missing, each new folder synced into its parent
-/// (create_folders). Throws std::runtime_error on failure.
-void make_directories(const std::string& dir);
-
-/// Joins a folder and a file name.
-std::string join_path(const std::string& dir, const std::string& file);
-
-/// The file's contents, or nullopt if it does not exist. Throws on a read error.
-std::optional<std::string> read_text_file(const std::string& path);
 
 /// batch.json of a folder, or nullopt if there is none. Throws BatchInputError if it is
 /// not valid JSON.

@@ -3,7 +3,7 @@
 
 #include "batch_files.h"
 
-#include "fleetbed/record/output.h"
+#include "fleetbed/record/files.h"
 
 #include <algorithm>
 #include <map>
@@ -26,7 +26,7 @@ MergeOutcome merge_batches(const std::vector<std::string>& dirs, const std::stri
     } else if (shared != *common) {
       throw BatchInputError(dir + "/batch.json and " + common_dir + "/batch.json describe different batches");
     }
-    const ResultsFile file = read_results_csv(detail::join_path(dir, "results.csv"));
+    const ResultsFile file = read_results_csv(join_path(dir, "results.csv"));
     for (const RunRow& row : file.rows) {
       const auto [it, inserted] = owner.emplace(row.index, dir);
       if (!inserted)
@@ -46,10 +46,10 @@ MergeOutcome merge_batches(const std::vector<std::string>& dirs, const std::stri
   manifest["shard"] = "1/1";
   manifest["merged_from"] = dirs;
   outcome.summary = batch_summary(outcome.rows, manifest, outcome.expected_runs);
-  detail::make_directories(out_dir);
-  write_file_atomic(detail::join_path(out_dir, "results.csv"), results_csv_text(outcome.rows));
-  write_file_atomic(detail::join_path(out_dir, "batch.json"), detail::dump_json(manifest));
-  write_file_atomic(detail::join_path(out_dir, "summary.json"), detail::dump_json(outcome.summary));
+  create_folders(out_dir);
+  write_file_atomic(join_path(out_dir, "results.csv"), results_csv_text(outcome.rows));
+  write_file_atomic(join_path(out_dir, "batch.json"), detail::dump_json(manifest));
+  write_file_atomic(join_path(out_dir, "summary.json"), detail::dump_json(outcome.summary));
   return outcome;
 }
 

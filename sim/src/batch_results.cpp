@@ -2,13 +2,13 @@
 // the columns).
 #include "fleetbed/sim/batch.h"
 
+#include "fleetbed/record/files.h"
 #include "fleetbed/record/output.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 namespace fleetbed::sim {
@@ -199,11 +199,9 @@ bool operator==(const RunRow& a, const RunRow& b) { return format_row(a) == form
 
 ResultsFile read_results_csv(const std::string& path) {
   ResultsFile file;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return file;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::optional<std::string> contents = read_file_if_exists(path);
+  if (!contents) return file;
+  const std::string& text = *contents;
   std::size_t pos = 0;
   int line_number = 0;
   while (pos < text.size()) {

@@ -5,7 +5,7 @@
 
 #include "batch_files.h"
 
-#include "fleetbed/record/output.h"
+#include "fleetbed/record/files.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -147,8 +147,8 @@ class Progress {
 
 /// Checks the folder against the batch and returns the rows already done (for --resume).
 std::vector<RunRow> prepare_folder(const BatchSpec& spec, const BatchOptions& options, const nlohmann::json& manifest) {
-  detail::make_directories(options.out_dir);
-  const std::string results_path = detail::join_path(options.out_dir, "results.csv");
+  create_folders(options.out_dir);
+  const std::string results_path = join_path(options.out_dir, "results.csv");
   const auto previous_manifest = detail::read_manifest(options.out_dir);
   ResultsFile existing = read_results_csv(results_path);
   if (!options.resume) {
@@ -174,7 +174,7 @@ std::vector<RunRow> prepare_folder(const BatchSpec& spec, const BatchOptions& op
   const off_t keep = static_cast<off_t>(existing.complete_bytes);
   if (::truncate(results_path.c_str(), keep) != 0 && errno != ENOENT)
     throw std::runtime_error("cannot truncate " + results_path + ": " + std::strerror(errno));
-  write_file_atomic(detail::join_path(options.out_dir, "batch.json"), detail::dump_json(manifest));
+  write_file_atomic(join_path(options.out_dir, "batch.json"), detail::dump_json(manifest));
   return existing.rows;
 }
 
@@ -202,7 +202,7 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
     if (!done.count(i)) pending.push_back(i);
   }
 
-  const std::string results_path = detail::join_path(options.out_dir, "results.csv");
+  const std::string results_path = join_path(options.out_dir, "results.csv");
   {
     ResultsAppender appender(results_path);
     if (outcome.resumed == 0 && read_results_csv(results_path).complete_bytes == 0)
@@ -255,7 +255,7 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
   if (static_cast<long>(outcome.rows.size()) == outcome.shard_runs)
     write_file_atomic(results_path, results_csv_text(outcome.rows));
   outcome.summary = batch_summary(outcome.rows, manifest, outcome.shard_runs);
-  write_file_atomic(detail::join_path(options.out_dir, "summary.json"), detail::dump_json(outcome.summary));
+  write_file_atomic(join_path(options.out_dir, "summary.json"), detail::dump_json(outcome.summary));
   outcome.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return outcome;
 }

@@ -1,13 +1,16 @@
-// write_file_atomic() and commit_file_atomic(): the file holds exactly what was written, no
-// temporary file is ever left behind (after success or after a failure), a failure keeps
-// the old file, and the error names the file; create_folders() and sync_parent_folder(). That the data reaches the disk (fsync) cannot be observed from a
-// test without cutting the power; these tests cover everything around it.
-#include "fleetbed/record/output.h"
+// The file helpers (engine/src/record/files.cpp). write_file_atomic() and
+// commit_file_atomic(): the file holds exactly what was written, no temporary file is ever
+// left behind (after success or after a failure), a failure keeps the old file, and the
+// error names the file; create_folders() and sync_parent_folder(); the readers and
+// remove_stale_temporaries(). That the data reaches the disk (fsync) cannot be observed
+// from a test without cutting the power; these tests cover everything around it.
+#include "fleetbed/record/files.h"
 
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -151,38 +154,6 @@ TEST(WriteFileAtomic, FailedWriteKeepsTheOldFileAndRemovesTheTemporaryFile) {
   EXPECT_EQ(entries(folder.path), std::vector<std::string>{"results.csv"});
 }
 
-// format_double() is "%.17g" in the C locale (now by std::to_chars, which is specified as
-// that printf): the same text as snprintf over random bit patterns of every magnitude, the
-// edge values, infinities and NaNs of both signs; append_double() appends the same.
-TEST(FormatDouble, IsPrintfsSeventeenSignificantDigits) {
-  auto printf17 = [](double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return std::string(buf);
-  };
-  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1e21, 1e-7, 123456789012345678.0, 5e-324,
-                                2.2250738585072014e-308, 1.7976931348623157e308, 1e16, 9007199254740993.0,
-                                std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-                                std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::quiet_NaN()};
-  std::mt19937_64 rng(3);
-  for (int i = 0; i < 200000; ++i) {
-    const std::uint64_t bits = rng();
-    double v;
-    std::memcpy(&v, &bits, sizeof v);
-    values.push_back(v);
-  }
-  std::uniform_real_distribution<double> metres(-500.0, 500.0);
-  for (int i = 0; i < 100000; ++i) values.push_back(metres(rng));
-  std::string appended, expected;
-  for (double v : values) {
-    ASSERT_EQ(format_double(v), printf17(v)) << printf17(v);
-    append_double(appended, v);
-    appended += ';';
-    expected += printf17(v) + ';';
-  }
-  EXPECT_EQ(appended, expected);
-}
-
 TEST(WriteFileAtomic, ReadOnlyFolderIsAnErrorAndLeavesNothing) {
   ScratchFolder folder("readonly");
   write_file_atomic(folder.file("summary.json"), "{}\n");
@@ -314,6 +285,65 @@ TEST(CreateFolders, CreatesParentsAndAcceptsExistingOnes) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not a folder"), std::string::npos) << e.what();
   }
+}
+
+TEST(JoinPath, OneSlashBetween) {
+  EXPECT_EQ(join_path("out", "plan.csv"), "out/plan.csv");
+  EXPECT_EQ(join_path("out/", "plan.csv"), "out/plan.csv");
+  EXPECT_EQ(join_path("", "plan.csv"), "plan.csv");
+  EXPECT_EQ(join_path("/", "plan.csv"), "/plan.csv");
+}
+
+TEST(ReadTextFile, WholeFileOrAnErrorNamingIt) {
+  ScratchFolder folder("read");
+  write_file_atomic(folder.file("a.txt"), std::string("one\0two\n", 8));
+  EXPECT_EQ(read_text_file(folder.file("a.txt")), std::string("one\0two\n", 8));
+  EXPECT_EQ(read_file_if_exists(folder.file("a.txt")), std::string("one\0two\n", 8));
+  EXPECT_FALSE(read_file_if_exists(folder.file("missing.txt")).has_value());
+  EXPECT_TRUE(file_exists(folder.file("a.txt")));
+  EXPECT_FALSE(file_exists(folder.file("missing.txt")));
+  EXPECT_FALSE(file_exists(folder.path.string()));  // a folder is not a file
+  try {
+    read_text_file(folder.file("missing.txt"));
+    ADD_FAILURE() << "a missing file must be an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read " + folder.file("missing.txt")), std::string::npos) << e.what();
+  }
+}
+
+// A process killed between creating its temporary and the rename (SIGKILL during a video)
+// leaves NAME.tmp.PID.N behind; only those of the named files whose writer is gone go.
+TEST(RemoveStaleTemporaries, RemovesOnlyTheDeadWritersTemporariesOfTheNamedFiles) {
+  ScratchFolder folder("stale");
+  // A process id no process has: the child below, once reaped.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);
+  const std::string dead = std::to_string(child), alive = std::to_string(::getpid());
+  const std::vector<std::string> kept = {"video.mp4",  // the finished file itself
+                                         "video.mp4.tmp." + alive + ".3",   // a live writer's
+                                         "notes.txt.tmp." + dead + ".0",    // not a named file
+                                         "video.mp4.tmp." + dead,           // not a temporary name
+                                         "video.mp4.tmp." + dead + ".x", "video.mp4.tmp.." + dead,
+                                         "video.mp4.old"};
+  for (const std::string& name : kept) write_file_atomic(folder.file(name), "keep");
+  write_file_atomic(folder.file("video.mp4.tmp." + dead + ".0"), "stale");
+  write_file_atomic(folder.file("report.json.tmp." + dead + ".12"), "stale");
+  const auto removed = remove_stale_temporaries(folder.path.string(), {"report.json", "video.mp4"});
+  EXPECT_EQ(removed.size(), 2u);
+  std::vector<std::string> expected = kept;
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(entries(folder.path), expected);
+  EXPECT_TRUE(remove_stale_temporaries(folder.file("missing"), {"video.mp4"}).empty());
+}
+
+TEST(RemoveFileDurably, RemovesAndAcceptsAMissingFile) {
+  ScratchFolder folder("remove");
+  write_file_atomic(folder.file("INCOMPLETE"), "x");
+  remove_file_durably(folder.file("INCOMPLETE"));
+  EXPECT_TRUE(entries(folder.path).empty());
+  EXPECT_NO_THROW(remove_file_durably(folder.file("INCOMPLETE")));
 }
 
 }  // namespace

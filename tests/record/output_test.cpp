@@ -1,10 +1,15 @@
-// Readers of a finished run's files (engine/src/record/run_files.cpp): round trips with the
-// writers and the errors on malformed input.
+// The CSV files of a run folder (engine/src/record/output.cpp): round trips of each writer
+// with its reader, the errors on malformed input, and the number formatting.
 #include "fleetbed/record/output.h"
-#include "fleetbed/record/run_files.h"
 #include "record/test_scene.h"
 
 #include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <random>
 
 namespace fleetbed {
 namespace {
@@ -56,41 +61,38 @@ TEST(RunFiles, ErrorsNameFileAndLine) {
   EXPECT_NE(parse_trace_csv("t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n0,a,0,0\n", {"a"})
                 .error.find("trace.csv:2: expected 9 columns, got 4"),
             std::string::npos);
-  EXPECT_FALSE(parse_report_collisions("not json").ok());
 }
 
-// Which plans had their end headings planned, from report.json's vehicles.
-TEST(RunFiles, ReportEndHeadingsNameThePlansThatHadThem) {
-  const auto read = parse_report_end_headings(
-      R"({"vehicles": [{"name": "a", "plan_end_headings": true}, {"name": "b", "plan_end_headings": false},
-                       {"name": "c"}, {"name": "d", "plan_end_headings": true}]})");
-  ASSERT_TRUE(read.ok()) << read.error;
-  EXPECT_EQ(read.value, (std::vector<std::string>{"a", "d"}));
-  EXPECT_TRUE(parse_report_end_headings(R"({"planner": {}})").value.empty());  // an old report
-  EXPECT_FALSE(parse_report_end_headings("[1, 2]").ok());
-  EXPECT_NE(parse_report_end_headings(R"({"vehicles": {}})").error.find("vehicles is not an array"), std::string::npos);
-  EXPECT_NE(parse_report_end_headings(R"({"vehicles": [{"plan_end_headings": true}]})").error.find("vehicles[0] has no name"),
-            std::string::npos);
-  EXPECT_NE(parse_report_end_headings(R"({"vehicles": [{"name": "a", "plan_end_headings": 1}]})")
-                .error.find("vehicles[0].plan_end_headings is not true or false"),
-            std::string::npos);
-}
-
-TEST(RunFiles, ReportCollisionsTopLevelOrInASection) {
-  const std::string event =
-      R"({"t": 1.5, "a": "agv1", "b": "wall", "kind": "vehicle-wall", "x": 2, "y": -3, "relative_speed": 0.5})";
-  for (const std::string& text : {"{\"collisions\": [" + event + "]}", "{\"execution\": {\"collisions\": [" + event + "]}}"}) {
-    const auto read = parse_report_collisions(text);
-    ASSERT_TRUE(read.ok()) << read.error;
-    ASSERT_EQ(read.value.size(), 1u);
-    EXPECT_EQ(read.value[0].kind, CollisionKind::vehicle_wall);
-    EXPECT_EQ(read.value[0].t, 1.5);
-    EXPECT_EQ(read.value[0].b, "wall");
-    EXPECT_EQ(read.value[0].y, -3.0);
+// format_double() is "%.17g" in the C locale (now by std::to_chars, which is specified as
+// that printf): the same text as snprintf over random bit patterns of every magnitude, the
+// edge values, infinities and NaNs of both signs; append_double() appends the same.
+TEST(FormatDouble, IsPrintfsSeventeenSignificantDigits) {
+  auto printf17 = [](double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1e21, 1e-7, 123456789012345678.0, 5e-324,
+                                2.2250738585072014e-308, 1.7976931348623157e308, 1e16, 9007199254740993.0,
+                                std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::quiet_NaN()};
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 200000; ++i) {
+    const std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    values.push_back(v);
   }
-  EXPECT_TRUE(parse_report_collisions("{\"planner\": {}}").value.empty());
-  EXPECT_NE(parse_report_collisions(R"({"collisions": [{"t": 1, "kind": "bump"}]})").error.find("unknown kind 'bump'"),
-            std::string::npos);
+  std::uniform_real_distribution<double> metres(-500.0, 500.0);
+  for (int i = 0; i < 100000; ++i) values.push_back(metres(rng));
+  std::string appended, expected;
+  for (double v : values) {
+    ASSERT_EQ(format_double(v), printf17(v)) << printf17(v);
+    append_double(appended, v);
+    appended += ';';
+    expected += printf17(v) + ';';
+  }
+  EXPECT_EQ(appended, expected);
 }
 
 }  // namespace

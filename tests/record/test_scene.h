@@ -3,7 +3,8 @@
 // in the middle, a box at the top, two vehicles with straight-line plans and a synthetic
 // trace that follows them, and one collision.
 
-#include "fleetbed/plan/chomp.h"
+#include "fleetbed/plan/plan_result.h"
+#include "fleetbed/record/run_folder.h"
 #include "fleetbed/scenario/scenario.h"
 #include "fleetbed/record/trace.h"
 #include "fleetbed/core/trajectory.h"
@@ -85,6 +86,41 @@ inline TestRun make_test_run(int trace_steps = 40, double trace_dt = 0.1) {
   e.relative_speed = 0.7;
   run.collisions.push_back(e);
   return run;
+}
+
+/// The test run as a run folder's record: a completed execution that saw the collision.
+inline RunRecord make_test_record(const TestRun& run) {
+  RunRecord record;
+  record.scenario = run.scenario;
+  record.plan.status = PlannerStatus::max_iterations;
+  record.plan.iterations = static_cast<int>(run.history.size());
+  record.plan.final_grad_norm = run.history.back().grad_norm;
+  record.plan.wall_time_s = 0.25;
+  record.plan.trajectories = run.plan;
+  record.plan.history = run.history;
+  record.trace = run.trace;
+  ExecutionReport e;
+  e.status = "completed";
+  e.simulated_time = run.trace.empty() ? 0.0 : run.trace.back().t;
+  e.collisions = run.collisions;
+  e.min_vehicle_separation = 9.5;
+  e.min_obstacle_clearance = 0.125;
+  e.non_finite_command = 2;
+  for (const VehicleSpec& v : run.scenario.vehicles) {
+    VehicleExecution m;
+    m.name = v.name;
+    m.reached_goal = v.name == "alpha";
+    if (m.reached_goal) m.time_to_goal = 3.5;
+    m.path_length = 14.0;
+    m.cross_track_rms = 0.01;
+    m.plan_violations = v.name == "bravo" ? 2 : 0;
+    e.vehicles.push_back(m);
+  }
+  e.timing.plan_s = 0.25;
+  e.timing.total_s = 0.75;
+  e.timing.steps = 400;
+  record.execution = e;
+  return record;
 }
 
 /// A fresh empty folder under the system temp folder, removed by the destructor.

@@ -1,7 +1,7 @@
 // `fleetbed render RUN_DIR` end to end (the built program on a saved run folder), and
 // render_run_outputs(), the call `fleetbed run` makes: exit statuses and the PNG
 // fallback when ffmpeg is not on the PATH.
-#include "fleetbed/record/output.h"
+#include "fleetbed/record/run_folder.h"
 #include "fleetbed/renders/run_render.h"
 #include "fleetbed/scenario/scenario_loader.h"
 #include "commands.h"
@@ -37,30 +37,9 @@ int exit_status(const std::string& command) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-// Writes the files `fleetbed run` leaves behind for the test run; `vehicles`, when given,
-// is report.json's per-vehicle array (JSON text).
-void write_run_folder(const test::TestRun& run, const std::string& dir, const std::string& vehicles = "") {
-  PlanResult plan;
-  plan.trajectories = run.plan;
-  plan.history = run.history;
-  std::vector<std::string> names;
-  for (const VehicleSpec& v : run.scenario.vehicles) names.push_back(v.name);
-  write_file_atomic(dir + "/scenario.yaml", scenario_to_yaml(run.scenario));
-  write_file_atomic(dir + "/plan.csv", plan_csv(run.scenario, plan));
-  write_file_atomic(dir + "/trace.csv", trace_csv(run.trace, names));
-  write_file_atomic(dir + "/convergence.csv", convergence_csv(plan));
-  std::ostringstream report;
-  report << "{\"execution\": {\"collisions\": [";
-  for (size_t i = 0; i < run.collisions.size(); ++i) {
-    const CollisionEvent& e = run.collisions[i];
-    report << (i ? "," : "") << "{\"t\": " << format_double(e.t) << ", \"a\": \"" << e.a << "\", \"b\": \"" << e.b
-           << "\", \"kind\": \"" << collision_kind_name(e.kind) << "\", \"x\": " << format_double(e.x)
-           << ", \"y\": " << format_double(e.y) << ", \"relative_speed\": " << format_double(e.relative_speed) << "}";
-  }
-  report << "]}";
-  if (!vehicles.empty()) report << ", \"vehicles\": " << vehicles;
-  report << "}\n";
-  write_file_atomic(dir + "/report.json", report.str());
+// Writes the run folder `fleetbed run` leaves behind for the test run.
+void write_test_run_folder(const test::TestRun& run, const std::string& dir) {
+  write_run_folder(dir, test::make_test_record(run));
 }
 
 // The small frames-only render both saved-run tests compare with `--frames --size 160x120
@@ -90,7 +69,7 @@ void expect_render_command_matches(const test::TempDir& run_dir, const std::stri
 TEST(RenderCommand, SavedRunGivesTheFramesOfTheLiveRun) {
   const test::TestRun made = test::make_test_run(20, 0.1);
   test::TempDir run_dir("render_cmd_run"), live_dir("render_cmd_live");
-  write_run_folder(made, run_dir.path.string());
+  write_test_run_folder(made, run_dir.path.string());
   // The live render uses the scenario as the run saved it (YAML round trip), as
   // `fleetbed run` renders the scenario it loaded.
   const ScenarioLoad load = load_scenario_file(run_dir.file("scenario.yaml"));
@@ -111,8 +90,7 @@ TEST(RenderCommand, SavedRunKeepsTheEndHeadingsOfItsPlans) {
   made.scenario.vehicles[0].start.heading = 1.2;  // alpha's plan leaves along +x: 69 deg off
   made.plan[0].end_headings = EndHeadings{1.2, 0.0};
   test::TempDir run_dir("render_cmd_ends"), live_dir("render_cmd_ends_live"), unmarked_dir("render_cmd_unmarked");
-  write_run_folder(made, run_dir.path.string(),
-                   R"([{"name": "alpha", "plan_end_headings": true}, {"name": "bravo", "plan_end_headings": false}])");
+  write_test_run_folder(made, run_dir.path.string());  // report.json marks alpha's plan
   const ScenarioLoad load = load_scenario_file(run_dir.file("scenario.yaml"));
   ASSERT_TRUE(load.ok()) << load.error->to_string();
 
@@ -134,7 +112,7 @@ TEST(RenderCommand, SavedRunKeepsTheEndHeadingsOfItsPlans) {
 TEST(RenderCommand, MissingFfmpegExitsWithThreeAndKeepsTheFrames) {
   const test::TestRun made = test::make_test_run(10, 0.1);
   test::TempDir run_dir("render_cmd_noffmpeg");
-  write_run_folder(made, run_dir.path.string());
+  write_test_run_folder(made, run_dir.path.string());
   fs::create_directories(run_dir.path / "empty-path");
   const std::string command = "PATH=" + run_dir.file("empty-path") + " " + kProgram + " render " +
                               run_dir.path.string() + " --video --size 160x120 --fps 10 > /dev/null 2> " +
@@ -165,8 +143,7 @@ TEST(RenderRunOutputs, EmptyPathGivesStatusThreeAndPngs) {
   ::setenv("PATH", dir.file("empty-path").c_str(), 1);
   ::testing::internal::CaptureStderr();
   ::testing::internal::CaptureStdout();
-  const int status = render_run_outputs(options, run.scenario, run.plan, run.history, run.trace, run.collisions,
-                                        dir.file("out"));
+  const int status = render_run_outputs(options, test::make_test_record(run), dir.file("out"));
   ::testing::internal::GetCapturedStdout();
   const std::string message = ::testing::internal::GetCapturedStderr();
   ::setenv("PATH", saved.c_str(), 1);
@@ -178,9 +155,7 @@ TEST(RenderRunOutputs, EmptyPathGivesStatusThreeAndPngs) {
 TEST(RenderRunOutputs, NothingAskedWritesNothing) {
   const test::TestRun run = test::make_test_run(10, 0.1);
   test::TempDir dir("render_outputs_none");
-  EXPECT_EQ(render_run_outputs(RenderOptions{}, run.scenario, run.plan, run.history, run.trace, run.collisions,
-                               dir.file("out")),
-            kExitOk);
+  EXPECT_EQ(render_run_outputs(RenderOptions{}, test::make_test_record(run), dir.file("out")), kExitOk);
   EXPECT_FALSE(fs::exists(dir.path / "out"));
 }
 

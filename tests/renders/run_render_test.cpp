@@ -1,10 +1,10 @@
 // render_run(): video through ffmpeg (checked with ffprobe), the PNG fallback without
 // ffmpeg, the figures, and re-rendering a saved run from its files; VideoWriter's file
 // handling with a stand-in encoder.
-#include "fleetbed/record/output.h"
+#include "fleetbed/record/files.h"
+#include "fleetbed/record/run_folder.h"
 #include "fleetbed/renders/run_render.h"
 #include "fleetbed/renders/video_writer.h"
-#include "fleetbed/record/run_files.h"
 #include "record/test_scene.h"
 
 #include <gtest/gtest.h>
@@ -139,29 +139,16 @@ TEST(RunRender, SavedRunGivesTheSameFrames) {
   const RenderOutcome a = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
   ASSERT_EQ(a.status, RenderStatus::ok) << a.message;
 
-  // After the run: write the run files as the run does, read them back, render again.
-  PlanResult plan;
-  plan.trajectories = run.plan;
-  plan.history = run.history;
-  std::vector<std::string> names;
-  for (const VehicleSpec& v : run.scenario.vehicles) names.push_back(v.name);
-  write_file_atomic(saved.file("plan.csv"), plan_csv(run.scenario, plan));
-  write_file_atomic(saved.file("trace.csv"), trace_csv(run.trace, names));
-  write_file_atomic(saved.file("convergence.csv"), convergence_csv(plan));
-  std::string text, error;
-  ASSERT_TRUE(read_text_file(saved.file("plan.csv"), text, error)) << error;
-  const auto plan_back = parse_plan_csv(text);
-  ASSERT_TRUE(plan_back.ok()) << plan_back.error;
-  ASSERT_TRUE(read_text_file(saved.file("trace.csv"), text, error)) << error;
-  const auto trace_back = parse_trace_csv(text, names);
-  ASSERT_TRUE(trace_back.ok()) << trace_back.error;
-  ASSERT_TRUE(read_text_file(saved.file("convergence.csv"), text, error)) << error;
-  const auto history_back = parse_convergence_csv(text);
-  ASSERT_TRUE(history_back.ok()) << history_back.error;
+  // After the run: write the run folder as the run does, read it back, render again.
+  write_run_folder(saved.path.string(), test::make_test_record(run));
+  const RunFolderRead back = read_run_folder(saved.path.string());
+  ASSERT_TRUE(back.ok()) << back.error;
+  const RunRecord& r = back.record;
+  ASSERT_TRUE(r.execution.has_value());
 
   request.out_dir = saved.path.string();
-  const RenderOutcome b = render_run(
-      request, {run.scenario, plan_back.value, history_back.value, trace_back.value, run.collisions});
+  const RenderOutcome b =
+      render_run(request, {run.scenario, r.plan.trajectories, r.plan.history, r.trace, r.execution->collisions});
   ASSERT_EQ(b.status, RenderStatus::ok) << b.message;
   ASSERT_EQ(a.frames, b.frames);
   ASSERT_EQ(a.frames, 21);

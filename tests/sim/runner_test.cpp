@@ -242,7 +242,10 @@ TEST(Determinism, TwoRunsGiveIdenticalReportsAndTraces) {
   const RunResult second = execute_plan(sc, plan);
   test::expect_clean(first);
   const std::vector<std::string> names{"a", "b", "c"};
-  EXPECT_EQ(sim::execution_report(sc, first).dump(), sim::execution_report(sc, second).dump());
+  // report.json of both, without the wall-clock profile (the only part that may differ).
+  RunRecord a = sim::run_record(sc, first), b = sim::run_record(sc, second);
+  a.execution->timing = b.execution->timing = RunTiming{};
+  EXPECT_EQ(report_json(a), report_json(b));
   EXPECT_EQ(trace_csv(first.trace, names), trace_csv(second.trace, names));
   EXPECT_FALSE(first.trace.empty());
   // Crossing at the origin on straight lines at the same speed: a and b do meet.

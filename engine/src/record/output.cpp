@@ -1,146 +1,15 @@
 #include "fleetbed/record/output.h"
 
-#include <atomic>
 #include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <sstream>
-#include <stdexcept>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace fleetbed {
-
-namespace {
-
-/// Closes a file descriptor on every path out of write_file_atomic().
-class FileDescriptor {
- public:
-  explicit FileDescriptor(int fd) : fd_(fd) {}
-  ~FileDescriptor() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  FileDescriptor(const FileDescriptor&) = delete;
-  FileDescriptor& operator=(const FileDescriptor&) = delete;
-  int get() const { return fd_; }
-  /// Closes now and reports close()'s result: NFS and some disks report a failed write here.
-  bool close() {
-    const int fd = fd_;
-    fd_ = -1;
-    return ::close(fd) == 0;
-  }
-
- private:
-  int fd_;
-};
-
-/// Writes all `size` bytes, through short writes and signals. False with errno set on failure.
-bool write_all(int fd, const char* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::write(fd, data, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return false;
-    if (n == 0) {
-      errno = EIO;
-      return false;
-    }
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-/// The folder that holds `path`, to fsync after the rename: "." for a bare file name.
-std::string parent_folder(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
-}
-
-/// A failure before the rename: removes the temporary file, so `path` keeps its old content.
-[[noreturn]] void fail_before_rename(const std::string& path, const std::string& tmp, const char* step, int error) {
-  ::unlink(tmp.c_str());
-  throw std::runtime_error("cannot write " + path + " (" + step + " " + tmp + "): " + std::strerror(error));
-}
-
-/// Renames the synced temporary file into place, then makes the rename durable.
-void rename_durably(const std::string& tmp, const std::string& path) {
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail_before_rename(path, tmp, "renaming", errno);
-  // The rename itself is durable only once the folder's entry is on disk. `path` is complete
-  // by now, so a failure here leaves it in place and only reports that it may not survive a
-  // crash.
-  sync_parent_folder(path);
-}
-
-}  // namespace
-
-std::string temporary_path(const std::string& path) {
-  // Unique within this process too: two threads writing the same file must not share one
-  // temporary file.
-  static std::atomic<unsigned long> counter{0};
-  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-}
-
-void sync_parent_folder(const std::string& path) {
-  const std::string folder = parent_folder(path);
-  auto fail = [&](int error) {
-    throw std::runtime_error("cannot sync the folder " + folder + " holding " + path + ": " + std::strerror(error));
-  };
-  FileDescriptor dir(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
-  if (dir.get() < 0) {
-    if (errno == EACCES) return;
-    fail(errno);
-  }
-  if (::fsync(dir.get()) != 0 && errno != EINVAL) fail(errno);
-}
-
-void create_folders(const std::string& dir) {
-  for (std::size_t i = 1; i <= dir.size(); ++i) {
-    if (i != dir.size() && dir[i] != '/') continue;
-    const std::string partial = dir.substr(0, i);
-    if (::mkdir(partial.c_str(), 0755) == 0) {
-      sync_parent_folder(partial);
-    } else if (errno != EEXIST) {
-      throw std::runtime_error("cannot create folder " + partial + ": " + std::strerror(errno));
-    }
-  }
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw std::runtime_error(dir + " is not a folder");
-}
-
-void write_file_atomic(const std::string& path, const std::string& contents) {
-  const std::string tmp = temporary_path(path);
-  auto fail = [&](const char* step, int error) { fail_before_rename(path, tmp, step, error); };
-  {
-    FileDescriptor file(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
-    if (file.get() < 0) fail("creating", errno);
-    if (!write_all(file.get(), contents.data(), contents.size())) fail("writing", errno);
-    // The data must be on disk before the name points at it: otherwise a power cut after the
-    // rename can leave `path` empty or short.
-    if (::fsync(file.get()) != 0) fail("syncing", errno);
-    if (!file.close()) fail("closing", errno);
-  }
-  rename_durably(tmp, path);
-}
-
-void commit_file_atomic(const std::string& temporary, const std::string& path) {
-  auto fail = [&](const char* step, int error) { fail_before_rename(path, temporary, step, error); };
-  {
-    // fsync() through a read-only descriptor flushes the file's data like any other: what
-    // matters is the file, not how it was opened.
-    FileDescriptor file(::open(temporary.c_str(), O_RDONLY | O_CLOEXEC));
-    if (file.get() < 0) fail("opening", errno);
-    if (::fsync(file.get()) != 0) fail("syncing", errno);
-    if (!file.close()) fail("closing", errno);
-  }
-  rename_durably(temporary, path);
-}
 
 namespace {
 
@@ -204,6 +73,186 @@ std::string convergence_csv(const PlanResult& plan) {
         << format_double(r.cost_speed) << '\n';
   }
   return out.str();
+}
+
+namespace {
+
+// Splits one CSV line on commas (the run files never quote).
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+bool parse_number(const std::string& cell, double& out) {
+  if (cell.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(cell.c_str(), &end);
+  return end == cell.c_str() + cell.size() && errno != ERANGE;
+}
+
+bool parse_int(const std::string& cell, int& out) {
+  double v = 0.0;
+  if (!parse_number(cell, v) || v != std::floor(v) || std::abs(v) > 2e9) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+// The columns of a CSV file by name: the header must hold every required column, in any
+// order; other columns (added by later versions) are ignored.
+struct Columns {
+  std::map<std::string, size_t> index;
+  size_t count = 0;
+  bool has(const std::string& name) const { return index.count(name) > 0; }
+  size_t at(const std::string& name) const { return index.at(name); }
+};
+
+// Walks the rows of a CSV text after checking its header; calls `row(cells, columns)`,
+// which returns an error message or "".
+template <class RowFn>
+std::string for_each_row(const std::string& text, const std::vector<std::string>& required, const std::string& source,
+                         RowFn&& row) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  std::string wanted;
+  for (const std::string& name : required) wanted += (wanted.empty() ? "" : ",") + name;
+  if (!std::getline(in, line)) return source + ":1: empty file, expected header " + wanted;
+  ++number;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  Columns columns;
+  const auto names = split_csv(line);
+  columns.count = names.size();
+  for (size_t i = 0; i < names.size(); ++i) columns.index.emplace(names[i], i);
+  for (const std::string& name : required)
+    if (!columns.has(name)) return source + ":1: expected header '" + wanted + "', got '" + line + "' (no " + name + ")";
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const auto cells = split_csv(line);
+    if (cells.size() != columns.count)
+      return source + ":" + std::to_string(number) + ": expected " + std::to_string(columns.count) + " columns, got " +
+             std::to_string(cells.size());
+    const std::string error = row(cells, columns);
+    if (!error.empty()) return source + ":" + std::to_string(number) + ": " + error;
+  }
+  return "";
+}
+
+// Parses the named columns of a row as numbers into `out`.
+std::string parse_numbers(const std::vector<std::string>& cells, const Columns& columns,
+                          const std::vector<const char*>& names, double* out) {
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string& cell = cells[columns.at(names[i])];
+    if (!parse_number(cell, out[i])) return "bad number '" + cell + "' in column " + names[i];
+  }
+  return "";
+}
+
+}  // namespace
+
+RunFileRead<std::vector<Trajectory>> parse_plan_csv(const std::string& text, const std::string& source) {
+  RunFileRead<std::vector<Trajectory>> result;
+  std::map<std::string, size_t> index;
+  std::vector<std::vector<double>> times;
+  const std::vector<std::string> required = {"vehicle", "k", "t", "x", "y", "heading", "curvature"};
+  result.error = for_each_row(text, required, source, [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
+    const std::string& name = c[col.at("vehicle")];
+    int k = 0;
+    if (!parse_int(c[col.at("k")], k) || k < 0) return "bad waypoint index '" + c[col.at("k")] + "'";
+    double v[3] = {};
+    const std::string e = parse_numbers(c, col, {"t", "x", "y"}, v);
+    if (!e.empty()) return e;
+    auto [it, fresh] = index.try_emplace(name, result.value.size());
+    if (fresh) {
+      result.value.emplace_back();
+      result.value.back().vehicle = name;
+      times.emplace_back();
+    }
+    Trajectory& tr = result.value[it->second];
+    if (static_cast<size_t>(k) != tr.points.size())
+      return "waypoint " + std::to_string(k) + " of " + name + " out of order (expected " +
+             std::to_string(tr.points.size()) + ")";
+    tr.points.emplace_back(v[1], v[2]);
+    times[it->second].push_back(v[0]);
+    return "";
+  });
+  if (!result.ok()) {
+    result.value.clear();
+    return result;
+  }
+  for (size_t r = 0; r < result.value.size(); ++r) {
+    const auto& t = times[r];
+    result.value[r].dt = t.size() >= 2 ? t[1] - t[0] : 1.0;
+    if (!(result.value[r].dt > 0.0)) {
+      result.error = source + ": waypoint times of " + result.value[r].vehicle + " do not increase";
+      result.value.clear();
+      return result;
+    }
+  }
+  return result;
+}
+
+RunFileRead<Trace> parse_trace_csv(const std::string& text, const std::vector<std::string>& vehicle_names,
+                                   const std::string& source) {
+  RunFileRead<Trace> result;
+  const std::vector<std::string> required = {"t", "vehicle", "x", "y", "heading", "speed", "steer", "steer_cmd", "speed_cmd"};
+  result.error = for_each_row(text, required, source, [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
+    TraceSample s;
+    const std::string& name = c[col.at("vehicle")];
+    s.vehicle = -1;
+    for (size_t i = 0; i < vehicle_names.size(); ++i)
+      if (vehicle_names[i] == name) s.vehicle = static_cast<int>(i);
+    if (s.vehicle < 0) return "unknown vehicle '" + name + "'";
+    double v[8] = {};
+    const std::string e =
+        parse_numbers(c, col, {"t", "x", "y", "heading", "speed", "steer", "steer_cmd", "speed_cmd"}, v);
+    if (!e.empty()) return e;
+    s.t = v[0];
+    s.x = v[1];
+    s.y = v[2];
+    s.heading = v[3];
+    s.speed = v[4];
+    s.steer = v[5];
+    s.steer_cmd = v[6];
+    s.speed_cmd = v[7];
+    result.value.push_back(s);
+    return "";
+  });
+  if (!result.ok()) result.value.clear();
+  return result;
+}
+
+RunFileRead<std::vector<IterationRecord>> parse_convergence_csv(const std::string& text, const std::string& source) {
+  RunFileRead<std::vector<IterationRecord>> result;
+  const std::vector<std::string> required = {"iteration",     "grad_norm",         "cost_total",    "cost_smooth",
+                                             "cost_obstacle", "cost_interference", "cost_curvature"};
+  result.error = for_each_row(text, required, source, [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
+    IterationRecord r;
+    if (!parse_int(c[col.at("iteration")], r.iteration)) return "bad iteration '" + c[col.at("iteration")] + "'";
+    double v[6] = {};
+    const std::string e = parse_numbers(
+        c, col, {"grad_norm", "cost_total", "cost_smooth", "cost_obstacle", "cost_interference", "cost_curvature"}, v);
+    if (!e.empty()) return e;
+    r.grad_norm = v[0];
+    r.cost_total = v[1];
+    r.cost_smooth = v[2];
+    r.cost_obstacle = v[3];
+    r.cost_interference = v[4];
+    r.cost_curvature = v[5];
+    // Columns of later versions, read when present.
+    if (col.has("cost_speed") && !parse_number(c[col.at("cost_speed")], r.cost_speed))
+      return "bad number '" + c[col.at("cost_speed")] + "' in column cost_speed";
+    result.value.push_back(r);
+    return "";
+  });
+  if (!result.ok()) result.value.clear();
+  return result;
 }
 
 }  // namespace fleetbed

@@ -26,7 +26,7 @@ struct Trajectory {
   /// Set by a planner that planned the start and goal headings as boundary conditions
   /// (plan_chomp with planner.endpoint_headings, car-like vehicles); unset when only the
   /// positions are fixed (thesis2015, point vehicles, the straight baseline, a plan read
-  /// back from plan.csv: parse_report_end_headings() tells which to restore). Decides
+  /// back from plan.csv: read_run_folder() restores them from report.json). Decides
   /// whether the ends have a curvature (waypoint_curvatures).
   std::optional<EndHeadings> end_headings;
 

@@ -4,7 +4,7 @@
 /// figures (plan.png, convergence.png, curvature.png). One GL context per call, reused
 /// for every frame and figure. Used by `fleetbed run` and `fleetbed render`.
 
-#include "fleetbed/plan/chomp.h"
+#include "fleetbed/plan/plan_result.h"
 #include "fleetbed/scenario/run_params.h"
 #include "fleetbed/scenario/scenario.h"
 #include "fleetbed/record/trace.h"
