@@ -130,6 +130,16 @@ TEST(RenderCommand, NotARunFolderIsBadInput) {
   EXPECT_EQ(exit_status(kProgram + " render " + dir.path.string() + " --size 161x120 2> /dev/null"), 2);
 }
 
+// A run whose writing failed half way (the marker is still there) is not rendered as if whole.
+TEST(RenderCommand, IncompleteRunFolderIsBadInput) {
+  test::TempDir dir("render_cmd_incomplete");
+  write_test_run_folder(test::make_test_run(10, 0.1), dir.path.string());
+  std::ofstream(dir.file(kIncompleteMarker)) << "interrupted\n";
+  EXPECT_EQ(exit_status(kProgram + " render " + dir.path.string() + " --frames 2> " + dir.file("err.txt")), 2);
+  EXPECT_NE(read_all(dir.path / "err.txt").find("incomplete"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir.path / "frames"));
+}
+
 TEST(RenderRunOutputs, EmptyPathGivesStatusThreeAndPngs) {
   const test::TestRun run = test::make_test_run(10, 0.1);
   test::TempDir dir("render_outputs_path");
