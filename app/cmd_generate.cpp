@@ -2,8 +2,8 @@
 // random, terminal); docs/batch.md lists every generator's keys.
 #include "commands.h"
 
-#include "fleetbed/scenario/generators.h"
 #include "fleetbed/record/files.h"
+#include "fleetbed/scenario/generators.h"
 #include "fleetbed/scenario/scenario_loader.h"
 
 #include <iostream>

@@ -13,7 +13,7 @@ namespace {
 
 struct RenderCommandOptions {
   std::string run_dir;
-  std::string out;                 // empty: the run folder
+  std::string out;  // empty: the run folder
   RenderOptions render;
 };
 
@@ -40,9 +40,11 @@ int run_render_command(const RenderCommandOptions& opt) {
 
 void add_render_command(CLI::App& app, CommandFn& selected) {
   auto opt = std::make_shared<RenderCommandOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "render", "render a finished run folder again (no planning, no simulation); default: --video --figures");
-  sub->add_option("run_dir", opt->run_dir, "folder written by `fleetbed run` or `fleetbed plan`")->required();
+  CLI::App* sub = app.add_subcommand("render",
+                                     "render a finished run folder again (no planning, no "
+                                     "simulation); default: --video --figures");
+  sub->add_option("run_dir", opt->run_dir, "folder written by `fleetbed run` or `fleetbed plan`")
+      ->required();
   sub->add_option("--out,-o", opt->out, "output folder (default: the run folder)");
   add_render_flags(sub, opt->render);
   sub->callback([opt, &selected]() { selected = [opt]() { return run_render_command(*opt); }; });

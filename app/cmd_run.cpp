@@ -35,29 +35,32 @@ std::string metres(const std::optional<double>& v) {
 }
 
 int collisions_of_kind(const ExecutionReport& e, CollisionKind kind) {
-  return static_cast<int>(std::count_if(e.collisions.begin(), e.collisions.end(),
-                                        [kind](const CollisionEvent& c) { return c.kind == kind; }));
+  return static_cast<int>(
+      std::count_if(e.collisions.begin(), e.collisions.end(),
+                    [kind](const CollisionEvent& c) { return c.kind == kind; }));
 }
 
 void print_summary(const RunRecord& record, const std::string& out) {
   const Scenario& scenario = record.scenario;
   const PlanResult& plan = record.plan;
   const ExecutionReport& run = *record.execution;
-  std::printf("%s: %zu vehicles, planner %s (preset %s): %s after %d iterations, %.3f s\n", scenario.name.c_str(),
-              scenario.vehicles.size(), run.planner_choice.c_str(), scenario.planner.preset.c_str(),
-              enum_name(plan.status), plan.iterations, plan.wall_time_s);
+  std::printf("%s: %zu vehicles, planner %s (preset %s): %s after %d iterations, %.3f s\n",
+              scenario.name.c_str(), scenario.vehicles.size(), run.planner_choice.c_str(),
+              scenario.planner.preset.c_str(), enum_name(plan.status), plan.iterations,
+              plan.wall_time_s);
   const double sim_wall = run.timing.total_s - run.timing.plan_s;
-  std::printf("run: %s, %.2f s simulated in %.3f s (%.0fx real time)%s%s\n", run.status.c_str(), run.simulated_time,
-              sim_wall, sim_wall > 0.0 ? run.simulated_time / sim_wall : 0.0, run.message.empty() ? "" : ": ",
-              run.message.c_str());
-  std::printf("collisions: %zu (vehicle-vehicle %d, vehicle-obstacle %d, vehicle-wall %d)\n", run.collisions.size(),
-              collisions_of_kind(run, CollisionKind::vehicle_vehicle),
+  std::printf("run: %s, %.2f s simulated in %.3f s (%.0fx real time)%s%s\n", run.status.c_str(),
+              run.simulated_time, sim_wall, sim_wall > 0.0 ? run.simulated_time / sim_wall : 0.0,
+              run.message.empty() ? "" : ": ", run.message.c_str());
+  std::printf("collisions: %zu (vehicle-vehicle %d, vehicle-obstacle %d, vehicle-wall %d)\n",
+              run.collisions.size(), collisions_of_kind(run, CollisionKind::vehicle_vehicle),
               collisions_of_kind(run, CollisionKind::vehicle_obstacle),
               collisions_of_kind(run, CollisionKind::vehicle_wall));
   for (const CollisionEvent& e : run.collisions)
-    std::printf("  t = %.2f s  %s  %s / %s at (%.2f, %.2f), %.2f m/s\n", e.t, collision_kind_name(e.kind), e.a.c_str(),
-                e.b.c_str(), e.x, e.y, e.relative_speed);
-  std::printf("min vehicle separation %s, min obstacle clearance %s\n", metres(run.min_vehicle_separation).c_str(),
+    std::printf("  t = %.2f s  %s  %s / %s at (%.2f, %.2f), %.2f m/s\n", e.t,
+                collision_kind_name(e.kind), e.a.c_str(), e.b.c_str(), e.x, e.y, e.relative_speed);
+  std::printf("min vehicle separation %s, min obstacle clearance %s\n",
+              metres(run.min_vehicle_separation).c_str(),
               metres(run.min_obstacle_clearance).c_str());
   for (const VehicleExecution& v : run.vehicles) {
     char goal[48];
@@ -65,15 +68,18 @@ void print_summary(const RunRecord& record, const std::string& out) {
       std::snprintf(goal, sizeof goal, "goal at %.2f s", *v.time_to_goal);
     else
       std::snprintf(goal, sizeof goal, "goal NOT reached");
-    std::printf("  %-12s %s, cross-track rms %.3f max %.3f m, schedule error max %.3f m, plan violations %d, "
-                "steer saturation %.2f s (worst kappa R_min %.2f)\n",
-                v.name.c_str(), goal, v.cross_track_rms, v.cross_track_max, v.schedule_error_max, v.plan_violations,
-                v.steer_saturation_s, v.demanded_curvature_max);
+    std::printf(
+        "  %-12s %s, cross-track rms %.3f max %.3f m, schedule error max %.3f m, plan violations "
+        "%d, "
+        "steer saturation %.2f s (worst kappa R_min %.2f)\n",
+        v.name.c_str(), goal, v.cross_track_rms, v.cross_track_max, v.schedule_error_max,
+        v.plan_violations, v.steer_saturation_s, v.demanded_curvature_max);
   }
   const int warnings = run.non_finite_state + run.non_finite_command;
   if (warnings > 0) std::printf("warnings: %d numerical (see report.json)\n", warnings);
   std::printf("success: %s\n", run.success ? "yes" : "no");
-  std::printf("wrote %s/{scenario.yaml,plan.csv,convergence.csv,trace.csv,report.json}\n", out.c_str());
+  std::printf("wrote %s/{scenario.yaml,plan.csv,convergence.csv,trace.csv,report.json}\n",
+              out.c_str());
 }
 
 int run_run(const RunOptions& opt) {
@@ -103,15 +109,20 @@ int run_run(const RunOptions& opt) {
 
 void add_run_command(CLI::App& app, CommandFn& selected) {
   auto opt = std::make_shared<RunOptions>();
-  CLI::App* sub = app.add_subcommand("run", "plan a scenario, execute it in Box2D with car-like bodies, and measure it");
-  sub->add_option("scenario", opt->scenario, "scenario file (YAML); omitted: the built-in port-terminal scenario");
+  CLI::App* sub = app.add_subcommand(
+      "run", "plan a scenario, execute it in Box2D with car-like bodies, and measure it");
+  sub->add_option("scenario", opt->scenario,
+                  "scenario file (YAML); omitted: the built-in port-terminal scenario");
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
-  sub->add_option("--planner", opt->planner, "chomp, or straight: the baseline without optimisation")
+  sub->add_option("--planner", opt->planner,
+                  "chomp, or straight: the baseline without optimisation")
       ->check(CLI::IsMember({"chomp", "straight"}))
       ->capture_default_str();
   sub->add_option("--vehicle-model", opt->overrides.vehicle_model,
-                  "replace every vehicle's model by a named one (e.g. agv: drive the point-robot thesis cases)");
-  sub->add_option("--duration", opt->overrides.duration, "simulated seconds (default: the plan's duration + 20 s)")
+                  "replace every vehicle's model by a named one (e.g. agv: drive the point-robot "
+                  "thesis cases)");
+  sub->add_option("--duration", opt->overrides.duration,
+                  "simulated seconds (default: the plan's duration + 20 s)")
       ->check(CLI::PositiveNumber);
   add_planner_override_options(sub, opt->overrides);
   add_render_flags(sub, opt->render);

@@ -11,16 +11,21 @@ namespace fleetbed::app {
 const char* builtin_default_scenario_yaml() { return kDefaultScenarioYaml; }
 
 void add_planner_override_options(CLI::App* sub, ScenarioOverrides& o) {
-  sub->add_option("--preset", o.preset, "planner preset: default or thesis2015 (replaces every planner setting)");
+  sub->add_option("--preset", o.preset,
+                  "planner preset: default or thesis2015 (replaces every planner setting)");
   sub->add_option("--interference", o.interference, "interference method: unit or obstacle")
       ->check(CLI::IsMember({"unit", "obstacle"}));
-  sub->add_option("--max-iterations", o.max_iterations, "planner iteration limit")->check(CLI::NonNegativeNumber);
-  sub->add_option("--set", o.sets, "override a setting, e.g. planner.eta=50 or sim.dt=0.005 (repeatable)");
+  sub->add_option("--max-iterations", o.max_iterations, "planner iteration limit")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--set", o.sets,
+                  "override a setting, e.g. planner.eta=50 or sim.dt=0.005 (repeatable)");
 }
 
-std::optional<Scenario> load_scenario_for_command(const std::string& path, const ScenarioOverrides& o) {
-  ScenarioLoad load = path.empty() ? load_scenario_text(builtin_default_scenario_yaml(), "<built-in port-terminal>")
-                                   : load_scenario_file(path);
+std::optional<Scenario> load_scenario_for_command(const std::string& path,
+                                                  const ScenarioOverrides& o) {
+  ScenarioLoad load =
+      path.empty() ? load_scenario_text(builtin_default_scenario_yaml(), "<built-in port-terminal>")
+                   : load_scenario_file(path);
   if (!load.ok()) {
     std::cerr << load.error->to_string() << '\n';
     return std::nullopt;

@@ -18,7 +18,8 @@ void add_planner_override_options(CLI::App* sub, ScenarioOverrides& o);
 /// Loads `path` (empty: the built-in default scenario) and applies the overrides. On bad
 /// input prints "file:line:column: key: message" to stderr and returns nullopt; the
 /// caller then exits with kExitBadInput without writing anything.
-std::optional<Scenario> load_scenario_for_command(const std::string& path, const ScenarioOverrides& o);
+std::optional<Scenario> load_scenario_for_command(const std::string& path,
+                                                  const ScenarioOverrides& o);
 
 /// The YAML text of the built-in default scenario (scenarios/port-terminal.yaml, compiled in).
 const char* builtin_default_scenario_yaml();

@@ -44,7 +44,8 @@ void add_render_flags(CLI::App* sub, RenderOptions& o) {
           "WxH"));
 }
 
-int render_run_outputs(const RenderOptions& options, const RunRecord& run, const std::string& out_dir) {
+int render_run_outputs(const RenderOptions& options, const RunRecord& run,
+                       const std::string& out_dir) {
   if (!options.any()) return kExitOk;
 #ifndef FLEETBED_HAVE_RENDERS
   (void)run, (void)out_dir;
@@ -72,9 +73,10 @@ int render_run_outputs(const RenderOptions& options, const RunRecord& run, const
   create_folders(out_dir);
   remove_stale_run_temporaries(out_dir);
   static const std::vector<CollisionEvent> no_collisions;
-  const std::vector<CollisionEvent>& collisions = run.execution ? run.execution->collisions : no_collisions;
-  const renders::RenderOutcome outcome =
-      renders::render_run(request, {scenario, run.plan.trajectories, run.plan.history, run.trace, collisions});
+  const std::vector<CollisionEvent>& collisions =
+      run.execution ? run.execution->collisions : no_collisions;
+  const renders::RenderOutcome outcome = renders::render_run(
+      request, {scenario, run.plan.trajectories, run.plan.history, run.trace, collisions});
   for (const std::string& file : outcome.files) std::printf("wrote %s\n", file.c_str());
   if (outcome.frames > 0) std::printf("rendered %d frames at %g fps\n", outcome.frames, request.params.fps);
   switch (outcome.status) {

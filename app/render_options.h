@@ -36,6 +36,7 @@ bool parse_frame_size(const std::string& text, int& width, int& height);
 /// kExitNoVideo when --video was asked but ffmpeg is missing (the frames were then written
 /// as PNG, and a message says so on stderr); kExitBadInput for a bad --size; kExitFailure
 /// on a rendering or file error. Nothing asked for: returns kExitOk at once.
-int render_run_outputs(const RenderOptions& options, const RunRecord& run, const std::string& out_dir);
+int render_run_outputs(const RenderOptions& options, const RunRecord& run,
+                       const std::string& out_dir);
 
 }  // namespace fleetbed::app

@@ -22,7 +22,8 @@ namespace fleetbed::renders {
 namespace {
 
 // Paints a picture and reads it back; false with `error` on a GL failure.
-bool draw(GlContext& context, const Picture& picture, std::vector<std::uint8_t>& rgb, std::string& error) {
+bool draw(GlContext& context, const Picture& picture, std::vector<std::uint8_t>& rgb,
+          std::string& error) {
   return paint_picture(context, picture, error) && context.read_rgb(rgb, error);
 }
 
@@ -54,7 +55,8 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
   RenderOutcome outcome;
   if (!request.video && !request.frames && !request.figures) return outcome;
   const RenderParams& p = request.params;
-  if (!(p.fps > 0.0) || p.fps > 1000.0) return failure(outcome, "frame rate must be in (0, 1000], got " + std::to_string(p.fps));
+  if (!(p.fps > 0.0) || p.fps > 1000.0)
+    return failure(outcome, "frame rate must be in (0, 1000], got " + std::to_string(p.fps));
 
   // Phase 1: the scene's data, once.
   const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
@@ -70,7 +72,8 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
       const std::vector<std::pair<std::string, Picture>> figures = {
           {"plan.png", build_plan_figure(scene, figure_view)},
           {"convergence.png",
-           build_plot_picture(convergence_plot(run.history, run.scenario.planner.grad_tolerance), p.width, p.height)},
+           build_plot_picture(convergence_plot(run.history, run.scenario.planner.grad_tolerance),
+                              p.width, p.height)},
           {"curvature.png", build_plot_picture(curvature_plot(scene), p.width, p.height)}};
       for (const auto& [name, picture] : figures) {
         if (!draw(*context, picture, rgb, error)) return failure(outcome, name + ": " + error);
@@ -109,7 +112,8 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
     const int count = frame_count(scene, p.fps);
     std::unique_ptr<detail::PngQueue> pngs;
     if (write_frames)
-      pngs = std::make_unique<detail::PngQueue>(p.width, p.height, std::max(1u, std::thread::hardware_concurrency()));
+      pngs = std::make_unique<detail::PngQueue>(p.width, p.height,
+                                                std::max(1u, std::thread::hardware_concurrency()));
     for (int i = 0; i < count; ++i) {
       const double t = static_cast<double>(i) / p.fps;
       if (!draw(*context, build_frame_picture(scene, view, t), rgb, error))
@@ -130,8 +134,9 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
     if (write_frames) outcome.files.push_back(frames_dir);
     if (outcome.status == RenderStatus::no_ffmpeg)
       outcome.message = "cannot write " + video_path + ": " + request.ffmpeg +
-                        " not found on PATH (install ffmpeg); wrote the " + std::to_string(outcome.frames) +
-                        " frames as PNG to " + frames_dir + " instead";
+                        " not found on PATH (install ffmpeg); wrote the " +
+                        std::to_string(outcome.frames) + " frames as PNG to " + frames_dir +
+                        " instead";
   } catch (const std::exception& e) {
     return failure(outcome, e.what());
   }

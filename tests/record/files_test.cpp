@@ -14,10 +14,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -37,7 +37,8 @@ namespace fs = std::filesystem;
 struct ScratchFolder {
   fs::path path;
   explicit ScratchFolder(const std::string& tag) {
-    path = fs::temp_directory_path() / ("fleetbed_output_" + tag + "_" + std::to_string(::getpid()));
+    path =
+        fs::temp_directory_path() / ("fleetbed_output_" + tag + "_" + std::to_string(::getpid()));
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -59,7 +60,8 @@ std::string read_all(const fs::path& p) {
 /// The names in `folder`, sorted.
 std::vector<std::string> entries(const fs::path& folder) {
   std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(folder))
+    names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -77,7 +79,8 @@ std::string failure_message(const std::string& path, const std::string& contents
 
 TEST(WriteFileAtomic, WritesTheContentsAndNothingElse) {
   ScratchFolder folder("write");
-  const std::string contents = std::string("a\0b\n", 4) + std::string(1 << 20, 'x');  // binary, 1 MiB
+  const std::string contents =
+      std::string("a\0b\n", 4) + std::string(1 << 20, 'x');  // binary, 1 MiB
   write_file_atomic(folder.file("out.bin"), contents);
   EXPECT_EQ(read_all(folder.file("out.bin")), contents);
   EXPECT_EQ(entries(folder.path), std::vector<std::string>{"out.bin"});
@@ -158,7 +161,8 @@ TEST(WriteFileAtomic, ReadOnlyFolderIsAnErrorAndLeavesNothing) {
   ScratchFolder folder("readonly");
   write_file_atomic(folder.file("summary.json"), "{}\n");
   fs::permissions(folder.path, fs::perms::owner_read | fs::perms::owner_exec);
-  if (::access(folder.path.c_str(), W_OK) == 0) GTEST_SKIP() << "this user may write into a read-only folder (root)";
+  if (::access(folder.path.c_str(), W_OK) == 0)
+    GTEST_SKIP() << "this user may write into a read-only folder (root)";
   const std::string message = failure_message(folder.file("summary.json"), "{\"new\": 1}\n");
   fs::permissions(folder.path, fs::perms::owner_all);
   EXPECT_NE(message.find(folder.file("summary.json")), std::string::npos) << message;
@@ -173,7 +177,9 @@ TEST(WriteFileAtomic, ConcurrentWritersOfOneFileLeaveOneWholeVersion) {
   const std::string path = folder.file("batch.json");
   constexpr int kThreads = 4;
   constexpr int kWritesPerThread = 10;
-  auto version = [](int thread) { return std::string(1000 * (thread + 1), static_cast<char>('a' + thread)); };
+  auto version = [](int thread) {
+    return std::string(1000 * (thread + 1), static_cast<char>('a' + thread));
+  };
   std::vector<std::thread> writers;
   std::vector<std::string> errors(kThreads);
   for (int t = 0; t < kThreads; ++t) {
@@ -307,7 +313,9 @@ TEST(ReadTextFile, WholeFileOrAnErrorNamingIt) {
     read_text_file(folder.file("missing.txt"));
     ADD_FAILURE() << "a missing file must be an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot read " + folder.file("missing.txt")), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot read " + folder.file("missing.txt")),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -322,10 +330,11 @@ TEST(RemoveStaleTemporaries, RemovesOnlyTheDeadWritersTemporariesOfTheNamedFiles
   ASSERT_EQ(::waitpid(child, nullptr, 0), child);
   const std::string dead = std::to_string(child), alive = std::to_string(::getpid());
   const std::vector<std::string> kept = {"video.mp4",  // the finished file itself
-                                         "video.mp4.tmp." + alive + ".3",   // a live writer's
-                                         "notes.txt.tmp." + dead + ".0",    // not a named file
-                                         "video.mp4.tmp." + dead,           // not a temporary name
-                                         "video.mp4.tmp." + dead + ".x", "video.mp4.tmp.." + dead,
+                                         "video.mp4.tmp." + alive + ".3",  // a live writer's
+                                         "notes.txt.tmp." + dead + ".0",   // not a named file
+                                         "video.mp4.tmp." + dead,          // not a temporary name
+                                         "video.mp4.tmp." + dead + ".x",
+                                         "video.mp4.tmp.." + dead,
                                          "video.mp4.old"};
   for (const std::string& name : kept) write_file_atomic(folder.file(name), "keep");
   write_file_atomic(folder.file("video.mp4.tmp." + dead + ".0"), "stale");

@@ -49,18 +49,23 @@ TEST(RunFiles, TraceAndConvergenceRoundTrip) {
 }
 
 TEST(RunFiles, ErrorsNameFileAndLine) {
-  EXPECT_NE(parse_plan_csv("vehicle,k,t\n", "p.csv").error.find("p.csv:1: expected header"), std::string::npos);
-  EXPECT_NE(parse_plan_csv("vehicle,k,t,x,y,heading,curvature\na,0,0,1,2,0,0\na,2,1,1,2,0,0\n").error.find(
-                "plan.csv:3: waypoint 2 of a out of order"),
+  EXPECT_NE(parse_plan_csv("vehicle,k,t\n", "p.csv").error.find("p.csv:1: expected header"),
             std::string::npos);
-  EXPECT_NE(parse_plan_csv("vehicle,k,t,x,y,heading,curvature\na,0,0,1,nope,0,0\n").error.find("bad number 'nope'"),
+  EXPECT_NE(parse_plan_csv("vehicle,k,t,x,y,heading,curvature\na,0,0,1,2,0,0\na,2,1,1,2,0,0\n")
+                .error.find("plan.csv:3: waypoint 2 of a out of order"),
             std::string::npos);
-  EXPECT_NE(parse_trace_csv("t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n0,zed,0,0,0,0,0,0,0\n", {"a"})
-                .error.find("unknown vehicle 'zed'"),
+  EXPECT_NE(parse_plan_csv("vehicle,k,t,x,y,heading,curvature\na,0,0,1,nope,0,0\n")
+                .error.find("bad number 'nope'"),
             std::string::npos);
-  EXPECT_NE(parse_trace_csv("t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n0,a,0,0\n", {"a"})
-                .error.find("trace.csv:2: expected 9 columns, got 4"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_trace_csv(
+          "t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n0,zed,0,0,0,0,0,0,0\n", {"a"})
+          .error.find("unknown vehicle 'zed'"),
+      std::string::npos);
+  EXPECT_NE(
+      parse_trace_csv("t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n0,a,0,0\n", {"a"})
+          .error.find("trace.csv:2: expected 9 columns, got 4"),
+      std::string::npos);
 }
 
 // format_double() is "%.17g" in the C locale (now by std::to_chars, which is specified as
@@ -72,10 +77,23 @@ TEST(FormatDouble, IsPrintfsSeventeenSignificantDigits) {
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return std::string(buf);
   };
-  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1e21, 1e-7, 123456789012345678.0, 5e-324,
-                                2.2250738585072014e-308, 1.7976931348623157e308, 1e16, 9007199254740993.0,
-                                std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-                                std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::quiet_NaN()};
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1.0,
+                                -1.0,
+                                0.1,
+                                1e21,
+                                1e-7,
+                                123456789012345678.0,
+                                5e-324,
+                                2.2250738585072014e-308,
+                                1.7976931348623157e308,
+                                1e16,
+                                9007199254740993.0,
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN(),
+                                -std::numeric_limits<double>::quiet_NaN()};
   std::mt19937_64 rng(3);
   for (int i = 0; i < 200000; ++i) {
     const std::uint64_t bits = rng();

@@ -1,9 +1,9 @@
 // A run folder (engine/src/record/run_folder.cpp, report_json.cpp): write_run_folder() then
 // read_run_folder() gives the record back; report.json's reader and its errors; a folder
 // whose writing failed stays marked incomplete; stale temporaries of a killed run go.
+#include "fleetbed/record/run_folder.h"
 #include "fleetbed/record/files.h"
 #include "fleetbed/record/output.h"
-#include "fleetbed/record/run_folder.h"
 #include "fleetbed/scenario/scenario_loader.h"
 #include "record/test_scene.h"
 
@@ -57,7 +57,8 @@ void expect_same_record(const RunRecord& a, const RunRecord& b) {
   EXPECT_EQ(ea.timing.steps, eb.timing.steps);
   ASSERT_EQ(ea.collisions.size(), eb.collisions.size());
   ASSERT_EQ(ea.vehicles.size(), eb.vehicles.size());
-  for (size_t i = 0; i < ea.vehicles.size(); ++i) EXPECT_EQ(ea.vehicles[i].time_to_goal, eb.vehicles[i].time_to_goal);
+  for (size_t i = 0; i < ea.vehicles.size(); ++i)
+    EXPECT_EQ(ea.vehicles[i].time_to_goal, eb.vehicles[i].time_to_goal);
 }
 
 TEST(RunFolder, RunRoundTripsWithEndHeadingsAndExecution) {
@@ -115,19 +116,25 @@ TEST(RunFolder, NonFiniteGradientIsNullAndReadsBackAsNaN) {
 
 TEST(RunFolder, ReportErrorsNameTheKey) {
   RunRecord record = test::make_test_record(test::make_test_run());
-  EXPECT_NE(parse_report_json("[1, 2]", record).find("report.json: not a JSON object"), std::string::npos);
-  EXPECT_NE(parse_report_json(R"({"vehicles": {}})", record).find("vehicles is not an array"), std::string::npos);
-  EXPECT_NE(parse_report_json(R"({"vehicles": [{"plan_end_headings": true}]})", record).find("vehicles[0] has no name"),
+  EXPECT_NE(parse_report_json("[1, 2]", record).find("report.json: not a JSON object"),
+            std::string::npos);
+  EXPECT_NE(parse_report_json(R"({"vehicles": {}})", record).find("vehicles is not an array"),
+            std::string::npos);
+  EXPECT_NE(parse_report_json(R"({"vehicles": [{"plan_end_headings": true}]})", record)
+                .find("vehicles[0] has no name"),
             std::string::npos);
   EXPECT_NE(parse_report_json(R"({"vehicles": [{"name": "a", "plan_end_headings": 1}]})", record)
                 .find("vehicles[0].plan_end_headings is not true or false"),
             std::string::npos);
-  EXPECT_NE(parse_report_json(R"({"planner": {"iterations": "many"}})", record).find("planner.iterations"),
+  EXPECT_NE(parse_report_json(R"({"planner": {"iterations": "many"}})", record)
+                .find("planner.iterations"),
             std::string::npos);
-  EXPECT_NE(parse_report_json(R"({"status": "completed", "collisions": [{"t": 1, "kind": "bump"}]})", record)
+  EXPECT_NE(parse_report_json(
+                R"({"status": "completed", "collisions": [{"t": 1, "kind": "bump"}]})", record)
                 .find("collisions[0].kind"),
             std::string::npos);
-  EXPECT_NE(parse_report_json(R"({"status": "completed", "timing": {"steps": 1.5}})", record).find("timing.steps"),
+  EXPECT_NE(parse_report_json(R"({"status": "completed", "timing": {"steps": 1.5}})", record)
+                .find("timing.steps"),
             std::string::npos);
   // An old report with fewer keys reads; without "status" there is no execution.
   EXPECT_EQ(parse_report_json(R"({"planner": {}})", record), "");
@@ -136,10 +143,12 @@ TEST(RunFolder, ReportErrorsNameTheKey) {
 
 TEST(RunFolder, MissingScenarioOrBadFileIsAnErrorNamingIt) {
   test::TempDir dir("run_folder_bad");
-  EXPECT_NE(read_run_folder(dir.path.string()).error.find("scenario.yaml not found"), std::string::npos);
+  EXPECT_NE(read_run_folder(dir.path.string()).error.find("scenario.yaml not found"),
+            std::string::npos);
   write_run_folder(dir.path.string(), test::make_test_record(test::make_test_run()));
   write_file_atomic(dir.file("plan.csv"), "vehicle,k,t\n");
-  EXPECT_NE(read_run_folder(dir.path.string()).error.find("plan.csv:1: expected header"), std::string::npos);
+  EXPECT_NE(read_run_folder(dir.path.string()).error.find("plan.csv:1: expected header"),
+            std::string::npos);
 }
 
 // A full disk in the middle of a run (here: a file size limit, so that the big trace.csv

@@ -3,16 +3,16 @@
 // in the middle, a box at the top, two vehicles with straight-line plans and a synthetic
 // trace that follows them, and one collision.
 
+#include "fleetbed/core/trajectory.h"
 #include "fleetbed/plan/plan_result.h"
 #include "fleetbed/record/run_folder.h"
-#include "fleetbed/scenario/scenario.h"
 #include "fleetbed/record/trace.h"
-#include "fleetbed/core/trajectory.h"
+#include "fleetbed/scenario/scenario.h"
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace fleetbed::test {

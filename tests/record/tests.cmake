@@ -1,5 +1,11 @@
 # Tests of engine/record: file helpers, the CSV files and number formatting, run folders
 # written and read back.
-fleetbed_add_test(files_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/files_test.cpp LIBS fleetbed::engine)
-fleetbed_add_test(output_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/output_test.cpp LIBS fleetbed::engine)
-fleetbed_add_test(run_folder_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/run_folder_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(files_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/files_test.cpp
+  LIBS fleetbed::engine)
+fleetbed_add_test(output_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/output_test.cpp
+  LIBS fleetbed::engine)
+fleetbed_add_test(run_folder_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/run_folder_test.cpp
+  LIBS fleetbed::engine)

@@ -1,12 +1,12 @@
 // `fleetbed render RUN_DIR` end to end (the built program on a saved run folder), and
 // render_run_outputs(), the call `fleetbed run` makes: exit statuses and the PNG
 // fallback when ffmpeg is not on the PATH.
+#include "commands.h"
 #include "fleetbed/record/run_folder.h"
 #include "fleetbed/renders/run_render.h"
 #include "fleetbed/scenario/scenario_loader.h"
-#include "commands.h"
-#include "render_options.h"
 #include "record/test_scene.h"
+#include "render_options.h"
 
 #include <gtest/gtest.h>
 
@@ -56,13 +56,15 @@ renders::RenderRequest small_frames(const std::string& out_dir) {
 
 // Renders `run_dir` with the built program into run_dir/out and expects its `frames` frames
 // to equal those in live_frames, byte for byte.
-void expect_render_command_matches(const test::TempDir& run_dir, const std::string& live_frames, int frames) {
+void expect_render_command_matches(const test::TempDir& run_dir, const std::string& live_frames,
+                                   int frames) {
   const std::string out = run_dir.file("out");
-  ASSERT_EQ(exit_status(kProgram + " render " + run_dir.path.string() + " --frames --size 160x120 --fps 10 --out " + out +
-                        " > /dev/null"),
+  ASSERT_EQ(exit_status(kProgram + " render " + run_dir.path.string() +
+                        " --frames --size 160x120 --fps 10 --out " + out + " > /dev/null"),
             0);
   for (int i = 0; i < frames; ++i)
-    EXPECT_EQ(read_all(renders::frame_file_name(out + "/frames", i)), read_all(renders::frame_file_name(live_frames, i)))
+    EXPECT_EQ(read_all(renders::frame_file_name(out + "/frames", i)),
+              read_all(renders::frame_file_name(live_frames, i)))
         << "frame " << i;
 }
 
@@ -76,7 +78,8 @@ TEST(RenderCommand, SavedRunGivesTheFramesOfTheLiveRun) {
   ASSERT_TRUE(load.ok()) << load.error->to_string();
 
   renders::RenderRequest request = small_frames(live_dir.path.string());
-  const auto live = renders::render_run(request, {*load.scenario, made.plan, made.history, made.trace, made.collisions});
+  const auto live = renders::render_run(
+      request, {*load.scenario, made.plan, made.history, made.trace, made.collisions});
   ASSERT_EQ(live.status, renders::RenderStatus::ok) << live.message;
   ASSERT_EQ(live.frames, 21);
   expect_render_command_matches(run_dir, live_dir.file("frames"), live.frames);
@@ -89,19 +92,23 @@ TEST(RenderCommand, SavedRunKeepsTheEndHeadingsOfItsPlans) {
   test::TestRun made = test::make_test_run(20, 0.1);
   made.scenario.vehicles[0].start.heading = 1.2;  // alpha's plan leaves along +x: 69 deg off
   made.plan[0].end_headings = EndHeadings{1.2, 0.0};
-  test::TempDir run_dir("render_cmd_ends"), live_dir("render_cmd_ends_live"), unmarked_dir("render_cmd_unmarked");
+  test::TempDir run_dir("render_cmd_ends"), live_dir("render_cmd_ends_live"),
+      unmarked_dir("render_cmd_unmarked");
   write_test_run_folder(made, run_dir.path.string());  // report.json marks alpha's plan
   const ScenarioLoad load = load_scenario_file(run_dir.file("scenario.yaml"));
   ASSERT_TRUE(load.ok()) << load.error->to_string();
 
   renders::RenderRequest request = small_frames(live_dir.path.string());
-  const auto live = renders::render_run(request, {*load.scenario, made.plan, made.history, made.trace, made.collisions});
+  const auto live = renders::render_run(
+      request, {*load.scenario, made.plan, made.history, made.trace, made.collisions});
   ASSERT_EQ(live.status, renders::RenderStatus::ok) << live.message;
   // The mark shows: without it the first frame differs (no ring at alpha's start).
   std::vector<Trajectory> unmarked = made.plan;
   unmarked[0].end_headings.reset();
   request.out_dir = unmarked_dir.path.string();
-  ASSERT_EQ(renders::render_run(request, {*load.scenario, unmarked, made.history, made.trace, made.collisions}).status,
+  ASSERT_EQ(renders::render_run(
+                request, {*load.scenario, unmarked, made.history, made.trace, made.collisions})
+                .status,
             renders::RenderStatus::ok);
   ASSERT_NE(read_all(renders::frame_file_name(unmarked_dir.file("frames"), 0)),
             read_all(renders::frame_file_name(live_dir.file("frames"), 0)));
@@ -114,9 +121,9 @@ TEST(RenderCommand, MissingFfmpegExitsWithThreeAndKeepsTheFrames) {
   test::TempDir run_dir("render_cmd_noffmpeg");
   write_test_run_folder(made, run_dir.path.string());
   fs::create_directories(run_dir.path / "empty-path");
-  const std::string command = "PATH=" + run_dir.file("empty-path") + " " + kProgram + " render " +
-                              run_dir.path.string() + " --video --size 160x120 --fps 10 > /dev/null 2> " +
-                              run_dir.file("stderr.txt");
+  const std::string command =
+      "PATH=" + run_dir.file("empty-path") + " " + kProgram + " render " + run_dir.path.string() +
+      " --video --size 160x120 --fps 10 > /dev/null 2> " + run_dir.file("stderr.txt");
   EXPECT_EQ(exit_status(command), 3);
   const std::string message = read_all(run_dir.path / "stderr.txt");
   EXPECT_NE(message.find("ffmpeg not found on PATH"), std::string::npos) << message;
@@ -127,7 +134,8 @@ TEST(RenderCommand, MissingFfmpegExitsWithThreeAndKeepsTheFrames) {
 TEST(RenderCommand, NotARunFolderIsBadInput) {
   test::TempDir dir("render_cmd_empty");
   EXPECT_EQ(exit_status(kProgram + " render " + dir.path.string() + " --frames 2> /dev/null"), 2);
-  EXPECT_EQ(exit_status(kProgram + " render " + dir.path.string() + " --size 161x120 2> /dev/null"), 2);
+  EXPECT_EQ(exit_status(kProgram + " render " + dir.path.string() + " --size 161x120 2> /dev/null"),
+            2);
 }
 
 // A run whose writing failed half way (the marker is still there) is not rendered as if whole.
@@ -135,7 +143,9 @@ TEST(RenderCommand, IncompleteRunFolderIsBadInput) {
   test::TempDir dir("render_cmd_incomplete");
   write_test_run_folder(test::make_test_run(10, 0.1), dir.path.string());
   std::ofstream(dir.file(kIncompleteMarker)) << "interrupted\n";
-  EXPECT_EQ(exit_status(kProgram + " render " + dir.path.string() + " --frames 2> " + dir.file("err.txt")), 2);
+  EXPECT_EQ(exit_status(kProgram + " render " + dir.path.string() + " --frames 2> " +
+                        dir.file("err.txt")),
+            2);
   EXPECT_NE(read_all(dir.path / "err.txt").find("incomplete"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir.path / "frames"));
 }
@@ -165,7 +175,8 @@ TEST(RenderRunOutputs, EmptyPathGivesStatusThreeAndPngs) {
 TEST(RenderRunOutputs, NothingAskedWritesNothing) {
   const test::TestRun run = test::make_test_run(10, 0.1);
   test::TempDir dir("render_outputs_none");
-  EXPECT_EQ(render_run_outputs(RenderOptions{}, test::make_test_record(run), dir.file("out")), kExitOk);
+  EXPECT_EQ(render_run_outputs(RenderOptions{}, test::make_test_record(run), dir.file("out")),
+            kExitOk);
   EXPECT_FALSE(fs::exists(dir.path / "out"));
 }
 
@@ -174,7 +185,8 @@ TEST(RenderOptions, FrameSizes) {
   EXPECT_TRUE(parse_frame_size("1280x720", w, h));
   EXPECT_EQ(w, 1280);
   EXPECT_EQ(h, 720);
-  for (const char* bad : {"", "x", "1280", "1280x", "x720", "1281x720", "-2x4", "12.5x4", "0x0", "100000x2"})
+  for (const char* bad :
+       {"", "x", "1280", "1280x", "x720", "1281x720", "-2x4", "12.5x4", "0x0", "100000x2"})
     EXPECT_FALSE(parse_frame_size(bad, w, h)) << bad;
 }
 

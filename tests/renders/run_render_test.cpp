@@ -1,9 +1,9 @@
 // render_run(): video through ffmpeg (checked with ffprobe), the PNG fallback without
 // ffmpeg, the figures, and re-rendering a saved run from its files; VideoWriter's file
 // handling with a stand-in encoder.
+#include "fleetbed/renders/run_render.h"
 #include "fleetbed/record/files.h"
 #include "fleetbed/record/run_folder.h"
-#include "fleetbed/renders/run_render.h"
 #include "fleetbed/renders/video_writer.h"
 #include "record/test_scene.h"
 
@@ -60,22 +60,25 @@ size_t count_pngs(const fs::path& dir) {
 }
 
 TEST(RunRender, VideoHasTheExpectedFramesAndSize) {
-  if (!have_program("ffmpeg") || !have_program("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  if (!have_program("ffmpeg") || !have_program("ffprobe"))
+    GTEST_SKIP() << "ffmpeg/ffprobe not installed";
   const test::TestRun run = test::make_test_run();
   test::TempDir dir("render_video");
   RenderRequest request = small_request(dir.path.string());
   request.video = true;
-  const RenderOutcome outcome = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  const RenderOutcome outcome =
+      render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
   ASSERT_EQ(outcome.status, RenderStatus::ok) << outcome.message;
   EXPECT_EQ(outcome.frames, 41);
   const std::string video = dir.file("video.mp4");
   ASSERT_TRUE(fs::exists(video));
-  EXPECT_FALSE(fs::exists(dir.path / "frames"));  // frames only when asked for
+  EXPECT_FALSE(fs::exists(dir.path / "frames"));          // frames only when asked for
   for (const auto& e : fs::directory_iterator(dir.path))  // no temporary left behind
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   const std::string probe = run_and_capture(
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=codec_name,width,height,pix_fmt,nb_read_frames -of default=noprint_wrappers=1 '" + video + "'");
+      "stream=codec_name,width,height,pix_fmt,nb_read_frames -of default=noprint_wrappers=1 '" +
+      video + "'");
   EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
   EXPECT_NE(probe.find("width=160"), std::string::npos) << probe;
   EXPECT_NE(probe.find("height=120"), std::string::npos) << probe;
@@ -89,9 +92,12 @@ TEST(RunRender, MissingFfmpegWritesThePngFramesInstead) {
   RenderRequest request = small_request(dir.path.string());
   request.video = true;
   request.ffmpeg = "fleetbed-test-no-such-ffmpeg";
-  const RenderOutcome outcome = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  const RenderOutcome outcome =
+      render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
   EXPECT_EQ(outcome.status, RenderStatus::no_ffmpeg);
-  EXPECT_NE(outcome.message.find("fleetbed-test-no-such-ffmpeg not found on PATH"), std::string::npos) << outcome.message;
+  EXPECT_NE(outcome.message.find("fleetbed-test-no-such-ffmpeg not found on PATH"),
+            std::string::npos)
+      << outcome.message;
   EXPECT_NE(outcome.message.find("as PNG"), std::string::npos) << outcome.message;
   EXPECT_FALSE(fs::exists(dir.path / "video.mp4"));
   EXPECT_EQ(count_pngs(dir.path / "frames"), 11u);
@@ -99,7 +105,8 @@ TEST(RunRender, MissingFfmpegWritesThePngFramesInstead) {
   EXPECT_TRUE(fs::exists(dir.path / "frames" / "frame_00010.png"));
   // A shorter render into the same folder leaves no frames of the longer one behind.
   const test::TestRun shorter = test::make_test_run(5, 0.1);
-  render_run(request, {shorter.scenario, shorter.plan, shorter.history, shorter.trace, shorter.collisions});
+  render_run(request,
+             {shorter.scenario, shorter.plan, shorter.history, shorter.trace, shorter.collisions});
   EXPECT_EQ(count_pngs(dir.path / "frames"), 6u);
 }
 
@@ -109,7 +116,8 @@ TEST(RunRender, FailingFfmpegIsAnErrorNotAHang) {
   RenderRequest request = small_request(dir.path.string());
   request.video = true;
   request.ffmpeg = "false";  // starts, reads nothing, exits 1
-  const RenderOutcome outcome = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  const RenderOutcome outcome =
+      render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
   EXPECT_EQ(outcome.status, RenderStatus::failed);
   EXPECT_FALSE(outcome.message.empty());
   EXPECT_FALSE(fs::exists(dir.path / "video.mp4"));
@@ -120,7 +128,8 @@ TEST(RunRender, FiguresAreWritten) {
   test::TempDir dir("render_figures");
   RenderRequest request = small_request(dir.path.string());
   request.figures = true;
-  const RenderOutcome outcome = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  const RenderOutcome outcome =
+      render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
   ASSERT_EQ(outcome.status, RenderStatus::ok) << outcome.message;
   for (const char* name : {"plan.png", "convergence.png", "curvature.png"}) {
     ASSERT_TRUE(fs::exists(dir.path / name)) << name;
@@ -136,7 +145,8 @@ TEST(RunRender, SavedRunGivesTheSameFrames) {
   // During the run: from memory.
   RenderRequest request = small_request(live.path.string());
   request.frames = true;
-  const RenderOutcome a = render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  const RenderOutcome a =
+      render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
   ASSERT_EQ(a.status, RenderStatus::ok) << a.message;
 
   // After the run: write the run folder as the run does, read it back, render again.
@@ -147,8 +157,8 @@ TEST(RunRender, SavedRunGivesTheSameFrames) {
   ASSERT_TRUE(r.execution.has_value());
 
   request.out_dir = saved.path.string();
-  const RenderOutcome b =
-      render_run(request, {run.scenario, r.plan.trajectories, r.plan.history, r.trace, r.execution->collisions});
+  const RenderOutcome b = render_run(request, {run.scenario, r.plan.trajectories, r.plan.history,
+                                               r.trace, r.execution->collisions});
   ASSERT_EQ(b.status, RenderStatus::ok) << b.message;
   ASSERT_EQ(a.frames, b.frames);
   ASSERT_EQ(a.frames, 21);
@@ -167,7 +177,8 @@ TEST(VideoWriter, ArgumentsAreTheDocumentedOnes) {
   const auto args = VideoWriter::ffmpeg_arguments(s, "out.mp4");
   std::string joined;
   for (const auto& a : args) joined += a + " ";
-  EXPECT_NE(joined.find("-f rawvideo -pix_fmt rgb24 -s 640x360 -r 25 -i - "), std::string::npos) << joined;
+  EXPECT_NE(joined.find("-f rawvideo -pix_fmt rgb24 -s 640x360 -r 25 -i - "), std::string::npos)
+      << joined;
   EXPECT_NE(joined.find("-c:v libx264"), std::string::npos) << joined;
   EXPECT_NE(joined.find("-pix_fmt yuv420p"), std::string::npos) << joined;
   EXPECT_EQ(args.back(), "out.mp4");
@@ -188,7 +199,8 @@ std::string fake_ffmpeg(const test::TempDir& dir, int status) {
 
 std::vector<std::string> names_in(const fs::path& folder) {
   std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(folder))
+    names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }

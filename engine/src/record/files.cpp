@@ -63,9 +63,11 @@ std::string parent_folder(const std::string& path) {
 }
 
 /// A failure before the rename: removes the temporary file, so `path` keeps its old content.
-[[noreturn]] void fail_before_rename(const std::string& path, const std::string& tmp, const char* step, int error) {
+[[noreturn]] void fail_before_rename(const std::string& path, const std::string& tmp,
+                                     const char* step, int error) {
   ::unlink(tmp.c_str());
-  throw std::runtime_error("cannot write " + path + " (" + step + " " + tmp + "): " + std::strerror(error));
+  throw std::runtime_error("cannot write " + path + " (" + step + " " + tmp +
+                           "): " + std::strerror(error));
 }
 
 /// Renames the synced temporary file into place, then makes the rename durable.
@@ -89,7 +91,8 @@ std::string temporary_path(const std::string& path) {
 void sync_parent_folder(const std::string& path) {
   const std::string folder = parent_folder(path);
   auto fail = [&](int error) {
-    throw std::runtime_error("cannot sync the folder " + folder + " holding " + path + ": " + std::strerror(error));
+    throw std::runtime_error("cannot sync the folder " + folder + " holding " + path + ": " +
+                             std::strerror(error));
   };
   FileDescriptor dir(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (dir.get() < 0) {
@@ -111,7 +114,8 @@ void create_folders(const std::string& dir) {
     }
   }
   struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw std::runtime_error(dir + " is not a folder");
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw std::runtime_error(dir + " is not a folder");
 }
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
@@ -130,7 +134,9 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
 }
 
 void commit_file_atomic(const std::string& temporary, const std::string& path) {
-  auto fail = [&](const char* step, int error) { fail_before_rename(path, temporary, step, error); };
+  auto fail = [&](const char* step, int error) {
+    fail_before_rename(path, temporary, step, error);
+  };
   {
     // fsync() through a read-only descriptor flushes the file's data like any other: what
     // matters is the file, not how it was opened.
@@ -203,7 +209,8 @@ bool process_may_exist(long pid) {
 
 }  // namespace
 
-std::vector<std::string> remove_stale_temporaries(const std::string& dir, const std::vector<std::string>& names) {
+std::vector<std::string> remove_stale_temporaries(const std::string& dir,
+                                                  const std::vector<std::string>& names) {
   std::vector<std::string> removed;
   DIR* folder = ::opendir(dir.empty() ? "." : dir.c_str());
   if (folder == nullptr) {
@@ -222,7 +229,8 @@ std::vector<std::string> remove_stale_temporaries(const std::string& dir, const 
   for (const std::string& file : stale) {
     const std::string path = join_path(dir, file);
     if (::unlink(path.c_str()) != 0 && errno != ENOENT)
-      throw std::runtime_error("cannot remove the stale temporary " + path + ": " + std::strerror(errno));
+      throw std::runtime_error("cannot remove the stale temporary " + path + ": " +
+                               std::strerror(errno));
     removed.push_back(file);
   }
   if (!removed.empty()) sync_parent_folder(join_path(dir, removed.front()));

@@ -1,10 +1,10 @@
 #include "fleetbed/record/output.h"
 
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <sstream>
@@ -114,8 +114,8 @@ struct Columns {
 // Walks the rows of a CSV text after checking its header; calls `row(cells, columns)`,
 // which returns an error message or "".
 template <class RowFn>
-std::string for_each_row(const std::string& text, const std::vector<std::string>& required, const std::string& source,
-                         RowFn&& row) {
+std::string for_each_row(const std::string& text, const std::vector<std::string>& required,
+                         const std::string& source, RowFn&& row) {
   std::istringstream in(text);
   std::string line;
   int number = 0;
@@ -129,15 +129,16 @@ std::string for_each_row(const std::string& text, const std::vector<std::string>
   columns.count = names.size();
   for (size_t i = 0; i < names.size(); ++i) columns.index.emplace(names[i], i);
   for (const std::string& name : required)
-    if (!columns.has(name)) return source + ":1: expected header '" + wanted + "', got '" + line + "' (no " + name + ")";
+    if (!columns.has(name))
+      return source + ":1: expected header '" + wanted + "', got '" + line + "' (no " + name + ")";
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const auto cells = split_csv(line);
     if (cells.size() != columns.count)
-      return source + ":" + std::to_string(number) + ": expected " + std::to_string(columns.count) + " columns, got " +
-             std::to_string(cells.size());
+      return source + ":" + std::to_string(number) + ": expected " + std::to_string(columns.count) +
+             " columns, got " + std::to_string(cells.size());
     const std::string error = row(cells, columns);
     if (!error.empty()) return source + ":" + std::to_string(number) + ": " + error;
   }
@@ -156,32 +157,36 @@ std::string parse_numbers(const std::vector<std::string>& cells, const Columns& 
 
 }  // namespace
 
-RunFileRead<std::vector<Trajectory>> parse_plan_csv(const std::string& text, const std::string& source) {
+RunFileRead<std::vector<Trajectory>> parse_plan_csv(const std::string& text,
+                                                    const std::string& source) {
   RunFileRead<std::vector<Trajectory>> result;
   std::map<std::string, size_t> index;
   std::vector<std::vector<double>> times;
   const std::vector<std::string> required = {"vehicle", "k", "t", "x", "y", "heading", "curvature"};
-  result.error = for_each_row(text, required, source, [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
-    const std::string& name = c[col.at("vehicle")];
-    int k = 0;
-    if (!parse_int(c[col.at("k")], k) || k < 0) return "bad waypoint index '" + c[col.at("k")] + "'";
-    double v[3] = {};
-    const std::string e = parse_numbers(c, col, {"t", "x", "y"}, v);
-    if (!e.empty()) return e;
-    auto [it, fresh] = index.try_emplace(name, result.value.size());
-    if (fresh) {
-      result.value.emplace_back();
-      result.value.back().vehicle = name;
-      times.emplace_back();
-    }
-    Trajectory& tr = result.value[it->second];
-    if (static_cast<size_t>(k) != tr.points.size())
-      return "waypoint " + std::to_string(k) + " of " + name + " out of order (expected " +
-             std::to_string(tr.points.size()) + ")";
-    tr.points.emplace_back(v[1], v[2]);
-    times[it->second].push_back(v[0]);
-    return "";
-  });
+  result.error =
+      for_each_row(text, required, source,
+                   [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
+                     const std::string& name = c[col.at("vehicle")];
+                     int k = 0;
+                     if (!parse_int(c[col.at("k")], k) || k < 0)
+                       return "bad waypoint index '" + c[col.at("k")] + "'";
+                     double v[3] = {};
+                     const std::string e = parse_numbers(c, col, {"t", "x", "y"}, v);
+                     if (!e.empty()) return e;
+                     auto [it, fresh] = index.try_emplace(name, result.value.size());
+                     if (fresh) {
+                       result.value.emplace_back();
+                       result.value.back().vehicle = name;
+                       times.emplace_back();
+                     }
+                     Trajectory& tr = result.value[it->second];
+                     if (static_cast<size_t>(k) != tr.points.size())
+                       return "waypoint " + std::to_string(k) + " of " + name +
+                              " out of order (expected " + std::to_string(tr.points.size()) + ")";
+                     tr.points.emplace_back(v[1], v[2]);
+                     times[it->second].push_back(v[0]);
+                     return "";
+                   });
   if (!result.ok()) {
     result.value.clear();
     return result;
@@ -198,59 +203,71 @@ RunFileRead<std::vector<Trajectory>> parse_plan_csv(const std::string& text, con
   return result;
 }
 
-RunFileRead<Trace> parse_trace_csv(const std::string& text, const std::vector<std::string>& vehicle_names,
+RunFileRead<Trace> parse_trace_csv(const std::string& text,
+                                   const std::vector<std::string>& vehicle_names,
                                    const std::string& source) {
   RunFileRead<Trace> result;
-  const std::vector<std::string> required = {"t", "vehicle", "x", "y", "heading", "speed", "steer", "steer_cmd", "speed_cmd"};
-  result.error = for_each_row(text, required, source, [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
-    TraceSample s;
-    const std::string& name = c[col.at("vehicle")];
-    s.vehicle = -1;
-    for (size_t i = 0; i < vehicle_names.size(); ++i)
-      if (vehicle_names[i] == name) s.vehicle = static_cast<int>(i);
-    if (s.vehicle < 0) return "unknown vehicle '" + name + "'";
-    double v[8] = {};
-    const std::string e =
-        parse_numbers(c, col, {"t", "x", "y", "heading", "speed", "steer", "steer_cmd", "speed_cmd"}, v);
-    if (!e.empty()) return e;
-    s.t = v[0];
-    s.x = v[1];
-    s.y = v[2];
-    s.heading = v[3];
-    s.speed = v[4];
-    s.steer = v[5];
-    s.steer_cmd = v[6];
-    s.speed_cmd = v[7];
-    result.value.push_back(s);
-    return "";
-  });
+  const std::vector<std::string> required = {"t",     "vehicle", "x",         "y",        "heading",
+                                             "speed", "steer",   "steer_cmd", "speed_cmd"};
+  result.error = for_each_row(
+      text, required, source,
+      [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
+        TraceSample s;
+        const std::string& name = c[col.at("vehicle")];
+        s.vehicle = -1;
+        for (size_t i = 0; i < vehicle_names.size(); ++i)
+          if (vehicle_names[i] == name) s.vehicle = static_cast<int>(i);
+        if (s.vehicle < 0) return "unknown vehicle '" + name + "'";
+        double v[8] = {};
+        const std::string e = parse_numbers(
+            c, col, {"t", "x", "y", "heading", "speed", "steer", "steer_cmd", "speed_cmd"}, v);
+        if (!e.empty()) return e;
+        s.t = v[0];
+        s.x = v[1];
+        s.y = v[2];
+        s.heading = v[3];
+        s.speed = v[4];
+        s.steer = v[5];
+        s.steer_cmd = v[6];
+        s.speed_cmd = v[7];
+        result.value.push_back(s);
+        return "";
+      });
   if (!result.ok()) result.value.clear();
   return result;
 }
 
-RunFileRead<std::vector<IterationRecord>> parse_convergence_csv(const std::string& text, const std::string& source) {
+RunFileRead<std::vector<IterationRecord>> parse_convergence_csv(const std::string& text,
+                                                                const std::string& source) {
   RunFileRead<std::vector<IterationRecord>> result;
-  const std::vector<std::string> required = {"iteration",     "grad_norm",         "cost_total",    "cost_smooth",
-                                             "cost_obstacle", "cost_interference", "cost_curvature"};
-  result.error = for_each_row(text, required, source, [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
-    IterationRecord r;
-    if (!parse_int(c[col.at("iteration")], r.iteration)) return "bad iteration '" + c[col.at("iteration")] + "'";
-    double v[6] = {};
-    const std::string e = parse_numbers(
-        c, col, {"grad_norm", "cost_total", "cost_smooth", "cost_obstacle", "cost_interference", "cost_curvature"}, v);
-    if (!e.empty()) return e;
-    r.grad_norm = v[0];
-    r.cost_total = v[1];
-    r.cost_smooth = v[2];
-    r.cost_obstacle = v[3];
-    r.cost_interference = v[4];
-    r.cost_curvature = v[5];
-    // Columns of later versions, read when present.
-    if (col.has("cost_speed") && !parse_number(c[col.at("cost_speed")], r.cost_speed))
-      return "bad number '" + c[col.at("cost_speed")] + "' in column cost_speed";
-    result.value.push_back(r);
-    return "";
-  });
+  const std::vector<std::string> required = {"iteration",     "grad_norm",     "cost_total",
+                                             "cost_smooth",   "cost_obstacle", "cost_interference",
+                                             "cost_curvature"};
+  result.error = for_each_row(
+      text, required, source,
+      [&](const std::vector<std::string>& c, const Columns& col) -> std::string {
+        IterationRecord r;
+        if (!parse_int(c[col.at("iteration")], r.iteration))
+          return "bad iteration '" + c[col.at("iteration")] + "'";
+        double v[6] = {};
+        const std::string e =
+            parse_numbers(c, col,
+                          {"grad_norm", "cost_total", "cost_smooth", "cost_obstacle",
+                           "cost_interference", "cost_curvature"},
+                          v);
+        if (!e.empty()) return e;
+        r.grad_norm = v[0];
+        r.cost_total = v[1];
+        r.cost_smooth = v[2];
+        r.cost_obstacle = v[3];
+        r.cost_interference = v[4];
+        r.cost_curvature = v[5];
+        // Columns of later versions, read when present.
+        if (col.has("cost_speed") && !parse_number(c[col.at("cost_speed")], r.cost_speed))
+          return "bad number '" + c[col.at("cost_speed")] + "' in column cost_speed";
+        result.value.push_back(r);
+        return "";
+      });
   if (!result.ok()) result.value.clear();
   return result;
 }

@@ -115,9 +115,12 @@ bool integer_from_json(const json& j, Integer& v) {
 bool from_json(const json& j, int& v) { return integer_from_json(j, v); }
 bool from_json(const json& j, long& v) { return integer_from_json(j, v); }
 bool from_json(const json& j, double& v) {
-  if (j.is_null()) v = std::numeric_limits<double>::quiet_NaN();
-  else if (j.is_number()) v = j.get<double>();
-  else return false;
+  if (j.is_null())
+    v = std::numeric_limits<double>::quiet_NaN();
+  else if (j.is_number())
+    v = j.get<double>();
+  else
+    return false;
   return true;
 }
 bool from_json(const json& j, std::optional<double>& v) {
@@ -168,8 +171,8 @@ struct Get {
 
 /// Reads the keys of `table` from the member `key` of `parent` (an object when present).
 template <class Value, class Table>
-std::string get_object(const json& parent, const char* key, const std::string& where,
-                       Value& value, Table&& table) {
+std::string get_object(const json& parent, const char* key, const std::string& where, Value& value,
+                       Table&& table) {
   if (!parent.contains(key)) return "";
   const json& object = parent[key];
   const std::string here = where + "." + key;
@@ -271,9 +274,11 @@ std::string get_end_headings(const json& vehicles, const std::string& source, Ru
   for (size_t i = 0; i < vehicles.size(); ++i) {
     const json& v = vehicles[i];
     const std::string where = source + ": vehicles[" + std::to_string(i) + "]";
-    if (!v.is_object() || !v.contains("name") || !v["name"].is_string()) return where + " has no name";
+    if (!v.is_object() || !v.contains("name") || !v["name"].is_string())
+      return where + " has no name";
     if (!v.contains("plan_end_headings")) continue;
-    if (!v["plan_end_headings"].is_boolean()) return where + ".plan_end_headings is not true or false";
+    if (!v["plan_end_headings"].is_boolean())
+      return where + ".plan_end_headings is not true or false";
     if (!v["plan_end_headings"].get<bool>()) continue;
     const std::string name = v["name"].get<std::string>();
     for (Trajectory& tr : record.plan.trajectories) {
@@ -288,12 +293,12 @@ std::string get_end_headings(const json& vehicles, const std::string& source, Ru
 std::string get_execution(const json& report, const std::string& source, ExecutionReport& e) {
   std::string error;
   visit_execution(e, Get{report, source, error});
-  if (error.empty()) error = get_object(report, "warnings", source, e, [](auto& v, auto&& f) {
-    visit_warnings(v, f);
-  });
-  if (error.empty()) error = get_object(report, "timing", source, e.timing, [](auto& v, auto&& f) {
-    visit_timing(v, f);
-  });
+  if (error.empty())
+    error =
+        get_object(report, "warnings", source, e, [](auto& v, auto&& f) { visit_warnings(v, f); });
+  if (error.empty())
+    error = get_object(report, "timing", source, e.timing,
+                       [](auto& v, auto&& f) { visit_timing(v, f); });
   if (!error.empty()) return error;
   if (report.contains("collisions")) {
     const json& list = report["collisions"];
@@ -333,12 +338,12 @@ std::string report_json(const RunRecord& record) {
   return report.dump(2) + "\n";
 }
 
-std::string parse_report_json(const std::string& text, RunRecord& record, const std::string& source) {
+std::string parse_report_json(const std::string& text, RunRecord& record,
+                              const std::string& source) {
   const json report = json::parse(text, nullptr, false);
   if (report.is_discarded() || !report.is_object()) return source + ": not a JSON object";
-  std::string error = get_object(report, "planner", source, record.plan, [](auto& v, auto&& f) {
-    visit_planner(v, f);
-  });
+  std::string error = get_object(report, "planner", source, record.plan,
+                                 [](auto& v, auto&& f) { visit_planner(v, f); });
   if (!error.empty()) return error;
   if (report.contains("vehicles")) {
     if (!report["vehicles"].is_array()) return source + ": vehicles is not an array";

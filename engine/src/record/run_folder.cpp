@@ -36,8 +36,8 @@ std::vector<std::string> vehicle_names(const Scenario& scenario) {
 
 const std::vector<std::string>& run_folder_file_names() {
   static const std::vector<std::string> names = {
-      kIncompleteMarker, kScenarioFile, kPlanFile,  kConvergenceFile,  kTraceFile,     kReportFile,
-      "video.mp4",       "plan.png",    "convergence.png", "curvature.png"};
+      kIncompleteMarker, kScenarioFile, kPlanFile,  kConvergenceFile,  kTraceFile,
+      kReportFile,       "video.mp4",   "plan.png", "convergence.png", "curvature.png"};
   return names;
 }
 
@@ -55,7 +55,8 @@ void write_run_folder(const std::string& dir, const RunRecord& record) {
   write_file_atomic(join_path(dir, kPlanFile), plan_csv(record.scenario, record.plan));
   write_file_atomic(join_path(dir, kConvergenceFile), convergence_csv(record.plan));
   if (record.execution)
-    write_file_atomic(join_path(dir, kTraceFile), trace_csv(record.trace, vehicle_names(record.scenario)));
+    write_file_atomic(join_path(dir, kTraceFile),
+                      trace_csv(record.trace, vehicle_names(record.scenario)));
   else  // an earlier run's trace does not belong to this plan
     remove_file_durably(join_path(dir, kTraceFile));
   write_file_atomic(join_path(dir, kReportFile), report_json(record));
@@ -71,8 +72,8 @@ RunFolderRead read_run_folder(const std::string& dir) {
   };
   const std::string marker = join_path(dir, kIncompleteMarker);
   if (file_exists(marker))
-    return fail(dir + " is an incomplete run folder: its writing was interrupted or failed (" + marker +
-                " exists); run again");
+    return fail(dir + " is an incomplete run folder: its writing was interrupted or failed (" +
+                marker + " exists); run again");
   const std::string scenario_path = join_path(dir, kScenarioFile);
   const auto scenario_text = read_file_if_exists(scenario_path);
   if (!scenario_text) return fail(scenario_path + " not found (is " + dir + " a run folder?)");

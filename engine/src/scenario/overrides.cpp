@@ -6,13 +6,15 @@
 
 namespace fleetbed {
 
-std::optional<std::string> apply_scenario_overrides(Scenario& scenario, const ScenarioOverrides& o) {
+std::optional<std::string> apply_scenario_overrides(Scenario& scenario,
+                                                    const ScenarioOverrides& o) {
   auto flag_error = [](const std::string& flag, const std::string& message) {
     return "command line: " + flag + ": " + message;
   };
   Scenario s = scenario;
   if (!o.preset.empty() && !apply_planner_preset(s, o.preset))
-    return flag_error("--preset", "unknown preset '" + o.preset + "' (expected default or thesis2015)");
+    return flag_error("--preset",
+                      "unknown preset '" + o.preset + "' (expected default or thesis2015)");
   if (!o.interference.empty()) {
     InterferenceMethod method{};
     if (!parse_enum(o.interference, method))
@@ -22,7 +24,8 @@ std::optional<std::string> apply_scenario_overrides(Scenario& scenario, const Sc
   if (o.max_iterations >= 0) s.planner.max_iterations = o.max_iterations;
   if (!o.vehicle_model.empty()) {
     auto model = named_vehicle_model(o.vehicle_model);
-    if (!model) return flag_error("--vehicle-model", "unknown vehicle model '" + o.vehicle_model + "'");
+    if (!model)
+      return flag_error("--vehicle-model", "unknown vehicle model '" + o.vehicle_model + "'");
     for (VehicleSpec& v : s.vehicles) v.model = *model;
   }
   if (o.duration >= 0.0) s.sim.duration = o.duration;

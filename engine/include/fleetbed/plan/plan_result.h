@@ -40,7 +40,7 @@ struct IterationRecord {
   double cost_obstacle = 0.0;
   double cost_interference = 0.0;
   double cost_curvature = 0.0;
-  double cost_speed = 0.0;       ///< speed-limit term (weight speed_weight)
+  double cost_speed = 0.0;  ///< speed-limit term (weight speed_weight)
 };
 
 /// Wall time spent in each phase of the iterations, summed over the run (s).
@@ -49,19 +49,21 @@ struct PlannerProfile {
   double obstacle_s = 0.0;
   double interference_s = 0.0;
   double curvature_s = 0.0;
-  double solve_s = 0.0;          ///< the covariant step A^-1 grad U (banded solve)
-  long long close_pairs = 0;     ///< vehicle pairs within interference reach, summed over time indices and iterations
+  double solve_s = 0.0;  ///< the covariant step A^-1 grad U (banded solve)
+  long long close_pairs =
+      0;  ///< vehicle pairs within interference reach, summed over time indices and iterations
 };
 
 /// The result of planning: one trajectory per vehicle, in the scenario's order.
 struct PlanResult {
   PlannerStatus status = PlannerStatus::invalid_input;
-  std::string message;           ///< why, for diverged and invalid_input
+  std::string message;  ///< why, for diverged and invalid_input
   int iterations = 0;
   double final_grad_norm = 0.0;
   double wall_time_s = 0.0;
   std::vector<Trajectory> trajectories;
-  std::vector<IterationRecord> history;  ///< one record per evaluated trajectory, the last one final
+  std::vector<IterationRecord>
+      history;  ///< one record per evaluated trajectory, the last one final
   PlannerProfile profile;
 };
 

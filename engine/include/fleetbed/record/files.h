@@ -56,7 +56,8 @@ void remove_file_durably(const std::string& path);
 /// process (this one included) and every other file are kept, so two writers of one folder
 /// never remove each other's work. Returns the names removed. A missing folder has none.
 /// Throws std::runtime_error naming the folder or file that could not be listed or removed.
-std::vector<std::string> remove_stale_temporaries(const std::string& dir, const std::vector<std::string>& names);
+std::vector<std::string> remove_stale_temporaries(const std::string& dir,
+                                                  const std::vector<std::string>& names);
 
 /// fsync()s the folder holding `path`, so that the file's name (a creation, a rename)
 /// survives a crash, not only its data. A folder that may not be opened for reading

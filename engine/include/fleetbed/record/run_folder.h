@@ -35,16 +35,16 @@ namespace fleetbed {
 /// One vehicle's execution as measured by the simulator (report.json, "vehicles").
 struct VehicleExecution {
   std::string name;
-  bool reached_goal = false;             ///< its centre came within the goal tolerance
-  std::optional<double> time_to_goal;    ///< s at which it first did; empty if it never did
-  double path_length = 0.0;              ///< m driven by the body centre
-  double cross_track_rms = 0.0;          ///< m, distance to the planned path, RMS over steps
-  double cross_track_max = 0.0;          ///< m
-  double schedule_error_max = 0.0;       ///< m, largest |s_plan(t) - s_vehicle|
-  int plan_violations = 0;               ///< planned waypoints with curvature above kappa_max
-  double plan_curvature_ratio_max = 0.0; ///< largest planned |kappa| R_min
-  double steer_saturation_s = 0.0;       ///< s the tracker demanded more than the lock
-  double demanded_curvature_max = 0.0;   ///< largest demanded |kappa| R_min while tracking
+  bool reached_goal = false;              ///< its centre came within the goal tolerance
+  std::optional<double> time_to_goal;     ///< s at which it first did; empty if it never did
+  double path_length = 0.0;               ///< m driven by the body centre
+  double cross_track_rms = 0.0;           ///< m, distance to the planned path, RMS over steps
+  double cross_track_max = 0.0;           ///< m
+  double schedule_error_max = 0.0;        ///< m, largest |s_plan(t) - s_vehicle|
+  int plan_violations = 0;                ///< planned waypoints with curvature above kappa_max
+  double plan_curvature_ratio_max = 0.0;  ///< largest planned |kappa| R_min
+  double steer_saturation_s = 0.0;        ///< s the tracker demanded more than the lock
+  double demanded_curvature_max = 0.0;    ///< largest demanded |kappa| R_min while tracking
 };
 
 /// The wall-clock profile of a run (report.json, "timing"), s. Varies from run to run.
@@ -61,16 +61,16 @@ struct RunTiming {
 
 /// The measured execution of a plan (report.json's top level, DESIGN.md, Measurement).
 struct ExecutionReport {
-  std::string planner_choice = "chomp";  ///< "chomp" or "straight"
-  std::string status;                    ///< the run's status name ("completed", ...)
-  std::string message;                   ///< why, for every status but completed
-  bool success = false;                  ///< every vehicle at its goal and no collision
-  double simulated_time = 0.0;           ///< s
-  std::vector<CollisionEvent> collisions;  ///< in time order
+  std::string planner_choice = "chomp";          ///< "chomp" or "straight"
+  std::string status;                            ///< the run's status name ("completed", ...)
+  std::string message;                           ///< why, for every status but completed
+  bool success = false;                          ///< every vehicle at its goal and no collision
+  double simulated_time = 0.0;                   ///< s
+  std::vector<CollisionEvent> collisions;        ///< in time order
   std::optional<double> min_vehicle_separation;  ///< m; empty with fewer than two vehicles
   std::optional<double> min_obstacle_clearance;  ///< m; empty without obstacles
-  int non_finite_state = 0;              ///< warnings: a body state became non-finite
-  int non_finite_command = 0;            ///< warnings: a tracker command was non-finite
+  int non_finite_state = 0;                      ///< warnings: a body state became non-finite
+  int non_finite_command = 0;                    ///< warnings: a tracker command was non-finite
   std::vector<VehicleExecution> vehicles;
   RunTiming timing;
 };

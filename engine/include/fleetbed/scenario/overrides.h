@@ -29,6 +29,7 @@ struct ScenarioOverrides {
 /// "command line: --preset: unknown preset 'x' (...)" for a flag,
 /// "--set KEY=VALUE:1:COLUMN: KEY: message" for an assignment, "file:line:column: key:
 /// message" when the result is invalid. On error `scenario` is left unchanged.
-std::optional<std::string> apply_scenario_overrides(Scenario& scenario, const ScenarioOverrides& overrides);
+std::optional<std::string> apply_scenario_overrides(Scenario& scenario,
+                                                    const ScenarioOverrides& overrides);
 
 }  // namespace fleetbed

@@ -4,11 +4,11 @@
 /// figures (plan.png, convergence.png, curvature.png). One GL context per call, reused
 /// for every frame and figure. Used by `fleetbed run` and `fleetbed render`.
 
+#include "fleetbed/core/trajectory.h"
 #include "fleetbed/plan/plan_result.h"
+#include "fleetbed/record/trace.h"
 #include "fleetbed/scenario/run_params.h"
 #include "fleetbed/scenario/scenario.h"
-#include "fleetbed/record/trace.h"
-#include "fleetbed/core/trajectory.h"
 
 #include <string>
 #include <vector>
@@ -17,12 +17,12 @@ namespace fleetbed::renders {
 
 /// What to render and where.
 struct RenderRequest {
-  bool video = false;              ///< out_dir/video.mp4
-  bool frames = false;             ///< out_dir/frames/frame_00000.png ...
-  bool figures = false;            ///< out_dir/plan.png, convergence.png, curvature.png
-  RenderParams params;             ///< size (px), fps, margin
-  std::string out_dir = ".";       ///< must exist
-  std::string ffmpeg = "ffmpeg";   ///< video encoder program, looked up on PATH
+  bool video = false;             ///< out_dir/video.mp4
+  bool frames = false;            ///< out_dir/frames/frame_00000.png ...
+  bool figures = false;           ///< out_dir/plan.png, convergence.png, curvature.png
+  RenderParams params;            ///< size (px), fps, margin
+  std::string out_dir = ".";      ///< must exist
+  std::string ffmpeg = "ffmpeg";  ///< video encoder program, looked up on PATH
 };
 
 /// The plain data of a run. References: the caller keeps them alive during the call.
@@ -37,8 +37,8 @@ struct RunData {
 /// How rendering ended.
 enum class RenderStatus {
   ok,
-  no_ffmpeg,   ///< video asked for but ffmpeg missing: the frames were written as PNG instead
-  failed,      ///< GL, encoder or file error (see message); outputs may be incomplete
+  no_ffmpeg,  ///< video asked for but ffmpeg missing: the frames were written as PNG instead
+  failed,     ///< GL, encoder or file error (see message); outputs may be incomplete
 };
 
 /// The outcome: status, a message for the user (empty when ok), what was written.
