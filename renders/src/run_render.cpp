@@ -1,6 +1,6 @@
 #include "fleetbed/renders/run_render.h"
 
-#include "fleetbed/record/output.h"
+#include "fleetbed/record/files.h"
 
 #include "fleetbed/renders/gl_context.h"
 #include "fleetbed/renders/gl_painter.h"
@@ -21,12 +21,9 @@
 namespace fleetbed::renders {
 namespace {
 
-std::string join(const std::string& dir, const std::string& name) {
-  return (std::filesystem::path(dir) / name).string();
-}
-
 // Paints a picture and reads it back; false with `error` on a GL failure.
-bool draw(GlContext& context, const Picture& picture, std::vector<std::uint8_t>& rgb, std::string& error) {
+bool draw(GlContext& context, const Picture& picture, std::vector<std::uint8_t>& rgb,
+          std::string& error) {
   return paint_picture(context, picture, error) && context.read_rgb(rgb, error);
 }
 
@@ -51,14 +48,15 @@ RenderOutcome failure(RenderOutcome outcome, const std::string& message) {
 std::string frame_file_name(const std::string& frames_dir, int index) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05d.png", index);
-  return join(frames_dir, name);
+  return join_path(frames_dir, name);
 }
 
 RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
   RenderOutcome outcome;
   if (!request.video && !request.frames && !request.figures) return outcome;
   const RenderParams& p = request.params;
-  if (!(p.fps > 0.0) || p.fps > 1000.0) return failure(outcome, "frame rate must be in (0, 1000], got " + std::to_string(p.fps));
+  if (!(p.fps > 0.0) || p.fps > 1000.0)
+    return failure(outcome, "frame rate must be in (0, 1000], got " + std::to_string(p.fps));
 
   // Phase 1: the scene's data, once.
   const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
@@ -74,12 +72,13 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
       const std::vector<std::pair<std::string, Picture>> figures = {
           {"plan.png", build_plan_figure(scene, figure_view)},
           {"convergence.png",
-           build_plot_picture(convergence_plot(run.history, run.scenario.planner.grad_tolerance), p.width, p.height)},
+           build_plot_picture(convergence_plot(run.history, run.scenario.planner.grad_tolerance),
+                              p.width, p.height)},
           {"curvature.png", build_plot_picture(curvature_plot(scene), p.width, p.height)}};
       for (const auto& [name, picture] : figures) {
         if (!draw(*context, picture, rgb, error)) return failure(outcome, name + ": " + error);
-        write_png(join(request.out_dir, name), p.width, p.height, rgb);
-        outcome.files.push_back(join(request.out_dir, name));
+        write_png(join_path(request.out_dir, name), p.width, p.height, rgb);
+        outcome.files.push_back(join_path(request.out_dir, name));
       }
     }
     if (!request.video && !request.frames) return outcome;
@@ -87,7 +86,7 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
     // Phase 3: the video encoder, if asked for; without ffmpeg the frames go to PNG.
     VideoWriter video;
     bool write_frames = request.frames;
-    const std::string video_path = join(request.out_dir, "video.mp4");
+    const std::string video_path = join_path(request.out_dir, "video.mp4");
     if (request.video) {
       VideoSettings settings;
       settings.width = p.width;
@@ -102,7 +101,7 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
         return failure(outcome, "cannot write " + video_path + ": " + error);
       }
     }
-    const std::string frames_dir = join(request.out_dir, "frames");
+    const std::string frames_dir = join_path(request.out_dir, "frames");
     if (write_frames) {
       create_folders(frames_dir);
       remove_old_frames(frames_dir);
@@ -113,7 +112,8 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
     const int count = frame_count(scene, p.fps);
     std::unique_ptr<detail::PngQueue> pngs;
     if (write_frames)
-      pngs = std::make_unique<detail::PngQueue>(p.width, p.height, std::max(1u, std::thread::hardware_concurrency()));
+      pngs = std::make_unique<detail::PngQueue>(p.width, p.height,
+                                                std::max(1u, std::thread::hardware_concurrency()));
     for (int i = 0; i < count; ++i) {
       const double t = static_cast<double>(i) / p.fps;
       if (!draw(*context, build_frame_picture(scene, view, t), rgb, error))
@@ -134,8 +134,9 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
     if (write_frames) outcome.files.push_back(frames_dir);
     if (outcome.status == RenderStatus::no_ffmpeg)
       outcome.message = "cannot write " + video_path + ": " + request.ffmpeg +
-                        " not found on PATH (install ffmpeg); wrote the " + std::to_string(outcome.frames) +
-                        " frames as PNG to " + frames_dir + " instead";
+                        " not found on PATH (install ffmpeg); wrote the " +
+                        std::to_string(outcome.frames) + " frames as PNG to " + frames_dir +
+                        " instead";
   } catch (const std::exception& e) {
     return failure(outcome, e.what());
   }
