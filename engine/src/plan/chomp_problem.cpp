@@ -119,8 +119,11 @@ void plan_routes(const Scenario& scenario, ChompProblem& problem) {
   problem.routes.clear();
   bool straight_enough = scenario.world.obstacles.empty();
   if (straight_enough) {
+    // The grid keeps a pointer to its obstacles: they must outlive it (a temporary `{}`
+    // would dangle as soon as the constructor returns).
+    const std::vector<Obstacle> no_obstacles;
     for (int r = 0; r < problem.vehicles; ++r) {
-      const ClearanceGrid empty_grid({}, Bounds{problem.starts[static_cast<size_t>(r)], problem.starts[static_cast<size_t>(r)]}, 0.25);
+      const ClearanceGrid empty_grid(no_obstacles, Bounds{problem.starts[static_cast<size_t>(r)], problem.starts[static_cast<size_t>(r)]}, 0.25);
       const std::vector<HeadingKeepout> keepouts = heading_keepouts(problem, r);
       if (!keepouts.empty() && !empty_grid.segment_clear(problem.starts[static_cast<size_t>(r)], problem.goals[static_cast<size_t>(r)], 0.0, keepouts))
         straight_enough = false;
