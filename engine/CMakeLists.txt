@@ -41,6 +41,7 @@ target_sources(fleetbed_engine PRIVATE
 )
 # record/: trace, run files (one reader and one writer per file), number formatting
 target_sources(fleetbed_engine PRIVATE
+  src/record/csv.cpp
   src/record/output.cpp
   src/record/run_files.cpp
   src/record/trace.cpp

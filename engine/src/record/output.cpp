@@ -1,5 +1,7 @@
 #include "fleetbed/record/output.h"
 
+#include "fleetbed/record/csv.h"
+
 #include <atomic>
 #include <charconv>
 #include <cerrno>
@@ -185,8 +187,9 @@ std::string plan_csv(const Scenario& scenario, const PlanResult& plan) {
     const VehicleSpec& v = scenario.vehicles[r];
     const auto headings = waypoint_headings(tr, v.start.heading, v.goal.heading);
     const auto curvatures = waypoint_curvatures(tr);
+    const std::string vehicle = csv_cell(tr.vehicle);
     for (size_t k = 0; k < tr.points.size(); ++k) {
-      out << tr.vehicle << ',' << k << ',' << format_double(tr.dt * static_cast<double>(k)) << ','
+      out << vehicle << ',' << k << ',' << format_double(tr.dt * static_cast<double>(k)) << ','
           << format_double(tr.points[k].x()) << ',' << format_double(tr.points[k].y()) << ','
           << format_double(headings[k]) << ',' << format_double(curvatures[k]) << '\n';
     }

@@ -1,5 +1,7 @@
 #include "fleetbed/record/run_files.h"
 
+#include "fleetbed/record/csv.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
@@ -13,15 +15,6 @@
 namespace fleetbed {
 namespace {
 
-// Splits one CSV line on commas (the run files never quote).
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
 
 bool parse_number(const std::string& cell, double& out) {
   if (cell.empty()) return false;
@@ -61,7 +54,8 @@ std::string for_each_row(const std::string& text, const std::vector<std::string>
   ++number;
   if (!line.empty() && line.back() == '\r') line.pop_back();
   Columns columns;
-  const auto names = split_csv(line);
+  std::vector<std::string> names;
+  if (!split_csv_line(line, names)) return source + ":1: unterminated quote in the header";
   columns.count = names.size();
   for (size_t i = 0; i < names.size(); ++i) columns.index.emplace(names[i], i);
   for (const std::string& name : required)
@@ -70,7 +64,8 @@ std::string for_each_row(const std::string& text, const std::vector<std::string>
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const auto cells = split_csv(line);
+    std::vector<std::string> cells;
+    if (!split_csv_line(line, cells)) return source + ":" + std::to_string(number) + ": unterminated quote";
     if (cells.size() != columns.count)
       return source + ":" + std::to_string(number) + ": expected " + std::to_string(columns.count) + " columns, got " +
              std::to_string(cells.size());

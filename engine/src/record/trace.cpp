@@ -1,5 +1,6 @@
 #include "fleetbed/record/trace.h"
 
+#include "fleetbed/record/csv.h"
 #include "fleetbed/record/output.h"
 
 #include <string>
@@ -18,10 +19,12 @@ const char* collision_kind_name(CollisionKind kind) {
 std::string trace_csv(const Trace& trace, const std::vector<std::string>& names) {
   std::string out = "t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n";
   out.reserve(out.size() + trace.size() * 180);  // about 9 numbers of up to 24 characters a row
+  std::vector<std::string> cells;
+  for (const std::string& name : names) cells.push_back(csv_cell(name));
   for (const TraceSample& s : trace) {
     append_double(out, s.t);
     out += ',';
-    out += names.at(static_cast<size_t>(s.vehicle));
+    out += cells.at(static_cast<size_t>(s.vehicle));
     for (double v : {s.x, s.y, s.heading, s.speed, s.steer, s.steer_cmd, s.speed_cmd}) {
       out += ',';
       append_double(out, v);
