@@ -7,6 +7,14 @@ if(TARGET fleetbed::renders)
   fleetbed_add_test(renders_run_render_test
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/run_render_test.cpp
     LIBS fleetbed::renders)
+  # VideoWriter against misbehaving stand-in encoders; one case runs `fleetbed run --video`.
+  fleetbed_add_test(renders_video_writer_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/video_writer_test.cpp
+    LIBS fleetbed::renders)
+  if(TARGET fleetbed)
+    target_compile_definitions(renders_video_writer_test PRIVATE FLEETBED_TEST_HAVE_CLI)
+    add_dependencies(renders_video_writer_test fleetbed)
+  endif()
   # `fleetbed render` and render_run_outputs(): needs the program and its library.
   if(TARGET fleetbed_cli)
     fleetbed_add_test(renders_render_command_test
