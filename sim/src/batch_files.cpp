@@ -3,9 +3,13 @@
 #include "fleetbed/record/output.h"
 #include "fleetbed/sim/batch.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -42,5 +46,32 @@ std::optional<nlohmann::json> read_manifest(const std::string& dir) {
 }
 
 std::string dump_json(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+
+bool same_folder(const std::string& a, const std::string& b) {
+  std::error_code error;
+  return std::filesystem::equivalent(a, b, error) && !error;
+}
+
+FolderLock::FolderLock(const std::string& dir) {
+  const std::string path = join_path(dir, "batch.lock");
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+  int rc = 0;
+  while ((rc = ::flock(fd_, LOCK_EX | LOCK_NB)) != 0 && errno == EINTR) {
+  }
+  if (rc != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (error == EWOULDBLOCK)
+      throw BatchInputError(dir + " is in use by another fleetbed batch or merge (" + path +
+                            " is locked): wait for it to end, or choose another --out");
+    throw std::runtime_error("cannot lock " + path + ": " + std::strerror(error));
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the lock
+}
 
 }  // namespace fleetbed::sim::detail

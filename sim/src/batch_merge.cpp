@@ -12,6 +12,11 @@ namespace fleetbed::sim {
 
 MergeOutcome merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw BatchInputError("merge: no folders given");
+  // Writing into an input would replace that shard's batch.json and break its --resume.
+  for (const std::string& dir : dirs)
+    if (detail::same_folder(dir, out_dir))
+      throw BatchInputError("the output folder " + out_dir + " is one of the inputs (" + dir +
+                            "): choose another --out");
   std::optional<nlohmann::json> common;  // the manifest without "shard"
   std::string common_dir;
   std::map<long, std::string> owner;     // run index -> folder it came from
@@ -47,6 +52,7 @@ MergeOutcome merge_batches(const std::vector<std::string>& dirs, const std::stri
   manifest["merged_from"] = dirs;
   outcome.summary = batch_summary(outcome.rows, manifest, outcome.expected_runs);
   detail::make_directories(out_dir);
+  const detail::FolderLock lock(out_dir);
   write_file_atomic(detail::join_path(out_dir, "results.csv"), results_csv_text(outcome.rows));
   write_file_atomic(detail::join_path(out_dir, "batch.json"), detail::dump_json(manifest));
   write_file_atomic(detail::join_path(out_dir, "summary.json"), detail::dump_json(outcome.summary));

@@ -2,10 +2,12 @@
 // the columns).
 #include "fleetbed/sim/batch.h"
 
+#include "fleetbed/record/csv.h"
 #include "fleetbed/record/output.h"
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -17,47 +19,21 @@ namespace {
 constexpr const char* kColumns[] = {
     "index", "scenario", "seed", "vehicles", "success", "status", "collisions", "vehicle_vehicle",
     "vehicle_obstacle", "vehicle_wall", "goals_reached", "min_vehicle_separation", "min_obstacle_clearance",
-    "plan_violations", "steer_saturation_s", "planner_status", "planner_iterations", "plan_wall_s", "sim_wall_s"};
+    "plan_violations", "steer_saturation_s", "planner_status", "planner_iterations", "plan_wall_s", "sim_wall_s",
+    "checksum"};
 constexpr std::size_t kColumnCount = sizeof kColumns / sizeof kColumns[0];
 
-/// A CSV field, quoted when it holds a comma or a quote. Line breaks become spaces so a
-/// row is always one line.
-std::string csv_field(std::string text) {
-  for (char& c : text)
-    if (c == '\n' || c == '\r') c = ' ';
-  if (text.find_first_of(",\"") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
+/// The last column: FNV-1a (64 bit) of the row's text before it, as 16 hex digits. A row
+/// edited by hand (or by a disk) no longer matches, and --resume and merge refuse it.
+std::string row_checksum(const std::string& fields) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : fields) {
+    hash ^= c;
+    hash *= 1099511628211ull;
   }
-  return out + "\"";
-}
-
-/// Splits one CSV line into fields (RFC 4180 quoting). Returns false on a broken quote.
-bool split_csv(const std::string& line, std::vector<std::string>& fields) {
-  fields.assign(1, std::string());
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"' && fields.back().empty()) {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return !quoted;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
+  return buf;
 }
 
 std::string optional_double(const std::optional<double>& v) { return v ? format_double(*v) : std::string(); }
@@ -105,20 +81,23 @@ std::string results_csv_header() {
 
 std::string format_row(const RunRow& r) {
   std::ostringstream out;
-  out << r.index << ',' << csv_field(r.scenario) << ',' << (r.seed ? std::to_string(*r.seed) : std::string()) << ','
-      << r.vehicles << ',' << (r.success ? 1 : 0) << ',' << csv_field(r.status) << ',' << r.collisions << ','
+  out << r.index << ',' << csv_cell(r.scenario) << ',' << (r.seed ? std::to_string(*r.seed) : std::string()) << ','
+      << r.vehicles << ',' << (r.success ? 1 : 0) << ',' << csv_cell(r.status) << ',' << r.collisions << ','
       << r.vehicle_vehicle << ',' << r.vehicle_obstacle << ',' << r.vehicle_wall << ',' << r.goals_reached << ','
       << optional_double(r.min_vehicle_separation) << ',' << optional_double(r.min_obstacle_clearance) << ','
-      << r.plan_violations << ',' << format_double(r.steer_saturation_s) << ',' << csv_field(r.planner_status) << ','
-      << r.planner_iterations << ',' << wall_time(r.plan_wall_s) << ',' << wall_time(r.sim_wall_s) << '\n';
-  return out.str();
+      << r.plan_violations << ',' << format_double(r.steer_saturation_s) << ',' << csv_cell(r.planner_status) << ','
+      << r.planner_iterations << ',' << wall_time(r.plan_wall_s) << ',' << wall_time(r.sim_wall_s);
+  const std::string fields = out.str();
+  return fields + ',' + row_checksum(fields) + '\n';
 }
 
 std::optional<std::string> parse_row(const std::string& line, RunRow& r) {
   std::vector<std::string> f;
-  if (!split_csv(line, f)) return std::string("unterminated quote");
+  if (!split_csv_line(line, f)) return std::string("unterminated quote");
   if (f.size() != kColumnCount)
     return "expected " + std::to_string(kColumnCount) + " columns, found " + std::to_string(f.size());
+  if (f.back() != row_checksum(line.substr(0, line.rfind(','))))
+    return "checksum " + f.back() + " does not match the row (edited or corrupted)";
   r = RunRow{};
   auto bad = [&](std::size_t column) { return std::string("bad value '") + f[column] + "' in column " + kColumns[column]; };
   if (!parse_long(f[0], r.index) || r.index < 0) return bad(0);

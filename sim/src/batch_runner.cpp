@@ -147,7 +147,6 @@ class Progress {
 
 /// Checks the folder against the batch and returns the rows already done (for --resume).
 std::vector<RunRow> prepare_folder(const BatchSpec& spec, const BatchOptions& options, const nlohmann::json& manifest) {
-  detail::make_directories(options.out_dir);
   const std::string results_path = detail::join_path(options.out_dir, "results.csv");
   const auto previous_manifest = detail::read_manifest(options.out_dir);
   ResultsFile existing = read_results_csv(results_path);
@@ -191,6 +190,9 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
   manifest["shard"] = options.shard.to_string();
 
   BatchOutcome outcome;
+  detail::make_directories(options.out_dir);
+  // Held until the batch has written its last file: a second batch on this folder is refused.
+  const detail::FolderLock lock(options.out_dir);
   outcome.rows = prepare_folder(spec, options, manifest);
   outcome.resumed = static_cast<long>(outcome.rows.size());
   std::set<long> done;
@@ -244,9 +246,23 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
 
     int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
     jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(1, pending.size()))));
+    // A thread that cannot start (EAGAIN under a process limit) leaves the batch to the
+    // workers already running; with none, it is an error, never std::terminate.
     std::vector<std::thread> workers;
-    for (int j = 0; j < jobs; ++j) workers.emplace_back(worker);
+    std::string start_error;
+    for (int j = 0; j < jobs && start_error.empty(); ++j) {
+      try {
+        workers.emplace_back(worker);
+      } catch (const std::exception& e) {
+        start_error = e.what();
+      }
+    }
     for (std::thread& t : workers) t.join();
+    outcome.workers = static_cast<int>(workers.size());
+    if (workers.empty()) throw std::runtime_error("cannot start a worker thread: " + start_error);
+    if (!start_error.empty())
+      outcome.warning = "started " + std::to_string(workers.size()) + " of " + std::to_string(jobs) +
+                        " worker threads (" + start_error + "); the batch ran on those";
     if (!first_error.empty()) throw std::runtime_error(first_error + " (rows written so far are kept; --resume continues)");
   }
 

@@ -66,9 +66,11 @@ struct RunRow {
 std::string results_csv_header();
 
 /// One row as a CSV line ending in '\n'; doubles written to read back bit-identically.
+/// The last column is a checksum of the row's text before it (docs/batch.md).
 std::string format_row(const RunRow& row);
 
-/// Parses one CSV line (without its newline). Returns an error message on failure.
+/// Parses one CSV line (without its newline). Returns an error message on failure,
+/// among them a checksum that does not match the row's other columns.
 std::optional<std::string> parse_row(const std::string& line, RunRow& row);
 
 /// The row of a finished run.
@@ -165,15 +167,21 @@ struct BatchOutcome {
   long shard_runs = 0;        ///< runs that belong to this shard
   long resumed = 0;           ///< rows found in results.csv and skipped
   long executed = 0;          ///< runs executed by this call
+  int workers = 0;            ///< worker threads that ran (fewer than asked if some could not start)
+  std::string warning;        ///< non-fatal trouble, e.g. threads that could not start; "" if none
   double wall_s = 0.0;
   nlohmann::json summary;     ///< as written to summary.json
 };
 
 /// Runs the runs of `options.shard` with `options.jobs` threads pulling run indices from a
 /// shared counter; each run has its own world. Writes batch.json, appends each finished
-/// row to results.csv in one write() and fsync()s it, then writes summary.json. Throws
-/// BatchInputError for a folder it may not use as asked, std::runtime_error for I/O
-/// errors or an exception escaping a run (rows written so far stay; --resume continues).
+/// row to results.csv in one write() and fsync()s it, then writes summary.json. Holds
+/// OUT/batch.lock (flock) throughout. Threads that cannot start leave the work to those
+/// that did (BatchOutcome::warning says so). Throws BatchInputError for a folder it may
+/// not use as asked (rows without --resume, another batch's manifest, an edited row, a
+/// folder locked by another batch), std::runtime_error for I/O errors, for no worker
+/// thread at all, or an exception escaping a run (rows written so far stay; --resume
+/// continues).
 BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options);
 
 /// The manifest with "shard" removed: what two shards of one batch have in common.
@@ -189,7 +197,8 @@ struct MergeOutcome {
 
 /// Combines the results of several folders of one batch (its shards) into `out_dir`:
 /// results.csv sorted by index, batch.json and summary.json. Throws BatchInputError if
-/// the manifests disagree or a run index appears twice.
+/// `out_dir` is one of `dirs`, the manifests disagree, a row's checksum does not match, a
+/// run index appears twice, or another batch or merge holds `out_dir`'s lock.
 MergeOutcome merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace fleetbed::sim
