@@ -190,7 +190,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
   } catch (const sim::BatchInputError& e) {
     return fail(e.what());
   }
-  if (!outcome.warning.empty()) std::fprintf(stderr, "batch: warning: %s\n", outcome.warning.c_str());
+  if (!outcome.warning.empty())
+    std::fprintf(stderr, "batch: warning: %s\n", outcome.warning.c_str());
   std::printf("batch %s: %ld runs in shard %s, %ld resumed, %ld executed in %.1f s\n", opt.out.c_str(),
               outcome.shard_runs, shard->to_string().c_str(), outcome.resumed, outcome.executed, outcome.wall_s);
   print_summary(outcome.summary);

@@ -42,7 +42,8 @@ int milliseconds_until(Clock::time_point deadline) {
 }
 
 Clock::time_point after(double seconds) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
 // The executable that execvp() would run for `name` (searched on PATH unless it holds a
@@ -50,7 +51,8 @@ Clock::time_point after(double seconds) {
 std::string find_program(const std::string& name, int& error) {
   auto executable = [](const std::string& path) {
     struct stat st {};
-    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
+    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+           ::access(path.c_str(), X_OK) == 0;
   };
   error = ENOENT;
   if (name.empty()) return "";
@@ -75,8 +77,8 @@ std::string find_program(const std::string& name, int& error) {
 // Forks and execs `program` with stdin from `stdin_fd` and stdout and stderr into
 // `output_fd`; the child gets SIGKILL when this thread dies. Returns 0 and sets `pid`, or
 // an errno value (of fork, or of execve, reported back through a close-on-exec pipe).
-int spawn(const std::string& program, const std::vector<std::string>& args, int stdin_fd, int output_fd,
-          pid_t& pid) {
+int spawn(const std::string& program, const std::vector<std::string>& args, int stdin_fd,
+          int output_fd, pid_t& pid) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -128,7 +130,8 @@ std::string describe_status(int status) {
   if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) {
     const char* name = ::strsignal(WTERMSIG(status));
-    return "killed by signal " + std::to_string(WTERMSIG(status)) + (name ? std::string(" (") + name + ")" : "");
+    return "killed by signal " + std::to_string(WTERMSIG(status)) +
+           (name ? std::string(" (") + name + ")" : "");
   }
   return "status " + std::to_string(status);
 }
@@ -153,17 +156,43 @@ std::string last_lines(const std::string& text, int lines) {
 
 }  // namespace
 
-std::vector<std::string> VideoWriter::ffmpeg_arguments(const VideoSettings& s, const std::string& output) {
+std::vector<std::string> VideoWriter::ffmpeg_arguments(const VideoSettings& s,
+                                                       const std::string& output) {
   const std::string size = std::to_string(s.width) + "x" + std::to_string(s.height);
-  return {s.ffmpeg, "-hide_banner", "-loglevel", "error", "-y",
-          "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-r", format_fps(s.fps), "-i", "-",
-          "-an", "-c:v", "libx264", "-preset", s.preset, "-crf", std::to_string(s.crf), "-pix_fmt", "yuv420p",
-          "-f", "mp4", output};
+  return {s.ffmpeg,
+          "-hide_banner",
+          "-loglevel",
+          "error",
+          "-y",
+          "-f",
+          "rawvideo",
+          "-pix_fmt",
+          "rgb24",
+          "-s",
+          size,
+          "-r",
+          format_fps(s.fps),
+          "-i",
+          "-",
+          "-an",
+          "-c:v",
+          "libx264",
+          "-preset",
+          s.preset,
+          "-crf",
+          std::to_string(s.crf),
+          "-pix_fmt",
+          "yuv420p",
+          "-f",
+          "mp4",
+          output};
 }
 
-VideoOpenStatus VideoWriter::open(const std::string& path, const VideoSettings& settings, std::string& error) {
+VideoOpenStatus VideoWriter::open(const std::string& path, const VideoSettings& settings,
+                                  std::string& error) {
   abandon();
-  if (settings.width <= 0 || settings.height <= 0 || settings.width % 2 != 0 || settings.height % 2 != 0) {
+  if (settings.width <= 0 || settings.height <= 0 || settings.width % 2 != 0 ||
+      settings.height % 2 != 0) {
     error = "video size must be positive and even, got " + std::to_string(settings.width) + "x" +
             std::to_string(settings.height);
     return VideoOpenStatus::failed;
@@ -255,13 +284,16 @@ bool VideoWriter::write_frame(const std::vector<std::uint8_t>& rgb, std::string&
     error = "video is not open";
     return false;
   }
-  const size_t expected = static_cast<size_t>(settings_.width) * static_cast<size_t>(settings_.height) * 3;
+  const size_t expected =
+      static_cast<size_t>(settings_.width) * static_cast<size_t>(settings_.height) * 3;
   if (rgb.size() != expected) {
-    error = "frame of " + std::to_string(rgb.size()) + " bytes, expected " + std::to_string(expected);
+    error =
+        "frame of " + std::to_string(rgb.size()) + " bytes, expected " + std::to_string(expected);
     return false;
   }
   // A dead ffmpeg must give EPIPE here, not kill this process with SIGPIPE.
-  struct sigaction ignore {}, previous {};
+  struct sigaction ignore {
+  }, previous{};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &previous);
   const std::uint8_t* data = rgb.data();
@@ -284,7 +316,8 @@ bool VideoWriter::write_frame(const std::vector<std::uint8_t>& rgb, std::string&
       }
     }
     if (problem.empty() && left > 0 && Clock::now() >= deadline)
-      problem = "ffmpeg accepted no frame data for " + format_fps(settings_.stall_timeout_s) + " s (stalled)";
+      problem = "ffmpeg accepted no frame data for " + format_fps(settings_.stall_timeout_s) +
+                " s (stalled)";
   }
   ::sigaction(SIGPIPE, &previous, nullptr);
   if (!problem.empty()) {
@@ -323,8 +356,8 @@ int VideoWriter::end_encoder(double grace_s) {
 }
 
 std::string VideoWriter::failure(const std::string& what, int status) const {
-  std::string message = settings_.ffmpeg + " failed writing " + path_ + ": " + what + "; ffmpeg's " +
-                        describe_status(status);
+  std::string message = settings_.ffmpeg + " failed writing " + path_ + ": " + what +
+                        "; ffmpeg's " + describe_status(status);
   const std::string tail = last_lines(output_, kOutputLines);
   return tail.empty() ? message + " (it wrote nothing)" : message + "; its last output: " + tail;
 }

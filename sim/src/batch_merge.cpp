@@ -19,7 +19,7 @@ MergeOutcome merge_batches(const std::vector<std::string>& dirs, const std::stri
                             "): choose another --out");
   std::optional<nlohmann::json> common;  // the manifest without "shard"
   std::string common_dir;
-  std::map<long, std::string> owner;     // run index -> folder it came from
+  std::map<long, std::string> owner;  // run index -> folder it came from
   MergeOutcome outcome;
   for (const std::string& dir : dirs) {
     const auto manifest = detail::read_manifest(dir);
@@ -29,22 +29,26 @@ MergeOutcome merge_batches(const std::vector<std::string>& dirs, const std::stri
       common = shared;
       common_dir = dir;
     } else if (shared != *common) {
-      throw BatchInputError(dir + "/batch.json and " + common_dir + "/batch.json describe different batches");
+      throw BatchInputError(dir + "/batch.json and " + common_dir +
+                            "/batch.json describe different batches");
     }
     const ResultsFile file = read_results_csv(detail::join_path(dir, "results.csv"));
     for (const RunRow& row : file.rows) {
       const auto [it, inserted] = owner.emplace(row.index, dir);
       if (!inserted)
-        throw BatchInputError("run " + std::to_string(row.index) + " appears twice: in " + it->second + " and " + dir);
+        throw BatchInputError("run " + std::to_string(row.index) + " appears twice: in " +
+                              it->second + " and " + dir);
       outcome.rows.push_back(row);
     }
   }
-  std::sort(outcome.rows.begin(), outcome.rows.end(), [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
+  std::sort(outcome.rows.begin(), outcome.rows.end(),
+            [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
   outcome.expected_runs = common->value("runs", static_cast<long>(outcome.rows.size()));
   for (const RunRow& row : outcome.rows)
     if (row.index >= outcome.expected_runs)
-      throw BatchInputError("run " + std::to_string(row.index) + " in " + owner[row.index] + " lies outside the batch of " +
-                            std::to_string(outcome.expected_runs) + " runs");
+      throw BatchInputError("run " + std::to_string(row.index) + " in " + owner[row.index] +
+                            " lies outside the batch of " + std::to_string(outcome.expected_runs) +
+                            " runs");
   outcome.missing = outcome.expected_runs - static_cast<long>(outcome.rows.size());
 
   nlohmann::json manifest = *common;

@@ -16,11 +16,26 @@
 namespace fleetbed::sim {
 namespace {
 
-constexpr const char* kColumns[] = {
-    "index", "scenario", "seed", "vehicles", "success", "status", "collisions", "vehicle_vehicle",
-    "vehicle_obstacle", "vehicle_wall", "goals_reached", "min_vehicle_separation", "min_obstacle_clearance",
-    "plan_violations", "steer_saturation_s", "planner_status", "planner_iterations", "plan_wall_s", "sim_wall_s",
-    "checksum"};
+constexpr const char* kColumns[] = {"index",
+                                    "scenario",
+                                    "seed",
+                                    "vehicles",
+                                    "success",
+                                    "status",
+                                    "collisions",
+                                    "vehicle_vehicle",
+                                    "vehicle_obstacle",
+                                    "vehicle_wall",
+                                    "goals_reached",
+                                    "min_vehicle_separation",
+                                    "min_obstacle_clearance",
+                                    "plan_violations",
+                                    "steer_saturation_s",
+                                    "planner_status",
+                                    "planner_iterations",
+                                    "plan_wall_s",
+                                    "sim_wall_s",
+                                    "checksum"};
 constexpr std::size_t kColumnCount = sizeof kColumns / sizeof kColumns[0];
 
 /// The last column: FNV-1a (64 bit) of the row's text before it, as 16 hex digits. A row
@@ -36,7 +51,9 @@ std::string row_checksum(const std::string& fields) {
   return buf;
 }
 
-std::string optional_double(const std::optional<double>& v) { return v ? format_double(*v) : std::string(); }
+std::string optional_double(const std::optional<double>& v) {
+  return v ? format_double(*v) : std::string();
+}
 
 /// Wall times vary from run to run; six digits are plenty.
 std::string wall_time(double seconds) {
@@ -70,22 +87,26 @@ bool parse_double(const std::string& text, double& out) {
 }  // namespace
 
 bool RunRow::planner_failed() const {
-  return status == "plan_failed" || planner_status == "diverged" || planner_status == "invalid_input";
+  return status == "plan_failed" || planner_status == "diverged" ||
+         planner_status == "invalid_input";
 }
 
 std::string results_csv_header() {
   std::string header;
-  for (std::size_t i = 0; i < kColumnCount; ++i) header += (i ? "," : "") + std::string(kColumns[i]);
+  for (std::size_t i = 0; i < kColumnCount; ++i)
+    header += (i ? "," : "") + std::string(kColumns[i]);
   return header;
 }
 
 std::string format_row(const RunRow& r) {
   std::ostringstream out;
-  out << r.index << ',' << csv_cell(r.scenario) << ',' << (r.seed ? std::to_string(*r.seed) : std::string()) << ','
-      << r.vehicles << ',' << (r.success ? 1 : 0) << ',' << csv_cell(r.status) << ',' << r.collisions << ','
-      << r.vehicle_vehicle << ',' << r.vehicle_obstacle << ',' << r.vehicle_wall << ',' << r.goals_reached << ','
-      << optional_double(r.min_vehicle_separation) << ',' << optional_double(r.min_obstacle_clearance) << ','
-      << r.plan_violations << ',' << format_double(r.steer_saturation_s) << ',' << csv_cell(r.planner_status) << ','
+  out << r.index << ',' << csv_cell(r.scenario) << ','
+      << (r.seed ? std::to_string(*r.seed) : std::string()) << ',' << r.vehicles << ','
+      << (r.success ? 1 : 0) << ',' << csv_cell(r.status) << ',' << r.collisions << ','
+      << r.vehicle_vehicle << ',' << r.vehicle_obstacle << ',' << r.vehicle_wall << ','
+      << r.goals_reached << ',' << optional_double(r.min_vehicle_separation) << ','
+      << optional_double(r.min_obstacle_clearance) << ',' << r.plan_violations << ','
+      << format_double(r.steer_saturation_s) << ',' << csv_cell(r.planner_status) << ','
       << r.planner_iterations << ',' << wall_time(r.plan_wall_s) << ',' << wall_time(r.sim_wall_s);
   const std::string fields = out.str();
   return fields + ',' + row_checksum(fields) + '\n';
@@ -95,11 +116,14 @@ std::optional<std::string> parse_row(const std::string& line, RunRow& r) {
   std::vector<std::string> f;
   if (!split_csv_line(line, f)) return std::string("unterminated quote");
   if (f.size() != kColumnCount)
-    return "expected " + std::to_string(kColumnCount) + " columns, found " + std::to_string(f.size());
+    return "expected " + std::to_string(kColumnCount) + " columns, found " +
+           std::to_string(f.size());
   if (f.back() != row_checksum(line.substr(0, line.rfind(','))))
     return "checksum " + f.back() + " does not match the row (edited or corrupted)";
   r = RunRow{};
-  auto bad = [&](std::size_t column) { return std::string("bad value '") + f[column] + "' in column " + kColumns[column]; };
+  auto bad = [&](std::size_t column) {
+    return std::string("bad value '") + f[column] + "' in column " + kColumns[column];
+  };
   if (!parse_long(f[0], r.index) || r.index < 0) return bad(0);
   r.scenario = f[1];
   if (!f[2].empty()) {
@@ -113,7 +137,8 @@ std::optional<std::string> parse_row(const std::string& line, RunRow& r) {
   if (f[4] != "0" && f[4] != "1") return bad(4);
   r.success = f[4] == "1";
   r.status = f[5];
-  int* counts[] = {&r.collisions, &r.vehicle_vehicle, &r.vehicle_obstacle, &r.vehicle_wall, &r.goals_reached};
+  int* counts[] = {&r.collisions, &r.vehicle_vehicle, &r.vehicle_obstacle, &r.vehicle_wall,
+                   &r.goals_reached};
   for (std::size_t k = 0; k < 5; ++k)
     if (!parse_int(f[6 + k], *counts[k])) return bad(6 + k);
   std::optional<double>* distances[] = {&r.min_vehicle_separation, &r.min_obstacle_clearance};
@@ -132,7 +157,8 @@ std::optional<std::string> parse_row(const std::string& line, RunRow& r) {
   return std::nullopt;
 }
 
-RunRow make_row(long index, const std::string& scenario_id, std::optional<std::uint64_t> seed, const RunResult& run) {
+RunRow make_row(long index, const std::string& scenario_id, std::optional<std::uint64_t> seed,
+                const RunResult& run) {
   RunRow r;
   r.index = index;
   r.scenario = scenario_id;
@@ -158,7 +184,8 @@ RunRow make_row(long index, const std::string& scenario_id, std::optional<std::u
   return r;
 }
 
-RunRow generator_failed_row(long index, const std::string& scenario_id, std::uint64_t seed, int vehicles) {
+RunRow generator_failed_row(long index, const std::string& scenario_id, std::uint64_t seed,
+                            int vehicles) {
   RunRow r;
   r.index = index;
   r.scenario = scenario_id;
@@ -199,7 +226,8 @@ ResultsFile read_results_csv(const std::string& path) {
         throw BatchInputError(path + ":1: not a fleetbed results.csv (unexpected header)");
     } else {
       RunRow row;
-      if (auto error = parse_row(line, row)) throw BatchInputError(path + ":" + std::to_string(line_number) + ": " + *error);
+      if (auto error = parse_row(line, row))
+        throw BatchInputError(path + ":" + std::to_string(line_number) + ": " + *error);
       file.rows.push_back(std::move(row));
     }
     pos = newline + 1;

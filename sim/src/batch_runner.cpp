@@ -22,7 +22,9 @@
 
 namespace fleetbed::sim {
 
-std::string Shard::to_string() const { return std::to_string(index + 1) + "/" + std::to_string(count); }
+std::string Shard::to_string() const {
+  return std::to_string(index + 1) + "/" + std::to_string(count);
+}
 
 std::optional<Shard> parse_shard(const std::string& text, std::string& error) {
   const auto slash = text.find('/');
@@ -75,10 +77,12 @@ class ResultsAppender {
     while (written < line.size()) {
       const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw std::runtime_error("cannot append to " + path_ + ": " + std::strerror(errno));
+      if (n <= 0)
+        throw std::runtime_error("cannot append to " + path_ + ": " + std::strerror(errno));
       written += static_cast<std::size_t>(n);
     }
-    if (::fsync(fd_) != 0) throw std::runtime_error("cannot flush " + path_ + ": " + std::strerror(errno));
+    if (::fsync(fd_) != 0)
+      throw std::runtime_error("cannot flush " + path_ + ": " + std::strerror(errno));
   }
 
  private:
@@ -91,8 +95,13 @@ class ResultsAppender {
 class Progress {
  public:
   Progress(bool enabled, long total, long already_done)
-      : enabled_(enabled && total > 0), tty_(::isatty(STDERR_FILENO) == 1), total_(total), done_(already_done),
-        first_done_(already_done), start_(Clock::now()), last_print_(start_) {
+      : enabled_(enabled && total > 0),
+        tty_(::isatty(STDERR_FILENO) == 1),
+        total_(total),
+        done_(already_done),
+        first_done_(already_done),
+        start_(Clock::now()),
+        last_print_(start_) {
     next_tenth_ = tenth_after(done_);
   }
 
@@ -103,7 +112,8 @@ class Progress {
     const auto now = Clock::now();
     if (tty_) {
       if (now - last_print_ < std::chrono::milliseconds(200) && done_ < total_) return;
-      std::fprintf(stderr, "\r%s   ", line(now).c_str());  // the spaces cover a longer previous line
+      std::fprintf(stderr, "\r%s   ",
+                   line(now).c_str());  // the spaces cover a longer previous line
       if (done_ == total_) std::fputc('\n', stderr);
     } else {
       if (done_ < next_tenth_ && done_ < total_) return;
@@ -130,8 +140,8 @@ class Progress {
       std::snprintf(eta, sizeof eta, "%ldm%02lds", left / 60, left % 60);
     }
     char buf[160];
-    std::snprintf(buf, sizeof buf, "batch: %ld/%ld runs (%3.0f%%)  %.2f runs/s  %s left", done_, total_,
-                  100.0 * done_ / total_, rate, eta);
+    std::snprintf(buf, sizeof buf, "batch: %ld/%ld runs (%3.0f%%)  %.2f runs/s  %s left", done_,
+                  total_, 100.0 * done_ / total_, rate, eta);
     return buf;
   }
 
@@ -146,26 +156,32 @@ class Progress {
 };
 
 /// Checks the folder against the batch and returns the rows already done (for --resume).
-std::vector<RunRow> prepare_folder(const BatchSpec& spec, const BatchOptions& options, const nlohmann::json& manifest) {
+std::vector<RunRow> prepare_folder(const BatchSpec& spec, const BatchOptions& options,
+                                   const nlohmann::json& manifest) {
   const std::string results_path = detail::join_path(options.out_dir, "results.csv");
   const auto previous_manifest = detail::read_manifest(options.out_dir);
   ResultsFile existing = read_results_csv(results_path);
   if (!options.resume) {
     if (!existing.rows.empty())
-      throw BatchInputError(results_path + " already holds " + std::to_string(existing.rows.size()) +
+      throw BatchInputError(results_path + " already holds " +
+                            std::to_string(existing.rows.size()) +
                             " runs: pass --resume to continue that batch, or choose another --out");
     existing = ResultsFile{};
   } else if (!existing.rows.empty() || previous_manifest) {
     if (!previous_manifest)
-      throw BatchInputError(options.out_dir + " has results.csv but no batch.json: cannot check it is the same batch");
+      throw BatchInputError(
+          options.out_dir +
+          " has results.csv but no batch.json: cannot check it is the same batch");
     if (*previous_manifest != manifest)
-      throw BatchInputError(options.out_dir + "/batch.json describes a different batch (generator, seed, count, "
+      throw BatchInputError(options.out_dir +
+                            "/batch.json describes a different batch (generator, seed, count, "
                             "scenarios, planner settings or shard); resume only the same command");
   }
   std::set<long> seen;
   for (const RunRow& r : existing.rows) {
     if (r.index >= spec.count || !options.shard.contains(r.index))
-      throw BatchInputError(results_path + ": run " + std::to_string(r.index) + " does not belong to this batch or shard");
+      throw BatchInputError(results_path + ": run " + std::to_string(r.index) +
+                            " does not belong to this batch or shard");
     if (!seen.insert(r.index).second)
       throw BatchInputError(results_path + ": run " + std::to_string(r.index) + " appears twice");
   }
@@ -180,8 +196,10 @@ std::vector<RunRow> prepare_folder(const BatchSpec& spec, const BatchOptions& op
 }  // namespace
 
 BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
-  if (spec.count < 0 || !spec.make_run) throw std::invalid_argument("run_batch: a count >= 0 and make_run are needed");
-  if (options.shard.count < 1 || options.shard.index < 0 || options.shard.index >= options.shard.count)
+  if (spec.count < 0 || !spec.make_run)
+    throw std::invalid_argument("run_batch: a count >= 0 and make_run are needed");
+  if (options.shard.count < 1 || options.shard.index < 0 ||
+      options.shard.index >= options.shard.count)
     throw std::invalid_argument("run_batch: bad shard");
   const auto start = Clock::now();
   nlohmann::json manifest = spec.manifest;
@@ -244,8 +262,10 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
       }
     };
 
-    int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
-    jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(1, pending.size()))));
+    int jobs =
+        options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+    jobs = std::max(
+        1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(1, pending.size()))));
     // A thread that cannot start (EAGAIN under a process limit) leaves the batch to the
     // workers already running; with none, it is an error, never std::terminate.
     std::vector<std::thread> workers;
@@ -261,17 +281,21 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
     outcome.workers = static_cast<int>(workers.size());
     if (workers.empty()) throw std::runtime_error("cannot start a worker thread: " + start_error);
     if (!start_error.empty())
-      outcome.warning = "started " + std::to_string(workers.size()) + " of " + std::to_string(jobs) +
-                        " worker threads (" + start_error + "); the batch ran on those";
-    if (!first_error.empty()) throw std::runtime_error(first_error + " (rows written so far are kept; --resume continues)");
+      outcome.warning = "started " + std::to_string(workers.size()) + " of " +
+                        std::to_string(jobs) + " worker threads (" + start_error +
+                        "); the batch ran on those";
+    if (!first_error.empty())
+      throw std::runtime_error(first_error + " (rows written so far are kept; --resume continues)");
   }
 
-  std::sort(outcome.rows.begin(), outcome.rows.end(), [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
+  std::sort(outcome.rows.begin(), outcome.rows.end(),
+            [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
   // Once complete, the file is rewritten in index order: the same batch gives the same file.
   if (static_cast<long>(outcome.rows.size()) == outcome.shard_runs)
     write_file_atomic(results_path, results_csv_text(outcome.rows));
   outcome.summary = batch_summary(outcome.rows, manifest, outcome.shard_runs);
-  write_file_atomic(detail::join_path(options.out_dir, "summary.json"), detail::dump_json(outcome.summary));
+  write_file_atomic(detail::join_path(options.out_dir, "summary.json"),
+                    detail::dump_json(outcome.summary));
   outcome.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return outcome;
 }

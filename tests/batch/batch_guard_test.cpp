@@ -25,8 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::path(FLEETBED_BINARY_DIR) / "test-output" / "batch-guard" / std::to_string(::getpid()) / name;
+  const fs::path dir = fs::path(FLEETBED_BINARY_DIR) / "test-output" / "batch-guard" /
+                       std::to_string(::getpid()) / name;
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   return dir.string();

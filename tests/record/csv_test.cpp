@@ -24,7 +24,8 @@ TEST(CsvCell, QuotesFormulaLikeTextCommasAndQuotes) {
 }
 
 TEST(CsvCell, SplitGivesTheCellsBack) {
-  const std::vector<std::string> texts = {"=1+2", "plain", "", "with, comma", "say \"hi\"", "-", "@"};
+  const std::vector<std::string> texts = {"=1+2",       "plain", "", "with, comma",
+                                          "say \"hi\"", "-",     "@"};
   std::string line;
   for (const std::string& t : texts) line += (line.empty() ? "" : ",") + csv_cell(t);
   std::vector<std::string> cells;

@@ -28,7 +28,8 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 /// Writes an executable shell script `name` into `dir` and returns its path.
-std::string fake_ffmpeg(const test::TempDir& dir, const std::string& name, const std::string& body) {
+std::string fake_ffmpeg(const test::TempDir& dir, const std::string& name,
+                        const std::string& body) {
   const std::string path = dir.file(name);
   std::ofstream(path) << "#!/bin/sh\n" << body << "\n";
   ::chmod(path.c_str(), 0755);
@@ -74,7 +75,8 @@ TEST(VideoWriter, AnEncoderThatStopsReadingIsEndedWithinTheStallTimeout) {
   const std::string ffmpeg = fake_ffmpeg(dir, "ffmpeg", "echo 'fake: stuck' >&2\nexec sleep 1000");
   VideoWriter video;
   std::string error;
-  ASSERT_EQ(video.open(dir.file("video.mp4"), small_video(ffmpeg), error), VideoOpenStatus::ok) << error;
+  ASSERT_EQ(video.open(dir.file("video.mp4"), small_video(ffmpeg), error), VideoOpenStatus::ok)
+      << error;
   const pid_t pid = video.encoder_pid();
   ASSERT_GT(pid, 0);
   const auto start = Clock::now();
@@ -91,11 +93,12 @@ TEST(VideoWriter, AnEncoderThatStopsReadingIsEndedWithinTheStallTimeout) {
 
 TEST(VideoWriter, AnEncoderThatNeverExitsIsEndedAfterTheExitTimeout) {
   test::TempDir dir("video_no_exit");
-  const std::string ffmpeg =
-      fake_ffmpeg(dir, "ffmpeg", "cat > /dev/null\necho 'fake: flushing forever' >&2\nexec sleep 1000");
+  const std::string ffmpeg = fake_ffmpeg(
+      dir, "ffmpeg", "cat > /dev/null\necho 'fake: flushing forever' >&2\nexec sleep 1000");
   VideoWriter video;
   std::string error;
-  ASSERT_EQ(video.open(dir.file("video.mp4"), small_video(ffmpeg), error), VideoOpenStatus::ok) << error;
+  ASSERT_EQ(video.open(dir.file("video.mp4"), small_video(ffmpeg), error), VideoOpenStatus::ok)
+      << error;
   const pid_t pid = video.encoder_pid();
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(video.write_frame(kFrame, error)) << error;
   const auto start = Clock::now();
@@ -106,7 +109,8 @@ TEST(VideoWriter, AnEncoderThatNeverExitsIsEndedAfterTheExitTimeout) {
   EXPECT_EQ(::kill(pid, 0), -1);
   EXPECT_FALSE(fs::exists(dir.path / "video.mp4"));
   for (const auto& entry : fs::directory_iterator(dir.path))
-    EXPECT_EQ(entry.path().filename().string().find("video.mp4"), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find("video.mp4"), std::string::npos)
+        << entry.path();
 }
 
 TEST(VideoWriter, AnEncoderThatIgnoresSigtermIsKilled) {
@@ -114,7 +118,8 @@ TEST(VideoWriter, AnEncoderThatIgnoresSigtermIsKilled) {
   const std::string ffmpeg = fake_ffmpeg(dir, "ffmpeg", "trap '' TERM\nexec sleep 1000");
   VideoWriter video;
   std::string error;
-  ASSERT_EQ(video.open(dir.file("video.mp4"), small_video(ffmpeg), error), VideoOpenStatus::ok) << error;
+  ASSERT_EQ(video.open(dir.file("video.mp4"), small_video(ffmpeg), error), VideoOpenStatus::ok)
+      << error;
   const pid_t pid = video.encoder_pid();
   const auto start = Clock::now();
   error = write_until_failure(video);
@@ -126,16 +131,19 @@ TEST(VideoWriter, AnEncoderThatIgnoresSigtermIsKilled) {
 
 TEST(VideoWriter, AnEncoderThatDiesGivesItsExitStatusAndLastLines) {
   test::TempDir dir("video_dies");
-  const std::string ffmpeg = fake_ffmpeg(dir, "ffmpeg",
-                                         "head -c 1000 > /dev/null\necho 'fake: line 1' >&2\n"
-                                         "echo 'fake: on stdout'\necho 'fake: out of cheese' >&2\nexit 3");
+  const std::string ffmpeg =
+      fake_ffmpeg(dir, "ffmpeg",
+                  "head -c 1000 > /dev/null\necho 'fake: line 1' >&2\n"
+                  "echo 'fake: on stdout'\necho 'fake: out of cheese' >&2\nexit 3");
   VideoWriter video;
   std::string error;
-  ASSERT_EQ(video.open(dir.file("video.mp4"), small_video(ffmpeg), error), VideoOpenStatus::ok) << error;
+  ASSERT_EQ(video.open(dir.file("video.mp4"), small_video(ffmpeg), error), VideoOpenStatus::ok)
+      << error;
   error = write_until_failure(video);
   EXPECT_NE(error.find("exit status 3"), std::string::npos) << error;
   // stdout and stderr in the order written: both went to the writer, not to our stdout.
-  EXPECT_NE(error.find("fake: line 1 | fake: on stdout | fake: out of cheese"), std::string::npos) << error;
+  EXPECT_NE(error.find("fake: line 1 | fake: on stdout | fake: out of cheese"), std::string::npos)
+      << error;
   EXPECT_FALSE(fs::exists(dir.path / "video.mp4"));
 }
 
@@ -175,12 +183,15 @@ TEST(VideoWriter, AnEncoderDiesWithTheProcessThatStartedIt) {
 #ifdef FLEETBED_TEST_HAVE_CLI
 TEST(VideoWriter, FleetbedRunWithADyingEncoderExits1WithItsFilesIntact) {
   test::TempDir dir("video_cli");
-  fake_ffmpeg(dir, "ffmpeg",
-              "head -c 1000 > /dev/null\necho 'fake: on stdout'\necho 'fake: out of cheese' >&2\nexit 3");
+  fake_ffmpeg(
+      dir, "ffmpeg",
+      "head -c 1000 > /dev/null\necho 'fake: on stdout'\necho 'fake: out of cheese' >&2\nexit 3");
   const std::string out = dir.file("run");
-  const std::string command = "PATH='" + dir.path.string() + "':\"$PATH\" '" FLEETBED_BINARY_DIR "/app/fleetbed' run '" +
-                              FLEETBED_SOURCE_DIR "/scenarios/thesis-case-1.yaml' --vehicle-model agv --video --size 160x120 --out '" +
-                              out + "' > '" + dir.file("stdout") + "' 2> '" + dir.file("stderr") + "'";
+  const std::string command =
+      "PATH='" + dir.path.string() + "':\"$PATH\" '" FLEETBED_BINARY_DIR "/app/fleetbed' run '" +
+      FLEETBED_SOURCE_DIR
+      "/scenarios/thesis-case-1.yaml' --vehicle-model agv --video --size 160x120 --out '" +
+      out + "' > '" + dir.file("stdout") + "' 2> '" + dir.file("stderr") + "'";
   const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
@@ -196,7 +207,8 @@ TEST(VideoWriter, FleetbedRunWithADyingEncoderExits1WithItsFilesIntact) {
   EXPECT_NE(stderr_text.find("exit status 3"), std::string::npos) << stderr_text;
   EXPECT_NE(stderr_text.find("fake: out of cheese"), std::string::npos) << stderr_text;
   EXPECT_EQ(stdout_text.find("fake:"), std::string::npos) << stdout_text;
-  for (const char* file : {"plan.csv", "trace.csv", "convergence.csv", "report.json", "scenario.yaml"})
+  for (const char* file :
+       {"plan.csv", "trace.csv", "convergence.csv", "report.json", "scenario.yaml"})
     EXPECT_GT(fs::file_size(fs::path(out) / file), 0u) << file;
   EXPECT_FALSE(fs::exists(fs::path(out) / "video.mp4"));
 }

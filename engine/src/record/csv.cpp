@@ -5,7 +5,8 @@ namespace fleetbed {
 std::string csv_cell(std::string text) {
   for (char& c : text)
     if (c == '\n' || c == '\r') c = ' ';
-  const bool formula_like = !text.empty() && std::string("=+-@").find(text.front()) != std::string::npos;
+  const bool formula_like =
+      !text.empty() && std::string("=+-@").find(text.front()) != std::string::npos;
   if (!formula_like && text.find_first_of(",\"") == std::string::npos) return text;
   std::string out = "\"";
   for (char c : text) {

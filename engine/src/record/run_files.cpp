@@ -15,7 +15,6 @@
 namespace fleetbed {
 namespace {
 
-
 bool parse_number(const std::string& cell, double& out) {
   if (cell.empty()) return false;
   char* end = nullptr;
@@ -65,7 +64,8 @@ std::string for_each_row(const std::string& text, const std::vector<std::string>
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     std::vector<std::string> cells;
-    if (!split_csv_line(line, cells)) return source + ":" + std::to_string(number) + ": unterminated quote";
+    if (!split_csv_line(line, cells))
+      return source + ":" + std::to_string(number) + ": unterminated quote";
     if (cells.size() != columns.count)
       return source + ":" + std::to_string(number) + ": expected " + std::to_string(columns.count) + " columns, got " +
              std::to_string(cells.size());

@@ -21,14 +21,14 @@ namespace fleetbed::renders {
 
 /// Settings of a video file.
 struct VideoSettings {
-  int width = 1280;                ///< px; even (yuv420p needs even sizes)
-  int height = 720;                ///< px; even
-  double fps = 30.0;               ///< frames per second of video
-  std::string ffmpeg = "ffmpeg";   ///< program, looked up on PATH
-  std::string preset = "veryfast"; ///< libx264 speed/size trade-off
-  int crf = 23;                    ///< libx264 quality (lower: better, larger)
-  double stall_timeout_s = 20.0;   ///< s without ffmpeg accepting a byte of a frame: a stall
-  double exit_timeout_s = 60.0;    ///< s for ffmpeg to exit once the frames are all sent
+  int width = 1280;                 ///< px; even (yuv420p needs even sizes)
+  int height = 720;                 ///< px; even
+  double fps = 30.0;                ///< frames per second of video
+  std::string ffmpeg = "ffmpeg";    ///< program, looked up on PATH
+  std::string preset = "veryfast";  ///< libx264 speed/size trade-off
+  int crf = 23;                     ///< libx264 quality (lower: better, larger)
+  double stall_timeout_s = 20.0;    ///< s without ffmpeg accepting a byte of a frame: a stall
+  double exit_timeout_s = 60.0;     ///< s for ffmpeg to exit once the frames are all sent
 };
 
 /// How opening a video went.
@@ -64,7 +64,8 @@ class VideoWriter {
   bool finish(std::string& error);
 
   /// The ffmpeg argument vector used for `output` (for tests and messages).
-  static std::vector<std::string> ffmpeg_arguments(const VideoSettings& settings, const std::string& output);
+  static std::vector<std::string> ffmpeg_arguments(const VideoSettings& settings,
+                                                   const std::string& output);
 
   int frames_written() const { return frames_; }
 

@@ -34,25 +34,25 @@ struct BatchInputError : std::runtime_error {
 /// One row of results.csv: what one run produced. Everything but the two wall times is
 /// deterministic. Distances in m, times in s.
 struct RunRow {
-  long index = 0;                 ///< run index in the batch, 0-based
-  std::string scenario;           ///< scenario id: its name (generators) or file path
+  long index = 0;                     ///< run index in the batch, 0-based
+  std::string scenario;               ///< scenario id: its name (generators) or file path
   std::optional<std::uint64_t> seed;  ///< generator seed; empty for scenario files
   int vehicles = 0;
-  bool success = false;           ///< every vehicle at its goal, no collision, run completed
-  std::string status;             ///< RunStatus name, or "generator_failed"
-  int collisions = 0;             ///< collision events of every kind
+  bool success = false;  ///< every vehicle at its goal, no collision, run completed
+  std::string status;    ///< RunStatus name, or "generator_failed"
+  int collisions = 0;    ///< collision events of every kind
   int vehicle_vehicle = 0;
   int vehicle_obstacle = 0;
   int vehicle_wall = 0;
-  int goals_reached = 0;          ///< vehicles that reached their goal
+  int goals_reached = 0;                         ///< vehicles that reached their goal
   std::optional<double> min_vehicle_separation;  ///< m; empty with one vehicle or no execution
   std::optional<double> min_obstacle_clearance;  ///< m; empty without obstacles or no execution
-  int plan_violations = 0;        ///< planned waypoints over kappa_max, summed over vehicles
+  int plan_violations = 0;          ///< planned waypoints over kappa_max, summed over vehicles
   double steer_saturation_s = 0.0;  ///< s with the tracker demanding more than the lock, summed
-  std::string planner_status;     ///< PlannerStatus name ("" when nothing was planned)
+  std::string planner_status;       ///< PlannerStatus name ("" when nothing was planned)
   int planner_iterations = 0;
-  double plan_wall_s = 0.0;       ///< wall time of planning (varies)
-  double sim_wall_s = 0.0;        ///< wall time of the execution (varies)
+  double plan_wall_s = 0.0;  ///< wall time of planning (varies)
+  double sim_wall_s = 0.0;   ///< wall time of the execution (varies)
 
   /// True if the row has at least one collision event.
   bool collided() const { return collisions > 0; }
@@ -74,10 +74,12 @@ std::string format_row(const RunRow& row);
 std::optional<std::string> parse_row(const std::string& line, RunRow& row);
 
 /// The row of a finished run.
-RunRow make_row(long index, const std::string& scenario_id, std::optional<std::uint64_t> seed, const RunResult& run);
+RunRow make_row(long index, const std::string& scenario_id, std::optional<std::uint64_t> seed,
+                const RunResult& run);
 
 /// The row of a run whose scenario could not be generated (status "generator_failed").
-RunRow generator_failed_row(long index, const std::string& scenario_id, std::uint64_t seed, int vehicles);
+RunRow generator_failed_row(long index, const std::string& scenario_id, std::uint64_t seed,
+                            int vehicles);
 
 /// The row without its wall-time columns, for comparing runs.
 RunRow without_wall_times(RunRow row);
@@ -87,8 +89,8 @@ bool operator==(const RunRow& a, const RunRow& b);
 
 /// What read_results_csv() found.
 struct ResultsFile {
-  std::vector<RunRow> rows;       ///< in file order
-  std::size_t complete_bytes = 0; ///< length of the file up to its last complete line
+  std::vector<RunRow> rows;           ///< in file order
+  std::size_t complete_bytes = 0;     ///< length of the file up to its last complete line
   bool dropped_partial_line = false;  ///< the file ended in a line without '\n' (a kill mid-write)
 };
 
@@ -112,7 +114,8 @@ std::string results_csv_text(const std::vector<RunRow>& rows);
 /// "simulation_s": {"p50", "p90", "p99", "max", "mean"}}}. Only "timing" varies between
 /// two runs of the same batch. Rates of collisions and turning-radius violations are over
 /// the executed runs; the success rate is over all runs.
-nlohmann::json batch_summary(std::vector<RunRow> rows, const nlohmann::json& manifest, long expected_runs);
+nlohmann::json batch_summary(std::vector<RunRow> rows, const nlohmann::json& manifest,
+                             long expected_runs);
 
 /// A Proportion as {"count", "runs", "rate", "wilson95": [lower, upper]}.
 nlohmann::json proportion_json(const Proportion& p);
@@ -134,7 +137,7 @@ std::optional<Shard> parse_shard(const std::string& text, std::string& error);
 
 /// The scenario of one run, made on demand by a worker thread.
 struct RunInput {
-  std::optional<Scenario> scenario;   ///< empty when it could not be made (see error)
+  std::optional<Scenario> scenario;  ///< empty when it could not be made (see error)
   std::string scenario_id;
   std::optional<std::uint64_t> seed;  ///< the generator seed, if generated
   std::string error;                  ///< why there is no scenario
@@ -143,7 +146,7 @@ struct RunInput {
 /// What a batch is. `make_run` is called concurrently from the worker threads and must be
 /// deterministic (the same index gives the same scenario) and thread-safe.
 struct BatchSpec {
-  long count = 0;                                 ///< runs in the whole batch, indices 0 ... count - 1
+  long count = 0;  ///< runs in the whole batch, indices 0 ... count - 1
   std::function<RunInput(long index)> make_run;
   PlannerChoice planner = PlannerChoice::chomp;
   /// Describes the batch for batch.json (generator, seed, files, planner settings...);
@@ -154,23 +157,24 @@ struct BatchSpec {
 
 /// How to run it.
 struct BatchOptions {
-  int jobs = 0;               ///< worker threads; 0 = std::thread::hardware_concurrency()
+  int jobs = 0;  ///< worker threads; 0 = std::thread::hardware_concurrency()
   std::string out_dir = "batch";
   Shard shard;
-  bool resume = false;        ///< skip the runs already in results.csv
-  bool progress = true;       ///< progress on stderr (one overwritten line on a TTY, else at most ~10 lines)
+  bool resume = false;  ///< skip the runs already in results.csv
+  bool progress =
+      true;  ///< progress on stderr (one overwritten line on a TTY, else at most ~10 lines)
 };
 
 /// What run_batch() did.
 struct BatchOutcome {
-  std::vector<RunRow> rows;   ///< every row of this shard, sorted by index (resumed ones included)
-  long shard_runs = 0;        ///< runs that belong to this shard
-  long resumed = 0;           ///< rows found in results.csv and skipped
-  long executed = 0;          ///< runs executed by this call
-  int workers = 0;            ///< worker threads that ran (fewer than asked if some could not start)
-  std::string warning;        ///< non-fatal trouble, e.g. threads that could not start; "" if none
+  std::vector<RunRow> rows;  ///< every row of this shard, sorted by index (resumed ones included)
+  long shard_runs = 0;       ///< runs that belong to this shard
+  long resumed = 0;          ///< rows found in results.csv and skipped
+  long executed = 0;         ///< runs executed by this call
+  int workers = 0;           ///< worker threads that ran (fewer than asked if some could not start)
+  std::string warning;       ///< non-fatal trouble, e.g. threads that could not start; "" if none
   double wall_s = 0.0;
-  nlohmann::json summary;     ///< as written to summary.json
+  nlohmann::json summary;  ///< as written to summary.json
 };
 
 /// Runs the runs of `options.shard` with `options.jobs` threads pulling run indices from a
@@ -189,9 +193,9 @@ nlohmann::json manifest_without_shard(nlohmann::json manifest);
 
 /// What merge_batches() did.
 struct MergeOutcome {
-  std::vector<RunRow> rows;   ///< sorted by index
+  std::vector<RunRow> rows;  ///< sorted by index
   long expected_runs = 0;
-  long missing = 0;           ///< runs of the batch found in no folder
+  long missing = 0;  ///< runs of the batch found in no folder
   nlohmann::json summary;
 };
 
