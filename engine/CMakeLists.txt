@@ -43,6 +43,7 @@ target_sources(fleetbed_engine PRIVATE
 # record/: file helpers, trace, run folder (one reader and one writer per file), report.json,
 # number formatting
 target_sources(fleetbed_engine PRIVATE
+  src/record/csv.cpp
   src/record/files.cpp
   src/record/output.cpp
   src/record/report_json.cpp

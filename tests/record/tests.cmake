@@ -9,3 +9,6 @@ fleetbed_add_test(output_test
 fleetbed_add_test(run_folder_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/run_folder_test.cpp
   LIBS fleetbed::engine)
+fleetbed_add_test(csv_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/csv_test.cpp
+  LIBS fleetbed::engine)

@@ -1,5 +1,7 @@
 #include "fleetbed/record/output.h"
 
+#include "fleetbed/record/csv.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -54,8 +56,9 @@ std::string plan_csv(const Scenario& scenario, const PlanResult& plan) {
     const VehicleSpec& v = scenario.vehicles[r];
     const auto headings = waypoint_headings(tr, v.start.heading, v.goal.heading);
     const auto curvatures = waypoint_curvatures(tr);
+    const std::string vehicle = csv_cell(tr.vehicle);
     for (size_t k = 0; k < tr.points.size(); ++k) {
-      out << tr.vehicle << ',' << k << ',' << format_double(tr.dt * static_cast<double>(k)) << ','
+      out << vehicle << ',' << k << ',' << format_double(tr.dt * static_cast<double>(k)) << ','
           << format_double(tr.points[k].x()) << ',' << format_double(tr.points[k].y()) << ','
           << format_double(headings[k]) << ',' << format_double(curvatures[k]) << '\n';
     }
@@ -76,16 +79,6 @@ std::string convergence_csv(const PlanResult& plan) {
 }
 
 namespace {
-
-// Splits one CSV line on commas (the run files never quote).
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
 
 bool parse_number(const std::string& cell, double& out) {
   if (cell.empty()) return false;
@@ -125,7 +118,8 @@ std::string for_each_row(const std::string& text, const std::vector<std::string>
   ++number;
   if (!line.empty() && line.back() == '\r') line.pop_back();
   Columns columns;
-  const auto names = split_csv(line);
+  std::vector<std::string> names;
+  if (!split_csv_line(line, names)) return source + ":1: unterminated quote in the header";
   columns.count = names.size();
   for (size_t i = 0; i < names.size(); ++i) columns.index.emplace(names[i], i);
   for (const std::string& name : required)
@@ -135,7 +129,9 @@ std::string for_each_row(const std::string& text, const std::vector<std::string>
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const auto cells = split_csv(line);
+    std::vector<std::string> cells;
+    if (!split_csv_line(line, cells))
+      return source + ":" + std::to_string(number) + ": unterminated quote";
     if (cells.size() != columns.count)
       return source + ":" + std::to_string(number) + ": expected " + std::to_string(columns.count) +
              " columns, got " + std::to_string(cells.size());
