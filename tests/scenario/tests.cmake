@@ -1,4 +1,5 @@
 # Tests of engine/scenario: the loader and its checks, the writer, the generators.
-fleetbed_add_test(scenario_loader_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_loader_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(scenario_loader_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_loader_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_limits_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(scenario_writer_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_writer_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(generators_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/generators_test.cpp LIBS fleetbed::engine)

@@ -1,9 +1,21 @@
 #include "scenario/scenario_checks.h"
 
+#include "fleetbed/core/physics_limits.h"
+#include "fleetbed/scenario/scenario_loader.h"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace fleetbed::detail {
+
+std::string format_limit(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 namespace {
 
 /// Collects the problems of a list of named numbers.
@@ -22,9 +34,47 @@ struct RangeChecker {
     finite(key, v);
     if (!issue && v < 0.0) issue = ScenarioIssue{section + "." + key, "must not be negative"};
   }
+  /// lo <= v <= hi, with the unit of the key in the message.
+  void between(const char* key, double v, double lo, double hi, const char* unit = "") {
+    finite(key, v);
+    if (!issue && !(v >= lo && v <= hi))
+      issue = ScenarioIssue{section + "." + key, "must be between " + format_limit(lo) + " and " +
+                                                     format_limit(hi) + unit};
+  }
+  void at_most(const char* key, double v, double hi, const char* unit = "") {
+    if (!issue && v > hi)
+      issue = ScenarioIssue{section + "." + key, "must be at most " + format_limit(hi) + unit};
+  }
 };
 
+bool within_range(const Vec2& p) {
+  return physics::within_coordinate_range(p.x()) && physics::within_coordinate_range(p.y());
+}
+
+std::string obstacle_key(const Obstacle& o, size_t index) {
+  const char* kind = o.kind == ShapeKind::circle ? "circle" : o.kind == ShapeKind::box ? "box" : "polygon";
+  return "world.obstacles[" + std::to_string(index) + "]." + kind;
+}
+
 }  // namespace
+
+std::string coordinate_message() {
+  return "coordinates must lie within +-" + format_limit(physics::kMaxCoordinate) +
+         " m (Box2D computes in float)";
+}
+
+std::string polygon_size_message() {
+  return "a polygon may have at most " + std::to_string(limits::kMaxPolygonPoints) +
+         " points (use a circle for a round outline)";
+}
+
+std::string obstacle_count_message() {
+  return "a scenario may have at most " + std::to_string(limits::kMaxObstacles) + " obstacles";
+}
+
+std::string vehicle_count_message() {
+  return "a scenario may have at most " + std::to_string(limits::kMaxVehicles) + " vehicles";
+}
 
 std::optional<ScenarioIssue> check_vehicle_model(const VehicleModel& m, const std::string& key) {
   RangeChecker c{key, std::nullopt};
@@ -40,6 +90,12 @@ std::optional<ScenarioIssue> check_vehicle_model(const VehicleModel& m, const st
     c.issue = ScenarioIssue{key + ".max_steer_deg", "must be below 89 degrees"};
   if (!c.issue && m.wheelbase > m.length)
     c.issue = ScenarioIssue{key + ".wheelbase", "must not exceed the body length"};
+  c.at_most("length", m.length, limits::kMaxVehicleSize, " m");
+  c.at_most("width", m.width, limits::kMaxVehicleSize, " m");
+  if (!c.issue && !m.point)
+    if (auto problem = physics::rectangle_problem(m.length, m.width))
+      c.issue = ScenarioIssue{key + (m.width < m.length ? ".width" : ".length"),
+                              "the body is too small for Box2D: " + *problem};
   return c.issue;
 }
 
@@ -47,20 +103,34 @@ std::optional<ScenarioIssue> check_obstacle(const Obstacle& o, const std::string
   for (const Vec2& p : o.vertices)
     if (!p.allFinite()) return ScenarioIssue{key, "points must be finite numbers"};
   if (!o.center.allFinite()) return ScenarioIssue{key + ".center", "must be finite numbers"};
+  for (const Vec2& p : o.vertices)
+    if (!physics::within_coordinate_range(p.x()) || !physics::within_coordinate_range(p.y()))
+      return ScenarioIssue{key, coordinate_message()};
+  if (!physics::within_coordinate_range(o.center.x()) ||
+      !physics::within_coordinate_range(o.center.y()))
+    return ScenarioIssue{key + ".center", coordinate_message()};
   switch (o.kind) {
     case ShapeKind::circle:
       if (!(o.radius > 0.0) || !std::isfinite(o.radius))
         return ScenarioIssue{key + ".radius", "must be a finite number greater than 0"};
+      if (!physics::within_coordinate_range(o.radius))
+        return ScenarioIssue{key + ".radius", coordinate_message()};
       break;
     case ShapeKind::box:
       if (!(o.size.x() > 0.0) || !(o.size.y() > 0.0) || !o.size.allFinite())
         return ScenarioIssue{key + ".size", "both sides must be finite numbers greater than 0"};
       if (!std::isfinite(o.angle)) return ScenarioIssue{key + ".angle_deg", "must be a finite number"};
+      if (auto problem = physics::rectangle_problem(o.size.x(), o.size.y()))
+        return ScenarioIssue{key + ".size", "the box is too thin for Box2D: " + *problem};
       break;
     case ShapeKind::polygon:
       if (o.vertices.size() < 3) return ScenarioIssue{key + ".points", "a polygon needs at least 3 points"};
       if (!is_convex_polygon(o.vertices))
         return ScenarioIssue{key + ".points", "the polygon must be convex, with no repeated or collinear points"};
+      if (o.vertices.size() > limits::kMaxPolygonPoints)
+        return ScenarioIssue{key + ".points", polygon_size_message()};
+      if (auto problem = physics::polygon_problem(o.vertices))
+        return ScenarioIssue{key + ".points", "the polygon is too thin for Box2D: " + *problem};
       break;
   }
   return std::nullopt;
@@ -86,6 +156,9 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
     c.non_negative("safety_margin", p.safety_margin);
     c.positive("grad_tolerance", p.grad_tolerance);
     if (!c.issue && p.max_iterations < 0) c.issue = ScenarioIssue{"planner.max_iterations", "must not be negative"};
+    c.at_most("waypoints", p.waypoints, limits::kMaxWaypoints);
+    c.at_most("max_iterations", p.max_iterations, limits::kMaxPlannerIterations);
+    c.at_most("dt", p.dt, limits::kMaxSimDuration, " s");
     c.non_negative("grid_cell", p.grid_cell);
     if (c.issue) return c.issue;
   }
@@ -109,18 +182,64 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
     c.positive("trace_dt", m.trace_dt);
     if (!c.issue && m.velocity_iterations < 1) c.issue = ScenarioIssue{"sim.velocity_iterations", "must be at least 1"};
     if (!c.issue && m.position_iterations < 1) c.issue = ScenarioIssue{"sim.position_iterations", "must be at least 1"};
+    c.between("dt", m.dt, limits::kMinSimDt, limits::kMaxSimDt, " s");
+    c.at_most("duration", m.duration, limits::kMaxSimDuration, " s");
+    c.at_most("trace_dt", m.trace_dt, limits::kMaxSimDuration, " s");
+    c.at_most("velocity_iterations", m.velocity_iterations, limits::kMaxSolverIterations);
+    c.at_most("position_iterations", m.position_iterations, limits::kMaxSolverIterations);
     if (c.issue) return c.issue;
   }
   {
     const RenderParams& r = s.render;
     RangeChecker c{"render", std::nullopt};
-    if (r.width < 16 || r.width > 8192) c.issue = ScenarioIssue{"render.width", "must be between 16 and 8192 pixels"};
-    if (!c.issue && (r.height < 16 || r.height > 8192))
-      c.issue = ScenarioIssue{"render.height", "must be between 16 and 8192 pixels"};
-    c.positive("fps", r.fps);
+    c.between("width", r.width, limits::kMinFrameSize, limits::kMaxFrameSize, " pixels");
+    c.between("height", r.height, limits::kMinFrameSize, limits::kMaxFrameSize, " pixels");
+    c.between("fps", r.fps, limits::kMinRenderFps, limits::kMaxRenderFps, " frames per second");
     c.non_negative("margin", r.margin);
     if (c.issue) return c.issue;
   }
+  return std::nullopt;
+}
+
+std::optional<ScenarioIssue> check_run_length(const Scenario& s) {
+  const PlannerParams& p = s.planner;
+  const SimParams& m = s.sim;
+  // The plan's duration: (n + 1) dt, or with dt 0 at least the straight distance at the
+  // cruise speed (the route may be longer, never shorter).
+  double plan = 0.0;
+  std::string plan_key = "planner.dt";
+  if (p.dt > 0.0) {
+    plan = (p.waypoints + 1.0) * p.dt;
+  } else {
+    for (size_t i = 0; i < s.vehicles.size(); ++i) {
+      const VehicleSpec& v = s.vehicles[i];
+      const double t = (v.goal.position() - v.start.position()).norm() /
+                       (p.cruise_speed_fraction * v.model.max_speed);
+      if (!(t <= plan)) {
+        plan = t;
+        plan_key = "vehicles[" + std::to_string(i) + "].goal";
+      }
+    }
+  }
+  const std::string limit = format_limit(limits::kMaxSimDuration) + " s";
+  if (!(plan <= limits::kMaxSimDuration))
+    return ScenarioIssue{plan_key, "the plan would last " + format_limit(plan) +
+                                       " s (waypoints x dt, or distance / cruise speed); at most " + limit};
+  const bool given = m.duration > 0.0;
+  const double duration = given ? m.duration : plan + 20.0;  // the simulation's default
+  const std::string duration_key = given ? "sim.duration" : plan_key;
+  if (!(duration <= limits::kMaxSimDuration))
+    return ScenarioIssue{duration_key, "the run would last " + format_limit(duration) + " s; at most " + limit};
+  const double steps = duration / m.dt;
+  if (!(steps <= limits::kMaxSimSteps))
+    return ScenarioIssue{"sim.dt", "the run would take " + format_limit(steps) + " physics steps (" +
+                                       format_limit(duration) + " s / dt); at most " +
+                                       format_limit(limits::kMaxSimSteps)};
+  const double samples = (duration / m.trace_dt + 2.0) * static_cast<double>(s.vehicles.size());
+  if (!(samples <= limits::kMaxTraceSamples))
+    return ScenarioIssue{"sim.trace_dt", "the trace would hold " + format_limit(samples) +
+                                             " samples (duration / trace_dt x vehicles); at most " +
+                                             format_limit(limits::kMaxTraceSamples)};
   return std::nullopt;
 }
 
@@ -134,6 +253,7 @@ static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, cons
   const std::string key = "vehicles[" + std::to_string(i) + "]." + which;
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.heading))
     return ScenarioIssue{key, "must be finite numbers"};
+  if (!within_range(pose.position())) return ScenarioIssue{key, coordinate_message()};
   const auto footprint = vehicle_footprint(v.model, pose);
   if (s.world.bounds) {
     for (const Vec2& p : footprint)
@@ -154,10 +274,16 @@ std::optional<ScenarioIssue> check_geometry(const Scenario& s) {
     if (!b.min.allFinite() || !b.max.allFinite()) return ScenarioIssue{"world.bounds", "must be finite numbers"};
     if (!(b.max.x() > b.min.x()) || !(b.max.y() > b.min.y()))
       return ScenarioIssue{"world.bounds", "must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax"};
+    if (!within_range(b.min) || !within_range(b.max))
+      return ScenarioIssue{"world.bounds", coordinate_message()};
   }
+  if (s.world.obstacles.size() > limits::kMaxObstacles)
+    return ScenarioIssue{"world.obstacles", obstacle_count_message()};
   for (size_t k = 0; k < s.world.obstacles.size(); ++k)
-    if (auto issue = check_obstacle(s.world.obstacles[k], "world.obstacles[" + std::to_string(k) + "]")) return issue;
+    if (auto issue = check_obstacle(s.world.obstacles[k], obstacle_key(s.world.obstacles[k], k))) return issue;
   if (s.vehicles.empty()) return ScenarioIssue{"vehicles", "at least one vehicle is needed"};
+  if (s.vehicles.size() > limits::kMaxVehicles)
+    return ScenarioIssue{"vehicles", vehicle_count_message()};
   std::set<std::string> names;
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     const VehicleSpec& v = s.vehicles[i];

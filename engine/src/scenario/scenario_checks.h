@@ -15,8 +15,22 @@ struct ScenarioIssue {
   std::string message;
 };
 
-/// Range checks of every setting (finite, positive where a size or rate, ...).
+/// Range checks of every setting (finite, positive where a size or rate, within its limit).
 std::optional<ScenarioIssue> check_settings(const Scenario& scenario);
+
+/// How long a run would last: the plan's duration (at least), the simulated time, its
+/// physics steps and trace samples, each within its limit (run_params.h, limits). Call it
+/// after check_geometry(): it divides by the vehicles' speeds.
+std::optional<ScenarioIssue> check_run_length(const Scenario& scenario);
+
+/// A limit as written in messages: "%g" (1e+07, 0.0001), never 300 digits.
+std::string format_limit(double value);
+
+/// The messages of the coordinate, polygon size, obstacle and vehicle count limits.
+std::string coordinate_message();
+std::string polygon_size_message();
+std::string obstacle_count_message();
+std::string vehicle_count_message();
 
 /// Range checks of one vehicle model; `key` is the path of the model in the file.
 std::optional<ScenarioIssue> check_vehicle_model(const VehicleModel& model, const std::string& key);

@@ -90,7 +90,7 @@ class Reader {
     if (!node.IsScalar()) fail(node, key, "expected an integer");
     long long v = 0;
     if (!YAML::convert<long long>::decode(node, v)) fail(node, key, "expected an integer, got '" + node.Scalar() + "'");
-    if (v < -1000000000LL || v > 1000000000LL) fail(node, key, "integer out of range");
+    if (v < -1000000000LL || v > 1000000000LL) fail(node, key, "must be a whole number between -1e9 and 1e9");
     return static_cast<int>(v);
   }
 
@@ -175,12 +175,15 @@ Obstacle read_obstacle(Reader& r, const YAML::Node& node, const std::string& key
     r.check_map(body, path, {"points"});
     const YAML::Node pts = body["points"];
     if (!pts || !pts.IsSequence()) r.fail(body, path + ".points", "a polygon needs a list of points [[x, y], ...]");
+    if (pts.size() > limits::kMaxPolygonPoints) r.fail(pts, path + ".points", detail::polygon_size_message());
     std::vector<Vec2> points;
     for (size_t i = 0; i < pts.size(); ++i) points.push_back(r.point(pts[i], path + ".points[" + std::to_string(i) + "]"));
     if (points.size() < 3) r.fail(pts, path + ".points", "a polygon needs at least 3 points");
     if (!is_convex_polygon(points)) r.fail(pts, path + ".points", "the polygon must be convex, with no repeated or collinear points");
     o = Obstacle::polygon(std::move(points));
   }
+  // Sizes Box2D cannot hold, coordinates beyond its float precision.
+  if (auto issue = detail::check_obstacle(o, path)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
   return o;
 }
 
@@ -246,6 +249,7 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
     }
     if (const YAML::Node obs = world["obstacles"]) {
       if (!obs.IsSequence()) r.fail(obs, "world.obstacles", "expected a list of obstacles");
+      if (obs.size() > limits::kMaxObstacles) r.fail(obs, "world.obstacles", detail::obstacle_count_message());
       for (size_t i = 0; i < obs.size(); ++i) {
         const std::string key = "world.obstacles[" + std::to_string(i) + "]";
         r.remember(key, obs[i].Mark());
@@ -257,6 +261,7 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
   const YAML::Node vehicles = root["vehicles"];
   if (!vehicles) r.fail(root, "vehicles", "missing: a scenario needs a list of vehicles");
   if (!vehicles.IsSequence() || vehicles.size() == 0) r.fail(vehicles, "vehicles", "expected a non-empty list of vehicles");
+  if (vehicles.size() > limits::kMaxVehicles) r.fail(vehicles, "vehicles", detail::vehicle_count_message());
   for (size_t i = 0; i < vehicles.size(); ++i) {
     const YAML::Node v = vehicles[i];
     const std::string key = "vehicles[" + std::to_string(i) + "]";
@@ -279,6 +284,7 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
 
   if (auto issue = detail::check_settings(s)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
   if (auto issue = detail::check_geometry(s)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
+  if (auto issue = detail::check_run_length(s)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
   return s;
 }
 
@@ -286,7 +292,14 @@ ScenarioLoad load_from(const std::string& text, const std::string& file) {
   ScenarioLoad result;
   Reader reader(file);
   try {
-    const YAML::Node root = YAML::Load(text);
+    // A second document would be silently ignored: a scenario file holds one.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    for (size_t i = 1; i < documents.size(); ++i) {
+      if (!documents[i] || documents[i].IsNull()) continue;
+      reader.fail(documents[i], "(document " + std::to_string(i + 1) + ")",
+                  "a scenario file holds one YAML document; remove this one or the '---' before it");
+    }
+    const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
     if (!root || root.IsNull()) {
       result.error = ScenarioError{file, 1, 1, "", "the file is empty"};
       return result;
@@ -306,15 +319,27 @@ ScenarioLoad load_from(const std::string& text, const std::string& file) {
 ScenarioLoad load_scenario_text(const std::string& text, const std::string& file) { return load_from(text, file); }
 
 ScenarioLoad load_scenario_file(const std::string& path) {
+  ScenarioLoad result;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    ScenarioLoad result;
     result.error = ScenarioError{path, 0, 0, "", "cannot open the file"};
     return result;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_from(text.str(), path);
+  // Read at most one byte past the limit, in pieces: /dev/zero or a pipe never ends.
+  std::string text;
+  char piece[65536];
+  while (text.size() <= limits::kMaxFileBytes && in.read(piece, sizeof piece).gcount() > 0)
+    text.append(piece, static_cast<size_t>(in.gcount()));
+  if (in.bad()) {
+    result.error = ScenarioError{path, 0, 0, "", "cannot read the file"};
+    return result;
+  }
+  if (text.size() > limits::kMaxFileBytes) {
+    result.error = ScenarioError{path, 0, 0, "", "the file is larger than " + std::to_string(limits::kMaxFileBytes >> 20) +
+                                                   " MiB, the most a scenario file may hold"};
+    return result;
+  }
+  return load_from(text, path);
 }
 
 bool apply_planner_preset(Scenario& scenario, const std::string& preset) {
@@ -353,6 +378,8 @@ std::optional<ScenarioError> apply_override(Scenario& scenario, const std::strin
       if (section == "render") r.fields(map, "render", updated.render);
     }
     if (auto issue = detail::check_settings(updated)) return ScenarioError{file, 1, value_column, issue->key, issue->message};
+    if (auto issue = detail::check_run_length(updated))
+      return ScenarioError{file, 1, value_column, issue->key, issue->message};
   } catch (const LoadFailure& f) {
     ScenarioError e = f.error;
     e.line = 1;
@@ -368,6 +395,7 @@ std::optional<ScenarioError> apply_override(Scenario& scenario, const std::strin
 std::optional<ScenarioError> validate_scenario(const Scenario& scenario) {
   auto issue = detail::check_settings(scenario);
   if (!issue) issue = detail::check_geometry(scenario);
+  if (!issue) issue = detail::check_run_length(scenario);
   if (!issue) return std::nullopt;
   return ScenarioError{scenario.source.empty() ? "<scenario>" : scenario.source, 0, 0, issue->key, issue->message};
 }

@@ -129,6 +129,15 @@ struct PlannerParams {
   double max_step = 0.02;           ///< m, largest waypoint move per iteration (trust region); 0 = unlimited
 };
 
+/// Ranges the loader enforces on the planner section (scenarios/README.md, Limits).
+namespace limits {
+/// Free waypoints per vehicle: the presets use 20 and 40; memory and time per iteration
+/// grow with vehicles x waypoints.
+inline constexpr int kMaxWaypoints = 10000;
+/// Planner iterations: the presets stop after 1000.
+inline constexpr int kMaxPlannerIterations = 100000;
+}  // namespace limits
+
 /// The named presets (`default`, `thesis2015`), or nullopt for an unknown name.
 std::optional<PlannerParams> planner_preset(const std::string& name);
 

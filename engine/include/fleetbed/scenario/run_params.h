@@ -36,6 +36,21 @@ struct RenderParams {
   double margin = 0.05;          ///< share of the world added around it in the view
 };
 
+/// Ranges the loader enforces on the sim and render sections, far beyond any sensible run
+/// (scenarios/README.md, Limits, says why each).
+namespace limits {
+inline constexpr double kMinSimDt = 1e-4;        ///< s, a 10 kHz physics step
+inline constexpr double kMaxSimDt = 1.0;         ///< s; Box2D moves a body at most 2 m a step
+inline constexpr double kMaxSimDuration = 1e5;   ///< s simulated (28 h), also of a plan
+inline constexpr double kMaxSimSteps = 1e7;      ///< physics steps of a run: 28 h at 100 Hz
+inline constexpr double kMaxTraceSamples = 1e7;  ///< rows of trace.csv, 720 MB in memory
+inline constexpr int kMaxSolverIterations = 1000;  ///< Box2D velocity or position iterations
+inline constexpr double kMinRenderFps = 0.1;     ///< frames per simulated second
+inline constexpr double kMaxRenderFps = 1000.0;  ///< frames per simulated second
+inline constexpr int kMinFrameSize = 16;         ///< px, render.width and render.height
+inline constexpr int kMaxFrameSize = 8192;       ///< px, render.width and render.height
+}  // namespace limits
+
 /// Visits every scenario key of the tracker section (see fields.h).
 template <class V>
 void visit_fields(TrackerParams& p, V&& v) {

@@ -5,10 +5,26 @@
 
 #include "fleetbed/scenario/scenario.h"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
 namespace fleetbed {
+
+/// Size limits of a scenario, far above any sensible scenario (scenarios/README.md, Limits,
+/// says why each); the loader rejects a file beyond one of them with a message.
+namespace limits {
+/// Bytes of a scenario file: a 1000-vehicle, 10,000-obstacle file is under 2 MB.
+inline constexpr std::size_t kMaxFileBytes = 16u << 20;
+/// Vehicles of a scenario (as `fleetbed generate --vehicles`).
+inline constexpr std::size_t kMaxVehicles = 1000;
+/// Obstacles of a scenario.
+inline constexpr std::size_t kMaxObstacles = 10000;
+/// Points of one polygon obstacle: a convex outline finer than this is a circle.
+inline constexpr std::size_t kMaxPolygonPoints = 1000;
+/// m, the longest side of a vehicle model (a straddle carrier is 10 m long).
+inline constexpr double kMaxVehicleSize = 100.0;
+}  // namespace limits
 
 /// A problem in a scenario file. `line` and `column` are 1-based (0 when unknown).
 struct ScenarioError {
