@@ -1,5 +1,6 @@
 // `fleetbed batch` and `fleetbed merge`: headless parallel batches of runs, their
 // statistics, shards and their merge (docs/batch.md).
+#include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
 #include "render_options.h"
@@ -226,9 +227,12 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
   CLI::App* sub = app.add_subcommand("batch", "plan and execute many scenarios headless, in parallel; results.csv and summary.json");
   sub->add_option("scenarios", opt->scenarios, "scenario files (instead of --generator)");
   sub->add_option("--generator,-g", opt->generator, "KIND[:key=value,...], e.g. antipodal:radius=8,vehicles=6");
-  sub->add_option("--count,-c", opt->count, "runs of a generator batch")->check(CLI::PositiveNumber);
-  sub->add_option("--seed", opt->seed, "seed of run 0; run i uses seed + i")->capture_default_str();
-  sub->add_option("--jobs,-j", opt->jobs, "runs at once (default: the number of cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--count,-c", opt->count, "runs of a generator batch")->check(whole_number_between(1, 1000000000));
+  sub->add_option("--seed", opt->seed, "seed of run 0; run i uses seed + i")
+      ->check(seed_number())
+      ->capture_default_str();
+  sub->add_option("--jobs,-j", opt->jobs, "runs at once (default: the number of cores)")
+      ->check(whole_number_between(0, 4096));
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
   const std::map<std::string, sim::PlannerChoice> planners{{"chomp", sim::PlannerChoice::chomp},
                                                            {"straight", sim::PlannerChoice::straight}};
@@ -240,7 +244,7 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
       ->capture_default_str();
   sub->add_flag("--resume", opt->resume, "skip the runs already in OUT/results.csv (same batch only)");
   sub->add_option("--render-failures", opt->render_failures, "render the first K failed runs as videos into OUT/failures/")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number_between(0, 1000000000));
   sub->add_flag("--quiet,-q", opt->quiet, "no progress on stderr");
   sub->callback([opt, &selected] { selected = [opt] { return run_batch_command(*opt); }; });
 }

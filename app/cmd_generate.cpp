@@ -1,5 +1,6 @@
 // `fleetbed generate KIND`: write a seeded scenario file (antipodal, intersection,
 // random, terminal); docs/batch.md lists every generator's keys.
+#include "cli_checks.h"
 #include "commands.h"
 
 #include "fleetbed/scenario/generators.h"
@@ -64,7 +65,9 @@ void add_generate_command(CLI::App& app, CommandFn& selected) {
   auto opt = std::make_shared<GenerateOptions>();
   CLI::App* sub = app.add_subcommand("generate", "write a seeded scenario file: antipodal, intersection, random or terminal");
   sub->add_option("kind", opt->kind, "generator: antipodal, intersection, random or terminal")->required();
-  sub->add_option("--seed", opt->seed, "random seed; the same seed gives the same file")->capture_default_str();
+  sub->add_option("--seed", opt->seed, "random seed; the same seed gives the same file")
+      ->check(seed_number())
+      ->capture_default_str();
   sub->add_option("--vehicles,-n", opt->vehicles, "number of vehicles (default: the generator's)")->check(CLI::Range(1, 1000));
   sub->add_option("--set", opt->sets, "generator parameter key=value (repeatable; see below)");
   sub->add_option("--out,-o", opt->out, "output file (default: stdout)");

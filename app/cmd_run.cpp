@@ -1,6 +1,7 @@
 // `fleetbed run [SCENARIO]`: plan, execute the plan in Box2D with car-like bodies steered
 // by pure pursuit, measure, and write scenario.yaml, plan.csv, convergence.csv, trace.csv
 // and report.json (DESIGN.md, Execution and Measurement).
+#include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
 #include "render_options.h"
@@ -82,6 +83,10 @@ int run_run(const RunOptions& opt) {
     std::cerr << scenario->source << ": " << *problem << '\n';
     return kExitBadInput;
   }
+  if (const auto problem = render_request_problem(opt.render, *scenario)) {  // before any file
+    std::cerr << "command line: " << *problem << '\n';
+    return kExitBadInput;
+  }
 
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
   parse_enum(opt.planner, planner);  // checked by the option
@@ -120,7 +125,7 @@ void add_run_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("--vehicle-model", opt->overrides.vehicle_model,
                   "replace every vehicle's model by a named one (e.g. agv: drive the point-robot thesis cases)");
   sub->add_option("--duration", opt->overrides.duration, "simulated seconds (default: the plan's duration + 20 s)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_between(0.0, limits::kMaxSimDuration, true));
   add_planner_override_options(sub, opt->overrides);
   add_render_flags(sub, opt->render);
   sub->callback([opt, &selected] { selected = [opt] { return run_run(*opt); }; });

@@ -1,5 +1,6 @@
 #include "render_options.h"
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
 // The renderer is optional (FLEETBED_BUILD_RENDERS): without it the flags still parse
@@ -33,7 +34,7 @@ void add_render_flags(CLI::App* sub, RenderOptions& o) {
   sub->add_flag("--frames", o.frames, "write frames/frame_00000.png ...");
   sub->add_flag("--figures", o.figures, "write plan.png, convergence.png and curvature.png");
   sub->add_option("--fps", o.fps, "frames per simulated second (default: the scenario's render.fps, 30)")
-      ->check(CLI::Range(0.1, 1000.0));
+      ->check(number_between(limits::kMinRenderFps, limits::kMaxRenderFps));
   sub->add_option("--size", o.size, "frame size WIDTHxHEIGHT, even numbers (default: the scenario's, 1280x720)")
       ->check(CLI::Validator(
           [](std::string& text) {
@@ -41,6 +42,18 @@ void add_render_flags(CLI::App* sub, RenderOptions& o) {
             return parse_frame_size(text, w, h) ? std::string() : "expected WIDTHxHEIGHT with even sizes, e.g. 1280x720";
           },
           "WxH"));
+}
+
+std::optional<std::string> render_request_problem(const RenderOptions& options, const Scenario& scenario) {
+  if (!options.any()) return std::nullopt;
+  int width = scenario.render.width, height = scenario.render.height;
+  if (!options.size.empty() && !parse_frame_size(options.size, width, height))
+    return "--size: expected WIDTHxHEIGHT with even sizes, got '" + options.size + "'";
+  if (options.video && (width % 2 != 0 || height % 2 != 0))
+    return std::string(width % 2 != 0 ? "render.width" : "render.height") +
+           ": a video needs even frame sizes, got " + std::to_string(width) + "x" + std::to_string(height) +
+           " (set --size WxH)";
+  return std::nullopt;
 }
 
 int render_run_outputs(const RenderOptions& options, const Scenario& scenario, const std::vector<Trajectory>& plan,
@@ -60,15 +73,11 @@ int render_run_outputs(const RenderOptions& options, const Scenario& scenario, c
   request.ffmpeg = options.ffmpeg;
   request.out_dir = out_dir;
   if (options.fps > 0.0) request.params.fps = options.fps;
-  if (!options.size.empty() && !parse_frame_size(options.size, request.params.width, request.params.height)) {
-    std::cerr << "command line: --size: expected WIDTHxHEIGHT with even sizes, got '" << options.size << "'\n";
+  if (const auto problem = render_request_problem(options, scenario)) {
+    std::cerr << "command line: " << *problem << '\n';
     return kExitBadInput;
   }
-  if (options.video && (request.params.width % 2 != 0 || request.params.height % 2 != 0)) {
-    std::cerr << "render: video needs even frame sizes, got " << request.params.width << "x" << request.params.height
-              << " (set --size)\n";
-    return kExitBadInput;
-  }
+  if (!options.size.empty()) parse_frame_size(options.size, request.params.width, request.params.height);
   ensure_directory(out_dir);
   const renders::RenderOutcome outcome = renders::render_run(request, {scenario, plan, history, trace, collisions});
   for (const std::string& file : outcome.files) std::printf("wrote %s\n", file.c_str());

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,17 +29,25 @@ struct RenderOptions {
   bool any() const { return video || frames || figures; }
 };
 
-/// Adds --video, --frames, --figures, --fps and --size to a subcommand.
+/// Adds --video, --frames, --figures, --fps (a finite number in the range of render.fps)
+/// and --size to a subcommand.
 void add_render_flags(CLI::App* sub, RenderOptions& options);
 
 /// Parses "WIDTHxHEIGHT" (positive, even, at most 8192). Returns false on bad text.
 bool parse_frame_size(const std::string& text, int& width, int& height);
 
+/// Why the outputs asked for cannot be made with `scenario`'s render settings, or nullopt:
+/// an unreadable --size, or a video of odd frame size. A command calls it before it writes
+/// anything (a bad input must be caught before the CSVs and report.json are written).
+std::optional<std::string> render_request_problem(const RenderOptions& options, const Scenario& scenario);
+
 /// Renders the outputs asked for in `options` from a run's plain data into `out_dir`
 /// (created if missing), printing what was written. Returns the exit status: kExitOk;
 /// kExitNoVideo when --video was asked but ffmpeg is missing (the frames were then written
 /// as PNG, and a message says so on stderr); kExitBadInput for a bad --size; kExitFailure
-/// on a rendering or file error. Nothing asked for: returns kExitOk at once.
+/// on a rendering or file error. Nothing asked for: returns kExitOk at once. It checks
+/// render_request_problem() first, but a command that writes files before calling it must
+/// check that itself.
 int render_run_outputs(const RenderOptions& options, const Scenario& scenario, const std::vector<Trajectory>& plan,
                        const std::vector<IterationRecord>& history, const Trace& trace,
                        const std::vector<CollisionEvent>& collisions, const std::string& out_dir);
