@@ -122,6 +122,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
   const auto shard = sim::parse_shard(opt.shard, shard_error);
   if (!shard) return fail(shard_error);
 
+  RenderOptions failure_video;  // what --render-failures renders: checked before any run
+  failure_video.video = opt.render_failures > 0;
   sim::BatchSpec spec;
   spec.planner = opt.planner;
   spec.manifest = overrides_json(opt.overrides);
@@ -156,6 +158,7 @@ int run_batch_command(const BatchCommandOptions& opt) {
     const sim::RunInput probe = spec.make_run(0);
     if (!probe.scenario) return fail(probe.error);
     if (auto problem = sim::execution_problem(*probe.scenario)) return fail(*problem);
+    if (auto problem = render_request_problem(failure_video, *probe.scenario)) return fail(*problem);
     nlohmann::json settings = nlohmann::json::array();
     for (const auto& [key, value] : base.settings) settings.push_back({key, value});
     spec.manifest["source"] = {{"generator", base.kind}, {"settings", settings}, {"vehicles", base.vehicles},
@@ -166,6 +169,7 @@ int run_batch_command(const BatchCommandOptions& opt) {
       auto scenario = load_scenario_for_command(path, opt.overrides);
       if (!scenario) return kExitBadInput;
       if (auto problem = sim::execution_problem(*scenario)) return fail(path + ": " + *problem);
+      if (auto problem = render_request_problem(failure_video, *scenario)) return fail(path + ": " + *problem);
       scenarios->push_back(std::move(*scenario));
     }
     spec.count = static_cast<long>(scenarios->size());

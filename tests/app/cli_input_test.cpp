@@ -126,6 +126,18 @@ TEST(CliInput, OddFrameWidthWithVideoIsCaughtBeforeAnythingIsWritten) {
   fs::remove(file);
 }
 
+TEST(CliInput, OddFrameWidthWithRenderFailuresIsCaughtBeforeTheBatch) {
+  const std::string file = scenario_file(
+      "odd_batch", with_obstacle("{circle: {center: [5, 5], radius: 1}}") + "render: {width: 1281}\n");
+  const fs::path out = temp_path("odd_batch_out");
+  fs::remove_all(out);
+  std::string err;
+  EXPECT_EQ(run("batch " + file + " --quiet --render-failures 1 --out " + out.string(), &err), 2) << err;
+  EXPECT_NE(err.find("render.width"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove(file);
+}
+
 TEST(CliInput, RenderFpsOutOfRangeIsALoaderError) {
   for (const char* fps : {"1e9", "1e-300"}) {
     SCOPED_TRACE(fps);

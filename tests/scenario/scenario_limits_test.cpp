@@ -77,6 +77,7 @@ TEST(ScenarioLimits, SimSettingsThatWouldRunForHours) {
   expect_error(v + "planner: {waypoints: 1000000}\n", "planner.waypoints", "at most");
   expect_error(v + "planner: {max_iterations: 100000000}\n", "planner.max_iterations", "at most");
   expect_error(v + "planner: {dt: 50, waypoints: 5000}\n", "planner.dt", "plan would last");
+  expect_error(v + "planner: {dt: 1e-300}\n", "planner.dt", "at least");
 }
 
 TEST(ScenarioLimits, FarGoalsAndSlowVehicles) {

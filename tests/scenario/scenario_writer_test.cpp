@@ -82,7 +82,7 @@ TEST(ScenarioWriter, RoundTripsAwkwardNumbers) {
   const ScenarioLoad first = load_scenario_text(R"(name: "odd \"name\""
 world:
   obstacles:
-    - {box: {center: [0.1, -0.30000000000000004], size: [1e-3, 2.5], angle_deg: 33.333333333333336}}
+    - {box: {center: [0.1, -0.30000000000000004], size: [1e-2, 2.5], angle_deg: 33.333333333333336}}
     - {polygon: {points: [[3, 3], [5, 3.1], [4, 5]]}}
 vehicles:
   - {name: a, start: [-7.7, 1.1, 179.9], goal: [7.7, 1.1, -123.456], model: {max_steer_deg: 27.1}}

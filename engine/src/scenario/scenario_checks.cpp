@@ -159,6 +159,9 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
     c.at_most("waypoints", p.waypoints, limits::kMaxWaypoints);
     c.at_most("max_iterations", p.max_iterations, limits::kMaxPlannerIterations);
     c.at_most("dt", p.dt, limits::kMaxSimDuration, " s");
+    if (!c.issue && p.dt != 0.0 && p.dt < limits::kMinSimDt)
+      c.issue = ScenarioIssue{"planner.dt", "must be 0 (chosen from the distance) or at least " +
+                                                format_limit(limits::kMinSimDt) + " s"};
     c.non_negative("grid_cell", p.grid_cell);
     if (c.issue) return c.issue;
   }
