@@ -160,10 +160,12 @@ TEST(CliInput, NonFiniteFpsFlagIsRejected) {
 }
 
 TEST(CliInput, NegativeSeedGetsAClearMessage) {
+  // An output folder of their own: an accepted seed would write a batch there.
+  const std::string out = " --out " + temp_path("seed_out").string();
   for (const std::string command : {"generate antipodal --seed -1", "batch -g antipodal -c 1 --seed -1"}) {
     SCOPED_TRACE(command);
     std::string err;
-    EXPECT_EQ(run(command, &err), 2) << err;
+    EXPECT_EQ(run(command + out, &err), 2) << err;
     EXPECT_NE(err.find("--seed"), std::string::npos) << err;
     EXPECT_NE(err.find("whole number"), std::string::npos) << err;
     EXPECT_EQ(err.find("At Most"), std::string::npos) << err;
@@ -176,7 +178,7 @@ TEST(CliInput, RangeMessagesAreShort) {
                                     "batch -g antipodal -c -1", "batch -g antipodal -c 1 -j -2"}) {
     SCOPED_TRACE(command);
     std::string err;
-    EXPECT_EQ(run(command, &err), 2) << err;
+    EXPECT_EQ(run(command + " --out " + temp_path("range_out").string(), &err), 2) << err;
     EXPECT_LT(err.size(), 400u) << err;
     EXPECT_EQ(err.find("0000000000"), std::string::npos) << err;
   }
