@@ -158,7 +158,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
     const sim::RunInput probe = spec.make_run(0);
     if (!probe.scenario) return fail(probe.error);
     if (auto problem = sim::execution_problem(*probe.scenario)) return fail(*problem);
-    if (auto problem = render_request_problem(failure_video, *probe.scenario)) return fail(*problem);
+    if (auto problem = render_request_problem(failure_video, *probe.scenario))
+      return fail(*problem);
     nlohmann::json settings = nlohmann::json::array();
     for (const auto& [key, value] : base.settings) settings.push_back({key, value});
     spec.manifest["source"] = {{"generator", base.kind}, {"settings", settings}, {"vehicles", base.vehicles},
@@ -169,7 +170,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
       auto scenario = load_scenario_for_command(path, opt.overrides);
       if (!scenario) return kExitBadInput;
       if (auto problem = sim::execution_problem(*scenario)) return fail(path + ": " + *problem);
-      if (auto problem = render_request_problem(failure_video, *scenario)) return fail(path + ": " + *problem);
+      if (auto problem = render_request_problem(failure_video, *scenario))
+        return fail(path + ": " + *problem);
       scenarios->push_back(std::move(*scenario));
     }
     spec.count = static_cast<long>(scenarios->size());
@@ -231,7 +233,8 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
   CLI::App* sub = app.add_subcommand("batch", "plan and execute many scenarios headless, in parallel; results.csv and summary.json");
   sub->add_option("scenarios", opt->scenarios, "scenario files (instead of --generator)");
   sub->add_option("--generator,-g", opt->generator, "KIND[:key=value,...], e.g. antipodal:radius=8,vehicles=6");
-  sub->add_option("--count,-c", opt->count, "runs of a generator batch")->check(whole_number_between(1, 1000000000));
+  sub->add_option("--count,-c", opt->count, "runs of a generator batch")
+      ->check(whole_number_between(1, 1000000000));
   sub->add_option("--seed", opt->seed, "seed of run 0; run i uses seed + i")
       ->check(seed_number())
       ->capture_default_str();

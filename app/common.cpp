@@ -18,7 +18,8 @@ void add_planner_override_options(CLI::App* sub, ScenarioOverrides& o) {
   sub->add_option("--preset", o.preset, "planner preset: default or thesis2015 (replaces every planner setting)");
   sub->add_option("--interference", o.interference, "interference method: unit or obstacle")
       ->check(CLI::IsMember({"unit", "obstacle"}));
-  sub->add_option("--max-iterations", o.max_iterations, "planner iteration limit")->check(whole_number_between(0, limits::kMaxPlannerIterations));
+  sub->add_option("--max-iterations", o.max_iterations, "planner iteration limit")
+      ->check(whole_number_between(0, limits::kMaxPlannerIterations));
   sub->add_option("--set", o.sets, "override a setting, e.g. planner.eta=50 or sim.dt=0.005 (repeatable)");
 }
 

@@ -6,5 +6,6 @@ fleetbed_add_test(hello_world_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/hello
 fleetbed_add_test(golden_outputs_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/golden_outputs_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(golden_outputs_test fleetbed)
-fleetbed_add_test(cli_input_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_input_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(cli_input_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_input_test.cpp
+  LIBS fleetbed::engine)
 add_dependencies(cli_input_test fleetbed)
