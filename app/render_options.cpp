@@ -30,39 +30,47 @@ bool parse_frame_size(const std::string& text, int& width, int& height) {
 }
 
 void add_render_flags(CLI::App* sub, RenderOptions& o) {
-  sub->add_flag("--video", o.video, "write video.mp4 (H.264 through ffmpeg; without ffmpeg: PNG frames, exit 3)");
+  sub->add_flag("--video", o.video,
+                "write video.mp4 (H.264 through ffmpeg; without ffmpeg: PNG frames, exit 3)");
   sub->add_flag("--frames", o.frames, "write frames/frame_00000.png ...");
   sub->add_flag("--figures", o.figures, "write plan.png, convergence.png and curvature.png");
-  sub->add_option("--fps", o.fps, "frames per simulated second (default: the scenario's render.fps, 30)")
+  sub->add_option("--fps", o.fps,
+                  "frames per simulated second (default: the scenario's render.fps, 30)")
       ->check(number_between(limits::kMinRenderFps, limits::kMaxRenderFps));
-  sub->add_option("--size", o.size, "frame size WIDTHxHEIGHT, even numbers (default: the scenario's, 1280x720)")
+  sub->add_option("--size", o.size,
+                  "frame size WIDTHxHEIGHT, even numbers (default: the scenario's, 1280x720)")
       ->check(CLI::Validator(
           [](std::string& text) {
             int w = 0, h = 0;
-            return parse_frame_size(text, w, h) ? std::string() : "expected WIDTHxHEIGHT with even sizes, e.g. 1280x720";
+            return parse_frame_size(text, w, h)
+                       ? std::string()
+                       : "expected WIDTHxHEIGHT with even sizes, e.g. 1280x720";
           },
           "WxH"));
 }
 
-std::optional<std::string> render_request_problem(const RenderOptions& options, const Scenario& scenario) {
+std::optional<std::string> render_request_problem(const RenderOptions& options,
+                                                  const Scenario& scenario) {
   if (!options.any()) return std::nullopt;
   int width = scenario.render.width, height = scenario.render.height;
   if (!options.size.empty() && !parse_frame_size(options.size, width, height))
     return "--size: expected WIDTHxHEIGHT with even sizes, got '" + options.size + "'";
   if (options.video && (width % 2 != 0 || height % 2 != 0))
     return std::string(width % 2 != 0 ? "render.width" : "render.height") +
-           ": a video needs even frame sizes, got " + std::to_string(width) + "x" + std::to_string(height) +
-           " (set --size WxH)";
+           ": a video needs even frame sizes, got " + std::to_string(width) + "x" +
+           std::to_string(height) + " (set --size WxH)";
   return std::nullopt;
 }
 
-int render_run_outputs(const RenderOptions& options, const Scenario& scenario, const std::vector<Trajectory>& plan,
+int render_run_outputs(const RenderOptions& options, const Scenario& scenario,
+                       const std::vector<Trajectory>& plan,
                        const std::vector<IterationRecord>& history, const Trace& trace,
                        const std::vector<CollisionEvent>& collisions, const std::string& out_dir) {
   if (!options.any()) return kExitOk;
 #ifndef FLEETBED_HAVE_RENDERS
   (void)scenario, (void)plan, (void)history, (void)trace, (void)collisions, (void)out_dir;
-  std::cerr << "fleetbed: this build has no renderer (configured with FLEETBED_BUILD_RENDERS=OFF)\n";
+  std::cerr
+      << "fleetbed: this build has no renderer (configured with FLEETBED_BUILD_RENDERS=OFF)\n";
   return kExitFailure;
 #else
   renders::RenderRequest request;
@@ -77,17 +85,22 @@ int render_run_outputs(const RenderOptions& options, const Scenario& scenario, c
     std::cerr << "command line: " << *problem << '\n';
     return kExitBadInput;
   }
-  if (!options.size.empty()) parse_frame_size(options.size, request.params.width, request.params.height);
+  if (!options.size.empty())
+    parse_frame_size(options.size, request.params.width, request.params.height);
   ensure_directory(out_dir);
-  const renders::RenderOutcome outcome = renders::render_run(request, {scenario, plan, history, trace, collisions});
+  const renders::RenderOutcome outcome =
+      renders::render_run(request, {scenario, plan, history, trace, collisions});
   for (const std::string& file : outcome.files) std::printf("wrote %s\n", file.c_str());
-  if (outcome.frames > 0) std::printf("rendered %d frames at %g fps\n", outcome.frames, request.params.fps);
+  if (outcome.frames > 0)
+    std::printf("rendered %d frames at %g fps\n", outcome.frames, request.params.fps);
   switch (outcome.status) {
-    case renders::RenderStatus::ok: return kExitOk;
+    case renders::RenderStatus::ok:
+      return kExitOk;
     case renders::RenderStatus::no_ffmpeg:
       std::cerr << "fleetbed: " << outcome.message << '\n';
       return kExitNoVideo;
-    case renders::RenderStatus::failed: break;
+    case renders::RenderStatus::failed:
+      break;
   }
   std::cerr << "fleetbed: render failed: " << outcome.message << '\n';
   return kExitFailure;

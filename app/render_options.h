@@ -2,10 +2,10 @@
 // The rendering flags shared by `fleetbed run` and `fleetbed render` (--video, --frames,
 // --figures, --fps, --size), and the one call that renders a run's outputs with them.
 
-#include "fleetbed/plan/chomp.h"
-#include "fleetbed/scenario/scenario.h"
-#include "fleetbed/record/trace.h"
 #include "fleetbed/core/trajectory.h"
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/record/trace.h"
+#include "fleetbed/scenario/scenario.h"
 
 #include <CLI/CLI.hpp>
 
@@ -18,12 +18,12 @@ namespace fleetbed::app {
 /// What to render. fps and size left unset fall back to the scenario's render settings
 /// (whose defaults are 30 fps and 1280x720).
 struct RenderOptions {
-  bool video = false;              ///< --video: video.mp4
-  bool frames = false;             ///< --frames: frames/frame_00000.png ...
-  bool figures = false;            ///< --figures: plan.png, convergence.png, curvature.png
-  double fps = 0.0;                ///< --fps; 0 = the scenario's render.fps
-  std::string size;                ///< --size WxH; empty = the scenario's render.width x height
-  std::string ffmpeg = "ffmpeg";   ///< encoder program (not a flag; tests inject a missing one)
+  bool video = false;             ///< --video: video.mp4
+  bool frames = false;            ///< --frames: frames/frame_00000.png ...
+  bool figures = false;           ///< --figures: plan.png, convergence.png, curvature.png
+  double fps = 0.0;               ///< --fps; 0 = the scenario's render.fps
+  std::string size;               ///< --size WxH; empty = the scenario's render.width x height
+  std::string ffmpeg = "ffmpeg";  ///< encoder program (not a flag; tests inject a missing one)
 
   /// True if any output was asked for.
   bool any() const { return video || frames || figures; }
@@ -39,7 +39,8 @@ bool parse_frame_size(const std::string& text, int& width, int& height);
 /// Why the outputs asked for cannot be made with `scenario`'s render settings, or nullopt:
 /// an unreadable --size, or a video of odd frame size. A command calls it before it writes
 /// anything (a bad input must be caught before the CSVs and report.json are written).
-std::optional<std::string> render_request_problem(const RenderOptions& options, const Scenario& scenario);
+std::optional<std::string> render_request_problem(const RenderOptions& options,
+                                                  const Scenario& scenario);
 
 /// Renders the outputs asked for in `options` from a run's plain data into `out_dir`
 /// (created if missing), printing what was written. Returns the exit status: kExitOk;
@@ -48,7 +49,8 @@ std::optional<std::string> render_request_problem(const RenderOptions& options, 
 /// on a rendering or file error. Nothing asked for: returns kExitOk at once. It checks
 /// render_request_problem() first, but a command that writes files before calling it must
 /// check that itself.
-int render_run_outputs(const RenderOptions& options, const Scenario& scenario, const std::vector<Trajectory>& plan,
+int render_run_outputs(const RenderOptions& options, const Scenario& scenario,
+                       const std::vector<Trajectory>& plan,
                        const std::vector<IterationRecord>& history, const Trace& trace,
                        const std::vector<CollisionEvent>& collisions, const std::string& out_dir);
 

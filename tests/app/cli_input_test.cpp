@@ -52,7 +52,9 @@ std::string with_obstacle(const std::string& obstacle) {
   return "name: adversarial\n"
          "world:\n"
          "  obstacles:\n"
-         "    - " + obstacle + "\n"
+         "    - " +
+         obstacle +
+         "\n"
          "vehicles:\n"
          "  - {name: a, start: [0, -5, 0], goal: [3, -5, 0]}\n";
 }
@@ -65,9 +67,10 @@ void expect_rejected_run(const std::string& name, const std::string& yaml, const
   fs::remove_all(out);
   std::string err;
   EXPECT_EQ(run("run " + file + " --out " + out.string(), &err), 2) << err;
-  const std::regex located(std::regex_replace(file, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
-                           ":[1-9][0-9]*:[1-9][0-9]*: " +
-                           std::regex_replace(key, std::regex(R"([.\[\]])"), R"(\$&)") + ": ");
+  const std::regex located(
+      std::regex_replace(file, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+      ":[1-9][0-9]*:[1-9][0-9]*: " + std::regex_replace(key, std::regex(R"([.\[\]])"), R"(\$&)") +
+      ": ");
   EXPECT_TRUE(std::regex_search(err, located)) << err;
   EXPECT_FALSE(fs::exists(out)) << "nothing may be written on bad input";
   fs::remove(file);
@@ -79,8 +82,7 @@ TEST(CliInput, ThinBoxIsRejectedNotAborted) {
 }
 
 TEST(CliInput, SliverPolygonIsRejectedNotAborted) {
-  expect_rejected_run("sliver",
-                      with_obstacle("{polygon: {points: [[5, 5], [9, 5], [5, 5.0001]]}}"),
+  expect_rejected_run("sliver", with_obstacle("{polygon: {points: [[5, 5], [9, 5], [5, 5.0001]]}}"),
                       "world.obstacles[0].polygon.points");
 }
 
@@ -101,12 +103,15 @@ TEST(CliInput, TinyVehicleModelIsRejectedNotAborted) {
 }
 
 TEST(CliInput, BatchWithOneThinBoxExitsTwoUpFront) {
-  const std::string good = scenario_file("batch_good", with_obstacle("{circle: {center: [5, 5], radius: 1}}"));
-  const std::string bad = scenario_file("batch_bad", with_obstacle("{box: {center: [5, 5], size: [4, 0.002]}}"));
+  const std::string good =
+      scenario_file("batch_good", with_obstacle("{circle: {center: [5, 5], radius: 1}}"));
+  const std::string bad =
+      scenario_file("batch_bad", with_obstacle("{box: {center: [5, 5], size: [4, 0.002]}}"));
   const fs::path out = temp_path("batch_out");
   fs::remove_all(out);
   std::string err;
-  EXPECT_EQ(run("batch " + good + " " + bad + " --quiet --jobs 1 --out " + out.string(), &err), 2) << err;
+  EXPECT_EQ(run("batch " + good + " " + bad + " --quiet --jobs 1 --out " + out.string(), &err), 2)
+      << err;
   EXPECT_NE(err.find(bad + ":"), std::string::npos) << err;
   EXPECT_NE(err.find("world.obstacles[0].box.size"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
@@ -115,8 +120,9 @@ TEST(CliInput, BatchWithOneThinBoxExitsTwoUpFront) {
 }
 
 TEST(CliInput, OddFrameWidthWithVideoIsCaughtBeforeAnythingIsWritten) {
-  const std::string file = scenario_file(
-      "odd_width", with_obstacle("{circle: {center: [5, 5], radius: 1}}") + "render: {width: 1281}\n");
+  const std::string file =
+      scenario_file("odd_width", with_obstacle("{circle: {center: [5, 5], radius: 1}}") +
+                                     "render: {width: 1281}\n");
   const fs::path out = temp_path("odd_width_out");
   fs::remove_all(out);
   std::string err;
@@ -127,12 +133,14 @@ TEST(CliInput, OddFrameWidthWithVideoIsCaughtBeforeAnythingIsWritten) {
 }
 
 TEST(CliInput, OddFrameWidthWithRenderFailuresIsCaughtBeforeTheBatch) {
-  const std::string file = scenario_file(
-      "odd_batch", with_obstacle("{circle: {center: [5, 5], radius: 1}}") + "render: {width: 1281}\n");
+  const std::string file =
+      scenario_file("odd_batch", with_obstacle("{circle: {center: [5, 5], radius: 1}}") +
+                                     "render: {width: 1281}\n");
   const fs::path out = temp_path("odd_batch_out");
   fs::remove_all(out);
   std::string err;
-  EXPECT_EQ(run("batch " + file + " --quiet --render-failures 1 --out " + out.string(), &err), 2) << err;
+  EXPECT_EQ(run("batch " + file + " --quiet --render-failures 1 --out " + out.string(), &err), 2)
+      << err;
   EXPECT_NE(err.find("render.width"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
   fs::remove(file);
@@ -141,9 +149,10 @@ TEST(CliInput, OddFrameWidthWithRenderFailuresIsCaughtBeforeTheBatch) {
 TEST(CliInput, RenderFpsOutOfRangeIsALoaderError) {
   for (const char* fps : {"1e9", "1e-300"}) {
     SCOPED_TRACE(fps);
-    expect_rejected_run("fps", with_obstacle("{circle: {center: [5, 5], radius: 1}}") +
-                                   "render: {fps: " + fps + "}\n",
-                        "render.fps");
+    expect_rejected_run(
+        "fps",
+        with_obstacle("{circle: {center: [5, 5], radius: 1}}") + "render: {fps: " + fps + "}\n",
+        "render.fps");
   }
 }
 
@@ -162,7 +171,8 @@ TEST(CliInput, NonFiniteFpsFlagIsRejected) {
 TEST(CliInput, NegativeSeedGetsAClearMessage) {
   // An output folder of their own: an accepted seed would write a batch there.
   const std::string out = " --out " + temp_path("seed_out").string();
-  for (const std::string command : {"generate antipodal --seed -1", "batch -g antipodal -c 1 --seed -1"}) {
+  for (const std::string command :
+       {"generate antipodal --seed -1", "batch -g antipodal -c 1 --seed -1"}) {
     SCOPED_TRACE(command);
     std::string err;
     EXPECT_EQ(run(command + out, &err), 2) << err;

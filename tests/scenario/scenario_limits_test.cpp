@@ -31,19 +31,21 @@ void expect_error(const std::string& yaml, const std::string& key, const std::st
 }
 
 std::string with_obstacle(const std::string& obstacle) {
-  return "world:\n  obstacles:\n    - " + obstacle + "\nvehicles:\n  - {name: a, start: [0, -5, 0], goal: [3, -5, 0]}\n";
+  return "world:\n  obstacles:\n    - " + obstacle +
+         "\nvehicles:\n  - {name: a, start: [0, -5, 0], goal: [3, -5, 0]}\n";
 }
 
 TEST(ScenarioLimits, ShapesBox2DCannotHold) {
-  expect_error(with_obstacle("{box: {center: [5, 5], size: [4, 0.002]}}"), "world.obstacles[0].box.size",
-               "linear slop");
+  expect_error(with_obstacle("{box: {center: [5, 5], size: [4, 0.002]}}"),
+               "world.obstacles[0].box.size", "linear slop");
   expect_error(with_obstacle("{polygon: {points: [[5, 5], [9, 5], [5, 5.0001]]}}"),
                "world.obstacles[0].polygon.points", "Box2D");
   expect_error(with_obstacle("{polygon: {points: [[5, 5], [5.001, 5], [5, 5.001]]}}"),
                "world.obstacles[0].polygon.points", "area");
-  expect_error("vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n"
-               "    model: {length: 0.001, width: 0.0001, wheelbase: 0.0005}\n",
-               "vehicles[0].model.width", "Box2D");
+  expect_error(
+      "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n"
+      "    model: {length: 0.001, width: 0.0001, wheelbase: 0.0005}\n",
+      "vehicles[0].model.width", "Box2D");
 }
 
 TEST(ScenarioLimits, ShapesJustInsideBox2DsRulesLoad) {
@@ -69,7 +71,8 @@ TEST(PhysicsLimits, PolygonRules) {
 TEST(ScenarioLimits, SimSettingsThatWouldRunForHours) {
   const std::string v = kVehicle;
   expect_error(v + "sim: {dt: 1e-9}\n", "sim.dt", "between");
-  expect_error(v + "sim: {velocity_iterations: 1000000000}\n", "sim.velocity_iterations", "at most");
+  expect_error(v + "sim: {velocity_iterations: 1000000000}\n", "sim.velocity_iterations",
+               "at most");
   expect_error(v + "sim: {duration: 1e6, stop_when_arrived: false}\n", "sim.duration", "at most");
   expect_error(v + "sim: {duration: 1e17}\n", "sim.duration");
   expect_error(v + "sim: {duration: 90000, dt: 0.001}\n", "sim.dt", "physics steps");
@@ -81,12 +84,15 @@ TEST(ScenarioLimits, SimSettingsThatWouldRunForHours) {
 }
 
 TEST(ScenarioLimits, FarGoalsAndSlowVehicles) {
-  expect_error("vehicles:\n  - {name: a, start: [0, 0, 0], goal: [1e7, 0, 0]}\n", "vehicles[0].goal",
+  expect_error("vehicles:\n  - {name: a, start: [0, 0, 0], goal: [1e7, 0, 0]}\n",
+               "vehicles[0].goal", "coordinates");
+  expect_error(
+      "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [3, 0, 0], model: {max_speed: 1e-9}}\n",
+      "vehicles[0].goal", "plan would last");
+  expect_error(std::string(kVehicle) + "world: {bounds: [-1e300, -10, 10, 10]}\n", "world.bounds",
                "coordinates");
-  expect_error("vehicles:\n  - {name: a, start: [0, 0, 0], goal: [3, 0, 0], model: {max_speed: 1e-9}}\n",
-               "vehicles[0].goal", "plan would last");
-  expect_error(std::string(kVehicle) + "world: {bounds: [-1e300, -10, 10, 10]}\n", "world.bounds", "coordinates");
-  expect_error(with_obstacle("{circle: {center: [1e20, 5], radius: 1}}"), "world.obstacles[0].circle.center");
+  expect_error(with_obstacle("{circle: {center: [1e20, 5], radius: 1}}"),
+               "world.obstacles[0].circle.center");
 }
 
 TEST(ScenarioLimits, RenderSettings) {
@@ -99,7 +105,8 @@ TEST(ScenarioLimits, RenderSettings) {
 TEST(ScenarioLimits, SizesOfTheFile) {
   std::string many = "vehicles:\n";
   for (int i = 0; i <= static_cast<int>(limits::kMaxVehicles); ++i)
-    many += "  - {start: [" + std::to_string(3 * i) + ", 0, 0], goal: [" + std::to_string(3 * i) + ", 5, 0]}\n";
+    many += "  - {start: [" + std::to_string(3 * i) + ", 0, 0], goal: [" + std::to_string(3 * i) +
+            ", 5, 0]}\n";
   expect_error(many, "vehicles", "at most 1000 vehicles");
 
   std::string obstacles = "world:\n  obstacles:\n";
@@ -112,10 +119,12 @@ TEST(ScenarioLimits, SizesOfTheFile) {
   for (int i = 0; i <= static_cast<int>(limits::kMaxPolygonPoints); ++i) {
     const double a = 2.0 * 3.14159265358979 * i / (limits::kMaxPolygonPoints + 1);
     char point[64];
-    std::snprintf(point, sizeof point, "%s[%.6f, %.6f]", i ? ", " : "", 5000 * std::cos(a), 5000 * std::sin(a) + 6000);
+    std::snprintf(point, sizeof point, "%s[%.6f, %.6f]", i ? ", " : "", 5000 * std::cos(a),
+                  5000 * std::sin(a) + 6000);
     polygon += point;
   }
-  expect_error(with_obstacle(polygon + "]}}"), "world.obstacles[0].polygon.points", "at most 1000 points");
+  expect_error(with_obstacle(polygon + "]}}"), "world.obstacles[0].polygon.points",
+               "at most 1000 points");
 }
 
 TEST(ScenarioLimits, OneDocumentPerFile) {
@@ -129,12 +138,14 @@ TEST(ScenarioLimits, FilesLargerThanTheLimit) {
   ASSERT_FALSE(zero.ok());
   EXPECT_NE(zero.error->message.find("MiB"), std::string::npos) << zero.error->to_string();
 
-  const std::filesystem::path big = std::filesystem::temp_directory_path() / "fleetbed_limits_big.yaml";
+  const std::filesystem::path big =
+      std::filesystem::temp_directory_path() / "fleetbed_limits_big.yaml";
   {
     std::ofstream out(big);
     out << kVehicle;
     const std::string comment = "# " + std::string(1 << 16, 'x') + "\n";
-    for (std::size_t written = 0; written <= limits::kMaxFileBytes; written += comment.size()) out << comment;
+    for (std::size_t written = 0; written <= limits::kMaxFileBytes; written += comment.size())
+      out << comment;
   }
   const ScenarioLoad load = load_scenario_file(big.string());
   std::filesystem::remove(big);

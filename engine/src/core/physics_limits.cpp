@@ -33,8 +33,8 @@ std::optional<std::string> polygon_problem(const std::vector<Vec2>& points) {
   for (size_t i = 0; i < n; ++i) {
     const double edge = (points[(i + 1) % n] - points[i]).norm();
     if (!(edge >= kLinearSlop))
-      return "edge " + std::to_string(i) + " is " + metres(edge) + " m long; Box2D needs at least " +
-             metres(kLinearSlop) + " m (its linear slop)";
+      return "edge " + std::to_string(i) + " is " + metres(edge) +
+             " m long; Box2D needs at least " + metres(kLinearSlop) + " m (its linear slop)";
   }
   for (size_t i = 0; i < n; ++i) {
     const Vec2& before = points[(i + n - 1) % n];

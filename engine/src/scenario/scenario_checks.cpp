@@ -24,7 +24,8 @@ struct RangeChecker {
   std::optional<ScenarioIssue> issue;
 
   void finite(const char* key, double v) {
-    if (!issue && !std::isfinite(v)) issue = ScenarioIssue{section + "." + key, "must be a finite number"};
+    if (!issue && !std::isfinite(v))
+      issue = ScenarioIssue{section + "." + key, "must be a finite number"};
   }
   void positive(const char* key, double v) {
     finite(key, v);
@@ -52,7 +53,9 @@ bool within_range(const Vec2& p) {
 }
 
 std::string obstacle_key(const Obstacle& o, size_t index) {
-  const char* kind = o.kind == ShapeKind::circle ? "circle" : o.kind == ShapeKind::box ? "box" : "polygon";
+  const char* kind = o.kind == ShapeKind::circle ? "circle"
+                     : o.kind == ShapeKind::box  ? "box"
+                                                 : "polygon";
   return "world.obstacles[" + std::to_string(index) + "]." + kind;
 }
 
@@ -119,14 +122,17 @@ std::optional<ScenarioIssue> check_obstacle(const Obstacle& o, const std::string
     case ShapeKind::box:
       if (!(o.size.x() > 0.0) || !(o.size.y() > 0.0) || !o.size.allFinite())
         return ScenarioIssue{key + ".size", "both sides must be finite numbers greater than 0"};
-      if (!std::isfinite(o.angle)) return ScenarioIssue{key + ".angle_deg", "must be a finite number"};
+      if (!std::isfinite(o.angle))
+        return ScenarioIssue{key + ".angle_deg", "must be a finite number"};
       if (auto problem = physics::rectangle_problem(o.size.x(), o.size.y()))
         return ScenarioIssue{key + ".size", "the box is too thin for Box2D: " + *problem};
       break;
     case ShapeKind::polygon:
-      if (o.vertices.size() < 3) return ScenarioIssue{key + ".points", "a polygon needs at least 3 points"};
+      if (o.vertices.size() < 3)
+        return ScenarioIssue{key + ".points", "a polygon needs at least 3 points"};
       if (!is_convex_polygon(o.vertices))
-        return ScenarioIssue{key + ".points", "the polygon must be convex, with no repeated or collinear points"};
+        return ScenarioIssue{key + ".points",
+                             "the polygon must be convex, with no repeated or collinear points"};
       if (o.vertices.size() > limits::kMaxPolygonPoints)
         return ScenarioIssue{key + ".points", polygon_size_message()};
       if (auto problem = physics::polygon_problem(o.vertices))
@@ -155,7 +161,8 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
     c.positive("interference_epsilon", p.interference_epsilon);
     c.non_negative("safety_margin", p.safety_margin);
     c.positive("grad_tolerance", p.grad_tolerance);
-    if (!c.issue && p.max_iterations < 0) c.issue = ScenarioIssue{"planner.max_iterations", "must not be negative"};
+    if (!c.issue && p.max_iterations < 0)
+      c.issue = ScenarioIssue{"planner.max_iterations", "must not be negative"};
     c.at_most("waypoints", p.waypoints, limits::kMaxWaypoints);
     c.at_most("max_iterations", p.max_iterations, limits::kMaxPlannerIterations);
     c.at_most("dt", p.dt, limits::kMaxSimDuration, " s");
@@ -174,7 +181,8 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
     c.non_negative("speed_gain", t.speed_gain);
     c.positive("goal_tolerance", t.goal_tolerance);
     if (!c.issue && t.lookahead_max < t.lookahead)
-      c.issue = ScenarioIssue{"tracker.lookahead_max", "must not be smaller than tracker.lookahead"};
+      c.issue =
+          ScenarioIssue{"tracker.lookahead_max", "must not be smaller than tracker.lookahead"};
     if (c.issue) return c.issue;
   }
   {
@@ -183,8 +191,10 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
     c.positive("dt", m.dt);
     c.non_negative("duration", m.duration);
     c.positive("trace_dt", m.trace_dt);
-    if (!c.issue && m.velocity_iterations < 1) c.issue = ScenarioIssue{"sim.velocity_iterations", "must be at least 1"};
-    if (!c.issue && m.position_iterations < 1) c.issue = ScenarioIssue{"sim.position_iterations", "must be at least 1"};
+    if (!c.issue && m.velocity_iterations < 1)
+      c.issue = ScenarioIssue{"sim.velocity_iterations", "must be at least 1"};
+    if (!c.issue && m.position_iterations < 1)
+      c.issue = ScenarioIssue{"sim.position_iterations", "must be at least 1"};
     c.between("dt", m.dt, limits::kMinSimDt, limits::kMaxSimDt, " s");
     c.at_most("duration", m.duration, limits::kMaxSimDuration, " s");
     c.at_most("trace_dt", m.trace_dt, limits::kMaxSimDuration, " s");
@@ -227,17 +237,19 @@ std::optional<ScenarioIssue> check_run_length(const Scenario& s) {
   const std::string limit = format_limit(limits::kMaxSimDuration) + " s";
   if (!(plan <= limits::kMaxSimDuration))
     return ScenarioIssue{plan_key, "the plan would last " + format_limit(plan) +
-                                       " s (waypoints x dt, or distance / cruise speed); at most " + limit};
+                                       " s (waypoints x dt, or distance / cruise speed); at most " +
+                                       limit};
   const bool given = m.duration > 0.0;
   const double duration = given ? m.duration : plan + 20.0;  // the simulation's default
   const std::string duration_key = given ? "sim.duration" : plan_key;
   if (!(duration <= limits::kMaxSimDuration))
-    return ScenarioIssue{duration_key, "the run would last " + format_limit(duration) + " s; at most " + limit};
+    return ScenarioIssue{duration_key,
+                         "the run would last " + format_limit(duration) + " s; at most " + limit};
   const double steps = duration / m.dt;
   if (!(steps <= limits::kMaxSimSteps))
-    return ScenarioIssue{"sim.dt", "the run would take " + format_limit(steps) + " physics steps (" +
-                                       format_limit(duration) + " s / dt); at most " +
-                                       format_limit(limits::kMaxSimSteps)};
+    return ScenarioIssue{"sim.dt", "the run would take " + format_limit(steps) +
+                                       " physics steps (" + format_limit(duration) +
+                                       " s / dt); at most " + format_limit(limits::kMaxSimSteps)};
   const double samples = (duration / m.trace_dt + 2.0) * static_cast<double>(s.vehicles.size());
   if (!(samples <= limits::kMaxTraceSamples))
     return ScenarioIssue{"sim.trace_dt", "the trace would hold " + format_limit(samples) +
@@ -251,7 +263,8 @@ std::vector<Vec2> vehicle_footprint(const VehicleModel& model, const Pose& pose)
   return rectangle_corners(pose.position(), pose.heading, model.length, model.width);
 }
 
-static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, const char* which, const Pose& pose) {
+static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, const char* which,
+                                               const Pose& pose) {
   const VehicleSpec& v = s.vehicles[i];
   const std::string key = "vehicles[" + std::to_string(i) + "]." + which;
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.heading))
@@ -261,12 +274,14 @@ static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, cons
   if (s.world.bounds) {
     for (const Vec2& p : footprint)
       if (!s.world.bounds->contains(p))
-        return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which + " lies outside the world bounds"};
+        return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which +
+                                      " lies outside the world bounds"};
   }
   for (size_t k = 0; k < s.world.obstacles.size(); ++k) {
     if (polygon_obstacle_distance(footprint, s.world.obstacles[k]) <= 0.0)
-      return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which + " overlaps obstacle " +
-                                    std::to_string(k) + " (world.obstacles[" + std::to_string(k) + "])"};
+      return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which +
+                                    " overlaps obstacle " + std::to_string(k) +
+                                    " (world.obstacles[" + std::to_string(k) + "])"};
   }
   return std::nullopt;
 }
@@ -274,16 +289,19 @@ static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, cons
 std::optional<ScenarioIssue> check_geometry(const Scenario& s) {
   if (s.world.bounds) {
     const Bounds& b = *s.world.bounds;
-    if (!b.min.allFinite() || !b.max.allFinite()) return ScenarioIssue{"world.bounds", "must be finite numbers"};
+    if (!b.min.allFinite() || !b.max.allFinite())
+      return ScenarioIssue{"world.bounds", "must be finite numbers"};
     if (!(b.max.x() > b.min.x()) || !(b.max.y() > b.min.y()))
-      return ScenarioIssue{"world.bounds", "must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax"};
+      return ScenarioIssue{"world.bounds",
+                           "must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax"};
     if (!within_range(b.min) || !within_range(b.max))
       return ScenarioIssue{"world.bounds", coordinate_message()};
   }
   if (s.world.obstacles.size() > limits::kMaxObstacles)
     return ScenarioIssue{"world.obstacles", obstacle_count_message()};
   for (size_t k = 0; k < s.world.obstacles.size(); ++k)
-    if (auto issue = check_obstacle(s.world.obstacles[k], obstacle_key(s.world.obstacles[k], k))) return issue;
+    if (auto issue = check_obstacle(s.world.obstacles[k], obstacle_key(s.world.obstacles[k], k)))
+      return issue;
   if (s.vehicles.empty()) return ScenarioIssue{"vehicles", "at least one vehicle is needed"};
   if (s.vehicles.size() > limits::kMaxVehicles)
     return ScenarioIssue{"vehicles", vehicle_count_message()};
@@ -292,7 +310,8 @@ std::optional<ScenarioIssue> check_geometry(const Scenario& s) {
     const VehicleSpec& v = s.vehicles[i];
     const std::string key = "vehicles[" + std::to_string(i) + "]";
     if (v.name.empty()) return ScenarioIssue{key + ".name", "must not be empty"};
-    if (!names.insert(v.name).second) return ScenarioIssue{key + ".name", "another vehicle is already named '" + v.name + "'"};
+    if (!names.insert(v.name).second)
+      return ScenarioIssue{key + ".name", "another vehicle is already named '" + v.name + "'"};
     if (v.name.find_first_of(",\"\n\r") != std::string::npos)
       return ScenarioIssue{key + ".name", "must not contain commas, quotes or line breaks"};
     if (!v.model.point)
@@ -306,7 +325,8 @@ std::optional<ScenarioIssue> check_geometry(const Scenario& s) {
       const auto fj = vehicle_footprint(s.vehicles[j].model, s.vehicles[j].start);
       if (convex_polygon_distance(fi, fj) <= 0.0)
         return ScenarioIssue{"vehicles[" + std::to_string(i) + "].start",
-                             "vehicle '" + s.vehicles[i].name + "' overlaps vehicle '" + s.vehicles[j].name + "' at the start"};
+                             "vehicle '" + s.vehicles[i].name + "' overlaps vehicle '" +
+                                 s.vehicles[j].name + "' at the start"};
     }
   }
   return std::nullopt;

@@ -16,7 +16,8 @@ namespace fleetbed {
 
 std::string ScenarioError::to_string() const {
   std::ostringstream out;
-  out << file << ':' << line << ':' << column << ": " << (key.empty() ? "(file)" : key) << ": " << message;
+  out << file << ':' << line << ':' << column << ": " << (key.empty() ? "(file)" : key) << ": "
+      << message;
   return out.str();
 }
 
@@ -36,28 +37,37 @@ Obstacle read_obstacle(Reader& r, const YAML::Node& node, const std::string& key
   if (kind == "circle") {
     r.check_map(body, path, {"center", "radius"});
     if (!body["center"] || !body["radius"]) r.fail(body, path, "a circle needs center and radius");
-    o = Obstacle::circle(r.point(body["center"], path + ".center"), r.number(body["radius"], path + ".radius"));
+    o = Obstacle::circle(r.point(body["center"], path + ".center"),
+                         r.number(body["radius"], path + ".radius"));
     if (!(o.radius > 0.0)) r.fail(body["radius"], path + ".radius", "must be greater than 0");
   } else if (kind == "box") {
     r.check_map(body, path, {"center", "size", "angle_deg"});
     if (!body["center"] || !body["size"]) r.fail(body, path, "a box needs center and size");
     const Vec2 size = r.point(body["size"], path + ".size");
-    if (!(size.x() > 0.0) || !(size.y() > 0.0)) r.fail(body["size"], path + ".size", "both sides must be greater than 0");
-    const double angle = body["angle_deg"] ? deg_to_rad(r.number(body["angle_deg"], path + ".angle_deg")) : 0.0;
+    if (!(size.x() > 0.0) || !(size.y() > 0.0))
+      r.fail(body["size"], path + ".size", "both sides must be greater than 0");
+    const double angle =
+        body["angle_deg"] ? deg_to_rad(r.number(body["angle_deg"], path + ".angle_deg")) : 0.0;
     o = Obstacle::box(r.point(body["center"], path + ".center"), size, angle);
   } else {
     r.check_map(body, path, {"points"});
     const YAML::Node pts = body["points"];
-    if (!pts || !pts.IsSequence()) r.fail(body, path + ".points", "a polygon needs a list of points [[x, y], ...]");
-    if (pts.size() > limits::kMaxPolygonPoints) r.fail(pts, path + ".points", detail::polygon_size_message());
+    if (!pts || !pts.IsSequence())
+      r.fail(body, path + ".points", "a polygon needs a list of points [[x, y], ...]");
+    if (pts.size() > limits::kMaxPolygonPoints)
+      r.fail(pts, path + ".points", detail::polygon_size_message());
     std::vector<Vec2> points;
-    for (size_t i = 0; i < pts.size(); ++i) points.push_back(r.point(pts[i], path + ".points[" + std::to_string(i) + "]"));
+    for (size_t i = 0; i < pts.size(); ++i)
+      points.push_back(r.point(pts[i], path + ".points[" + std::to_string(i) + "]"));
     if (points.size() < 3) r.fail(pts, path + ".points", "a polygon needs at least 3 points");
-    if (!is_convex_polygon(points)) r.fail(pts, path + ".points", "the polygon must be convex, with no repeated or collinear points");
+    if (!is_convex_polygon(points))
+      r.fail(pts, path + ".points",
+             "the polygon must be convex, with no repeated or collinear points");
     o = Obstacle::polygon(std::move(points));
   }
   // Sizes Box2D cannot hold, coordinates beyond its float precision.
-  if (auto issue = detail::check_obstacle(o, path)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
+  if (auto issue = detail::check_obstacle(o, path))
+    r.fail(r.mark_of(issue->key), issue->key, issue->message);
   return o;
 }
 
@@ -66,8 +76,10 @@ VehicleModel read_model(Reader& r, const YAML::Node& node, const std::string& ke
     auto named = named_vehicle_model(node.Scalar());
     if (!named) {
       std::string choices;
-      for (const auto& n : named_vehicle_model_names()) choices += (choices.empty() ? "" : ", ") + n;
-      r.fail(node, key, "unknown vehicle model '" + node.Scalar() + "' (expected one of: " + choices + ")");
+      for (const auto& n : named_vehicle_model_names())
+        choices += (choices.empty() ? "" : ", ") + n;
+      r.fail(node, key,
+             "unknown vehicle model '" + node.Scalar() + "' (expected one of: " + choices + ")");
     }
     return *named;
   }
@@ -83,11 +95,13 @@ VehicleModel read_model(Reader& r, const YAML::Node& node, const std::string& ke
   r.fields(node, key, m, {"base", "name", "point"});
   if (const YAML::Node name = node["name"]) m.name = r.string(name, key + ".name");
   if (const YAML::Node point = node["point"]) m.point = r.boolean(point, key + ".point");
-  if (auto issue = detail::check_vehicle_model(m, key)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
+  if (auto issue = detail::check_vehicle_model(m, key))
+    r.fail(r.mark_of(issue->key), issue->key, issue->message);
   return m;
 }
 
-void read_planner(Reader& r, const YAML::Node& node, const std::string& key, PlannerParams& planner) {
+void read_planner(Reader& r, const YAML::Node& node, const std::string& key,
+                  PlannerParams& planner) {
   if (!node.IsMap()) r.fail(node, key, "expected a map of planner keys");
   // The preset is applied first so that the other keys override it.
   if (const YAML::Node preset = node["preset"]) {
@@ -96,13 +110,15 @@ void read_planner(Reader& r, const YAML::Node& node, const std::string& key, Pla
     if (!p) {
       std::string choices;
       for (const auto& n : planner_preset_names()) choices += (choices.empty() ? "" : ", ") + n;
-      r.fail(preset, key + ".preset", "unknown preset '" + name + "' (expected one of: " + choices + ")");
+      r.fail(preset, key + ".preset",
+             "unknown preset '" + name + "' (expected one of: " + choices + ")");
     }
     planner = *p;
   }
   r.fields(node, key, planner, {"preset"});
   // A method without its own cost takes the one its preset pairs with it.
-  if (node["interference"] && !node["interference_cost"]) select_interference_method(planner, planner.interference);
+  if (node["interference"] && !node["interference_cost"])
+    select_interference_method(planner, planner.interference);
 }
 
 /// Reads a whole scenario document.
@@ -110,7 +126,8 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
   Scenario s;
   s.source = file;
   r.remember("", root.Mark());
-  if (!root.IsMap()) r.fail(root, "", "a scenario file is a map with keys name, world, vehicles, ...");
+  if (!root.IsMap())
+    r.fail(root, "", "a scenario file is a map with keys name, world, vehicles, ...");
   r.check_map(root, "", {"name", "world", "vehicles", "planner", "tracker", "sim", "render"});
   if (const YAML::Node name = root["name"]) s.name = r.string(name, "name");
 
@@ -118,12 +135,15 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
     r.check_map(world, "world", {"bounds", "obstacles"});
     if (const YAML::Node b = world["bounds"]) {
       const auto v = r.numbers(b, "world.bounds", 4, "bounds [xmin, ymin, xmax, ymax]");
-      if (!(v[2] > v[0]) || !(v[3] > v[1])) r.fail(b, "world.bounds", "must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+      if (!(v[2] > v[0]) || !(v[3] > v[1]))
+        r.fail(b, "world.bounds",
+               "must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
       s.world.bounds = Bounds{{v[0], v[1]}, {v[2], v[3]}};
     }
     if (const YAML::Node obs = world["obstacles"]) {
       if (!obs.IsSequence()) r.fail(obs, "world.obstacles", "expected a list of obstacles");
-      if (obs.size() > limits::kMaxObstacles) r.fail(obs, "world.obstacles", detail::obstacle_count_message());
+      if (obs.size() > limits::kMaxObstacles)
+        r.fail(obs, "world.obstacles", detail::obstacle_count_message());
       for (size_t i = 0; i < obs.size(); ++i) {
         const std::string key = "world.obstacles[" + std::to_string(i) + "]";
         r.remember(key, obs[i].Mark());
@@ -134,8 +154,10 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
 
   const YAML::Node vehicles = root["vehicles"];
   if (!vehicles) r.fail(root, "vehicles", "missing: a scenario needs a list of vehicles");
-  if (!vehicles.IsSequence() || vehicles.size() == 0) r.fail(vehicles, "vehicles", "expected a non-empty list of vehicles");
-  if (vehicles.size() > limits::kMaxVehicles) r.fail(vehicles, "vehicles", detail::vehicle_count_message());
+  if (!vehicles.IsSequence() || vehicles.size() == 0)
+    r.fail(vehicles, "vehicles", "expected a non-empty list of vehicles");
+  if (vehicles.size() > limits::kMaxVehicles)
+    r.fail(vehicles, "vehicles", detail::vehicle_count_message());
   for (size_t i = 0; i < vehicles.size(); ++i) {
     const YAML::Node v = vehicles[i];
     const std::string key = "vehicles[" + std::to_string(i) + "]";
@@ -143,11 +165,14 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
     r.check_map(v, key, {"name", "start", "goal", "model"});
     VehicleSpec spec;
     spec.name = v["name"] ? r.string(v["name"], key + ".name") : "vehicle" + std::to_string(i + 1);
-    if (!v["start"]) r.fail(v, key + ".start", "missing: every vehicle needs a start pose [x, y, heading_deg]");
-    if (!v["goal"]) r.fail(v, key + ".goal", "missing: every vehicle needs a goal pose [x, y, heading_deg]");
+    if (!v["start"])
+      r.fail(v, key + ".start", "missing: every vehicle needs a start pose [x, y, heading_deg]");
+    if (!v["goal"])
+      r.fail(v, key + ".goal", "missing: every vehicle needs a goal pose [x, y, heading_deg]");
     spec.start = r.pose(v["start"], key + ".start");
     spec.goal = r.pose(v["goal"], key + ".goal");
-    spec.model = v["model"] ? read_model(r, v["model"], key + ".model") : *named_vehicle_model("agv");
+    spec.model =
+        v["model"] ? read_model(r, v["model"], key + ".model") : *named_vehicle_model("agv");
     s.vehicles.push_back(std::move(spec));
   }
 
@@ -156,9 +181,12 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
   if (const YAML::Node sim = root["sim"]) r.fields(sim, "sim", s.sim);
   if (const YAML::Node render = root["render"]) r.fields(render, "render", s.render);
 
-  if (auto issue = detail::check_settings(s)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
-  if (auto issue = detail::check_geometry(s)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
-  if (auto issue = detail::check_run_length(s)) r.fail(r.mark_of(issue->key), issue->key, issue->message);
+  if (auto issue = detail::check_settings(s))
+    r.fail(r.mark_of(issue->key), issue->key, issue->message);
+  if (auto issue = detail::check_geometry(s))
+    r.fail(r.mark_of(issue->key), issue->key, issue->message);
+  if (auto issue = detail::check_run_length(s))
+    r.fail(r.mark_of(issue->key), issue->key, issue->message);
   return s;
 }
 
@@ -170,8 +198,9 @@ ScenarioLoad load_from(const std::string& text, const std::string& file) {
     const std::vector<YAML::Node> documents = YAML::LoadAll(text);
     for (size_t i = 1; i < documents.size(); ++i) {
       if (!documents[i] || documents[i].IsNull()) continue;
-      reader.fail(documents[i], "(document " + std::to_string(i + 1) + ")",
-                  "a scenario file holds one YAML document; remove this one or the '---' before it");
+      reader.fail(
+          documents[i], "(document " + std::to_string(i + 1) + ")",
+          "a scenario file holds one YAML document; remove this one or the '---' before it");
     }
     const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
     if (!root || root.IsNull()) {
@@ -182,15 +211,17 @@ ScenarioLoad load_from(const std::string& text, const std::string& file) {
   } catch (const LoadFailure& f) {
     result.error = f.error;
   } catch (const YAML::Exception& e) {
-    result.error = ScenarioError{file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
-                                 "(syntax)", e.msg};
+    result.error = ScenarioError{file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                                 e.mark.column >= 0 ? e.mark.column + 1 : 0, "(syntax)", e.msg};
   }
   return result;
 }
 
 }  // namespace
 
-ScenarioLoad load_scenario_text(const std::string& text, const std::string& file) { return load_from(text, file); }
+ScenarioLoad load_scenario_text(const std::string& text, const std::string& file) {
+  return load_from(text, file);
+}
 
 ScenarioLoad load_scenario_file(const std::string& path) {
   ScenarioLoad result;
@@ -209,8 +240,10 @@ ScenarioLoad load_scenario_file(const std::string& path) {
     return result;
   }
   if (text.size() > limits::kMaxFileBytes) {
-    result.error = ScenarioError{path, 0, 0, "", "the file is larger than " + std::to_string(limits::kMaxFileBytes >> 20) +
-                                                   " MiB, the most a scenario file may hold"};
+    result.error =
+        ScenarioError{path, 0, 0, "",
+                      "the file is larger than " + std::to_string(limits::kMaxFileBytes >> 20) +
+                          " MiB, the most a scenario file may hold"};
     return result;
   }
   return load_from(text, path);
@@ -241,8 +274,11 @@ std::optional<ScenarioError> apply_override(Scenario& scenario, const std::strin
     if (section == "name" && field.empty()) {
       updated.name = r.string(node, "name");
     } else if (field.empty() || field.find('.') != std::string::npos ||
-               (section != "planner" && section != "tracker" && section != "sim" && section != "render")) {
-      return ScenarioError{file, 1, 1, key, "unknown key (expected name or planner.KEY, tracker.KEY, sim.KEY, render.KEY)"};
+               (section != "planner" && section != "tracker" && section != "sim" &&
+                section != "render")) {
+      return ScenarioError{
+          file, 1, 1, key,
+          "unknown key (expected name or planner.KEY, tracker.KEY, sim.KEY, render.KEY)"};
     } else {
       YAML::Node map;
       map[field] = node;
@@ -251,7 +287,8 @@ std::optional<ScenarioError> apply_override(Scenario& scenario, const std::strin
       if (section == "sim") r.fields(map, "sim", updated.sim);
       if (section == "render") r.fields(map, "render", updated.render);
     }
-    if (auto issue = detail::check_settings(updated)) return ScenarioError{file, 1, value_column, issue->key, issue->message};
+    if (auto issue = detail::check_settings(updated))
+      return ScenarioError{file, 1, value_column, issue->key, issue->message};
     if (auto issue = detail::check_run_length(updated))
       return ScenarioError{file, 1, value_column, issue->key, issue->message};
   } catch (const LoadFailure& f) {
@@ -271,7 +308,8 @@ std::optional<ScenarioError> validate_scenario(const Scenario& scenario) {
   if (!issue) issue = detail::check_geometry(scenario);
   if (!issue) issue = detail::check_run_length(scenario);
   if (!issue) return std::nullopt;
-  return ScenarioError{scenario.source.empty() ? "<scenario>" : scenario.source, 0, 0, issue->key, issue->message};
+  return ScenarioError{scenario.source.empty() ? "<scenario>" : scenario.source, 0, 0, issue->key,
+                       issue->message};
 }
 
 }  // namespace fleetbed

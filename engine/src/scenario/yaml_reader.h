@@ -29,7 +29,8 @@ class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
-  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& key, const std::string& message) const {
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& key,
+                         const std::string& message) const {
     ScenarioError e;
     e.file = file_;
     e.line = mark.line >= 0 ? mark.line + 1 : 0;
@@ -38,7 +39,8 @@ class Reader {
     e.message = message;
     throw LoadFailure{e};
   }
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& message) const {
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
+                         const std::string& message) const {
     fail(node.Mark(), key, message);
   }
 
@@ -59,7 +61,8 @@ class Reader {
 
   /// Checks that `node` is a map whose keys are all in `allowed`, without duplicates;
   /// remembers each key's mark under `path.key`.
-  void check_map(const YAML::Node& node, const std::string& path, const std::set<std::string>& allowed) {
+  void check_map(const YAML::Node& node, const std::string& path,
+                 const std::set<std::string>& allowed) {
     if (!node.IsMap()) fail(node, path, "expected a map of keys");
     std::set<std::string> seen;
     for (const auto& kv : node) {
@@ -78,7 +81,8 @@ class Reader {
   double number(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar()) fail(node, key, "expected a number");
     double v = 0.0;
-    if (!YAML::convert<double>::decode(node, v)) fail(node, key, "expected a number, got '" + node.Scalar() + "'");
+    if (!YAML::convert<double>::decode(node, v))
+      fail(node, key, "expected a number, got '" + node.Scalar() + "'");
     if (!std::isfinite(v)) fail(node, key, "must be a finite number");
     return v;
   }
@@ -86,14 +90,17 @@ class Reader {
   int integer(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar()) fail(node, key, "expected an integer");
     long long v = 0;
-    if (!YAML::convert<long long>::decode(node, v)) fail(node, key, "expected an integer, got '" + node.Scalar() + "'");
-    if (v < -1000000000LL || v > 1000000000LL) fail(node, key, "must be a whole number between -1e9 and 1e9");
+    if (!YAML::convert<long long>::decode(node, v))
+      fail(node, key, "expected an integer, got '" + node.Scalar() + "'");
+    if (v < -1000000000LL || v > 1000000000LL)
+      fail(node, key, "must be a whole number between -1e9 and 1e9");
     return static_cast<int>(v);
   }
 
   bool boolean(const YAML::Node& node, const std::string& key) const {
     bool v = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v)) fail(node, key, "expected true or false");
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v))
+      fail(node, key, "expected true or false");
     return v;
   }
 
@@ -102,10 +109,13 @@ class Reader {
     return node.Scalar();
   }
 
-  std::vector<double> numbers(const YAML::Node& node, const std::string& key, size_t count, const char* what) const {
-    if (!node.IsSequence() || node.size() != count) fail(node, key, std::string("expected ") + what);
+  std::vector<double> numbers(const YAML::Node& node, const std::string& key, size_t count,
+                              const char* what) const {
+    if (!node.IsSequence() || node.size() != count)
+      fail(node, key, std::string("expected ") + what);
     std::vector<double> out;
-    for (size_t i = 0; i < count; ++i) out.push_back(number(node[i], key + "[" + std::to_string(i) + "]"));
+    for (size_t i = 0; i < count; ++i)
+      out.push_back(number(node[i], key + "[" + std::to_string(i) + "]"));
     return out;
   }
 
@@ -121,7 +131,8 @@ class Reader {
 
   /// Reads the keys of a configuration struct through its visit_fields().
   template <class Params>
-  void fields(const YAML::Node& node, const std::string& path, Params& params, std::set<std::string> extra = {}) {
+  void fields(const YAML::Node& node, const std::string& path, Params& params,
+              std::set<std::string> extra = {}) {
     std::set<std::string> allowed = std::move(extra);
     visit_fields(params, [&](const char* key, auto&&, const char*) { allowed.insert(key); });
     check_map(node, path, allowed);
@@ -137,11 +148,14 @@ class Reader {
   void assign(const YAML::Node& n, const std::string& key, int& v) { v = integer(n, key); }
   void assign(const YAML::Node& n, const std::string& key, bool& v) { v = boolean(n, key); }
   void assign(const YAML::Node& n, const std::string& key, std::string& v) { v = string(n, key); }
-  void assign(const YAML::Node& n, const std::string& key, Degrees d) { d.radians = deg_to_rad(number(n, key)); }
+  void assign(const YAML::Node& n, const std::string& key, Degrees d) {
+    d.radians = deg_to_rad(number(n, key));
+  }
   template <class E, class = std::enable_if_t<std::is_enum_v<E>>>
   void assign(const YAML::Node& n, const std::string& key, E& v) {
     const std::string name = string(n, key);
-    if (!parse_enum(name, v)) fail(n, key, "unknown value '" + name + "' (expected " + enum_choices<E>() + ")");
+    if (!parse_enum(name, v))
+      fail(n, key, "unknown value '" + name + "' (expected " + enum_choices<E>() + ")");
   }
 
   std::string file_;

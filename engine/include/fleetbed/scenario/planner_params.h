@@ -76,7 +76,9 @@ struct EnumTable<DistanceMode> {
 template <>
 struct EnumTable<InitialTrajectory> {
   static constexpr std::array<std::pair<InitialTrajectory, const char*>, 3> entries{
-      {{InitialTrajectory::start, "start"}, {InitialTrajectory::line, "line"}, {InitialTrajectory::route, "route"}}};
+      {{InitialTrajectory::start, "start"},
+       {InitialTrajectory::line, "line"},
+       {InitialTrajectory::route, "route"}}};
 };
 template <>
 struct EnumTable<VelocityScheme> {
@@ -93,40 +95,42 @@ struct EnumTable<MetricScaling> {
 /// Every setting of the planner. Defaults here are those of the `default` preset; see
 /// planner_preset() for `thesis2015`. Distances in metres, times in seconds.
 struct PlannerParams {
-  std::string preset = "default";   ///< the preset these values started from
-  int waypoints = 40;               ///< n, free waypoints per vehicle
-  double dt = 0.0;                  ///< s between waypoints; 0 = choose from distance and speed
+  std::string preset = "default";      ///< the preset these values started from
+  int waypoints = 40;                  ///< n, free waypoints per vehicle
+  double dt = 0.0;                     ///< s between waypoints; 0 = choose from distance and speed
   double cruise_speed_fraction = 0.6;  ///< auto dt: fraction of max_speed the slowest vehicle needs
-  double smoothness_weight = 1.0;   ///< lambda
-  double interference_weight = 1.0; ///< mu
-  double curvature_weight = 100.0;  ///< rho, weight of the turning-radius term
-  double eta = 100.0;               ///< step regulariser: xi -= (1/eta) A^-1 grad U
+  double smoothness_weight = 1.0;      ///< lambda
+  double interference_weight = 1.0;    ///< mu
+  double curvature_weight = 100.0;     ///< rho, weight of the turning-radius term
+  double eta = 100.0;                  ///< step regulariser: xi -= (1/eta) A^-1 grad U
   CostFunction obstacle_cost = CostFunction::cubic;
-  double obstacle_gain = 1.0;       ///< k of the cubic cost
-  double obstacle_range = 1.0;      ///< D of the cubic cost, m
-  double obstacle_epsilon = 1.0;    ///< epsilon of the chomp cost, m
+  double obstacle_gain = 1.0;     ///< k of the cubic cost
+  double obstacle_range = 1.0;    ///< D of the cubic cost, m
+  double obstacle_epsilon = 1.0;  ///< epsilon of the chomp cost, m
   InterferenceMethod interference = InterferenceMethod::unit;
   InterferenceFrame interference_frame = InterferenceFrame::first_listed;
   CostFunction interference_cost = CostFunction::cubic;
-  double interference_gain = 1.0;   ///< k of the cubic interference cost
-  double interference_range = 1.0;  ///< D of the cubic interference cost, m
-  double interference_epsilon = 1.0;///< epsilon of the chomp interference cost, m
+  double interference_gain = 1.0;     ///< k of the cubic interference cost
+  double interference_range = 1.0;    ///< D of the cubic interference cost, m
+  double interference_epsilon = 1.0;  ///< epsilon of the chomp interference cost, m
   DistanceMode distance = DistanceMode::surface;
-  double safety_margin = 0.2;       ///< m subtracted from every surface distance
+  double safety_margin = 0.2;  ///< m subtracted from every surface distance
   InitialTrajectory initial = InitialTrajectory::route;
-  bool endpoint_headings = true;    ///< car-like vehicles leave along the start and arrive along the goal heading
-  bool goal_heading_arc = false;    ///< with endpoint_headings: hold the arc into the goal heading to the curvature limit too
-  bool walls = true;                ///< the world's walls repel waypoints like obstacles (surface distance only)
+  bool endpoint_headings =
+      true;  ///< car-like vehicles leave along the start and arrive along the goal heading
+  bool goal_heading_arc = false;  ///< with endpoint_headings: hold the arc into the goal heading to
+                                  ///< the curvature limit too
+  bool walls = true;  ///< the world's walls repel waypoints like obstacles (surface distance only)
   VelocityScheme velocity = VelocityScheme::forward;
   MetricScaling metric = MetricScaling::per_vehicle;
-  double grad_tolerance = 0.01;     ///< stop when ||grad U|| falls below
-  int max_iterations = 1000;        ///< stop after this many iterations
-  double grid_cell = 0.0;           ///< m, cell of the pair-search grid; 0 = from the ranges
-  double min_speed = 1e-3;          ///< m/s, waypoints slower than this get no obstacle-type gradient
+  double grad_tolerance = 0.01;  ///< stop when ||grad U|| falls below
+  int max_iterations = 1000;     ///< stop after this many iterations
+  double grid_cell = 0.0;        ///< m, cell of the pair-search grid; 0 = from the ranges
+  double min_speed = 1e-3;       ///< m/s, waypoints slower than this get no obstacle-type gradient
   double interference_side_bias = 0.3;  ///< push to each vehicle's right near another one (0 = off)
-  double curvature_margin = 0.9;    ///< share of kappa_max the curvature term tolerates
-  double speed_weight = 100.0;      ///< sigma, weight of the speed-limit term (0 = off)
-  double max_step = 0.02;           ///< m, largest waypoint move per iteration (trust region); 0 = unlimited
+  double curvature_margin = 0.9;        ///< share of kappa_max the curvature term tolerates
+  double speed_weight = 100.0;          ///< sigma, weight of the speed-limit term (0 = off)
+  double max_step = 0.02;  ///< m, largest waypoint move per iteration (trust region); 0 = unlimited
 };
 
 /// Ranges the loader enforces on the planner section (scenarios/README.md, Limits).
@@ -155,7 +159,8 @@ template <class V>
 void visit_fields(PlannerParams& p, V&& v) {
   v("waypoints", p.waypoints, "free waypoints per vehicle (n)");
   v("dt", p.dt, "s between waypoints; 0 chooses it from the distance and the vehicles' speed");
-  v("cruise_speed_fraction", p.cruise_speed_fraction, "with dt 0: share of max_speed the slowest vehicle needs");
+  v("cruise_speed_fraction", p.cruise_speed_fraction,
+    "with dt 0: share of max_speed the slowest vehicle needs");
   v("smoothness_weight", p.smoothness_weight, "lambda, weight of the smoothness term");
   v("interference_weight", p.interference_weight, "mu, weight of the interference term");
   v("curvature_weight", p.curvature_weight, "rho, weight of the turning-radius term");
@@ -174,18 +179,28 @@ void visit_fields(PlannerParams& p, V&& v) {
   v("safety_margin", p.safety_margin, "m subtracted from every surface distance");
   v("initial", p.initial, "initial trajectory");
   v("walls", p.walls, "with surface distances: the world's bounds repel the plan like obstacles");
-  v("endpoint_headings", p.endpoint_headings, "car-like vehicles: plan the start and goal headings (the arc from the start heading in the curvature term, virtual waypoints in the smoothness metric, heading-aware initial route)");
-  v("goal_heading_arc", p.goal_heading_arc, "with endpoint_headings: the curvature term holds the arc into the goal heading (tangent to it through the last waypoint) to the limit, as the start's; false: the Menger curvature through the virtual waypoint past the goal, about half that arc");
+  v("endpoint_headings", p.endpoint_headings,
+    "car-like vehicles: plan the start and goal headings (the arc from the start heading in the "
+    "curvature term, virtual waypoints in the smoothness metric, heading-aware initial route)");
+  v("goal_heading_arc", p.goal_heading_arc,
+    "with endpoint_headings: the curvature term holds the arc into the goal heading (tangent to it "
+    "through the last waypoint) to the limit, as the start's; false: the Menger curvature through "
+    "the virtual waypoint past the goal, about half that arc");
   v("velocity", p.velocity, "finite difference for waypoint velocity");
   v("metric", p.metric, "scaling of the smoothness metric");
   v("grad_tolerance", p.grad_tolerance, "stop when ||grad U|| falls below this");
   v("max_iterations", p.max_iterations, "stop after this many iterations");
   v("grid_cell", p.grid_cell, "m, cell size of the pair-search grid; 0 chooses it");
   v("min_speed", p.min_speed, "m/s, slower waypoints get no obstacle or obstacle-method gradient");
-  v("interference_side_bias", p.interference_side_bias, "push to each vehicle's own right near another vehicle (keep-right rule); 0 = off");
-  v("curvature_margin", p.curvature_margin, "share of the model's kappa_max the curvature term tolerates");
-  v("speed_weight", p.speed_weight, "sigma, weight of the speed-limit term (penalises steps faster than the model's max_speed); 0 = off");
-  v("max_step", p.max_step, "m, largest waypoint move per iteration (the whole step is scaled down); 0 = unlimited");
+  v("interference_side_bias", p.interference_side_bias,
+    "push to each vehicle's own right near another vehicle (keep-right rule); 0 = off");
+  v("curvature_margin", p.curvature_margin,
+    "share of the model's kappa_max the curvature term tolerates");
+  v("speed_weight", p.speed_weight,
+    "sigma, weight of the speed-limit term (penalises steps faster than the model's max_speed); 0 "
+    "= off");
+  v("max_step", p.max_step,
+    "m, largest waypoint move per iteration (the whole step is scaled down); 0 = unlimited");
 }
 
 }  // namespace fleetbed

@@ -14,41 +14,43 @@ struct TrackerParams {
   double lookahead_gain = 0.8;   ///< s, k_v: lookahead = clamp(k_v v, l_min, l_max)
   double speed_gain = 1.0;       ///< 1/s, k_s: v_cmd = v_plan + k_s (s_plan - s_vehicle)
   double goal_tolerance = 0.15;  ///< m, the vehicle stops within this distance of its goal
-  double goal_decel_fraction = 0.8;  ///< share of max_accel the tracker plans to brake with for the goal
-  double projection_window = 3.0;    ///< m of path searched ahead of the last projection (monotone progress)
+  double goal_decel_fraction =
+      0.8;  ///< share of max_accel the tracker plans to brake with for the goal
+  double projection_window =
+      3.0;  ///< m of path searched ahead of the last projection (monotone progress)
 };
 
 /// Physics settings (DESIGN.md, Execution).
 struct SimParams {
-  double dt = 0.01;              ///< s, fixed physics step (100 Hz)
-  double duration = 0.0;         ///< s simulated; 0 = the plan's duration plus 20 s
-  int velocity_iterations = 8;   ///< Box2D velocity iterations
-  int position_iterations = 3;   ///< Box2D position iterations
-  double trace_dt = 0.05;        ///< s between rows of trace.csv
-  bool stop_when_arrived = true; ///< end the run early once every vehicle rests at its goal
+  double dt = 0.01;               ///< s, fixed physics step (100 Hz)
+  double duration = 0.0;          ///< s simulated; 0 = the plan's duration plus 20 s
+  int velocity_iterations = 8;    ///< Box2D velocity iterations
+  int position_iterations = 3;    ///< Box2D position iterations
+  double trace_dt = 0.05;         ///< s between rows of trace.csv
+  bool stop_when_arrived = true;  ///< end the run early once every vehicle rests at its goal
 };
 
 /// Rendering settings (DESIGN.md, Rendering).
 struct RenderParams {
-  int width = 1280;              ///< px
-  int height = 720;              ///< px
-  double fps = 30.0;             ///< frames per simulated second
-  double margin = 0.05;          ///< share of the world added around it in the view
+  int width = 1280;      ///< px
+  int height = 720;      ///< px
+  double fps = 30.0;     ///< frames per simulated second
+  double margin = 0.05;  ///< share of the world added around it in the view
 };
 
 /// Ranges the loader enforces on the sim and render sections, far beyond any sensible run
 /// (scenarios/README.md, Limits, says why each).
 namespace limits {
-inline constexpr double kMinSimDt = 1e-4;        ///< s, a 10 kHz physics step
-inline constexpr double kMaxSimDt = 1.0;         ///< s; Box2D moves a body at most 2 m a step
-inline constexpr double kMaxSimDuration = 1e5;   ///< s simulated (28 h), also of a plan
-inline constexpr double kMaxSimSteps = 1e7;      ///< physics steps of a run: 28 h at 100 Hz
-inline constexpr double kMaxTraceSamples = 1e7;  ///< rows of trace.csv, 720 MB in memory
+inline constexpr double kMinSimDt = 1e-4;          ///< s, a 10 kHz physics step
+inline constexpr double kMaxSimDt = 1.0;           ///< s; Box2D moves a body at most 2 m a step
+inline constexpr double kMaxSimDuration = 1e5;     ///< s simulated (28 h), also of a plan
+inline constexpr double kMaxSimSteps = 1e7;        ///< physics steps of a run: 28 h at 100 Hz
+inline constexpr double kMaxTraceSamples = 1e7;    ///< rows of trace.csv, 720 MB in memory
 inline constexpr int kMaxSolverIterations = 1000;  ///< Box2D velocity or position iterations
-inline constexpr double kMinRenderFps = 0.1;     ///< frames per simulated second
-inline constexpr double kMaxRenderFps = 1000.0;  ///< frames per simulated second
-inline constexpr int kMinFrameSize = 16;         ///< px, render.width and render.height
-inline constexpr int kMaxFrameSize = 8192;       ///< px, render.width and render.height
+inline constexpr double kMinRenderFps = 0.1;       ///< frames per simulated second
+inline constexpr double kMaxRenderFps = 1000.0;    ///< frames per simulated second
+inline constexpr int kMinFrameSize = 16;           ///< px, render.width and render.height
+inline constexpr int kMaxFrameSize = 8192;         ///< px, render.width and render.height
 }  // namespace limits
 
 /// Visits every scenario key of the tracker section (see fields.h).

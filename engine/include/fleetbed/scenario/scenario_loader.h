@@ -31,7 +31,7 @@ struct ScenarioError {
   std::string file;
   int line = 0;
   int column = 0;
-  std::string key;       ///< dotted path of the offending key, e.g. "vehicles[1].start"
+  std::string key;  ///< dotted path of the offending key, e.g. "vehicles[1].start"
   std::string message;
 
   /// "file:line:column: key: message", the form printed by the command line.
