@@ -3,9 +3,11 @@
 // --figures, --fps, --size), and the one call that renders a run's outputs with them.
 
 #include "fleetbed/record/run_folder.h"
+#include "fleetbed/scenario/scenario.h"
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 
 namespace fleetbed::app {
@@ -13,29 +15,38 @@ namespace fleetbed::app {
 /// What to render. fps and size left unset fall back to the scenario's render settings
 /// (whose defaults are 30 fps and 1280x720).
 struct RenderOptions {
-  bool video = false;              ///< --video: video.mp4
-  bool frames = false;             ///< --frames: frames/frame_00000.png ...
-  bool figures = false;            ///< --figures: plan.png, convergence.png, curvature.png
-  double fps = 0.0;                ///< --fps; 0 = the scenario's render.fps
-  std::string size;                ///< --size WxH; empty = the scenario's render.width x height
-  std::string ffmpeg = "ffmpeg";   ///< encoder program (not a flag; tests inject a missing one)
+  bool video = false;             ///< --video: video.mp4
+  bool frames = false;            ///< --frames: frames/frame_00000.png ...
+  bool figures = false;           ///< --figures: plan.png, convergence.png, curvature.png
+  double fps = 0.0;               ///< --fps; 0 = the scenario's render.fps
+  std::string size;               ///< --size WxH; empty = the scenario's render.width x height
+  std::string ffmpeg = "ffmpeg";  ///< encoder program (not a flag; tests inject a missing one)
 
   /// True if any output was asked for.
   bool any() const { return video || frames || figures; }
 };
 
-/// Adds --video, --frames, --figures, --fps and --size to a subcommand.
+/// Adds --video, --frames, --figures, --fps (a finite number in the range of render.fps)
+/// and --size to a subcommand.
 void add_render_flags(CLI::App* sub, RenderOptions& options);
 
 /// Parses "WIDTHxHEIGHT" (positive, even, at most 8192). Returns false on bad text.
 bool parse_frame_size(const std::string& text, int& width, int& height);
+
+/// Why the outputs asked for cannot be made with `scenario`'s render settings, or nullopt:
+/// an unreadable --size, or a video of odd frame size. A command calls it before it writes
+/// anything (a bad input must be caught before the CSVs and report.json are written).
+std::optional<std::string> render_request_problem(const RenderOptions& options,
+                                                  const Scenario& scenario);
 
 /// Renders the outputs asked for in `options` from a run's record (its scenario, plan,
 /// history, trace and collisions) into `out_dir` (created if missing, stale temporaries of
 /// a killed render removed), printing what was written. Returns the exit status: kExitOk;
 /// kExitNoVideo when --video was asked but ffmpeg is missing (the frames were then written
 /// as PNG, and a message says so on stderr); kExitBadInput for a bad --size; kExitFailure
-/// on a rendering or file error. Nothing asked for: returns kExitOk at once.
+/// on a rendering or file error. Nothing asked for: returns kExitOk at once. It checks
+/// render_request_problem() first, but a command that writes files before calling it must
+/// check that itself.
 int render_run_outputs(const RenderOptions& options, const RunRecord& run,
                        const std::string& out_dir);
 
