@@ -91,7 +91,7 @@ void add_vehicle_body(const VehicleScene& v, const VehicleState& s, float ui, Pi
   const double wheel_w = 0.16 * m.width;
   const double track = 0.5 * m.width - 0.5 * wheel_w;
   const Vec2 rear = c - 0.5 * m.wheelbase * fwd, front = c + 0.5 * m.wheelbase * fwd;
-  const auto body = oriented_rect(c, s.pose.heading, m.length, m.width);
+  const auto body = to_points(body_rectangle(m, s.pose));
   picture.world.push_back(make_shape(ShapeType::fill, v.color, body));
   for (double side : {-1.0, 1.0}) {
     picture.world.push_back(
@@ -111,7 +111,7 @@ void add_vehicle_body(const VehicleScene& v, const VehicleState& s, float ui, Pi
 // An outline of the vehicle's footprint at a pose: solid for the start, dashed for the goal.
 void add_pose_marker(const VehicleScene& v, const Pose& pose, bool goal, const View& view, float ui, Picture& picture) {
   const VehicleModel& m = v.spec->model;
-  auto corners = rectangle_corners(pose.position(), pose.heading, m.length, m.width);
+  auto corners = body_rectangle(m, pose);
   const Color c = darken(v.color, 0.2);
   if (goal) {
     corners.push_back(corners.front());

@@ -1,5 +1,6 @@
 #include "measurement.h"
 
+#include "fleetbed/core/vehicle_model.h"
 #include "fleetbed/plan/plan_metrics.h"
 
 #include <algorithm>
@@ -48,8 +49,8 @@ void SeparationMeter::consider(const std::vector<Pose>& poses, Candidate& c) {
   }
   const VehicleModel& mi = scenario_.vehicles[c.i].model;
   const VehicleModel& mj = scenario_.vehicles[c.j].model;
-  footprint_a_ = rectangle_corners(a.position(), a.heading, mi.length, mi.width);
-  footprint_b_ = rectangle_corners(b.position(), b.heading, mj.length, mj.width);
+  footprint_a_ = vehicle_footprint(mi, a);
+  footprint_b_ = vehicle_footprint(mj, b);
   c.known = true;
   c.distance = convex_polygon_distance(footprint_a_, footprint_b_);
   c.offset = offset;
@@ -210,7 +211,7 @@ void ClearanceMeter::consider(const Pose& pose, const VehicleModel& m, size_t k,
   const double bound = outside.norm() - m.bounding_radius();
   if (bound > 0.0 && bound >= minimum_) return;
   if (!have_footprint) {
-    footprint_ = rectangle_corners(centre, pose.heading, m.length, m.width);
+    footprint_ = vehicle_footprint(m, pose);
     have_footprint = true;
   }
   minimum_ = std::min(minimum_, polygon_obstacle_distance(footprint_, scenario_.world.obstacles[k]));

@@ -22,6 +22,18 @@ double VehicleModel::bounding_radius() const {
   return 0.5 * std::hypot(length, width);
 }
 
+std::vector<Vec2> body_rectangle(const VehicleModel& model, const Pose& pose, double margin) {
+  return rectangle_corners(pose.position(), pose.heading, model.length + 2.0 * margin,
+                           model.width + 2.0 * margin);
+}
+
+std::vector<Vec2> vehicle_footprint(const VehicleModel& model, const Pose& pose) {
+  if (model.point)
+    return rectangle_corners(pose.position(), pose.heading, kPointFootprintSide,
+                             kPointFootprintSide);
+  return body_rectangle(model, pose);
+}
+
 std::optional<VehicleModel> named_vehicle_model(const std::string& name) {
   VehicleModel m;  // the defaults are the `agv`
   if (name == "agv") {

@@ -1,16 +1,10 @@
 #include "fleetbed/plan/plan_metrics.h"
 
-#include "scenario/scenario_checks.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace fleetbed {
-
-std::vector<Vec2> footprint_at(const VehicleModel& model, const Pose& pose) {
-  return detail::vehicle_footprint(model, pose);
-}
 
 PlanVehicleMetrics plan_curvature_metrics(const Trajectory& trajectory, const VehicleModel& model) {
   PlanVehicleMetrics vm;
@@ -54,7 +48,7 @@ PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan) {
     }
     vm.length = path_length(tr);
     for (size_t k = 0; k < tr.points.size(); ++k) {
-      footprints[r].push_back(footprint_at(v.model, {tr.points[k].x(), tr.points[k].y(), headings[k]}));
+      footprints[r].push_back(vehicle_footprint(v.model, {tr.points[k].x(), tr.points[k].y(), headings[k]}));
       for (const Obstacle& o : scenario.world.obstacles) {
         const double d = v.model.point ? signed_distance(o, tr.points[k]).value
                                        : polygon_obstacle_distance(footprints[r].back(), o);

@@ -124,11 +124,6 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
   return std::nullopt;
 }
 
-std::vector<Vec2> vehicle_footprint(const VehicleModel& model, const Pose& pose) {
-  if (model.point) return rectangle_corners(pose.position(), pose.heading, 1e-3, 1e-3);
-  return rectangle_corners(pose.position(), pose.heading, model.length, model.width);
-}
-
 static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, const char* which, const Pose& pose) {
   const VehicleSpec& v = s.vehicles[i];
   const std::string key = "vehicles[" + std::to_string(i) + "]." + which;

@@ -28,7 +28,4 @@ std::optional<ScenarioIssue> check_obstacle(const Obstacle& obstacle, const std:
 /// overlapping at the start, unique names.
 std::optional<ScenarioIssue> check_geometry(const Scenario& scenario);
 
-/// The footprint of a vehicle at a pose (a tiny square for the point model).
-std::vector<Vec2> vehicle_footprint(const VehicleModel& model, const Pose& pose);
-
 }  // namespace fleetbed::detail

@@ -2,6 +2,8 @@
 /// \file vehicle_model.h
 /// The constant description of a car-like vehicle: footprint, steering geometry, limits.
 
+#include "fleetbed/core/geometry.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +34,22 @@ struct VehicleModel {
   /// Radius of the circle around the reference point that contains the footprint (m).
   double bounding_radius() const;
 };
+
+/// Side (m) of the square that stands for the point model's footprint: the thesis' point
+/// robot occupies (almost) no room.
+constexpr double kPointFootprintSide = 1e-3;
+
+/// The rectangle of the vehicle's body at `pose`, grown by `margin` (m) on every side:
+/// length + 2 margin along the heading, width + 2 margin across, centred on the pose,
+/// corners counter-clockwise from the rear right (rectangle_corners()). What Box2D
+/// simulates and the pictures draw; the point model has its small drawn body too.
+std::vector<Vec2> body_rectangle(const VehicleModel& model, const Pose& pose, double margin = 0.0);
+
+/// The footprint: the room a vehicle at `pose` occupies in every overlap, clearance and
+/// separation check (loader, plan metrics, execution measurement). The body_rectangle()
+/// of a car-like model; a square of side kPointFootprintSide for the point model, which
+/// is planned as a point.
+std::vector<Vec2> vehicle_footprint(const VehicleModel& model, const Pose& pose);
 
 /// The built-in named models (`point`, `agv`, ...), or nullopt for an unknown name.
 std::optional<VehicleModel> named_vehicle_model(const std::string& name);

@@ -49,7 +49,4 @@ PlanVehicleMetrics plan_curvature_metrics(const Trajectory& trajectory, const Ve
 /// start and goal headings, for the report only: such a plan fixed positions only.
 PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan);
 
-/// The footprint rectangle of a vehicle at a pose (a point model gives a 1 mm square).
-std::vector<Vec2> footprint_at(const VehicleModel& model, const Pose& pose);
-
 }  // namespace fleetbed
