@@ -1,5 +1,5 @@
 // Tests of engine/src/core/vehicle_model.cpp: the one footprint (body_rectangle,
-// vehicle_footprint).
+// vehicle_footprint) and the one steering-lock rule (valid_steering_lock).
 #include "fleetbed/core/vehicle_model.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +9,32 @@
 
 namespace fleetbed {
 namespace {
+
+TEST(SteeringLock, OpenIntervalFromZeroTo90Degrees) {
+  const double quarter_turn = 0.5 * kPi;
+  EXPECT_EQ(quarter_turn, deg_to_rad(90.0)) << "the bound is 90 deg written either way";
+  EXPECT_TRUE(valid_steering_lock(deg_to_rad(35.0)));
+  EXPECT_TRUE(valid_steering_lock(deg_to_rad(89.5))) << "89 deg was the loader's old bound";
+  EXPECT_TRUE(valid_steering_lock(std::nextafter(quarter_turn, 0.0)));
+  EXPECT_FALSE(valid_steering_lock(quarter_turn));
+  EXPECT_FALSE(valid_steering_lock(std::nextafter(quarter_turn, 4.0)));
+  EXPECT_TRUE(valid_steering_lock(std::numeric_limits<double>::denorm_min()));
+  EXPECT_FALSE(valid_steering_lock(0.0));
+  EXPECT_FALSE(valid_steering_lock(-0.3));
+  EXPECT_FALSE(valid_steering_lock(std::nan("")));
+  EXPECT_FALSE(valid_steering_lock(std::numeric_limits<double>::infinity()));
+}
+
+TEST(SteeringLock, EveryValidLockHasAFinitePositiveTurningLimit) {
+  VehicleModel m;
+  for (double lock : {1e-9, deg_to_rad(35.0), deg_to_rad(89.999), std::nextafter(0.5 * kPi, 0.0)}) {
+    ASSERT_TRUE(valid_steering_lock(lock));
+    m.max_steer = lock;
+    EXPECT_TRUE(std::isfinite(m.max_curvature())) << lock;
+    EXPECT_GT(m.max_curvature(), 0.0) << lock;
+    EXPECT_GT(m.min_turning_radius(), 0.0) << lock;
+  }
+}
 
 TEST(VehicleFootprint, IsTheBodyRectangleAlongTheHeading) {
   VehicleModel m;  // agv, 1.2 x 0.7

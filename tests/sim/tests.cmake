@@ -5,3 +5,5 @@ fleetbed_add_test(run_command_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_c
 # The separation meter is private to fleetbed::sim: the test reaches its header in sim/src.
 fleetbed_add_test(separation_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/separation_test.cpp LIBS fleetbed::sim)
 target_include_directories(separation_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+# One steering-lock rule through the loader, the checks, the planner and the runner.
+fleetbed_add_test(steering_lock_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/steering_lock_test.cpp LIBS fleetbed::sim)

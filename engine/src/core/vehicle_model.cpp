@@ -22,6 +22,8 @@ double VehicleModel::bounding_radius() const {
   return 0.5 * std::hypot(length, width);
 }
 
+bool valid_steering_lock(double max_steer) { return max_steer > 0.0 && max_steer < 0.5 * kPi; }
+
 std::vector<Vec2> body_rectangle(const VehicleModel& model, const Pose& pose, double margin) {
   return rectangle_corners(pose.position(), pose.heading, model.length + 2.0 * margin,
                            model.width + 2.0 * margin);

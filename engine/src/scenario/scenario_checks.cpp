@@ -36,8 +36,8 @@ std::optional<ScenarioIssue> check_vehicle_model(const VehicleModel& m, const st
   c.positive("max_accel", m.max_accel);
   c.positive("max_steer_rate_deg", m.max_steer_rate);
   c.positive("mass", m.mass);
-  if (!c.issue && m.max_steer >= deg_to_rad(89.0))
-    c.issue = ScenarioIssue{key + ".max_steer_deg", "must be below 89 degrees"};
+  if (!c.issue && !valid_steering_lock(m.max_steer))
+    c.issue = ScenarioIssue{key + ".max_steer_deg", "must be below 90 degrees"};
   if (!c.issue && m.wheelbase > m.length)
     c.issue = ScenarioIssue{key + ".wheelbase", "must not exceed the body length"};
   return c.issue;

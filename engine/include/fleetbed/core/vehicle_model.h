@@ -35,6 +35,12 @@ struct VehicleModel {
   double bounding_radius() const;
 };
 
+/// True if `max_steer` (rad) is a usable steering lock for a car-like model: above 0 and
+/// below 90 deg, so that tan(max_steer), max_curvature() and min_turning_radius() are
+/// finite and positive. False for NaN. The one rule behind the loader's check, the
+/// planner's and the runner's (the point model has no lock and is not checked).
+bool valid_steering_lock(double max_steer);
+
 /// Side (m) of the square that stands for the point model's footprint: the thesis' point
 /// robot occupies (almost) no room.
 constexpr double kPointFootprintSide = 1e-3;
