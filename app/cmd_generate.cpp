@@ -23,8 +23,10 @@ struct GenerateOptions {
 std::string keys_help() {
   std::string text = "generator keys for --set (key: default, meaning):\n";
   for (const std::string& kind : generator_names()) {
-    text += "  " + kind + " (default " + std::to_string(generator_default_vehicles(kind)) + " vehicles)\n";
-    for (const GeneratorKey& k : generator_keys(kind)) text += "    " + k.key + ": " + k.default_value + ", " + k.doc + "\n";
+    text += "  " + kind + " (default " + std::to_string(generator_default_vehicles(kind)) +
+            " vehicles): " + generator_description(kind) + "\n";
+    for (const GeneratorKey& k : generator_keys(kind))
+      text += "    " + k.key + ": " + k.default_value + ", " + k.doc + "\n";
   }
   return text;
 }

@@ -12,8 +12,13 @@ target_sources(fleetbed_engine PRIVATE
   src/core/vehicle_model.cpp
 )
 # scenario/: scenario model, loader and its checks, writer, planner presets, generators
+# (the registry and entry points in generators.cpp, one file per generator)
 target_sources(fleetbed_engine PRIVATE
   src/scenario/generators.cpp
+  src/scenario/generators_antipodal.cpp
+  src/scenario/generators_intersection.cpp
+  src/scenario/generators_random.cpp
+  src/scenario/generators_terminal.cpp
   src/scenario/planner_presets.cpp
   src/scenario/scenario_checks.cpp
   src/scenario/scenario_loader.cpp

@@ -1,12 +1,15 @@
-// Tests of engine/src/scenario/generators.cpp: portable random numbers, deterministic and valid
-// scenarios for many seeds, key handling.
+// Tests of the scenario generators (engine/src/scenario/generators*.cpp): portable random
+// numbers, deterministic and valid scenarios for many seeds, key handling through each
+// generator's visit_fields() table.
 #include "fleetbed/scenario/generators.h"
 #include "fleetbed/scenario/scenario_loader.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 namespace fleetbed {
 namespace {
@@ -160,13 +163,78 @@ TEST(Generators, SpecParsing) {
 }
 
 TEST(Generators, EveryKeyIsDocumented) {
+  EXPECT_EQ(generator_names(),
+            (std::vector<std::string>{"antipodal", "intersection", "random", "terminal"}));
   for (const std::string& kind : generator_names()) {
+    EXPECT_FALSE(generator_description(kind).empty()) << kind;
     const auto keys = generator_keys(kind);
     ASSERT_GE(keys.size(), 2u);
     EXPECT_EQ(keys[0].key, "model");
-    for (const GeneratorKey& k : keys) EXPECT_FALSE(k.doc.empty()) << kind << "." << k.key;
+    std::set<std::string> names;
+    for (const GeneratorKey& k : keys) {
+      EXPECT_FALSE(k.doc.empty()) << kind << "." << k.key;
+      EXPECT_FALSE(k.default_value.empty()) << kind << "." << k.key;
+      EXPECT_TRUE(names.insert(k.key).second) << kind << "." << k.key << " twice";
+    }
   }
   EXPECT_TRUE(generator_keys("spiral").empty());
+  EXPECT_TRUE(generator_description("spiral").empty());
+}
+
+// Every key the table lists is accepted with its own default, and gives the default scenario.
+TEST(Generators, EveryKeyTakesItsDefault) {
+  for (const std::string& kind : generator_names()) {
+    GeneratorRequest r = request(kind, 4);
+    for (const GeneratorKey& k : generator_keys(kind)) r.settings.emplace_back(k.key, k.default_value);
+    const GeneratorResult with_defaults = generate_scenario(r);
+    ASSERT_TRUE(with_defaults.ok()) << kind << ": " << with_defaults.error;
+    const GeneratorResult plain = generate_scenario(request(kind, 4));
+    ASSERT_TRUE(plain.ok());
+    EXPECT_EQ(scenario_to_yaml(*with_defaults.scenario), scenario_to_yaml(*plain.scenario)) << kind;
+  }
+}
+
+TEST(Generators, WallsIsASwitch) {
+  const auto keys = generator_keys("antipodal");
+  const auto walls = std::find_if(keys.begin(), keys.end(), [](const GeneratorKey& k) { return k.key == "walls"; });
+  ASSERT_NE(walls, keys.end());
+  EXPECT_EQ(walls->default_value, "true");
+  GeneratorRequest r = request("antipodal", 3);
+  EXPECT_TRUE(generate_scenario(r).scenario->world.bounds.has_value());
+  for (const char* off : {"false", "0"}) {
+    r.settings = {{"walls", off}};
+    const GeneratorResult g = generate_scenario(r);
+    ASSERT_TRUE(g.ok()) << off << ": " << g.error;
+    EXPECT_FALSE(g.scenario->world.bounds.has_value()) << off;
+  }
+  for (const char* on : {"true", "1"}) {
+    r.settings = {{"walls", on}};
+    const GeneratorResult g = generate_scenario(r);
+    ASSERT_TRUE(g.ok()) << on << ": " << g.error;
+    EXPECT_TRUE(g.scenario->world.bounds.has_value()) << on;
+  }
+  r.settings = {{"walls", "2"}};
+  const GeneratorResult bad = generate_scenario(r);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error.find("walls: '2' is not true or false"), std::string::npos) << bad.error;
+}
+
+TEST(Generators, WholeNumberKeysAndRanges) {
+  GeneratorRequest r = request("terminal", 5, 3);
+  r.settings = {{"rows", "2.0"}, {"columns", "4"}};
+  const GeneratorResult g = generate_scenario(r);
+  ASSERT_TRUE(g.ok()) << g.error;
+  EXPECT_EQ(g.scenario->world.obstacles.size(), 8u) << "2 rows of 4 stacks";
+  r = request("random", 5);
+  r.settings = {{"obstacles", "2.5"}};
+  EXPECT_EQ(generate_scenario(r).error, "generator random: obstacles: must be a whole number");
+  r.settings = {{"obstacles", "1001"}};
+  EXPECT_EQ(generate_scenario(r).error, "generator random: obstacles: must be between 0 and 1000");
+  r = request("antipodal", 5);
+  r.settings = {{"spacing", "0.4"}};
+  EXPECT_EQ(generate_scenario(r).error, "generator antipodal: spacing: must be between 0.5 and 100");
+  r.settings = {{"radius", "inf"}};
+  EXPECT_EQ(generate_scenario(r).error, "generator antipodal: radius: 'inf' is not a finite number");
 }
 
 }  // namespace

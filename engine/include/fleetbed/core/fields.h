@@ -9,7 +9,10 @@
 /// in `_deg`) or a reference to an enum that has an `EnumTable` specialisation.
 
 #include <array>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -53,6 +56,42 @@ std::string enum_choices() {
     s += entry.second;
   }
   return s;
+}
+
+/// Sets a visited field from command-line text (`key=value` settings such as the
+/// generators'): a number for `double&` (finite), a whole number for `int&` (written
+/// either way, 3 or 3.0), `true`/`false` (or 1/0) for `bool&`, any text for
+/// `std::string&`. Returns what is wrong with the text (the field is then unchanged), or
+/// nullopt.
+inline std::optional<std::string> set_field_from_text(double& field, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    return "'" + text + "' is not a finite number";
+  field = v;
+  return std::nullopt;
+}
+inline std::optional<std::string> set_field_from_text(int& field, const std::string& text) {
+  double v = 0.0;
+  if (auto error = set_field_from_text(v, text)) return error;
+  if (v != std::floor(v)) return std::string("must be a whole number");
+  if (std::abs(v) > 1e9) return std::string("must be between -1e9 and 1e9");
+  field = static_cast<int>(v);
+  return std::nullopt;
+}
+inline std::optional<std::string> set_field_from_text(bool& field, const std::string& text) {
+  if (text == "true" || text == "1") {
+    field = true;
+  } else if (text == "false" || text == "0") {
+    field = false;
+  } else {
+    return "'" + text + "' is not true or false";
+  }
+  return std::nullopt;
+}
+inline std::optional<std::string> set_field_from_text(std::string& field, const std::string& text) {
+  field = text;
+  return std::nullopt;
 }
 
 }  // namespace fleetbed

@@ -71,8 +71,14 @@ GeneratorResult generate_scenario(const GeneratorRequest& request);
 std::vector<std::string> generator_names();
 
 /// The parameters of generator `kind` with their defaults and meaning (empty for an
-/// unknown kind). Every generator also accepts `model` (a named vehicle model, default agv).
+/// unknown kind): `model` (a named vehicle model, default agv), which every generator
+/// accepts, then the generator's own keys, as its parameter struct's visit_fields()
+/// lists them (fields.h). A setting's text is read by set_field_from_text(): numbers,
+/// whole numbers, and true/false (or 1/0) for a switch such as antipodal's `walls`.
 std::vector<GeneratorKey> generator_keys(const std::string& kind);
+
+/// A one-line description of generator `kind` (empty for an unknown kind).
+std::string generator_description(const std::string& kind);
 
 /// The default number of vehicles of generator `kind` (0 for an unknown kind).
 int generator_default_vehicles(const std::string& kind);

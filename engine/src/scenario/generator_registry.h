@@ -1,0 +1,117 @@
+#pragma once
+// Private: the list of scenario generators behind generators.h, and what the generator
+// files (generators_antipodal.cpp, ...) share: a request's settings applied through a
+// parameter struct's visit_fields() (fields.h, the table behind every other key), range
+// checks, and the placement helpers (rounding, validity).
+
+#include "fleetbed/core/fields.h"
+#include "fleetbed/scenario/generators.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace fleetbed::detail {
+
+/// One generator as the registry lists it.
+struct GeneratorEntry {
+  const char* name;
+  int default_vehicles;     ///< vehicles when the request gives none
+  const char* description;  ///< one line, for `fleetbed generate --help`
+  /// The parameter table with its defaults, in visit_fields() order (without `model`).
+  std::function<std::vector<GeneratorKey>()> keys;
+  /// Builds the scenario of `request` with `count` vehicles (1..1000).
+  std::function<GeneratorResult(const GeneratorRequest& request, int count)> make;
+};
+
+/// Every generator, in a stable order: antipodal, intersection, random, terminal.
+const std::vector<GeneratorEntry>& generator_registry();
+
+/// The entries, each defined in its own file (generators_KIND.cpp).
+GeneratorEntry antipodal_generator();
+GeneratorEntry intersection_generator();
+GeneratorEntry random_generator();
+GeneratorEntry terminal_generator();
+
+/// A number as "%g" writes it (defaults in the key table, limits in messages).
+std::string format_number(double v);
+
+/// The first of a parameter struct's values outside its closed range, as
+/// "key: must be between lo and hi"; `error` stays empty while every value is in range.
+struct RangeCheck {
+  std::optional<std::string> error;
+  RangeCheck& between(const char* key, double value, double lo, double hi);
+};
+
+/// The keys of a parameter struct, with the defaults of a default-constructed one.
+template <class Params>
+std::vector<GeneratorKey> describe_keys() {
+  Params defaults;
+  std::vector<GeneratorKey> keys;
+  visit_fields(defaults, [&](const char* key, auto& value, const char* doc) {
+    using T = std::decay_t<decltype(value)>;
+    std::string text;
+    if constexpr (std::is_same_v<T, bool>) text = value ? "true" : "false";
+    else text = format_number(static_cast<double>(value));
+    keys.push_back({key, text, doc});
+  });
+  return keys;
+}
+
+/// Applies the request's settings in order: `model` (a named vehicle model) into `model`,
+/// every other key through visit_fields(params) and set_field_from_text(), each value
+/// checked against out_of_range(params). Returns "generator KIND: ..." on the first
+/// unknown key or bad value, or nullopt.
+template <class Params>
+std::optional<std::string> apply_settings(const std::string& kind, const GeneratorRequest& request,
+                                          std::string& model, Params& params) {
+  const std::string prefix = "generator " + kind + ": ";
+  for (const auto& [key, text] : request.settings) {
+    if (key == "model") {
+      if (!named_vehicle_model(text)) return prefix + "unknown vehicle model '" + text + "'";
+      model = text;
+      continue;
+    }
+    bool found = false;
+    std::optional<std::string> problem;
+    visit_fields(params, [&](const char* k, auto& value, const char*) {
+      if (found || key != k) return;
+      found = true;
+      problem = set_field_from_text(value, text);
+    });
+    if (!found) {
+      std::string known = "model";
+      visit_fields(params, [&](const char* k, auto&, const char*) { known += std::string(", ") + k; });
+      return prefix + "unknown key '" + key + "' (known: " + known + ")";
+    }
+    if (problem) return prefix + key + ": " + *problem;
+    if (auto range = out_of_range(params)) return prefix + *range;
+  }
+  return std::nullopt;
+}
+
+/// Tries a generator makes to place its vehicles (each a fresh draw) before giving up.
+constexpr int kPlacementAttempts = 200;
+
+/// Rounds a length to the millimetre, so the YAML text is short and exact.
+double round_mm(double metres);
+
+/// Rounds a heading to 0.01 degree, in [-180, 180) as wrap_angle() and the loader keep
+/// it, and returns it in radians.
+double round_heading(double radians);
+
+/// A pose rounded by round_mm() and round_heading().
+Pose rounded_pose(double x, double y, double heading);
+
+/// A fresh scenario named KIND-nCOUNT-sSEED with `count` vehicles of the named model,
+/// called agv1, agv2, ...
+Scenario empty_scenario(const std::string& kind, const GeneratorRequest& request, int count,
+                        const std::string& model_name);
+
+/// Validity of a finished placement: validate_scenario(), and the vehicles' bodies at
+/// their goals grown by `goal_gap / 2` do not touch.
+bool placement_valid(const Scenario& scenario, double goal_gap);
+
+}  // namespace fleetbed::detail
