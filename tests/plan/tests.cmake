@@ -1,8 +1,12 @@
 # Tests of engine/plan (multi-vehicle CHOMP, plan metrics). The unit tests reach the
 # planner's private headers under engine/src.
 fleetbed_add_test(thesis_table42_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/thesis_table42_test.cpp LIBS fleetbed::engine)
-fleetbed_add_test(chomp_gradient_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chomp_gradient_test.cpp LIBS fleetbed::engine)
-target_include_directories(chomp_gradient_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fleetbed_add_test(chomp_gradient_obstacle_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chomp_gradient_obstacle_test.cpp LIBS fleetbed::engine)
+target_include_directories(chomp_gradient_obstacle_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fleetbed_add_test(chomp_gradient_interference_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chomp_gradient_interference_test.cpp LIBS fleetbed::engine)
+target_include_directories(chomp_gradient_interference_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fleetbed_add_test(chomp_gradient_endpoint_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chomp_gradient_endpoint_test.cpp LIBS fleetbed::engine)
+target_include_directories(chomp_gradient_endpoint_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 fleetbed_add_test(chomp_default_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chomp_default_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(banded_solver_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/banded_solver_test.cpp LIBS fleetbed::engine)
 target_include_directories(banded_solver_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
