@@ -18,3 +18,5 @@ fleetbed_add_test(chomp_route_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chom
 target_include_directories(chomp_route_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 fleetbed_add_test(chomp_endpoint_headings_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chomp_endpoint_headings_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(plan_metrics_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/plan_metrics_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(chomp_footprint_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chomp_footprint_test.cpp LIBS fleetbed::engine)
+target_include_directories(chomp_footprint_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)

@@ -1,7 +1,9 @@
 #pragma once
 /// \file chomp_footprint.h
 /// Private: a vehicle body as the planner sees it, a row of equal discs along the
-/// heading that covers the rectangle (a point for the point model and in center mode).
+/// heading that covers the rectangle of vehicle_footprint() (core/vehicle_model.h, the one
+/// footprint the checks and plan metrics use); a point for the point model and in center
+/// mode.
 
 #include "fleetbed/core/geometry.h"
 #include "fleetbed/scenario/planner_params.h"
