@@ -1,12 +1,15 @@
 // `fleetbed keys`: prints every scenario key with its default and meaning, as the
-// Markdown tables of scenarios/README.md (a test keeps that file in step with this).
+// Markdown tables of scenarios/README.md (a test keeps that file in step with this);
+// `fleetbed keys --generators`: the generators' keys, as docs/batch.md lists them.
 #include "commands.h"
 
 #include "fleetbed/record/output.h"
+#include "fleetbed/scenario/generators.h"
 #include "fleetbed/scenario/scenario.h"
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <type_traits>
 
@@ -88,11 +91,25 @@ std::string scenario_keys_markdown() {
   return out.str();
 }
 
+std::string generator_keys_markdown() {
+  std::ostringstream out;
+  for (const std::string& kind : generator_names()) {
+    if (out.tellp() > 0) out << '\n';
+    out << "### `" << kind << "` (default " << generator_default_vehicles(kind) << " vehicles)\n\n"
+        << generator_description(kind) << ".\n\n| key | default | meaning |\n|---|---|---|\n";
+    for (const GeneratorKey& k : generator_keys(kind))
+      out << "| `" << k.key << "` | " << k.default_value << " | " << k.doc << " |\n";
+  }
+  return out.str();
+}
+
 void add_keys_command(CLI::App& app, CommandFn& selected) {
   CLI::App* sub = app.add_subcommand("keys", "print every scenario key with its defaults (Markdown)");
-  sub->callback([&selected] {
-    selected = [] {
-      std::cout << scenario_keys_markdown();
+  auto generators = std::make_shared<bool>(false);
+  sub->add_flag("--generators", *generators, "print the generators' keys (fleetbed generate) instead");
+  sub->callback([&selected, generators] {
+    selected = [generators] {
+      std::cout << (*generators ? generator_keys_markdown() : scenario_keys_markdown());
       return kExitOk;
     };
   });

@@ -24,6 +24,10 @@ void add_keys_command(CLI::App& app, CommandFn& selected);
 /// The tables of every scenario key printed by `fleetbed keys`.
 std::string scenario_keys_markdown();
 
+/// The tables of every generator key (generator_keys(), the same as `fleetbed generate
+/// --help`) printed by `fleetbed keys --generators`.
+std::string generator_keys_markdown();
+
 /// Exit statuses shared by every subcommand.
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;     ///< an unexpected failure (I/O error, ...)

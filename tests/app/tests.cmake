@@ -1,5 +1,6 @@
 # Tests of the command-line program (end to end) and of its documentation.
 fleetbed_add_test(scenarios_readme_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/scenarios_readme_test.cpp LIBS fleetbed_cli)
+fleetbed_add_test(generator_keys_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/generator_keys_test.cpp LIBS fleetbed_cli)
 fleetbed_add_test(cli_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.cpp LIBS fleetbed::engine)
 add_dependencies(cli_test fleetbed)
 fleetbed_add_test(hello_world_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/hello_world_test.cpp LIBS fleetbed::sim)
