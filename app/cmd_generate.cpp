@@ -2,8 +2,8 @@
 // random, terminal); docs/batch.md lists every generator's keys.
 #include "commands.h"
 
-#include "fleetbed/scenario/generators.h"
 #include "fleetbed/record/output.h"
+#include "fleetbed/scenario/generators.h"
 #include "fleetbed/scenario/scenario_loader.h"
 
 #include <iostream>
@@ -54,8 +54,8 @@ int run_generate(const GenerateOptions& opt) {
     std::cout << yaml;
   } else {
     write_file_atomic(opt.out, yaml);
-    std::cerr << "wrote " << opt.out << " (" << result.scenario->name << ", " << result.scenario->vehicles.size()
-              << " vehicles)\n";
+    std::cerr << "wrote " << opt.out << " (" << result.scenario->name << ", "
+              << result.scenario->vehicles.size() << " vehicles)\n";
   }
   return kExitOk;
 }
@@ -64,10 +64,14 @@ int run_generate(const GenerateOptions& opt) {
 
 void add_generate_command(CLI::App& app, CommandFn& selected) {
   auto opt = std::make_shared<GenerateOptions>();
-  CLI::App* sub = app.add_subcommand("generate", "write a seeded scenario file: antipodal, intersection, random or terminal");
-  sub->add_option("kind", opt->kind, "generator: antipodal, intersection, random or terminal")->required();
-  sub->add_option("--seed", opt->seed, "random seed; the same seed gives the same file")->capture_default_str();
-  sub->add_option("--vehicles,-n", opt->vehicles, "number of vehicles (default: the generator's)")->check(CLI::Range(1, 1000));
+  CLI::App* sub = app.add_subcommand(
+      "generate", "write a seeded scenario file: antipodal, intersection, random or terminal");
+  sub->add_option("kind", opt->kind, "generator: antipodal, intersection, random or terminal")
+      ->required();
+  sub->add_option("--seed", opt->seed, "random seed; the same seed gives the same file")
+      ->capture_default_str();
+  sub->add_option("--vehicles,-n", opt->vehicles, "number of vehicles (default: the generator's)")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--set", opt->sets, "generator parameter key=value (repeatable; see below)");
   sub->add_option("--out,-o", opt->out, "output file (default: stdout)");
   sub->footer(keys_help());

@@ -35,14 +35,19 @@ template <class T>
 FieldText field_text(T& value) {
   if constexpr (std::is_same_v<std::decay_t<T>, Degrees>) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", rad_to_deg(value.radians));  // 60, not 59.99999999999999
+    std::snprintf(buf, sizeof buf, "%.10g",
+                  rad_to_deg(value.radians));  // 60, not 59.99999999999999
     return {buf, "number (deg)"};
-  }
-  else if constexpr (std::is_enum_v<std::decay_t<T>>) return {enum_name(value), choices_text(enum_choices<std::decay_t<T>>())};
-  else if constexpr (std::is_same_v<std::decay_t<T>, bool>) return {value ? "true" : "false", "bool"};
-  else if constexpr (std::is_same_v<std::decay_t<T>, int>) return {std::to_string(value), "integer"};
-  else if constexpr (std::is_same_v<std::decay_t<T>, double>) return {shortest(value), "number"};
-  else return {value, "string"};
+  } else if constexpr (std::is_enum_v<std::decay_t<T>>)
+    return {enum_name(value), choices_text(enum_choices<std::decay_t<T>>())};
+  else if constexpr (std::is_same_v<std::decay_t<T>, bool>)
+    return {value ? "true" : "false", "bool"};
+  else if constexpr (std::is_same_v<std::decay_t<T>, int>)
+    return {std::to_string(value), "integer"};
+  else if constexpr (std::is_same_v<std::decay_t<T>, double>)
+    return {shortest(value), "number"};
+  else
+    return {value, "string"};
 }
 
 /// One table: a key column, a type column, one default column per instance, the meaning.
@@ -75,7 +80,8 @@ std::string scenario_keys_markdown() {
   std::ostringstream out;
   out << "### `planner:`\n\n";
   out << "`preset` (default `default`) is applied first; the other keys then override it.\n\n";
-  table<PlannerParams>(out, {{"default", *planner_preset("default")}, {"thesis2015", *planner_preset("thesis2015")}});
+  table<PlannerParams>(out, {{"default", *planner_preset("default")},
+                             {"thesis2015", *planner_preset("thesis2015")}});
   out << "\n### `tracker:`\n\n";
   table<TrackerParams>(out, {{"default", TrackerParams{}}});
   out << "\n### `sim:`\n\n";
@@ -83,10 +89,13 @@ std::string scenario_keys_markdown() {
   out << "\n### `render:`\n\n";
   table<RenderParams>(out, {{"default", RenderParams{}}});
   out << "\n### Vehicle models (`model:`)\n\n";
-  out << "An inline model starts from `base` (default `agv`) and overrides the keys it gives; it may also set "
-         "`name` (default `custom`) and `point` (true: planned as a point, no turning limit, cannot be driven).\n\n";
+  out << "An inline model starts from `base` (default `agv`) and overrides the keys it gives; it "
+         "may also set "
+         "`name` (default `custom`) and `point` (true: planned as a point, no turning limit, "
+         "cannot be driven).\n\n";
   std::vector<std::pair<std::string, VehicleModel>> models;
-  for (const auto& name : named_vehicle_model_names()) models.emplace_back("`" + name + "`", *named_vehicle_model(name));
+  for (const auto& name : named_vehicle_model_names())
+    models.emplace_back("`" + name + "`", *named_vehicle_model(name));
   table<VehicleModel>(out, models);
   return out.str();
 }
@@ -104,9 +113,11 @@ std::string generator_keys_markdown() {
 }
 
 void add_keys_command(CLI::App& app, CommandFn& selected) {
-  CLI::App* sub = app.add_subcommand("keys", "print every scenario key with its defaults (Markdown)");
+  CLI::App* sub =
+      app.add_subcommand("keys", "print every scenario key with its defaults (Markdown)");
   auto generators = std::make_shared<bool>(false);
-  sub->add_flag("--generators", *generators, "print the generators' keys (fleetbed generate) instead");
+  sub->add_flag("--generators", *generators,
+                "print the generators' keys (fleetbed generate) instead");
   sub->callback([&selected, generators] {
     selected = [generators] {
       std::cout << (*generators ? generator_keys_markdown() : scenario_keys_markdown());

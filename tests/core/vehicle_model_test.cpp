@@ -77,7 +77,8 @@ TEST(VehicleFootprint, BodyGrowsByTheMarginOnEverySide) {
   EXPECT_NEAR(0.5 * polygon_signed_area2(grown), (m.length + 0.5) * (m.width + 0.5), 1e-12);
   // A second body just beyond the margin does not touch the grown one.
   const Vec2 across(-std::sin(0.7), std::cos(0.7));
-  const Pose beside{(m.width + 0.25 + 1e-6) * across.x(), (m.width + 0.25 + 1e-6) * across.y(), 0.7};
+  const Pose beside{(m.width + 0.25 + 1e-6) * across.x(), (m.width + 0.25 + 1e-6) * across.y(),
+                    0.7};
   EXPECT_GT(convex_polygon_distance(grown, body_rectangle(m, beside)), 0.0);
 }
 

@@ -48,8 +48,9 @@ TEST(ChompGradient, SmoothnessWithEndpointHeadingsIsExactAndItsHessianIsTheMetri
     Waypoints g;
     smoothness_term(p, xi, g);
     Waypoints scratch;
-    check_gradient(xi, [&](const Waypoints& x) { return smoothness_term(p, x, scratch); }, g,
-                   "smoothness with endpoint headings, " + std::to_string(vehicles) + " vehicles");
+    check_gradient(
+        xi, [&](const Waypoints& x) { return smoothness_term(p, x, scratch); }, g,
+        "smoothness with endpoint headings, " + std::to_string(vehicles) + " vehicles");
     // The gradient is affine, A xi + b, with A the block the covariant step factorises:
     // (2, -1) s plus endpoint_metric_extra in the first and last rows.
     Waypoints g0;
@@ -63,7 +64,8 @@ TEST(ChompGradient, SmoothnessWithEndpointHeadingsIsExactAndItsHessianIsTheMetri
         if (k < n) a_xi -= sc * xi.col(p.column(r, k + 1));
         if (k == 1) a_xi += endpoint_metric_extra(p) * xi.col(p.column(r, k));
         if (k == n) a_xi += endpoint_metric_extra(p) * xi.col(p.column(r, k));
-        EXPECT_LT((g.col(p.column(r, k)) - g0.col(p.column(r, k)) - a_xi).norm(), 1e-9) << "vehicle " << r << ", k " << k;
+        EXPECT_LT((g.col(p.column(r, k)) - g0.col(p.column(r, k)) - a_xi).norm(), 1e-9)
+            << "vehicle " << r << ", k " << k;
       }
   }
 }
@@ -80,10 +82,13 @@ TEST(ChompGradient, CurvatureTermWithEndpointHeadingsIsExact) {
       ChompProblem without = p;
       std::fill(without.endpoint_headings.begin(), without.endpoint_headings.end(), false);
       Waypoints unused;
-      EXPECT_GT(with_ends, curvature_term(without, xi, unused)) << "random headings turn tighter than R_min at an end";
-      check_gradient(xi, [&](const Waypoints& x) { return curvature_term(p, x, unused); }, g,
-                     "curvature with endpoint headings, goal arc " + std::to_string(goal_arc) + ", " +
-                         std::to_string(vehicles) + " vehicles", 1e-5, 1e-6, 1e-7);
+      EXPECT_GT(with_ends, curvature_term(without, xi, unused))
+          << "random headings turn tighter than R_min at an end";
+      check_gradient(
+          xi, [&](const Waypoints& x) { return curvature_term(p, x, unused); }, g,
+          "curvature with endpoint headings, goal arc " + std::to_string(goal_arc) + ", " +
+              std::to_string(vehicles) + " vehicles",
+          1e-5, 1e-6, 1e-7);
     }
 }
 
@@ -114,8 +119,9 @@ TEST(ChompGradient, TangentArcGradientIsTheEndMeasureAndExact) {
       EXPECT_GE(arc.curvature, measure - 1e-12) << "trial " << trial;
     }
     const Eigen::Vector2d x = to;
-    check_gradient(x, [&](const Eigen::Vector2d& p) { return tangent_arc_gradient(from, h, p).curvature; },
-                   Eigen::Vector2d(arc.d_to), "tangent arc, trial " + std::to_string(trial), 1e-5, 1e-6, 1e-7);
+    check_gradient(
+        x, [&](const Eigen::Vector2d& p) { return tangent_arc_gradient(from, h, p).curvature; },
+        Eigen::Vector2d(arc.d_to), "tangent arc, trial " + std::to_string(trial), 1e-5, 1e-6, 1e-7);
   }
   EXPECT_GT(ahead, 50);
   EXPECT_GT(behind, 50);
@@ -164,28 +170,34 @@ TEST(ChompGradient, EndTermIsThePlanMeasureAtTheEnds) {
       const ChompProblem p = problem_of(s);
       ChompProblem without = p;
       std::fill(without.endpoint_headings.begin(), without.endpoint_headings.end(), false);
-      const std::string what = std::to_string(vehicles) + " vehicles, goal arc " + std::to_string(goal_arc);
+      const std::string what =
+          std::to_string(vehicles) + " vehicles, goal arc " + std::to_string(goal_arc);
       for (double off : {0.05, 0.3, -0.6, 1.2}) {
         const Waypoints xi = line_with_end_angles(p, off, -0.7 * off);
         Waypoints g;
         Waypoints unused;
         const double added = curvature_term(p, xi, g) - curvature_term(without, xi, unused);
         double expected = 0.0;
-        const auto hinge = [](double kappa, double limit) { return 0.5 * std::pow(std::max(0.0, std::abs(kappa) - limit), 2); };
+        const auto hinge = [](double kappa, double limit) {
+          return 0.5 * std::pow(std::max(0.0, std::abs(kappa) - limit), 2);
+        };
         for (int r = 0; r < vehicles; ++r) {
           const size_t i = static_cast<size_t>(r);
           const std::vector<double> kappa = waypoint_curvatures(trajectory_of(p, xi, r));
           const double limit = p.curvature_limits[i];
           expected += hinge(kappa.front(), limit);
           expected += goal_arc ? hinge(kappa.back(), limit)
-                               : hinge(menger_curvature(xi.col(p.column(r, p.waypoints)), p.goals[i], p.after_goal[i]), limit);
+                               : hinge(menger_curvature(xi.col(p.column(r, p.waypoints)),
+                                                        p.goals[i], p.after_goal[i]),
+                                       limit);
         }
         EXPECT_NEAR(added, expected, 1e-12 * (1.0 + expected)) << what << ", " << off << " rad off";
         if (std::abs(off) >= 0.3) {
           EXPECT_GT(added, 0.0) << what;
         }
-        check_gradient(xi, [&](const Waypoints& x) { return curvature_term(p, x, unused); }, g,
-                       "curvature at the ends, " + what, 1e-5, 1e-6, 1e-7);
+        check_gradient(
+            xi, [&](const Waypoints& x) { return curvature_term(p, x, unused); }, g,
+            "curvature at the ends, " + what, 1e-5, 1e-6, 1e-7);
       }
     }
 }
@@ -212,12 +224,16 @@ TEST(ChompGradient, EndTermRejectsATurnTheVirtualWaypointMengerAccepted) {
 
   const Waypoints tight = line_with_end_angles(p, 20.0 * degree, 0.0);
   const Vec2 q1 = tight.col(p.column(0, 1));
-  EXPECT_LT(std::abs(menger_curvature(p.before_start[0], p.starts[0], q1)), limit) << "the old end term accepted it";
-  EXPECT_GT(std::abs(waypoint_curvatures(trajectory_of(p, tight, 0)).front()), 1.5 * kappa_max) << "the plan measure does not";
+  EXPECT_LT(std::abs(menger_curvature(p.before_start[0], p.starts[0], q1)), limit)
+      << "the old end term accepted it";
+  EXPECT_GT(std::abs(waypoint_curvatures(trajectory_of(p, tight, 0)).front()), 1.5 * kappa_max)
+      << "the plan measure does not";
   Waypoints g;
   Waypoints g_without;
-  EXPECT_GT(curvature_term(p, tight, g), curvature_term(without, tight, g_without)) << "the new end term does not either";
-  EXPECT_GT((g - g_without).col(p.column(0, 1)).y(), 0.0) << "a step against its gradient turns q_1 back to the heading";
+  EXPECT_GT(curvature_term(p, tight, g), curvature_term(without, tight, g_without))
+      << "the new end term does not either";
+  EXPECT_GT((g - g_without).col(p.column(0, 1)).y(), 0.0)
+      << "a step against its gradient turns q_1 back to the heading";
 
   const Waypoints gentle = line_with_end_angles(p, 8.0 * degree, 0.0);
   EXPECT_LT(std::abs(waypoint_curvatures(trajectory_of(p, gentle, 0)).front()), limit);
@@ -230,7 +246,8 @@ TEST(ChompGradient, EndTermRejectsATurnTheVirtualWaypointMengerAccepted) {
   EXPECT_EQ(curvature_term(p, into_goal, g), curvature_term(without, into_goal, unused));
   ChompProblem with_goal_arc = p;
   with_goal_arc.params.goal_heading_arc = true;
-  EXPECT_GT(curvature_term(with_goal_arc, into_goal, g), curvature_term(without, into_goal, unused));
+  EXPECT_GT(curvature_term(with_goal_arc, into_goal, g),
+            curvature_term(without, into_goal, unused));
 }
 
 TEST(ChompGradient, EndpointHeadingsNeedACarLikeVehicleAndTheKey) {

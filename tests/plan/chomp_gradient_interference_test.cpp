@@ -44,10 +44,14 @@ TEST(ChompGradient, PairInterferenceWorkspaceGradient) {
         const Vec2 da = Vec2(u(rng), u(rng)).normalized();
         const Vec2 db = Vec2(u(rng), u(rng)).normalized();
         const WorkspaceCost c = pair_interference_cost(p, 0, a, da, 1, b, db);
-        check_gradient(a, [&](const Vec2& y) { return pair_interference_cost(p, 0, y, da, 1, b, db).value; }, c.gradient,
-                       std::string("pair cost wrt r, ") + enum_name(mode) + ", " + enum_name(cost));
-        check_gradient(b, [&](const Vec2& y) { return pair_interference_cost(p, 0, a, da, 1, y, db).value; },
-                       Vec2(-c.gradient), std::string("pair cost wrt s, ") + enum_name(mode) + ", " + enum_name(cost));
+        check_gradient(
+            a, [&](const Vec2& y) { return pair_interference_cost(p, 0, y, da, 1, b, db).value; },
+            c.gradient,
+            std::string("pair cost wrt r, ") + enum_name(mode) + ", " + enum_name(cost));
+        check_gradient(
+            b, [&](const Vec2& y) { return pair_interference_cost(p, 0, a, da, 1, y, db).value; },
+            Vec2(-c.gradient),
+            std::string("pair cost wrt s, ") + enum_name(mode) + ", " + enum_name(cost));
       }
     }
 }
@@ -56,7 +60,8 @@ TEST(ChompGradient, InterferenceUnitIsExact) {
   for (int vehicles : kFleetSizes)
     for (DistanceMode mode : kModes)
       for (CostFunction cost : kCosts) {
-        Scenario s = random_scenario(vehicles, 40u + static_cast<unsigned>(vehicles), mode == DistanceMode::surface);
+        Scenario s = random_scenario(vehicles, 40u + static_cast<unsigned>(vehicles),
+                                     mode == DistanceMode::surface);
         s.planner.distance = mode;
         s.planner.interference = InterferenceMethod::unit;
         s.planner.interference_cost = cost;
@@ -70,8 +75,9 @@ TEST(ChompGradient, InterferenceUnitIsExact) {
           EXPECT_GT(c, 0.0) << "the random fleet should interfere";
         }
         Waypoints unused;
-        check_gradient(xi, [&](const Waypoints& x) { return interference_term(p, x, dirs, scratch, unused); }, g,
-                       "interference unit, " + label(vehicles, mode, cost));
+        check_gradient(
+            xi, [&](const Waypoints& x) { return interference_term(p, x, dirs, scratch, unused); },
+            g, "interference unit, " + label(vehicles, mode, cost));
       }
 }
 
@@ -79,7 +85,8 @@ TEST(ChompGradient, InterferenceObstacleComposesInBothFrames) {
   for (int vehicles : kFleetSizes)
     for (DistanceMode mode : kModes)
       for (InterferenceFrame frame : {InterferenceFrame::first_listed, InterferenceFrame::own}) {
-        Scenario s = random_scenario(vehicles, 50u + static_cast<unsigned>(vehicles), mode == DistanceMode::surface);
+        Scenario s = random_scenario(vehicles, 50u + static_cast<unsigned>(vehicles),
+                                     mode == DistanceMode::surface);
         s.planner.distance = mode;
         s.planner.interference = InterferenceMethod::obstacle;
         s.planner.interference_frame = frame;
@@ -99,12 +106,16 @@ TEST(ChompGradient, InterferenceObstacleComposesInBothFrames) {
               const Vec2 dr = dirs.col(cr);
               const Vec2 dq = dirs.col(cq);
               const Vec2 pq = xi.col(cq);
-              const auto f = [&](const Vec2& y) { return pair_interference_cost(p, r, y, dr, q, pq, dq).value; };
+              const auto f = [&](const Vec2& y) {
+                return pair_interference_cost(p, r, y, dr, q, pq, dq).value;
+              };
               const Vec2 pr = xi.col(cr);
               const double c = f(pr);
               const Vec2 w = central_difference(pr, f);
-              const WaypointMotion mr = waypoint_motion(p.point(xi, r, k - 1), pr, p.point(xi, r, k + 1), p.dt, p.params.velocity);
-              const WaypointMotion mq = waypoint_motion(p.point(xi, q, k - 1), pq, p.point(xi, q, k + 1), p.dt, p.params.velocity);
+              const WaypointMotion mr = waypoint_motion(
+                  p.point(xi, r, k - 1), pr, p.point(xi, r, k + 1), p.dt, p.params.velocity);
+              const WaypointMotion mq = waypoint_motion(
+                  p.point(xi, q, k - 1), pq, p.point(xi, q, k + 1), p.dt, p.params.velocity);
               if (frame == InterferenceFrame::first_listed) {
                 const Vec2 gr = hand_functional_gradient(mr, c, w);
                 expected.col(cr) += gr;
@@ -115,8 +126,8 @@ TEST(ChompGradient, InterferenceObstacleComposesInBothFrames) {
               }
             }
         test::expect_gradient_near(g, expected, 1e-5, 1e-7,
-                                   std::string("interference obstacle, ") + enum_name(frame) + ", " +
-                                       label(vehicles, mode, CostFunction::cubic));
+                                   std::string("interference obstacle, ") + enum_name(frame) +
+                                       ", " + label(vehicles, mode, CostFunction::cubic));
       }
 }
 
@@ -128,11 +139,16 @@ TEST(ChompGradient, MengerCurvatureGradientMatchesGeometryMeasure) {
     for (int i = 0; i < 6; ++i) abc.data()[i] = u(rng);
     const MengerGradient m = menger_curvature_gradient(abc.col(0), abc.col(1), abc.col(2));
     ASSERT_TRUE(m.defined);
-    EXPECT_NEAR(m.curvature, menger_curvature(abc.col(0), abc.col(1), abc.col(2)), 1e-9 * (1.0 + std::abs(m.curvature)));
+    EXPECT_NEAR(m.curvature, menger_curvature(abc.col(0), abc.col(1), abc.col(2)),
+                1e-9 * (1.0 + std::abs(m.curvature)));
     Eigen::Matrix<double, 2, 3> analytic;
     analytic << m.d_a, m.d_b, m.d_c;
-    check_gradient(abc, [](const Eigen::Matrix<double, 2, 3>& x) { return menger_curvature(x.col(0), x.col(1), x.col(2)); },
-                   analytic, "Menger curvature", 1e-5, 1e-6, 1e-7);
+    check_gradient(
+        abc,
+        [](const Eigen::Matrix<double, 2, 3>& x) {
+          return menger_curvature(x.col(0), x.col(1), x.col(2));
+        },
+        analytic, "Menger curvature", 1e-5, 1e-6, 1e-7);
   }
 }
 
@@ -146,8 +162,9 @@ TEST(ChompGradient, CurvatureTermIsExact) {
     const double c = curvature_term(p, xi, g);
     EXPECT_GT(c, 0.0) << "random waypoints should turn tighter than the limit somewhere";
     Waypoints unused;
-    check_gradient(xi, [&](const Waypoints& x) { return curvature_term(p, x, unused); }, g,
-                   "curvature, " + std::to_string(vehicles) + " vehicles", 1e-5, 1e-6, 1e-7);
+    check_gradient(
+        xi, [&](const Waypoints& x) { return curvature_term(p, x, unused); }, g,
+        "curvature, " + std::to_string(vehicles) + " vehicles", 1e-5, 1e-6, 1e-7);
   }
 }
 
@@ -160,8 +177,9 @@ TEST(ChompGradient, SpeedTermIsExact) {
     Waypoints g;
     EXPECT_GT(speed_term(p, xi, g), 0.0);
     Waypoints unused;
-    check_gradient(xi, [&](const Waypoints& x) { return speed_term(p, x, unused); }, g,
-                   "speed, " + std::to_string(vehicles) + " vehicles");
+    check_gradient(
+        xi, [&](const Waypoints& x) { return speed_term(p, x, unused); }, g,
+        "speed, " + std::to_string(vehicles) + " vehicles");
   }
 }
 

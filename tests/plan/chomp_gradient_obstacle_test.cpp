@@ -56,8 +56,9 @@ TEST(ChompGradient, SmoothnessIsExactForBothScalings) {
       Waypoints g;
       smoothness_term(p, xi, g);
       Waypoints scratch;
-      check_gradient(xi, [&](const Waypoints& x) { return smoothness_term(p, x, scratch); }, g,
-                     "smoothness, " + std::to_string(vehicles) + " vehicles");
+      check_gradient(
+          xi, [&](const Waypoints& x) { return smoothness_term(p, x, scratch); }, g,
+          "smoothness, " + std::to_string(vehicles) + " vehicles");
     }
 }
 
@@ -75,13 +76,16 @@ TEST(ChompGradient, ObstacleWorkspaceGradientOfEveryShapeModeAndCost) {
         const ChompProblem p = problem_of(one);
         int active = 0;
         for (int trial = 0; trial < 40; ++trial) {
-          const Vec2 x = one.world.obstacles[0].center + 0.6 * Vec2(u(rng), u(rng));  // around the shape
+          const Vec2 x =
+              one.world.obstacles[0].center + 0.6 * Vec2(u(rng), u(rng));  // around the shape
           const double radius = 0.3;
           const WorkspaceCost c = obstacle_workspace_cost(p, x, radius);
           if (c.value > 0.0) ++active;
-          check_gradient(x, [&](const Vec2& y) { return obstacle_workspace_cost(p, y, radius).value; }, c.gradient,
-                         std::string("obstacle workspace, shape ") + std::to_string(shape) + ", " + enum_name(mode) +
-                             ", " + enum_name(cost));
+          check_gradient(
+              x, [&](const Vec2& y) { return obstacle_workspace_cost(p, y, radius).value; },
+              c.gradient,
+              std::string("obstacle workspace, shape ") + std::to_string(shape) + ", " +
+                  enum_name(mode) + ", " + enum_name(cost));
         }
         EXPECT_GE(active, 8) << "too few sample points inside the cost's reach";
       }
@@ -102,8 +106,9 @@ TEST(ChompGradient, FootprintObstacleCostWithHeldHeading) {
       const Vec2 x(u(rng), u(rng));
       const Vec2 dir = Vec2(u(rng), u(rng)).normalized();
       const WorkspaceCost c = footprint_obstacle_cost(p, 0, x, dir);
-      check_gradient(x, [&](const Vec2& y) { return footprint_obstacle_cost(p, 0, y, dir).value; }, c.gradient,
-                     std::string("footprint obstacle, ") + enum_name(cost));
+      check_gradient(
+          x, [&](const Vec2& y) { return footprint_obstacle_cost(p, 0, y, dir).value; }, c.gradient,
+          std::string("footprint obstacle, ") + enum_name(cost));
     }
   }
 }
@@ -113,7 +118,8 @@ TEST(ChompGradient, ObstacleTermComposesWorkspaceGradient) {
     for (DistanceMode mode : kModes)
       for (CostFunction cost : kCosts)
         for (VelocityScheme scheme : {VelocityScheme::forward, VelocityScheme::central}) {
-          Scenario s = random_scenario(vehicles, 20u + static_cast<unsigned>(vehicles), mode == DistanceMode::surface);
+          Scenario s = random_scenario(vehicles, 20u + static_cast<unsigned>(vehicles),
+                                       mode == DistanceMode::surface);
           s.planner.distance = mode;
           s.planner.obstacle_cost = cost;
           s.planner.velocity = scheme;
@@ -127,12 +133,16 @@ TEST(ChompGradient, ObstacleTermComposesWorkspaceGradient) {
             for (int k = 1; k <= p.waypoints; ++k) {
               const int col = p.column(r, k);
               const Vec2 dir = dirs.col(col);
-              const auto f = [&](const Vec2& y) { return footprint_obstacle_cost(p, r, y, dir).value; };
+              const auto f = [&](const Vec2& y) {
+                return footprint_obstacle_cost(p, r, y, dir).value;
+              };
               const Vec2 q = xi.col(col);
-              const WaypointMotion m = waypoint_motion(p.point(xi, r, k - 1), q, p.point(xi, r, k + 1), p.dt, scheme);
+              const WaypointMotion m =
+                  waypoint_motion(p.point(xi, r, k - 1), q, p.point(xi, r, k + 1), p.dt, scheme);
               expected.col(col) = hand_functional_gradient(m, f(q), central_difference(q, f));
             }
-          test::expect_gradient_near(g, expected, 1e-5, 1e-7, "obstacle term, " + label(vehicles, mode, cost));
+          test::expect_gradient_near(g, expected, 1e-5, 1e-7,
+                                     "obstacle term, " + label(vehicles, mode, cost));
         }
 }
 
@@ -161,7 +171,9 @@ TEST(ChompGradient, ObstacleFunctionalGradientMatchesArcLengthFunctionalOnAFineC
     for (int k = 0; k <= p.waypoints; ++k) {
       const Vec2 a = p.point(x, 0, k);
       const Vec2 b = p.point(x, 0, k + 1);
-      sum += 0.5 * (obstacle_workspace_cost(p, a, 0.0).value + obstacle_workspace_cost(p, b, 0.0).value) * (b - a).norm();
+      sum += 0.5 *
+             (obstacle_workspace_cost(p, a, 0.0).value + obstacle_workspace_cost(p, b, 0.0).value) *
+             (b - a).norm();
     }
     return sum;
   };
@@ -171,7 +183,8 @@ TEST(ChompGradient, ObstacleFunctionalGradientMatchesArcLengthFunctionalOnAFineC
   const double scale = numeric.cwiseAbs().maxCoeff();
   ASSERT_GT(scale, 1e-4);
   double worst = 0.0;
-  for (int k = 5; k <= p.waypoints - 5; ++k) worst = std::max(worst, (analytic.col(k - 1) - numeric.col(k - 1)).norm());
+  for (int k = 5; k <= p.waypoints - 5; ++k)
+    worst = std::max(worst, (analytic.col(k - 1) - numeric.col(k - 1)).norm());
   EXPECT_LT(worst, 0.03 * scale) << "functional gradient x dt vs FD of the arc-length functional";
 }
 

@@ -7,8 +7,8 @@
 #include "plan/chomp_terms.h"
 #include "planner_test_support.h"
 
-#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 #include <random>
 #include <string>
@@ -31,7 +31,8 @@ inline Scenario random_scenario(int vehicles, unsigned seed, bool agv) {
   for (int r = 0; r < vehicles; ++r) {
     const Vec2 a(u(rng), u(rng));
     const Vec2 b(u(rng), u(rng));
-    s.vehicles.push_back(make_vehicle("v" + std::to_string(r), a, b, agv ? agv_model() : point_model()));
+    s.vehicles.push_back(
+        make_vehicle("v" + std::to_string(r), a, b, agv ? agv_model() : point_model()));
   }
   s.planner.waypoints = 8;
   s.planner.dt = 0.7;
@@ -78,7 +79,8 @@ inline std::string label(int vehicles, DistanceMode m, CostFunction c) {
 // |v| (P g - c kappa) by hand: P from the velocity, kappa = P a / |v|^2.
 inline Vec2 hand_functional_gradient(const WaypointMotion& m, double c, const Vec2& g) {
   const double speed = m.velocity.norm();
-  const Eigen::Matrix2d projection = Eigen::Matrix2d::Identity() - m.velocity * m.velocity.transpose() / (speed * speed);
+  const Eigen::Matrix2d projection =
+      Eigen::Matrix2d::Identity() - m.velocity * m.velocity.transpose() / (speed * speed);
   const Vec2 kappa = projection * m.acceleration / (speed * speed);
   return speed * (projection * g - c * kappa);
 }

@@ -102,7 +102,8 @@ TEST(Generators, IntersectionUsesEveryApproach) {
   const GeneratorResult r = generate_scenario(request("intersection", 5, 8));
   ASSERT_TRUE(r.ok());
   std::set<long> headings;
-  for (const VehicleSpec& v : r.scenario->vehicles) headings.insert(std::lround(rad_to_deg(v.start.heading)));
+  for (const VehicleSpec& v : r.scenario->vehicles)
+    headings.insert(std::lround(rad_to_deg(v.start.heading)));
   EXPECT_EQ(headings.size(), 4u);
   EXPECT_EQ(r.scenario->world.obstacles.size(), 4u);
 }
@@ -122,7 +123,8 @@ TEST(Generators, SettingsChangeTheScenario) {
   r.settings = {{"radius", "10"}, {"radius_jitter", "0"}, {"angle_jitter_deg", "0"}};
   const GeneratorResult g = generate_scenario(r);
   ASSERT_TRUE(g.ok()) << g.error;
-  for (const VehicleSpec& v : g.scenario->vehicles) EXPECT_NEAR(v.start.position().norm(), 10.0, 1e-3);
+  for (const VehicleSpec& v : g.scenario->vehicles)
+    EXPECT_NEAR(v.start.position().norm(), 10.0, 1e-3);
   r.settings = {{"model", "straddle_carrier"}, {"radius", "20"}};
   const GeneratorResult big = generate_scenario(r);
   ASSERT_TRUE(big.ok()) << big.error;
@@ -185,7 +187,8 @@ TEST(Generators, EveryKeyIsDocumented) {
 TEST(Generators, EveryKeyTakesItsDefault) {
   for (const std::string& kind : generator_names()) {
     GeneratorRequest r = request(kind, 4);
-    for (const GeneratorKey& k : generator_keys(kind)) r.settings.emplace_back(k.key, k.default_value);
+    for (const GeneratorKey& k : generator_keys(kind))
+      r.settings.emplace_back(k.key, k.default_value);
     const GeneratorResult with_defaults = generate_scenario(r);
     ASSERT_TRUE(with_defaults.ok()) << kind << ": " << with_defaults.error;
     const GeneratorResult plain = generate_scenario(request(kind, 4));
@@ -196,7 +199,8 @@ TEST(Generators, EveryKeyTakesItsDefault) {
 
 TEST(Generators, WallsIsASwitch) {
   const auto keys = generator_keys("antipodal");
-  const auto walls = std::find_if(keys.begin(), keys.end(), [](const GeneratorKey& k) { return k.key == "walls"; });
+  const auto walls = std::find_if(keys.begin(), keys.end(),
+                                  [](const GeneratorKey& k) { return k.key == "walls"; });
   ASSERT_NE(walls, keys.end());
   EXPECT_EQ(walls->default_value, "true");
   GeneratorRequest r = request("antipodal", 3);
@@ -232,9 +236,11 @@ TEST(Generators, WholeNumberKeysAndRanges) {
   EXPECT_EQ(generate_scenario(r).error, "generator random: obstacles: must be between 0 and 1000");
   r = request("antipodal", 5);
   r.settings = {{"spacing", "0.4"}};
-  EXPECT_EQ(generate_scenario(r).error, "generator antipodal: spacing: must be between 0.5 and 100");
+  EXPECT_EQ(generate_scenario(r).error,
+            "generator antipodal: spacing: must be between 0.5 and 100");
   r.settings = {{"radius", "inf"}};
-  EXPECT_EQ(generate_scenario(r).error, "generator antipodal: radius: 'inf' is not a finite number");
+  EXPECT_EQ(generate_scenario(r).error,
+            "generator antipodal: radius: 'inf' is not a finite number");
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ std::string with_lock(const std::string& lock_deg) {
   return "name: lock\n"
          "vehicles:\n"
          "  - {name: a, start: [0, 0, 0], goal: [5, 0, 0], model: {max_steer_deg: " +
-         lock_deg + "}}\n"
+         lock_deg +
+         "}}\n"
          "planner: {max_iterations: 5}\n";
 }
 

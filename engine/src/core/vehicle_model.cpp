@@ -69,6 +69,8 @@ std::optional<VehicleModel> named_vehicle_model(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<std::string> named_vehicle_model_names() { return {"agv", "point", "straddle_carrier"}; }
+std::vector<std::string> named_vehicle_model_names() {
+  return {"agv", "point", "straddle_carrier"};
+}
 
 }  // namespace fleetbed

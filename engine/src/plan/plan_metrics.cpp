@@ -18,7 +18,8 @@ PlanVehicleMetrics plan_curvature_metrics(const Trajectory& trajectory, const Ve
     if (kappa > kappa_max * (1.0 + 1e-9)) ++vm.violations;
   }
   if (trajectory.end_headings) {
-    const EndCurvatures ends = end_curvatures(trajectory, trajectory.end_headings->start, trajectory.end_headings->goal);
+    const EndCurvatures ends =
+        end_curvatures(trajectory, trajectory.end_headings->start, trajectory.end_headings->goal);
     vm.ends_counted = true;
     vm.start_curvature = std::abs(ends.start);
     vm.goal_curvature = std::abs(ends.goal);
@@ -48,7 +49,8 @@ PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan) {
     }
     vm.length = path_length(tr);
     for (size_t k = 0; k < tr.points.size(); ++k) {
-      footprints[r].push_back(vehicle_footprint(v.model, {tr.points[k].x(), tr.points[k].y(), headings[k]}));
+      footprints[r].push_back(
+          vehicle_footprint(v.model, {tr.points[k].x(), tr.points[k].y(), headings[k]}));
       for (const Obstacle& o : scenario.world.obstacles) {
         const double d = v.model.point ? signed_distance(o, tr.points[k]).value
                                        : polygon_obstacle_distance(footprints[r].back(), o);
@@ -65,7 +67,8 @@ PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan) {
       for (size_t k = 0; k < n; ++k) {
         m.min_separation = std::min(m.min_separation, (a[k] - b[k]).norm());
         m.min_footprint_separation =
-            std::min(m.min_footprint_separation, convex_polygon_distance(footprints[r][k], footprints[s][k]));
+            std::min(m.min_footprint_separation,
+                     convex_polygon_distance(footprints[r][k], footprints[s][k]));
       }
     }
   }

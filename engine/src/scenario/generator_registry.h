@@ -53,8 +53,10 @@ std::vector<GeneratorKey> describe_keys() {
   visit_fields(defaults, [&](const char* key, auto& value, const char* doc) {
     using T = std::decay_t<decltype(value)>;
     std::string text;
-    if constexpr (std::is_same_v<T, bool>) text = value ? "true" : "false";
-    else text = format_number(static_cast<double>(value));
+    if constexpr (std::is_same_v<T, bool>)
+      text = value ? "true" : "false";
+    else
+      text = format_number(static_cast<double>(value));
     keys.push_back({key, text, doc});
   });
   return keys;
@@ -83,7 +85,8 @@ std::optional<std::string> apply_settings(const std::string& kind, const Generat
     });
     if (!found) {
       std::string known = "model";
-      visit_fields(params, [&](const char* k, auto&, const char*) { known += std::string(", ") + k; });
+      visit_fields(params,
+                   [&](const char* k, auto&, const char*) { known += std::string(", ") + k; });
       return prefix + "unknown key '" + key + "' (known: " + known + ")";
     }
     if (problem) return prefix + key + ": " + *problem;

@@ -49,8 +49,8 @@ std::string format_number(double v) {
 
 RangeCheck& RangeCheck::between(const char* key, double value, double lo, double hi) {
   if (!error && (value < lo || value > hi))
-    error = std::string(key) + ": must be between " + format_number(lo) + " and " +
-            format_number(hi);
+    error =
+        std::string(key) + ": must be between " + format_number(lo) + " and " + format_number(hi);
   return *this;
 }
 
@@ -114,8 +114,7 @@ GeneratorResult generate_scenario(const GeneratorRequest& request) {
   }
   const int count = request.vehicles < 0 ? g->default_vehicles : request.vehicles;
   if (count < 1 || count > 1000)
-    return {std::nullopt,
-            "generator " + request.kind + ": vehicles must be between 1 and 1000"};
+    return {std::nullopt, "generator " + request.kind + ": vehicles must be between 1 and 1000"};
   return g->make(request, count);
 }
 

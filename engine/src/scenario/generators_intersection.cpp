@@ -24,18 +24,15 @@ struct IntersectionParams {
 
 template <class V>
 void visit_fields(IntersectionParams& p, V&& v) {
-  v("road_width", p.road_width,
-    "m, width of each road (one lane each way, right-hand traffic)");
+  v("road_width", p.road_width, "m, width of each road (one lane each way, right-hand traffic)");
   v("arm_length", p.arm_length,
     "m from the centre to the end of each arm (the walls); 0 = max(20, what the queues need)");
   v("start_distance", p.start_distance, "m from the centre to the first vehicle of an approach");
   v("goal_distance", p.goal_distance, "m from the centre to the first goal of an exit arm");
   v("spacing", p.spacing, "m between vehicles queued on one approach (and their goals)");
-  v("position_jitter", p.position_jitter,
-    "m, each start moves back along its lane by up to this");
+  v("position_jitter", p.position_jitter, "m, each start moves back along its lane by up to this");
   v("turn_left", p.turn_left, "probability that a vehicle turns left");
-  v("turn_right", p.turn_right,
-    "probability that a vehicle turns right (the rest go straight)");
+  v("turn_right", p.turn_right, "probability that a vehicle turns right (the rest go straight)");
 }
 
 std::optional<std::string> out_of_range(const IntersectionParams& p) {
@@ -54,14 +51,12 @@ std::optional<std::string> out_of_range(const IntersectionParams& p) {
 GeneratorResult intersection(const GeneratorRequest& request, int count) {
   IntersectionParams p;
   std::string model = "agv";
-  if (auto error = apply_settings("intersection", request, model, p))
-    return {std::nullopt, *error};
+  if (auto error = apply_settings("intersection", request, model, p)) return {std::nullopt, *error};
   if (p.turn_left + p.turn_right > 1.0)
     return {std::nullopt, "generator intersection: turn_left + turn_right must not exceed 1"};
   const double half_road = 0.5 * p.road_width;
   const int queue = (count + 3) / 4;  // vehicles per approach, the last one possibly short
-  const double far_start =
-      p.start_distance + (queue - 1) * p.spacing + p.position_jitter + 1.0;
+  const double far_start = p.start_distance + (queue - 1) * p.spacing + p.position_jitter + 1.0;
   // Worst case: the vehicles of the three other approaches all leave on one arm.
   const double far_goal = p.goal_distance + (std::min(count, 3 * queue) - 1) * p.spacing + 1.0;
   const double arm_needed = std::max(far_start, far_goal);
@@ -83,8 +78,8 @@ GeneratorResult intersection(const GeneratorRequest& request, int count) {
   const double block_centre = half_road + 0.5 * block;
   for (int qx : {-1, 1})
     for (int qy : {-1, 1})
-      s.world.obstacles.push_back(Obstacle::box(Vec2(qx * block_centre, qy * block_centre),
-                                                Vec2(block, block), 0.0));
+      s.world.obstacles.push_back(
+          Obstacle::box(Vec2(qx * block_centre, qy * block_centre), Vec2(block, block), 0.0));
   const int rotation = static_cast<int>(rng.below(4));  // the arm the first vehicle comes from
   for (int attempt = 0; attempt < kPlacementAttempts; ++attempt) {
     std::map<int, int> exits_used;  // arm -> goals already placed on it
@@ -102,8 +97,8 @@ GeneratorResult intersection(const GeneratorRequest& request, int count) {
       const int exit_arm = (approach + 4 + turn) % 4;
       const Vec2 out(std::cos(exit_heading), std::sin(exit_heading));
       const Vec2 out_right(out.y(), -out.x());
-      const Vec2 goal =
-          (p.goal_distance + exits_used[exit_arm]++ * p.spacing) * out + (0.5 * half_road) * out_right;
+      const Vec2 goal = (p.goal_distance + exits_used[exit_arm]++ * p.spacing) * out +
+                        (0.5 * half_road) * out_right;
       s.vehicles[i].start = rounded_pose(start.x(), start.y(), travel);
       s.vehicles[i].goal = rounded_pose(goal.x(), goal.y(), exit_heading);
     }

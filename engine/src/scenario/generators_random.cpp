@@ -61,15 +61,16 @@ GeneratorResult random_yard(const GeneratorRequest& request, int count) {
   // A pose whose grown body clears the obstacles and the poses placed before it.
   auto free_pose = [&](const std::vector<Pose>& placed) -> std::optional<Pose> {
     for (int attempt = 0; attempt < kPlacementAttempts; ++attempt) {
-      const Pose pose = rounded_pose(rng.uniform(-half.x() + inset, half.x() - inset),
-                                     rng.uniform(-half.y() + inset, half.y() - inset),
-                                     rng.uniform(-kPi, kPi));
+      const Pose pose =
+          rounded_pose(rng.uniform(-half.x() + inset, half.x() - inset),
+                       rng.uniform(-half.y() + inset, half.y() - inset), rng.uniform(-kPi, kPi));
       const auto grown = body_rectangle(model, pose, p.clearance);
       bool clear = true;
       for (const Obstacle& o : s.world.obstacles)
         clear = clear && polygon_obstacle_distance(grown, o) > 0.0;
       for (const Pose& q : placed)
-        clear = clear && convex_polygon_distance(grown, body_rectangle(model, q, p.clearance)) > 0.0;
+        clear =
+            clear && convex_polygon_distance(grown, body_rectangle(model, q, p.clearance)) > 0.0;
       if (clear) return pose;
     }
     return std::nullopt;

@@ -28,8 +28,7 @@ void visit_fields(TerminalParams& p, V&& v) {
   v("stack_length", p.stack_length, "m, stack size along x");
   v("stack_width", p.stack_width, "m, stack size along y");
   v("lane_width", p.lane_width, "m, east-west lane between two rows");
-  v("cross_lane", p.cross_lane,
-    "m, north-south lane between stacks and at both ends of a row");
+  v("cross_lane", p.cross_lane, "m, north-south lane between stacks and at both ends of a row");
   v("apron", p.apron, "m, depth of the quay apron below the lowest row");
   v("quay_spacing", p.quay_spacing, "m between neighbouring quay positions");
   v("import_share", p.import_share,

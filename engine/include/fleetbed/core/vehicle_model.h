@@ -15,16 +15,16 @@ namespace fleetbed {
 /// axle lies `wheelbase / 2` behind the centre, the steered front axle `wheelbase / 2`
 /// ahead of it.
 struct VehicleModel {
-  std::string name = "agv";      ///< the named model it came from, or "custom"
-  bool point = false;            ///< the thesis' point robot: planned as a point, no turning limit
-  double length = 1.2;           ///< m, along the heading
-  double width = 0.7;            ///< m
-  double wheelbase = 0.8;        ///< m, rear axle to front axle
-  double max_steer = 0.6108652381980153;  ///< rad, steering lock (35 deg)
-  double max_speed = 1.5;        ///< m/s
-  double max_accel = 1.0;        ///< m/s^2, drive and brake limit
+  std::string name = "agv";  ///< the named model it came from, or "custom"
+  bool point = false;        ///< the thesis' point robot: planned as a point, no turning limit
+  double length = 1.2;       ///< m, along the heading
+  double width = 0.7;        ///< m
+  double wheelbase = 0.8;    ///< m, rear axle to front axle
+  double max_steer = 0.6108652381980153;       ///< rad, steering lock (35 deg)
+  double max_speed = 1.5;                      ///< m/s
+  double max_accel = 1.0;                      ///< m/s^2, drive and brake limit
   double max_steer_rate = 1.0471975511965976;  ///< rad/s, steering rate limit (60 deg/s)
-  double mass = 400.0;           ///< kg
+  double mass = 400.0;                         ///< kg
 
   /// Largest path curvature the vehicle can follow, tan(max_steer) / wheelbase (1/m);
   /// infinity for the point model.

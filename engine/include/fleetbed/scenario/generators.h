@@ -40,9 +40,9 @@ class SeededRandom {
 
 /// A request for one generated scenario.
 struct GeneratorRequest {
-  std::string kind;          ///< antipodal, intersection, random or terminal
-  std::uint64_t seed = 0;    ///< the same seed gives the same scenario
-  int vehicles = -1;         ///< number of vehicles; negative: the generator's default
+  std::string kind;        ///< antipodal, intersection, random or terminal
+  std::uint64_t seed = 0;  ///< the same seed gives the same scenario
+  int vehicles = -1;       ///< number of vehicles; negative: the generator's default
   /// Generator parameters as `key`, `value` text, applied in order (see generator_keys()).
   std::vector<std::pair<std::string, std::string>> settings;
 };
