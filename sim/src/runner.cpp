@@ -21,8 +21,9 @@ std::optional<std::string> execution_problem(const Scenario& scenario) {
       return "vehicle " + v.name + " uses the point model '" + m.name +
              "', which has no body to drive; replace every model with --vehicle-model agv";
     const bool sane = std::isfinite(m.length) && m.length > 0.0 && std::isfinite(m.width) && m.width > 0.0 &&
-                      std::isfinite(m.wheelbase) && m.wheelbase > 0.0 && valid_steering_lock(m.max_steer) &&
-                      m.max_speed > 0.0 && m.max_accel > 0.0 && m.max_steer_rate > 0.0 &&
+                      std::isfinite(m.wheelbase) && m.wheelbase > 0.0 &&
+                      valid_steering_lock(m.max_steer) && m.max_speed > 0.0 && m.max_accel > 0.0 &&
+                      m.max_steer_rate > 0.0 &&
                       m.mass > 0.0 && std::isfinite(m.max_speed) && std::isfinite(m.max_accel) &&
                       std::isfinite(m.max_steer_rate) && std::isfinite(m.mass);
     if (!sane)

@@ -67,7 +67,8 @@ std::optional<std::string> check_vehicle(const VehicleSpec& v, size_t i, const P
   const double values[] = {m.length, m.width, m.wheelbase, m.max_steer, m.max_speed};
   for (double value : values)
     if (!std::isfinite(value) || !(value > 0.0)) return name + " needs a model with positive finite sizes, lock and speed";
-  if (!m.point && !valid_steering_lock(m.max_steer)) return name + " needs a steering lock below 90 deg";
+  if (!m.point && !valid_steering_lock(m.max_steer))
+    return name + " needs a steering lock below 90 deg";
   if (p.dt == 0.0 && !(m.max_speed > 0.0)) return name + " needs a positive max_speed to choose dt";
   return std::nullopt;
 }
