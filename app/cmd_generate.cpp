@@ -24,8 +24,10 @@ struct GenerateOptions {
 std::string keys_help() {
   std::string text = "generator keys for --set (key: default, meaning):\n";
   for (const std::string& kind : generator_names()) {
-    text += "  " + kind + " (default " + std::to_string(generator_default_vehicles(kind)) + " vehicles)\n";
-    for (const GeneratorKey& k : generator_keys(kind)) text += "    " + k.key + ": " + k.default_value + ", " + k.doc + "\n";
+    text += "  " + kind + " (default " + std::to_string(generator_default_vehicles(kind)) +
+            " vehicles): " + generator_description(kind) + "\n";
+    for (const GeneratorKey& k : generator_keys(kind))
+      text += "    " + k.key + ": " + k.default_value + ", " + k.doc + "\n";
   }
   return text;
 }
@@ -53,8 +55,8 @@ int run_generate(const GenerateOptions& opt) {
     std::cout << yaml;
   } else {
     write_file_atomic(opt.out, yaml);
-    std::cerr << "wrote " << opt.out << " (" << result.scenario->name << ", " << result.scenario->vehicles.size()
-              << " vehicles)\n";
+    std::cerr << "wrote " << opt.out << " (" << result.scenario->name << ", "
+              << result.scenario->vehicles.size() << " vehicles)\n";
   }
   return kExitOk;
 }
@@ -63,12 +65,15 @@ int run_generate(const GenerateOptions& opt) {
 
 void add_generate_command(CLI::App& app, CommandFn& selected) {
   auto opt = std::make_shared<GenerateOptions>();
-  CLI::App* sub = app.add_subcommand("generate", "write a seeded scenario file: antipodal, intersection, random or terminal");
-  sub->add_option("kind", opt->kind, "generator: antipodal, intersection, random or terminal")->required();
+  CLI::App* sub = app.add_subcommand(
+      "generate", "write a seeded scenario file: antipodal, intersection, random or terminal");
+  sub->add_option("kind", opt->kind, "generator: antipodal, intersection, random or terminal")
+      ->required();
   sub->add_option("--seed", opt->seed, "random seed; the same seed gives the same file")
       ->check(seed_number())
       ->capture_default_str();
-  sub->add_option("--vehicles,-n", opt->vehicles, "number of vehicles (default: the generator's)")->check(CLI::Range(1, 1000));
+  sub->add_option("--vehicles,-n", opt->vehicles, "number of vehicles (default: the generator's)")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--set", opt->sets, "generator parameter key=value (repeatable; see below)");
   sub->add_option("--out,-o", opt->out, "output file (default: stdout)");
   sub->footer(keys_help());

@@ -1,12 +1,15 @@
 // `fleetbed keys`: prints every scenario key with its default and meaning, as the
-// Markdown tables of scenarios/README.md (a test keeps that file in step with this).
+// Markdown tables of scenarios/README.md (a test keeps that file in step with this);
+// `fleetbed keys --generators`: the generators' keys, as docs/batch.md lists them.
 #include "commands.h"
 
 #include "fleetbed/record/output.h"
+#include "fleetbed/scenario/generators.h"
 #include "fleetbed/scenario/scenario.h"
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <type_traits>
 
@@ -32,14 +35,19 @@ template <class T>
 FieldText field_text(T& value) {
   if constexpr (std::is_same_v<std::decay_t<T>, Degrees>) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", rad_to_deg(value.radians));  // 60, not 59.99999999999999
+    std::snprintf(buf, sizeof buf, "%.10g",
+                  rad_to_deg(value.radians));  // 60, not 59.99999999999999
     return {buf, "number (deg)"};
-  }
-  else if constexpr (std::is_enum_v<std::decay_t<T>>) return {enum_name(value), choices_text(enum_choices<std::decay_t<T>>())};
-  else if constexpr (std::is_same_v<std::decay_t<T>, bool>) return {value ? "true" : "false", "bool"};
-  else if constexpr (std::is_same_v<std::decay_t<T>, int>) return {std::to_string(value), "integer"};
-  else if constexpr (std::is_same_v<std::decay_t<T>, double>) return {shortest(value), "number"};
-  else return {value, "string"};
+  } else if constexpr (std::is_enum_v<std::decay_t<T>>)
+    return {enum_name(value), choices_text(enum_choices<std::decay_t<T>>())};
+  else if constexpr (std::is_same_v<std::decay_t<T>, bool>)
+    return {value ? "true" : "false", "bool"};
+  else if constexpr (std::is_same_v<std::decay_t<T>, int>)
+    return {std::to_string(value), "integer"};
+  else if constexpr (std::is_same_v<std::decay_t<T>, double>)
+    return {shortest(value), "number"};
+  else
+    return {value, "string"};
 }
 
 /// One table: a key column, a type column, one default column per instance, the meaning.
@@ -72,7 +80,8 @@ std::string scenario_keys_markdown() {
   std::ostringstream out;
   out << "### `planner:`\n\n";
   out << "`preset` (default `default`) is applied first; the other keys then override it.\n\n";
-  table<PlannerParams>(out, {{"default", *planner_preset("default")}, {"thesis2015", *planner_preset("thesis2015")}});
+  table<PlannerParams>(out, {{"default", *planner_preset("default")},
+                             {"thesis2015", *planner_preset("thesis2015")}});
   out << "\n### `tracker:`\n\n";
   table<TrackerParams>(out, {{"default", TrackerParams{}}});
   out << "\n### `sim:`\n\n";
@@ -80,19 +89,38 @@ std::string scenario_keys_markdown() {
   out << "\n### `render:`\n\n";
   table<RenderParams>(out, {{"default", RenderParams{}}});
   out << "\n### Vehicle models (`model:`)\n\n";
-  out << "An inline model starts from `base` (default `agv`) and overrides the keys it gives; it may also set "
-         "`name` (default `custom`) and `point` (true: planned as a point, no turning limit, cannot be driven).\n\n";
+  out << "An inline model starts from `base` (default `agv`) and overrides the keys it gives; it "
+         "may also set "
+         "`name` (default `custom`) and `point` (true: planned as a point, no turning limit, "
+         "cannot be driven).\n\n";
   std::vector<std::pair<std::string, VehicleModel>> models;
-  for (const auto& name : named_vehicle_model_names()) models.emplace_back("`" + name + "`", *named_vehicle_model(name));
+  for (const auto& name : named_vehicle_model_names())
+    models.emplace_back("`" + name + "`", *named_vehicle_model(name));
   table<VehicleModel>(out, models);
   return out.str();
 }
 
+std::string generator_keys_markdown() {
+  std::ostringstream out;
+  for (const std::string& kind : generator_names()) {
+    if (out.tellp() > 0) out << '\n';
+    out << "### `" << kind << "` (default " << generator_default_vehicles(kind) << " vehicles)\n\n"
+        << generator_description(kind) << ".\n\n| key | default | meaning |\n|---|---|---|\n";
+    for (const GeneratorKey& k : generator_keys(kind))
+      out << "| `" << k.key << "` | " << k.default_value << " | " << k.doc << " |\n";
+  }
+  return out.str();
+}
+
 void add_keys_command(CLI::App& app, CommandFn& selected) {
-  CLI::App* sub = app.add_subcommand("keys", "print every scenario key with its defaults (Markdown)");
-  sub->callback([&selected] {
-    selected = [] {
-      std::cout << scenario_keys_markdown();
+  CLI::App* sub =
+      app.add_subcommand("keys", "print every scenario key with its defaults (Markdown)");
+  auto generators = std::make_shared<bool>(false);
+  sub->add_flag("--generators", *generators,
+                "print the generators' keys (fleetbed generate) instead");
+  sub->callback([&selected, generators] {
+    selected = [generators] {
+      std::cout << (*generators ? generator_keys_markdown() : scenario_keys_markdown());
       return kExitOk;
     };
   });

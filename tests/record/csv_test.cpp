@@ -3,7 +3,6 @@
 // readers give the name back.
 #include "fleetbed/record/csv.h"
 #include "fleetbed/record/output.h"
-#include "fleetbed/record/run_files.h"
 #include "record/test_scene.h"
 
 #include <gtest/gtest.h>

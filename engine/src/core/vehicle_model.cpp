@@ -22,6 +22,20 @@ double VehicleModel::bounding_radius() const {
   return 0.5 * std::hypot(length, width);
 }
 
+bool valid_steering_lock(double max_steer) { return max_steer > 0.0 && max_steer < 0.5 * kPi; }
+
+std::vector<Vec2> body_rectangle(const VehicleModel& model, const Pose& pose, double margin) {
+  return rectangle_corners(pose.position(), pose.heading, model.length + 2.0 * margin,
+                           model.width + 2.0 * margin);
+}
+
+std::vector<Vec2> vehicle_footprint(const VehicleModel& model, const Pose& pose) {
+  if (model.point)
+    return rectangle_corners(pose.position(), pose.heading, kPointFootprintSide,
+                             kPointFootprintSide);
+  return body_rectangle(model, pose);
+}
+
 std::optional<VehicleModel> named_vehicle_model(const std::string& name) {
   VehicleModel m;  // the defaults are the `agv`
   if (name == "agv") {
@@ -55,6 +69,8 @@ std::optional<VehicleModel> named_vehicle_model(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<std::string> named_vehicle_model_names() { return {"agv", "point", "straddle_carrier"}; }
+std::vector<std::string> named_vehicle_model_names() {
+  return {"agv", "point", "straddle_carrier"};
+}
 
 }  // namespace fleetbed

@@ -89,8 +89,8 @@ std::optional<ScenarioIssue> check_vehicle_model(const VehicleModel& m, const st
   c.positive("max_accel", m.max_accel);
   c.positive("max_steer_rate_deg", m.max_steer_rate);
   c.positive("mass", m.mass);
-  if (!c.issue && m.max_steer >= deg_to_rad(89.0))
-    c.issue = ScenarioIssue{key + ".max_steer_deg", "must be below 89 degrees"};
+  if (!c.issue && !valid_steering_lock(m.max_steer))
+    c.issue = ScenarioIssue{key + ".max_steer_deg", "must be below 90 degrees"};
   if (!c.issue && m.wheelbase > m.length)
     c.issue = ScenarioIssue{key + ".wheelbase", "must not exceed the body length"};
   c.at_most("length", m.length, limits::kMaxVehicleSize, " m");
@@ -256,11 +256,6 @@ std::optional<ScenarioIssue> check_run_length(const Scenario& s) {
                                              " samples (duration / trace_dt x vehicles); at most " +
                                              format_limit(limits::kMaxTraceSamples)};
   return std::nullopt;
-}
-
-std::vector<Vec2> vehicle_footprint(const VehicleModel& model, const Pose& pose) {
-  if (model.point) return rectangle_corners(pose.position(), pose.heading, 1e-3, 1e-3);
-  return rectangle_corners(pose.position(), pose.heading, model.length, model.width);
 }
 
 static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, const char* which,
