@@ -5,7 +5,7 @@
 #include "plan/chomp_problem.h"
 #include "plan/chomp_terms.h"
 #include "fleetbed/plan/chomp.h"
-#include "core/pair_grid.h"
+#include "fleetbed/core/uniform_grid.h"
 
 #include <Eigen/Dense>
 #include <benchmark/benchmark.h>
@@ -116,8 +116,8 @@ std::vector<Vec2> dense_points(int count) {
 
 void BM_PairSearchGrid(benchmark::State& state) {
   const std::vector<Vec2> points = dense_points(static_cast<int>(state.range(0)));
-  PairGrid grid;
-  std::vector<VehiclePair> pairs;
+  ClosePairFinder grid;
+  std::vector<IndexPair> pairs;
   for (auto _ : state) {
     pairs.clear();
     grid.find_pairs(points, 3.0, 0.0, pairs);
@@ -129,7 +129,7 @@ BENCHMARK(BM_PairSearchGrid)->RangeMultiplier(4)->Range(2, 2048)->Unit(benchmark
 
 void BM_PairSearchAllPairs(benchmark::State& state) {
   const std::vector<Vec2> points = dense_points(static_cast<int>(state.range(0)));
-  std::vector<VehiclePair> pairs;
+  std::vector<IndexPair> pairs;
   for (auto _ : state) {
     pairs.clear();
     find_pairs_all(points, 3.0, pairs);

@@ -7,7 +7,7 @@ add_library(fleetbed_engine)
 target_sources(fleetbed_engine PRIVATE
   src/core/geometry.cpp
   src/core/large_buffer.cpp
-  src/core/pair_grid.cpp
+  src/core/uniform_grid.cpp
   src/core/trajectory.cpp
   src/core/vehicle_model.cpp
 )

@@ -2,6 +2,7 @@
 // Measurements taken every step (DESIGN.md, Measurement): the per-vehicle tracking
 // figures and the smallest separations. Private to fleetbed::sim.
 
+#include "fleetbed/core/uniform_grid.h"
 #include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/runner.h"
 #include "fleetbed/track/tracker.h"
@@ -91,8 +92,8 @@ class SeparationMeter {
   double largest_radius_ = 0.0;
   std::vector<Candidate> candidates_, previous_;  // sorted by (i, j); previous_: scratch
   std::vector<Vec2> anchor_;            // each centre when the list was built
-  std::vector<long long> cell_x_, cell_y_;  // grid cell of each vehicle (rebuilds)
-  std::vector<int> bucket_head_, next_in_bucket_;
+  ClosePairFinder close_pairs_;         // rebuilds' search
+  std::vector<IndexPair> pairs_;        // scratch
   std::vector<Vec2> footprint_a_, footprint_b_;  // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
   long rebuilds_ = 0;
@@ -115,19 +116,12 @@ class ClearanceMeter {
 
  private:
   void consider(const Pose& pose, const VehicleModel& model, size_t obstacle, bool& have_footprint);
-  /// The grid cells [x0, x1] x [y0, y1] that `b` overlaps, clamped to the grid; false when
-  /// it overlaps none.
-  bool cells_of(const Bounds& b, long& x0, long& x1, long& y0, long& y1) const;
 
   const Scenario& scenario_;
   std::vector<Bounds> obstacle_box_;  // axis-aligned bounding box of each obstacle
-  // The grid: cells of cell_ m from origin_, columns_ x rows_, each listing the obstacles
-  // whose box overlaps it (cell_start_[c] .. cell_start_[c + 1] in cell_obstacles_).
-  Vec2 origin_ = Vec2::Zero();
-  double cell_ = 1.0;
-  long columns_ = 0, rows_ = 0;
-  std::vector<size_t> cell_start_;
-  std::vector<unsigned> cell_obstacles_;
+  // The grid over all boxes, each cell listing the obstacles whose box overlaps it.
+  UniformGrid grid_;
+  GridLists cell_obstacles_;
   std::vector<unsigned> seen_;  // per obstacle: the query that last visited it (dedup)
   unsigned query_ = 0;
   std::vector<Vec2> footprint_;       // scratch

@@ -57,7 +57,7 @@ double interference_term(const ChompProblem& problem, const Waypoints& xi, const
     scratch.grid.find_pairs(scratch.positions, problem.pair_cutoff, problem.grid_cell, scratch.pairs);
     scratch.pair_count += static_cast<long long>(scratch.pairs.size());
     // Phase 2: each pair's cost and gradient, in the canonical pair order.
-    for (const VehiclePair& pair : scratch.pairs) {
+    for (const IndexPair& pair : scratch.pairs) {
       const int r = pair.first;
       const int s = pair.second;
       const int cr = problem.column(r, k);

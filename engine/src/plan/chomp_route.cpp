@@ -8,31 +8,26 @@
 namespace fleetbed {
 
 ClearanceGrid::ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell, int max_cells)
-    : obstacles_(&obstacles), area_(area) {
+    : ClearanceGrid(obstacles, area, cell, max_cells, false) {}
+
+ClearanceGrid::ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell, int max_cells,
+                             bool walls)
+    : obstacles_(obstacles), area_(area), walls_(walls) {
   const double w = std::max(area.width(), 1e-3);
   const double h = std::max(area.height(), 1e-3);
-  cell_ = std::max({cell, std::sqrt(w * h / max_cells), 1e-3});
-  nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
-  clearance_.assign(static_cast<size_t>(nx_) * static_cast<size_t>(ny_), 0.0);
-  for (int y = 0; y < ny_; ++y)
-    for (int x = 0; x < nx_; ++x) clearance_[static_cast<size_t>(index(x, y))] = clearance_at(center(x, y));
+  grid_ = UniformGrid::covering(area, std::max({cell, std::sqrt(w * h / max_cells), 1e-3}));
+  clearance_.resize(grid_.cell_count());
+  for (int y = 0; y < grid_.rows; ++y)
+    for (int x = 0; x < grid_.columns; ++x) clearance_[grid_.index(x, y)] = clearance_at(grid_.center(x, y));
 }
 
 ClearanceGrid ClearanceGrid::walled(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell) {
-  ClearanceGrid grid(obstacles, area, cell);
-  grid.walls_ = true;
-  for (int y = 0; y < grid.ny_; ++y)
-    for (int x = 0; x < grid.nx_; ++x)
-      grid.clearance_[static_cast<size_t>(grid.index(x, y))] = grid.clearance_at(grid.center(x, y));
-  return grid;
+  return ClearanceGrid(obstacles, area, cell, 160000, true);
 }
-
-Vec2 ClearanceGrid::center(int x, int y) const { return area_.min + cell_ * Vec2(x + 0.5, y + 0.5); }
 
 double ClearanceGrid::clearance_at(const Vec2& p) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const Obstacle& o : *obstacles_) best = std::min(best, signed_distance(o, p).value);
+  for (const Obstacle& o : obstacles_) best = std::min(best, signed_distance(o, p).value);
   if (walls_)
     best = std::min({best, p.x() - area_.min.x(), area_.max.x() - p.x(), p.y() - area_.min.y(), area_.max.y() - p.y()});
   return best;
@@ -44,7 +39,7 @@ bool ClearanceGrid::segment_clear(const Vec2& a, const Vec2& b, double clearance
 
 bool ClearanceGrid::segment_clear(const Vec2& a, const Vec2& b, double clearance,
                                   const std::vector<HeadingKeepout>& keepouts) const {
-  const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5 * cell_))));
+  const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5 * grid_.cell))));
   for (int i = 0; i <= samples; ++i) {
     const Vec2 p = a + (b - a) * (static_cast<double>(i) / samples);
     if (clearance_at(p) < clearance) return false;
@@ -60,12 +55,12 @@ bool ClearanceGrid::in_keepout(const Vec2& p, const std::vector<HeadingKeepout>&
     const double along = d.dot(k.direction);
     const double across = k.direction.x() * d.y() - k.direction.y() * d.x();  // left of the heading > 0
     // The turning circles, one cell smaller: a grid path may leave at up to ~40 deg.
-    const double disc = std::max(k.radius - cell_, 0.0);
+    const double disc = std::max(k.radius - grid_.cell, 0.0);
     if (Vec2(along, across - k.radius).squaredNorm() < disc * disc) return true;
     if (Vec2(along, across + k.radius).squaredNorm() < disc * disc) return true;
     // The band between them behind the pose (ahead of it when arriving).
     const double behind = k.arriving ? along : -along;
-    if (behind > 0.5 * cell_ && behind < k.radius && std::abs(across) < k.radius) return true;
+    if (behind > 0.5 * grid_.cell && behind < k.radius && std::abs(across) < k.radius) return true;
   }
   return false;
 }
@@ -78,8 +73,7 @@ std::vector<Vec2> ClearanceGrid::route(const Vec2& from, const Vec2& to, double 
                                        const std::vector<HeadingKeepout>& keepouts) const {
   if (segment_clear(from, to, clearance, keepouts)) return {from, to};
   const auto cell_of = [&](const Vec2& p) {
-    const int x = std::clamp(static_cast<int>(std::floor((p.x() - area_.min.x()) / cell_)), 0, nx_ - 1);
-    const int y = std::clamp(static_cast<int>(std::floor((p.y() - area_.min.y()) / cell_)), 0, ny_ - 1);
+    const auto [x, y] = grid_.cell_of(p);
     return index(x, y);
   };
   const int source = cell_of(from);
@@ -87,7 +81,7 @@ std::vector<Vec2> ClearanceGrid::route(const Vec2& from, const Vec2& to, double 
   const auto free = [&](int c) {
     if (c == source || c == target) return true;
     if (clearance_[static_cast<size_t>(c)] < clearance) return false;
-    return keepouts.empty() || !in_keepout(center(c % nx_, c / nx_), keepouts);
+    return keepouts.empty() || !in_keepout(center(c), keepouts);
   };
   // A* with 8 neighbours; ties broken by cell index so the route is deterministic.
   const size_t cells = clearance_.size();
@@ -95,8 +89,8 @@ std::vector<Vec2> ClearanceGrid::route(const Vec2& from, const Vec2& to, double 
   std::vector<int> parent(cells, -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  const Vec2 goal = center(target % nx_, target / nx_);
-  const auto heuristic = [&](int c) { return (center(c % nx_, c / nx_) - goal).norm(); };
+  const Vec2 goal = center(target);
+  const auto heuristic = [&](int c) { return (center(c) - goal).norm(); };
   cost[static_cast<size_t>(source)] = 0.0;
   open.push({heuristic(source), source});
   while (!open.empty()) {
@@ -104,17 +98,17 @@ std::vector<Vec2> ClearanceGrid::route(const Vec2& from, const Vec2& to, double 
     open.pop();
     if (c == target) break;
     if (f > cost[static_cast<size_t>(c)] + heuristic(c) + 1e-9) continue;  // stale entry
-    const int cx = c % nx_;
-    const int cy = c / nx_;
+    const int cx = c % grid_.columns;
+    const int cy = c / grid_.columns;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
         const int x = cx + dx;
         const int y = cy + dy;
-        if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
+        if (x < 0 || y < 0 || x >= grid_.columns || y >= grid_.rows) continue;
         const int n = index(x, y);
         if (!free(n)) continue;
-        const double step = cell_ * ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
+        const double step = grid_.cell * ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
         const double g = cost[static_cast<size_t>(c)] + step;
         if (g < cost[static_cast<size_t>(n)]) {
           cost[static_cast<size_t>(n)] = g;
@@ -126,7 +120,7 @@ std::vector<Vec2> ClearanceGrid::route(const Vec2& from, const Vec2& to, double 
   if (!std::isfinite(cost[static_cast<size_t>(target)])) return {};
   // Cell path, from the start.
   std::vector<Vec2> cells_path;
-  for (int c = target; c != -1; c = parent[static_cast<size_t>(c)]) cells_path.push_back(center(c % nx_, c / nx_));
+  for (int c = target; c != -1; c = parent[static_cast<size_t>(c)]) cells_path.push_back(center(c));
   std::reverse(cells_path.begin(), cells_path.end());
   cells_path.front() = from;
   cells_path.back() = to;
@@ -174,7 +168,7 @@ std::vector<Vec2> ClearanceGrid::round_corners(const std::vector<Vec2>& polyline
       const Vec2 center = b + bisector * (fitted / std::sin(half_interior));
       const Vec2 from = b + tangent * u;
       const double start_angle = std::atan2(from.y() - center.y(), from.x() - center.x());
-      const int samples = std::max(2, static_cast<int>(std::ceil(fitted * turn / (0.5 * cell_))));
+      const int samples = std::max(2, static_cast<int>(std::ceil(fitted * turn / (0.5 * grid_.cell))));
       std::vector<Vec2> arc;
       bool clear = true;
       for (int j = 0; j <= samples && clear; ++j) {

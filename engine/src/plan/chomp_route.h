@@ -7,6 +7,7 @@
 /// local minimum the projected obstacle gradient cannot leave (docs/planner.md).
 
 #include "fleetbed/core/geometry.h"
+#include "fleetbed/core/uniform_grid.h"
 
 #include <vector>
 
@@ -23,11 +24,12 @@ struct HeadingKeepout {
   bool arriving = false;            ///< true at a goal: the band lies ahead of the pose
 };
 
-/// Distance to the nearest obstacle surface on a uniform grid (m; negative inside).
+/// Distance to the nearest obstacle surface on a uniform grid (m; negative inside). Keeps
+/// its own copy of the obstacles.
 class ClearanceGrid {
  public:
   /// Samples `obstacles` over `area` with cells of about `cell` m (coarsened so that the
-  /// grid holds at most `max_cells` cells).
+  /// grid holds at most `max_cells` cells). Copies the obstacles.
   ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell, int max_cells = 160000);
 
   /// The same, with the edges of `area` counted as walls (distance to the nearest edge).
@@ -63,17 +65,17 @@ class ClearanceGrid {
   bool segment_clear(const Vec2& a, const Vec2& b, double clearance, const std::vector<HeadingKeepout>& keepouts) const;
 
  private:
-  int index(int x, int y) const { return y * nx_ + x; }
-  Vec2 center(int x, int y) const;
+  ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell, int max_cells,
+                bool walls);
+  int index(int x, int y) const { return static_cast<int>(grid_.index(x, y)); }
+  Vec2 center(int c) const { return grid_.center(c % grid_.columns, c / grid_.columns); }
   double clearance_at(const Vec2& p) const;
 
-  const std::vector<Obstacle>* obstacles_;
+  std::vector<Obstacle> obstacles_;
   Bounds area_;
   bool walls_ = false;
-  double cell_ = 1.0;
-  int nx_ = 0;
-  int ny_ = 0;
-  std::vector<double> clearance_;
+  UniformGrid grid_;
+  std::vector<double> clearance_;  // at each cell's centre, by UniformGrid::index
 };
 
 /// Resamples a polyline at `count` points equally spaced by arc length, ends included.

@@ -5,7 +5,7 @@
 /// the free waypoints. Footprint headings come in as `directions` and are held fixed.
 
 #include "plan/chomp_problem.h"
-#include "core/pair_grid.h"
+#include "fleetbed/core/uniform_grid.h"
 
 #include <vector>
 
@@ -46,9 +46,9 @@ double obstacle_term(const ChompProblem& problem, const Waypoints& xi, const Way
 
 /// Reusable buffers of the interference term.
 struct InterferenceScratch {
-  PairGrid grid;
+  ClosePairFinder grid;
   std::vector<Vec2> positions;
-  std::vector<VehiclePair> pairs;
+  std::vector<IndexPair> pairs;
   long long pair_count = 0;  ///< close pairs seen in the last call
 };
 
