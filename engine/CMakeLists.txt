@@ -6,7 +6,6 @@ add_library(fleetbed_engine)
 # core/: geometry, trajectories, vehicle models, scenario fields, grids, large buffers
 target_sources(fleetbed_engine PRIVATE
   src/core/geometry.cpp
-  src/core/large_buffer.cpp
   src/core/uniform_grid.cpp
   src/core/trajectory.cpp
   src/core/vehicle_model.cpp

@@ -1,5 +1,4 @@
-# Tests of engine/core: geometry, trajectories, the uniform grid, large buffers.
+# Tests of engine/core: geometry, trajectories, the uniform grid.
 fleetbed_add_test(geometry_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/geometry_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(trajectory_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/trajectory_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(uniform_grid_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/uniform_grid_test.cpp LIBS fleetbed::engine)
-fleetbed_add_test(large_buffer_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/large_buffer_test.cpp LIBS fleetbed::engine)

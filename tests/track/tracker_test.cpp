@@ -213,6 +213,11 @@ TEST(PurePursuit, SpeedKeepsTheSchedule) {
 // length, arc start). Checked against the definitions on the raw waypoints: the closest
 // point over every segment the window admits, by brute force, and the schedule by
 // interpolating the waypoints' arc lengths in time.
+// Arc length at waypoint k of the path (k up to segment_count()).
+double arc_at(const TrackedPath& path, std::size_t k) {
+  return k < path.segments.size() ? path.segments[k].arc_start : path.length();
+}
+
 TEST(Projection, MatchesABruteForceSearchOverTheWindow) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> step(-1.0, 1.0);
@@ -227,7 +232,8 @@ TEST(Projection, MatchesABruteForceSearchOverTheWindow) {
     }
     const TrackedPath path = make_tracked_path(tr, 0.0);
     ASSERT_EQ(path.segments.size(), tr.points.size() - 1);
-    EXPECT_DOUBLE_EQ(path.length(), path.arc_length.back());
+    EXPECT_DOUBLE_EQ(path.length(), cumulative_arc_length(tr).back());
+    EXPECT_EQ(path.start_point(), tr.points.front());
     EXPECT_EQ(path.end_point, tr.points.back());
     for (int q = 0; q < 20; ++q) {
       const std::size_t hint = static_cast<std::size_t>(q) % (tr.points.size() - 1);
@@ -239,7 +245,7 @@ TEST(Projection, MatchesABruteForceSearchOverTheWindow) {
       std::size_t best_k = hint;
       double best_s = 0.0;
       for (std::size_t k = hint; k + 1 < tr.points.size(); ++k) {
-        if (k > hint + 1 && path.arc_length[k] > path.arc_length[hint] + window) break;
+        if (k > hint + 1 && arc_at(path, k) > arc_at(path, hint) + window) break;
         const Vec2 a = tr.points[k], b = tr.points[k + 1];
         const double len = (b - a).norm();
         const double f = len > 1e-9 ? std::clamp((query - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
@@ -247,7 +253,7 @@ TEST(Projection, MatchesABruteForceSearchOverTheWindow) {
         if (d < best - 1e-12) {
           best = d;
           best_k = k;
-          best_s = path.arc_length[k] + f * len;
+          best_s = arc_at(path, k) + f * len;
         }
       }
       const PathProjection got = project_onto_path(path, query, hint, window);
@@ -264,16 +270,16 @@ TEST(Projection, MatchesABruteForceSearchOverTheWindow) {
         EXPECT_EQ(got.speed, 0.0);
         continue;
       }
-      const double len = path.arc_length[k + 1] - path.arc_length[k];
-      EXPECT_NEAR(got.arc_length, path.arc_length[k] + (u - static_cast<double>(k)) * len, 1e-12);
+      const double len = arc_at(path, k + 1) - arc_at(path, k);
+      EXPECT_NEAR(got.arc_length, arc_at(path, k) + (u - static_cast<double>(k)) * len, 1e-12);
       EXPECT_NEAR(got.speed, len / tr.dt, 1e-12);
     }
   }
 }
 
-// The overload a simulation calls, with the heading's unit vector and kappa_max supplied,
-// decides exactly as the plain one.
-TEST(PurePursuit, TheOverloadWithPrecomputedValuesAgrees) {
+// A sensed heading vector (VehicleState::forward) equal to (cos, sin) of the heading decides
+// exactly as the tracker's own; a different one (a rotation in float) steers from it.
+TEST(PurePursuit, SensedForwardVectorIsUsedAsGiven) {
   VehicleModel model;
   TrackerParams params;
   Trajectory tr = line_trajectory({0, 0}, {10, 3}, 20, 0.5);
@@ -283,12 +289,15 @@ TEST(PurePursuit, TheOverloadWithPrecomputedValuesAgrees) {
     state.pose = {0.3, -0.2, heading};
     state.speed = 0.7;
     const TrackerOutput plain = pure_pursuit(path, model, params, state, 1.3, {});
-    const Vec2 forward(std::cos(heading), std::sin(heading));
-    const TrackerOutput fast = pure_pursuit(path, model, params, state, forward, 1.3, {}, model.max_curvature());
-    EXPECT_EQ(plain.steer_cmd, fast.steer_cmd);
-    EXPECT_EQ(plain.speed_cmd, fast.speed_cmd);
-    EXPECT_EQ(plain.curvature_demanded, fast.curvature_demanded);
-    EXPECT_EQ(plain.saturated, fast.saturated);
+    VehicleState sensed = state;
+    sensed.forward = Vec2(std::cos(heading), std::sin(heading));
+    const TrackerOutput same = pure_pursuit(path, model, params, sensed, 1.3, {});
+    EXPECT_EQ(plain.steer_cmd, same.steer_cmd);
+    EXPECT_EQ(plain.speed_cmd, same.speed_cmd);
+    EXPECT_EQ(plain.curvature_demanded, same.curvature_demanded);
+    EXPECT_EQ(plain.saturated, same.saturated);
+    sensed.forward = Vec2(std::cos(heading + 0.1), std::sin(heading + 0.1));
+    EXPECT_NE(pure_pursuit(path, model, params, sensed, 1.3, {}).curvature_demanded, plain.curvature_demanded);
   }
 }
 

@@ -30,32 +30,29 @@ Vec2 point_at_arc_length_from(const TrackedPath& path, double s, std::size_t fro
 
 }  // namespace
 
-TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
-                              std::pmr::memory_resource* segment_memory) {
-  // The segment table's memory is fixed when the vector is built (a polymorphic allocator
-  // does not follow assignment), so it is built in place.
-  TrackedPath path{std::pmr::vector<PathSegment>(segment_memory), 0.0, 1.0, Vec2::Zero(), {}, {}, Vec2(1.0, 0.0)};
-  path.points = trajectory.points;
+TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading) {
+  const std::vector<Vec2>& points = trajectory.points;
+  const std::vector<double> arc_length = cumulative_arc_length(trajectory);
+  TrackedPath path;
   path.dt = trajectory.dt;
-  path.arc_length = cumulative_arc_length(trajectory);
   path.end_direction = unit_heading(goal_heading);
-  if (!path.points.empty()) {
-    path.total_length = path.arc_length.back();
-    path.end_point = path.points.back();
-  }
-  path.segments.reserve(path.points.size());
-  for (std::size_t k = 0; k + 1 < path.points.size(); ++k) {
+  if (points.empty()) return path;
+  path.has_waypoints = true;
+  path.total_length = arc_length.back();
+  path.end_point = points.back();
+  path.segments.reserve(points.size() - 1);
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
     PathSegment g;
-    g.arc_start = path.arc_length[k];
-    g.start = path.points[k];
-    g.delta = path.points[k + 1] - path.points[k];
+    g.arc_start = arc_length[k];
+    g.start = points[k];
+    g.delta = points[k + 1] - points[k];
     const double len2 = g.delta.squaredNorm();
     if (len2 > kDegenerateSegment * kDegenerateSegment) g.inverse_squared_length = 1.0 / len2;
     g.length = std::sqrt(len2);
     path.segments.push_back(g);
   }
-  for (std::size_t k = path.points.size(); k-- > 1;) {
-    const Vec2 d = path.points[k] - path.points[k - 1];
+  for (std::size_t k = points.size(); k-- > 1;) {
+    const Vec2 d = points[k] - points[k - 1];
     if (d.norm() > kDegenerateSegment) {
       path.end_direction = d.normalized();
       break;
@@ -86,10 +83,10 @@ inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, s
                                        double* margin = nullptr) {
   if (margin) *margin = -1.0;
   PathProjection best;
-  const std::size_t segments = path.segments.size();  // points.size() - 1 (the first cache line)
+  const std::size_t segments = path.segments.size();
   if (segments == 0) {
-    if (path.points.empty()) return best;
-    best.point = path.points.front();
+    if (!path.has_waypoints) return best;
+    best.point = path.end_point;
     best.distance = (p - best.point).norm();
     return best;
   }
@@ -170,16 +167,19 @@ PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::si
 }
 
 Vec2 point_at_arc_length(const TrackedPath& path, double s) {
-  if (path.points.empty()) return Vec2::Zero();
-  if (s <= 0.0) return path.points.front();
+  if (!path.has_waypoints) return Vec2::Zero();
+  if (s <= 0.0) return path.start_point();
   const double total = path.length();
-  if (s >= total) return path.points.back() + (s - total) * path.end_direction;
-  // First waypoint whose arc length exceeds s; the segment before it contains s.
-  const auto it = std::upper_bound(path.arc_length.begin(), path.arc_length.end(), s);
-  const std::size_t k = static_cast<std::size_t>(it - path.arc_length.begin()) - 1;
-  const double len = path.arc_length[k + 1] - path.arc_length[k];
-  const double f = len > 0.0 ? (s - path.arc_length[k]) / len : 0.0;
-  return path.points[k] + f * (path.points[k + 1] - path.points[k]);
+  if (s >= total) return path.end_point + (s - total) * path.end_direction;
+  // First segment that starts past s; the one before it contains s (0 < s < total).
+  const auto it = std::upper_bound(path.segments.begin(), path.segments.end(), s,
+                                   [](double v, const PathSegment& g) { return v < g.arc_start; });
+  const std::size_t k = static_cast<std::size_t>(it - path.segments.begin()) - 1;
+  const PathSegment& g = path.segments[k];
+  const double end = k + 1 < path.segments.size() ? path.segments[k + 1].arc_start : total;
+  const double len = end - g.arc_start;
+  const double f = len > 0.0 ? (s - g.arc_start) / len : 0.0;
+  return g.start + f * g.delta;
 }
 
 PlanSchedule plan_schedule_at(const TrackedPath& path, double t) {
@@ -224,12 +224,7 @@ double stopping_speed(double remaining, double decel) {
 
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
                            const VehicleState& state, double t, const TrackerMemory& memory) {
-  return pure_pursuit(path, model, params, state, unit_heading(state.pose.heading), t, memory, model.max_curvature());
-}
-
-TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
-                           const VehicleState& state, const Vec2& forward, double t, const TrackerMemory& memory,
-                           double max_curvature) {
+  const Vec2 forward = state.forward ? *state.forward : unit_heading(state.pose.heading);
   TrackerOutput out;
   out.memory = memory;
   const Vec2 centre = state.pose.position();
@@ -242,7 +237,7 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   out.schedule_error = schedule.arc_length - out.projection.arc_length;
 
   // Goal: latch arrival once the centre is within tolerance, along the path and in the plane.
-  const Vec2 goal = path.segments.empty() && path.points.empty() ? centre : path.end_point;
+  const Vec2 goal = path.has_waypoints ? path.end_point : centre;
   const double remaining = path.length() - out.projection.arc_length;
   if (!memory.arrived && remaining <= params.goal_tolerance &&
       (goal - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance)
@@ -266,7 +261,7 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   const double cross = forward.x() * to_target.y() - forward.y() * to_target.x();
   out.curvature_demanded = distance2 > 0.0 ? 2.0 * cross / distance2 : 0.0;
   out.steer_demanded = std::atan(model.wheelbase * out.curvature_demanded);
-  out.saturated = std::abs(out.curvature_demanded) > max_curvature;
+  out.saturated = std::abs(out.curvature_demanded) > model.max_curvature();
   out.steer_cmd = std::clamp(out.steer_demanded, -model.max_steer, model.max_steer);
 
   // Speed: keep the schedule, but never faster than braking for the goal allows.

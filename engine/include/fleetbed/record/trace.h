@@ -3,8 +3,6 @@
 /// What an execution produced, as plain data shared by the simulator (which writes it)
 /// and the renderer (which draws it): sampled vehicle states and collision events.
 
-#include "fleetbed/core/large_buffer.h"
-
 #include <string>
 #include <vector>
 
@@ -41,9 +39,8 @@ struct CollisionEvent {
   double relative_speed = 0.0;   ///< m/s, speed of a relative to b at the point
 };
 
-/// Samples in time order, all vehicles of one time together. In huge pages once large (a
-/// simulation reserves the whole run's samples up front and writes them one by one).
-using Trace = std::vector<TraceSample, LargeBufferAllocator<TraceSample>>;
+/// Samples in time order, all vehicles of one time together.
+using Trace = std::vector<TraceSample>;
 
 /// trace.csv text: `t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd`, with the
 /// vehicle's name in the second column.

@@ -11,7 +11,7 @@
 #include "fleetbed/core/vehicle_model.h"
 
 #include <cstddef>
-#include <memory_resource>
+#include <optional>
 #include <vector>
 
 namespace fleetbed {
@@ -19,48 +19,39 @@ namespace fleetbed {
 /// One segment of a tracked path, laid out for the projection that every car runs at
 /// every step: the segment is start + f delta, f in [0, 1].
 struct PathSegment {
-  Vec2 start = Vec2::Zero();
-  Vec2 delta = Vec2::Zero();          ///< m, end - start
+  Vec2 start = Vec2::Zero();          ///< m, waypoint k
+  Vec2 delta = Vec2::Zero();          ///< m, waypoint k + 1 - waypoint k
   double inverse_squared_length = 0;  ///< 1/m^2, 1 / |delta|^2; 0 for a degenerate segment
   double length = 0.0;                ///< m, |delta|
   double arc_start = 0.0;             ///< m, arc length of the path at start
 };
 
-/// A planned trajectory prepared for tracking: the waypoints with their arc length, the
+/// A planned trajectory prepared for tracking: its segments with their arc length, the
 /// time step and the direction in which the path is continued past its end (the last
-/// non-degenerate segment's, else the goal heading).
+/// non-degenerate segment's, else the goal heading). Build it with make_tracked_path().
 struct TrackedPath {
-  // What the tracker reads at every step comes first, in one cache line: a simulation
-  // tracks a thousand paths a step, and each line less is a miss less per car.
-
-  /// Segment k joins points[k] and points[k + 1]. Polymorphic memory, so that a simulation
-  /// can keep every car's table in one arena (it reads one segment of each car per step).
-  std::pmr::vector<PathSegment> segments;
-  double total_length = 0.0;           ///< m, arc_length.back() (0 without points)
-  double dt = 1.0;                     ///< s between waypoints
-  Vec2 end_point = Vec2::Zero();       ///< points.back() (zero without points)
-
-  std::vector<Vec2> points;
-  std::vector<double> arc_length;  ///< m, cumulative, arc_length[0] = 0
+  std::vector<PathSegment> segments;    ///< segment k joins waypoints k and k + 1
+  Vec2 end_point = Vec2::Zero();        ///< m, the last waypoint (zero without waypoints)
+  double total_length = 0.0;            ///< m, arc length at the last waypoint
+  double dt = 1.0;                      ///< s between waypoints
   Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector
+  bool has_waypoints = false;           ///< false for a trajectory without points
 
   /// Total length (m).
   double length() const { return total_length; }
-  /// Number of segments (points.size() - 1, or 0).
-  std::size_t segment_count() const { return points.size() > 1 ? points.size() - 1 : 0; }
+  /// Number of segments (waypoints - 1, or 0).
+  std::size_t segment_count() const { return segments.size(); }
+  /// The first waypoint (zero without waypoints).
+  Vec2 start_point() const { return segments.empty() ? end_point : segments.front().start; }
 };
 
 /// Prepares `trajectory` for tracking. `goal_heading` (rad) continues a path whose every
-/// segment has zero length. The fields that repeat others (segments, total_length,
-/// end_point: laid out for a tracker that runs at every step) are filled in here: build a
-/// TrackedPath with this function, not by hand.
-/// `segment_memory` holds the segment table (the default resource unless given).
-TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
-                              std::pmr::memory_resource* segment_memory = std::pmr::get_default_resource());
+/// segment has zero length.
+TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading);
 
 /// Where a point projects onto a path.
 struct PathProjection {
-  std::size_t segment = 0;  ///< index of the segment (points[segment] .. points[segment + 1])
+  std::size_t segment = 0;  ///< index of the segment (waypoints segment .. segment + 1)
   double arc_length = 0.0;  ///< m from the path's start to the projected point
   Vec2 point = Vec2::Zero();
   double distance = 0.0;    ///< m from the query point to the projected point (cross-track)
@@ -112,6 +103,10 @@ struct VehicleState {
   Pose pose;
   double speed = 0.0;  ///< m/s along the heading, signed
   double steer = 0.0;  ///< rad, current steering angle
+  /// The unit vector (cos, sin) of pose.heading as the sensor has it, when it has one: a
+  /// physics engine keeps it with the body's rotation (Box2D in float), and the tracker
+  /// steers from it then. Empty: the tracker takes cos and sin of pose.heading.
+  std::optional<Vec2> forward;
 };
 
 /// What the tracker remembers between calls; start from a default-constructed one. Valid
@@ -151,13 +146,5 @@ struct TrackerOutput {
 /// goal and stop within tracker.goal_tolerance of it. `model` must not be a point model.
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
                            const VehicleState& state, double t, const TrackerMemory& memory);
-
-/// The same for a caller that tracks at every step and has at hand what the call would
-/// otherwise compute: `forward`, the unit vector (cos, sin) of state.pose.heading (a
-/// physics engine keeps it with the body's rotation), and the model's kappa_max =
-/// model.max_curvature() (1/m). Both must be exactly those, or the steering is wrong.
-TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
-                           const VehicleState& state, const Vec2& forward, double t, const TrackerMemory& memory,
-                           double max_curvature);
 
 }  // namespace fleetbed
