@@ -86,9 +86,13 @@ void BM_StepOverhead(benchmark::State& state) {
   const fleetbed::sim::RunResult run = ours->finish();
   const auto& p = run.profile;
   const double steps = static_cast<double>(p.steps);
-  state.counters["vehicles_us"] = 1e6 * p.vehicles_s / steps;
-  state.counters["step_us"] = 1e6 * p.step_s / steps;
+  state.counters["sense_us"] = 1e6 * p.sense_s / steps;
+  state.counters["track_us"] = 1e6 * p.track_s / steps;
+  state.counters["record_us"] = 1e6 * p.record_s / steps;
   state.counters["measure_us"] = 1e6 * p.measure_s / steps;
+  state.counters["actuate_us"] = 1e6 * p.actuate_s / steps;
+  state.counters["step_us"] = 1e6 * p.step_s / steps;
+  state.counters["contacts_us"] = 1e6 * p.contacts_s / steps;
 }
 BENCHMARK(BM_StepOverhead)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 

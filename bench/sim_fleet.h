@@ -4,7 +4,7 @@
 // plans, so that nobody touches anybody and a bare Box2D world with the same bodies does
 // the same broad-phase work.
 #include "fleetbed/sim/simulation.h"
-#include "fleetbed/sim/world.h"
+#include "world.h"
 
 #include <cmath>
 #include <memory>

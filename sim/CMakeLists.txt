@@ -13,7 +13,9 @@ add_library(fleetbed::sim ALIAS fleetbed_sim)
 target_include_directories(fleetbed_sim
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# box2d is public: world.h and car.h hand out Box2D types.
-target_link_libraries(fleetbed_sim PUBLIC fleetbed::engine box2d::box2d nlohmann_json::nlohmann_json)
+# box2d is private: no public header of fleetbed::sim names a Box2D type (the world and the
+# car bodies are behind Simulation).
+target_link_libraries(fleetbed_sim PUBLIC fleetbed::engine nlohmann_json::nlohmann_json
+  PRIVATE box2d::box2d)
 fleetbed_warnings(fleetbed_sim)
 include(${CMAKE_CURRENT_SOURCE_DIR}/batch_sources.cmake)

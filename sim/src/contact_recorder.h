@@ -3,7 +3,7 @@
 // buffer; the simulation turns the buffer into collision events after the step. Nothing
 // here changes the world.
 
-#include "fleetbed/sim/world.h"
+#include "world.h"
 
 #include <box2d/box2d.h>
 

@@ -56,8 +56,9 @@ nlohmann::json execution_report(const Scenario& scenario, const RunResult& run) 
 nlohmann::json timing_report(const RunResult& run) {
   const RunProfile& p = run.profile;
   const double sim_wall = p.total_s - p.plan_s;
-  return {{"plan_s", p.plan_s},         {"setup_s", p.setup_s},     {"vehicles_s", p.vehicles_s},
-          {"measure_s", p.measure_s},   {"step_s", p.step_s},       {"contacts_s", p.contacts_s},
+  return {{"plan_s", p.plan_s},         {"setup_s", p.setup_s},     {"sense_s", p.sense_s},
+          {"track_s", p.track_s},       {"record_s", p.record_s},   {"measure_s", p.measure_s},
+          {"actuate_s", p.actuate_s},   {"step_s", p.step_s},       {"contacts_s", p.contacts_s},
           {"total_s", p.total_s},       {"steps", p.steps},
           {"real_time_factor", sim_wall > 0.0 ? nlohmann::json(run.simulated_time / sim_wall) : nlohmann::json(nullptr)}};
 }

@@ -1,4 +1,4 @@
-#include "fleetbed/sim/world.h"
+#include "world.h"
 
 #include <algorithm>
 #include <mutex>

@@ -1,6 +1,6 @@
 // The car body as a bicycle in Box2D: turning circle, steering and speed limits.
-#include "fleetbed/sim/car.h"
-#include "fleetbed/sim/world.h"
+#include "car.h"
+#include "world.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

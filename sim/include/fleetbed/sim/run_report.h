@@ -20,7 +20,7 @@ namespace fleetbed::sim {
 /// arrived are null. Deterministic: holds no wall-clock time.
 nlohmann::json execution_report(const Scenario& scenario, const RunResult& run);
 
-/// The wall-clock profile of the run: {"plan_s", "setup_s", "vehicles_s", ..., "steps",
+/// The wall-clock profile of the run: {"plan_s", "setup_s", "sense_s", ..., "steps",
 /// "real_time_factor"}. Varies from run to run; kept apart for that reason.
 nlohmann::json timing_report(const RunResult& run);
 

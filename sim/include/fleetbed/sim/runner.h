@@ -43,12 +43,14 @@ struct RunWarnings {
 struct RunProfile {
   double plan_s = 0.0;      ///< planning (run_scenario only)
   double setup_s = 0.0;     ///< building the world and the tracked paths
-  /// The per-car pass of every step: sensing, pure pursuit, trace sampling, tracking
-  /// errors, steering actuators and the bicycle's velocity (one pass, so not split further).
-  double vehicles_s = 0.0;
+  // The phases of Simulation::step(), in their order, summed over the steps:
+  double sense_s = 0.0;     ///< reading every car's pose, speed and steering
+  double track_s = 0.0;     ///< every car's pure-pursuit decision
+  double record_s = 0.0;    ///< trace samples
+  double measure_s = 0.0;   ///< tracking errors, separations, clearances, finiteness checks
+  double actuate_s = 0.0;   ///< steering actuators and the bicycle's velocity
   double step_s = 0.0;      ///< b2World::Step
   double contacts_s = 0.0;  ///< turning recorded contacts into collision events
-  double measure_s = 0.0;   ///< separations, obstacle clearances, finiteness checks
   double total_s = 0.0;     ///< the whole of execute_plan() (plus plan_s for run_scenario)
   long steps = 0;           ///< physics steps taken
 };

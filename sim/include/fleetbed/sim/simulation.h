@@ -23,8 +23,9 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  /// One physics step of sim.dt, as named phases: sense, track, trace, measure, actuate,
-  /// world step, contacts, finiteness check. Does nothing once finished().
+  /// One physics step of sim.dt, as named phases, each timed into RunResult::profile:
+  /// sense, track, record (trace), measure, actuate, step Box2D, contacts, and a
+  /// finiteness check. Does nothing once finished().
   void step();
 
   /// True once the duration is reached, every vehicle rests at its goal (with
@@ -41,7 +42,9 @@ class Simulation {
   RunResult finish();
 
  private:
-  struct State;
+  struct Model;  // what the run reads and never changes (simulation.cpp)
+  struct State;  // what changes from step to step
+  std::unique_ptr<const Model> model_;
   std::unique_ptr<State> state_;
 };
 

@@ -1,8 +1,8 @@
 #pragma once
-/// \file world.h
-/// Building the Box2D world of a run (DESIGN.md, Execution): zero gravity, static bodies
-/// for the obstacles and the walls, one dynamic rectangle body per car. Every fixture
-/// carries a BodyTag in its user data so that contacts can name their parties.
+// Private to fleetbed::sim: building the Box2D world of a run (DESIGN.md, Execution): zero
+// gravity, static bodies for the obstacles and the walls, one dynamic rectangle body per
+// car. Every fixture carries a BodyTag in its user data so that contacts can name their
+// parties.
 
 #include "fleetbed/scenario/scenario.h"
 
