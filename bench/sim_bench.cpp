@@ -94,7 +94,12 @@ void BM_StepOverhead(benchmark::State& state) {
   state.counters["step_us"] = 1e6 * p.step_s / steps;
   state.counters["contacts_us"] = 1e6 * p.contacts_s / steps;
 }
-BENCHMARK(BM_StepOverhead)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_StepOverhead)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0);
 
 // A whole fleetbed step alone (Google Benchmark's own timing).
 void BM_SimulationStep(benchmark::State& state) {
@@ -112,8 +117,8 @@ void BM_SimulationStep(benchmark::State& state) {
     sim->step();
     --steps_left;
   }
-  state.counters["real_time_x"] =
-      benchmark::Counter(fleet.scenario.sim.dt * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["real_time_x"] = benchmark::Counter(
+      fleet.scenario.sim.dt * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SimulationStep)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 

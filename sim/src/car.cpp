@@ -41,8 +41,8 @@ void apply_bicycle_velocity(b2Body& body, const VehicleModel& model, double tan_
   // velocity to exactly that, whatever the mass and inertia.
   const double w = u * tan_steer / model.wheelbase;
   const double lateral = 0.5 * model.wheelbase * w;
-  body.SetLinearVelocity(b2Vec2(static_cast<float>(u * fx - lateral * fy),
-                                static_cast<float>(u * fy + lateral * fx)));
+  body.SetLinearVelocity(
+      b2Vec2(static_cast<float>(u * fx - lateral * fy), static_cast<float>(u * fy + lateral * fx)));
   body.SetAngularVelocity(static_cast<float>(w));
 }
 

@@ -15,8 +15,8 @@ namespace fleetbed::sim {
 struct BegunContact {
   BodyTag a;
   BodyTag b;
-  b2Vec2 point{0.0f, 0.0f};       ///< mean of the manifold's world points
-  float relative_speed = 0.0f;    ///< |v_a(point) - v_b(point)|, m/s
+  b2Vec2 point{0.0f, 0.0f};     ///< mean of the manifold's world points
+  float relative_speed = 0.0f;  ///< |v_a(point) - v_b(point)|, m/s
 };
 
 /// Listens for contacts that begin touching and buffers them.

@@ -13,7 +13,6 @@ namespace {
 constexpr double kSeparationResolution = 1e-4;
 }  // namespace
 
-
 SeparationMeter::SeparationMeter(const Scenario& scenario) : scenario_(scenario) {
   const size_t n = scenario.vehicles.size();
   radius_.resize(n);
@@ -35,7 +34,8 @@ void SeparationMeter::consider(const std::vector<Pose>& poses, Candidate& c) {
   const double reach = minimum_ + ri + rj;
   if (reach > 0.0 && offset.squaredNorm() >= reach * reach) return;
   if (c.known) {
-    const double shrink = (offset - c.offset).norm() + ri * std::abs(wrap_angle(a.heading - c.heading_i)) +
+    const double shrink = (offset - c.offset).norm() +
+                          ri * std::abs(wrap_angle(a.heading - c.heading_i)) +
                           rj * std::abs(wrap_angle(b.heading - c.heading_j));
     // Cannot have come closer than the minimum (to within the resolution).
     if (c.distance - shrink >= minimum_ - kSeparationResolution) return;
@@ -86,7 +86,8 @@ void SeparationMeter::rebuild(const std::vector<Pose>& poses) {
     while (old < previous_.size() &&
            (previous_[old].i < c.i || (previous_[old].i == c.i && previous_[old].j < c.j)))
       ++old;
-    if (old < previous_.size() && previous_[old].i == c.i && previous_[old].j == c.j) c = previous_[old];
+    if (old < previous_.size() && previous_[old].i == c.i && previous_[old].j == c.j)
+      c = previous_[old];
     candidates_.push_back(c);
   }
 }
@@ -131,15 +132,18 @@ ClearanceMeter::ClearanceMeter(const Scenario& scenario) : scenario_(scenario) {
   const Vec2 size = (all.max - all.min).cwiseMax(Vec2::Constant(1e-6));
   double cell = std::max(extent_sum / static_cast<double>(obstacles.size()), 1e-3);
   const double most_cells = 64.0 * static_cast<double>(obstacles.size()) + 16.0;
-  if (size.x() / cell * (size.y() / cell) > most_cells) cell = std::sqrt(size.x() * size.y() / most_cells);
+  if (size.x() / cell * (size.y() / cell) > most_cells)
+    cell = std::sqrt(size.x() * size.y() / most_cells);
   grid_ = UniformGrid::covering(all, cell);
   std::vector<GridCellRange> ranges(obstacle_box_.size());
-  for (size_t k = 0; k < obstacle_box_.size(); ++k) grid_.cells_overlapping(obstacle_box_[k], ranges[k]);
+  for (size_t k = 0; k < obstacle_box_.size(); ++k)
+    grid_.cells_overlapping(obstacle_box_[k], ranges[k]);
   cell_obstacles_.build(grid_, ranges);
   seen_.assign(obstacles.size(), 0);
 }
 
-void ClearanceMeter::consider(const Pose& pose, const VehicleModel& m, size_t k, bool& have_footprint) {
+void ClearanceMeter::consider(const Pose& pose, const VehicleModel& m, size_t k,
+                              bool& have_footprint) {
   // Distance from the vehicle's bounding circle to the obstacle's bounding box: a lower
   // bound on the footprint's distance while it is positive. (Not once the circle reaches
   // the box: the footprint may then lie deep inside the obstacle, whatever its radius.)
@@ -152,7 +156,8 @@ void ClearanceMeter::consider(const Pose& pose, const VehicleModel& m, size_t k,
     footprint_ = rectangle_corners(centre, pose.heading, m.length, m.width);
     have_footprint = true;
   }
-  minimum_ = std::min(minimum_, polygon_obstacle_distance(footprint_, scenario_.world.obstacles[k]));
+  minimum_ =
+      std::min(minimum_, polygon_obstacle_distance(footprint_, scenario_.world.obstacles[k]));
 }
 
 void ClearanceMeter::add(const std::vector<Pose>& poses) {
@@ -165,8 +170,9 @@ void ClearanceMeter::add(const std::vector<Pose>& poses) {
     const double reach = m.bounding_radius() + std::max(minimum_, 0.0);
     GridCellRange cells{0, grid_.columns - 1, 0, grid_.rows - 1};
     if (std::isfinite(reach) &&
-        !grid_.cells_overlapping(Bounds{centre - Vec2::Constant(reach), centre + Vec2::Constant(reach)}, cells))
-      continue;  // the square misses the grid, so every box
+        !grid_.cells_overlapping(
+            Bounds{centre - Vec2::Constant(reach), centre + Vec2::Constant(reach)}, cells))
+      continue;           // the square misses the grid, so every box
     if (++query_ == 0) {  // the stamp wrapped around: forget every visit
       std::fill(seen_.begin(), seen_.end(), 0u);
       query_ = 1;
@@ -184,7 +190,8 @@ void ClearanceMeter::add(const std::vector<Pose>& poses) {
   }
 }
 
-void plan_curvature_violations(const Trajectory& trajectory, const VehicleModel& model, int& count, double& worst_ratio) {
+void plan_curvature_violations(const Trajectory& trajectory, const VehicleModel& model, int& count,
+                               double& worst_ratio) {
   const PlanVehicleMetrics m = plan_curvature_metrics(trajectory, model);
   count = m.violations;
   worst_ratio = m.worst_violation;

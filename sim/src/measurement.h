@@ -31,7 +31,8 @@ struct TrackingAccumulator {
   void add(const TrackerOutput& out, double t, double dt, double min_turning_radius);
 };
 
-inline void TrackingAccumulator::add(const TrackerOutput& out, double t, double dt, double min_turning_radius) {
+inline void TrackingAccumulator::add(const TrackerOutput& out, double t, double dt,
+                                     double min_turning_radius) {
   if (out.arrived) {
     if (time_to_goal < 0.0) time_to_goal = t;
     return;
@@ -42,7 +43,8 @@ inline void TrackingAccumulator::add(const TrackerOutput& out, double t, double 
   cross_track_max = std::max(cross_track_max, e);
   schedule_error_max = std::max(schedule_error_max, std::abs(out.schedule_error));
   if (out.saturated) steer_saturation_s += dt;
-  demanded_ratio_max = std::max(demanded_ratio_max, std::abs(out.curvature_demanded) * min_turning_radius);
+  demanded_ratio_max =
+      std::max(demanded_ratio_max, std::abs(out.curvature_demanded) * min_turning_radius);
 }
 
 /// Smallest distance between two vehicle footprints, over all steps (the first step checks
@@ -76,9 +78,9 @@ class SeparationMeter {
 
  private:
   struct Candidate {
-    unsigned i = 0, j = 0;   // i < j
-    bool known = false;      // the fields below hold the last exact computation
-    double distance = 0.0;   // exact footprint distance then
+    unsigned i = 0, j = 0;       // i < j
+    bool known = false;          // the fields below hold the last exact computation
+    double distance = 0.0;       // exact footprint distance then
     Vec2 offset = Vec2::Zero();  // c_i - c_j then
     double heading_i = 0.0;
     double heading_j = 0.0;
@@ -88,13 +90,13 @@ class SeparationMeter {
   void rebuild(const std::vector<Pose>& poses);
 
   const Scenario& scenario_;
-  std::vector<double> radius_;          // bounding radius of each footprint
+  std::vector<double> radius_;  // bounding radius of each footprint
   double largest_radius_ = 0.0;
   std::vector<Candidate> candidates_, previous_;  // sorted by (i, j); previous_: scratch
-  std::vector<Vec2> anchor_;            // each centre when the list was built
-  ClosePairFinder close_pairs_;         // rebuilds' search
-  std::vector<IndexPair> pairs_;        // scratch
-  std::vector<Vec2> footprint_a_, footprint_b_;  // scratch
+  std::vector<Vec2> anchor_;                      // each centre when the list was built
+  ClosePairFinder close_pairs_;                   // rebuilds' search
+  std::vector<IndexPair> pairs_;                  // scratch
+  std::vector<Vec2> footprint_a_, footprint_b_;   // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
   long rebuilds_ = 0;
 };
@@ -124,12 +126,13 @@ class ClearanceMeter {
   GridLists cell_obstacles_;
   std::vector<unsigned> seen_;  // per obstacle: the query that last visited it (dedup)
   unsigned query_ = 0;
-  std::vector<Vec2> footprint_;       // scratch
+  std::vector<Vec2> footprint_;  // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
 };
 
 /// Planned waypoints whose |curvature| exceeds the model's kappa_max, and the worst
 /// |kappa| * R_min.
-void plan_curvature_violations(const Trajectory& trajectory, const VehicleModel& model, int& count, double& worst_ratio);
+void plan_curvature_violations(const Trajectory& trajectory, const VehicleModel& model, int& count,
+                               double& worst_ratio);
 
 }  // namespace fleetbed::sim

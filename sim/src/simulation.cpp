@@ -100,8 +100,8 @@ struct Simulation::State {
   std::vector<b2Body*> bodies;
   std::vector<double> steer;  // rad, each car's steering angle
   std::vector<TrackerMemory> memories;
-  std::vector<VehicleState> sensed;       // this step's readings
-  std::vector<TrackerOutput> decisions;   // this step's tracker decisions
+  std::vector<VehicleState> sensed;      // this step's readings
+  std::vector<TrackerOutput> decisions;  // this step's tracker decisions
   // The poses measured last, whose centre the path length is measured from (the start
   // poses before the first step); after measure(), this step's.
   std::vector<Pose> poses;
@@ -193,8 +193,8 @@ void Simulation::State::actuate(const Model& m) {
     const VehicleModel& car = m.car(i);
     const TrackerOutput& out = decisions[i];
     steer[i] = steer_toward(steer[i], out.steer_cmd, car, m.dt);
-    apply_bicycle_velocity(*bodies[i], car, steering_tangent(steer[i], out, car),
-                           out.speed_cmd, m.dt);
+    apply_bicycle_velocity(*bodies[i], car, steering_tangent(steer[i], out, car), out.speed_cmd,
+                           m.dt);
   }
 }
 
@@ -239,7 +239,7 @@ void Simulation::State::check_finite(const Model& m, double t) {
       failed = true;
       result.status = RunStatus::numerical_failure;
       result.message = "vehicle " + m.scenario.vehicles[i].name +
-                         ": non-finite body state at t = " + std::to_string(t) + " s";
+                       ": non-finite body state at t = " + std::to_string(t) + " s";
     }
   }
 }
@@ -332,7 +332,8 @@ RunResult Simulation::finish() {
     s.sense();
     s.track(m, t);
     for (size_t i = 0; i < s.bodies.size(); ++i) {
-      if (s.decisions[i].arrived && s.tracking[i].time_to_goal < 0.0) s.tracking[i].time_to_goal = t;
+      if (s.decisions[i].arrived && s.tracking[i].time_to_goal < 0.0)
+        s.tracking[i].time_to_goal = t;
       s.tracking[i].path_length += (s.sensed[i].pose.position() - s.poses[i].position()).norm();
     }
     if (s.last_sample_t < t - 1e-12) s.record(t);

@@ -26,7 +26,8 @@ void add_convex_polygon(b2Body& body, const std::vector<Vec2>& ccw, const BodyTa
   const int per_piece = b2_maxPolygonVertices - 1;  // new vertices per piece besides vertex 0
   for (int first = 1; first + 1 < n; first += per_piece - 1) {
     std::vector<b2Vec2> piece{to_b2(ccw[0])};
-    for (int k = first; k < n && static_cast<int>(piece.size()) < b2_maxPolygonVertices; ++k) piece.push_back(to_b2(ccw[static_cast<size_t>(k)]));
+    for (int k = first; k < n && static_cast<int>(piece.size()) < b2_maxPolygonVertices; ++k)
+      piece.push_back(to_b2(ccw[static_cast<size_t>(k)]));
     b2PolygonShape shape;
     shape.Set(piece.data(), static_cast<int32>(piece.size()));
     const b2FixtureDef def = static_fixture(&shape, tag);
@@ -58,9 +59,13 @@ void add_walls(b2World& world, const Bounds& bounds) {
   const BodyTag tag{BodyKind::wall, 0};
   const double t = kWallThickness;
   const Vec2 mid = 0.5 * (bounds.min + bounds.max);
-  const double hw = 0.5 * bounds.width() + t;   // half length of the horizontal walls, corners covered
+  const double hw =
+      0.5 * bounds.width() + t;  // half length of the horizontal walls, corners covered
   const double hh = 0.5 * bounds.height() + t;
-  struct Box { Vec2 centre; double hx, hy; };
+  struct Box {
+    Vec2 centre;
+    double hx, hy;
+  };
   const Box boxes[4] = {{{mid.x(), bounds.min.y() - 0.5 * t}, hw, 0.5 * t},
                         {{mid.x(), bounds.max.y() + 0.5 * t}, hw, 0.5 * t},
                         {{bounds.min.x() - 0.5 * t, mid.y()}, 0.5 * t, hh},

@@ -32,7 +32,8 @@ TEST(ClosePairFinder, FindsExactlyTheAllPairsResultInCanonicalOrder) {
 }
 
 TEST(ClosePairFinder, HandlesNegativeAndHugeCoordinates) {
-  const std::vector<Vec2> points = {{-1e18, 3.0}, {-1e18 + 0.5, 3.0}, {1e18, -1e18}, {-0.1, -0.1}, {0.1, 0.1}};
+  const std::vector<Vec2> points = {
+      {-1e18, 3.0}, {-1e18 + 0.5, 3.0}, {1e18, -1e18}, {-0.1, -0.1}, {0.1, 0.1}};
   std::vector<IndexPair> grid;
   ClosePairFinder pair_grid;
   pair_grid.find_pairs(points, 1.0, 0.0, grid);
@@ -81,18 +82,17 @@ TEST(UniformGrid, CellsOverlappingABoxAreClampedOrNone) {
   EXPECT_EQ(r.y0, 2);
   EXPECT_EQ(r.y1, 2);
   const GridCellRange before = r;
-  EXPECT_FALSE(grid.cells_overlapping(Bounds{Vec2(4.5, 0), Vec2(5, 1)}, r));  // right of it
+  EXPECT_FALSE(grid.cells_overlapping(Bounds{Vec2(4.5, 0), Vec2(5, 1)}, r));    // right of it
   EXPECT_FALSE(grid.cells_overlapping(Bounds{Vec2(0, -2), Vec2(1, -0.1)}, r));  // below it
   EXPECT_EQ(r.x1, before.x1);
 }
 
 TEST(GridLists, FilesEachItemUnderItsCellsInIncreasingOrder) {
   const UniformGrid grid = UniformGrid::covering(Bounds{Vec2(0, 0), Vec2(3, 2)}, 1.0);
-  const std::vector<GridCellRange> ranges = {
-      {0, 1, 0, 0},   // item 0: cells (0, 0) and (1, 0)
-      {1, 1, 0, 1},   // item 1: cells (1, 0) and (1, 1)
-      {0, -1, 0, 0},  // item 2: nowhere
-      {1, 1, 0, 0}};  // item 3: cell (1, 0)
+  const std::vector<GridCellRange> ranges = {{0, 1, 0, 0},   // item 0: cells (0, 0) and (1, 0)
+                                             {1, 1, 0, 1},   // item 1: cells (1, 0) and (1, 1)
+                                             {0, -1, 0, 0},  // item 2: nowhere
+                                             {1, 1, 0, 0}};  // item 3: cell (1, 0)
   GridLists lists;
   for (int round = 0; round < 2; ++round) {  // a rebuild gives the same lists
     lists.build(grid, ranges);

@@ -2,8 +2,8 @@
 #include "car.h"
 #include "world.h"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <random>
@@ -54,7 +54,9 @@ TEST(Car, FullLockAtLowSpeedDrivesTheMinimumTurningCircle) {
       world->Step(static_cast<float>(dt), 8, 3);
       if (k * dt > 5.0) {  // steering and speed settled
         const VehicleState s = read_car_state(*body, steer);
-        rear_axle.push_back(s.pose.position() - 0.5 * m.wheelbase * Vec2(std::cos(s.pose.heading), std::sin(s.pose.heading)));
+        rear_axle.push_back(s.pose.position() -
+                            0.5 * m.wheelbase *
+                                Vec2(std::cos(s.pose.heading), std::sin(s.pose.heading)));
       }
     }
     Vec2 centre;
@@ -62,7 +64,8 @@ TEST(Car, FullLockAtLowSpeedDrivesTheMinimumTurningCircle) {
     const double expected = m.wheelbase / std::tan(m.max_steer);
     EXPECT_NEAR(radius, expected, 0.03 * expected) << name;
     // Every sample lies on that circle, not just on average.
-    for (const Vec2& p : rear_axle) EXPECT_NEAR((p - centre).norm(), radius, 0.01 * expected) << name;
+    for (const Vec2& p : rear_axle)
+      EXPECT_NEAR((p - centre).norm(), radius, 0.01 * expected) << name;
   }
 }
 
@@ -95,7 +98,6 @@ TEST(Car, AccelerationLimitAndNoSideSlip) {
   EXPECT_NEAR(s.pose.heading, 0.4, 1e-5);
 }
 
-
 // The three constraints of eq. CAR-1 hold right after the call, from any velocity the body
 // had (contacts can leave it anything): no lateral velocity at the rear axle, none across
 // the front wheel, and the rear axle's speed along the heading moved toward the command by
@@ -123,7 +125,9 @@ TEST(Car, AfterTheCallTheBodyMovesAsTheBicycle) {
     apply_bicycle_impulses(*body, v.model, steer, command, dt);
     const Vec2 vc(body->GetLinearVelocity().x, body->GetLinearVelocity().y);
     const double w = body->GetAngularVelocity();
-    auto point_velocity = [&](const Vec2& r) { return Vec2(vc.x() - w * r.y(), vc.y() + w * r.x()); };
+    auto point_velocity = [&](const Vec2& r) {
+      return Vec2(vc.x() - w * r.y(), vc.y() + w * r.x());
+    };
     const double half = 0.5 * v.model.wheelbase;
     const Vec2 rear = point_velocity(-half * f);
     const Vec2 front = point_velocity(half * f);

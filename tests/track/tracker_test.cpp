@@ -14,7 +14,8 @@ namespace {
 Trajectory line_trajectory(Vec2 a, Vec2 b, int segments, double dt) {
   Trajectory tr;
   tr.dt = dt;
-  for (int k = 0; k <= segments; ++k) tr.points.push_back(a + (b - a) * (static_cast<double>(k) / segments));
+  for (int k = 0; k <= segments; ++k)
+    tr.points.push_back(a + (b - a) * (static_cast<double>(k) / segments));
   return tr;
 }
 
@@ -24,8 +25,10 @@ TEST(PurePursuitSteer, HandComputedCases) {
   EXPECT_NEAR(pure_pursuit_steer(deg_to_rad(30.0), 2.0, 0.8), 0.3805063771123649, 1e-12);
   // alpha = 90 deg, l_d = 1, L = 1: atan(2) = 1.107148718
   EXPECT_NEAR(pure_pursuit_steer(kPi / 2, 1.0, 1.0), 1.1071487177940904, 1e-12);
-  // alpha = -45 deg, l_d = 1.5, L = 2.5: 2 * 2.5 * (-0.70710678) / 1.5 = -2.357022604 -> -1.169549185
-  EXPECT_NEAR(pure_pursuit_steer(-kPi / 4, 1.5, 2.5), std::atan(-2.0 * 2.5 * std::sqrt(0.5) / 1.5), 1e-12);
+  // alpha = -45 deg, l_d = 1.5, L = 2.5: 2 * 2.5 * (-0.70710678) / 1.5 = -2.357022604 ->
+  // -1.169549185
+  EXPECT_NEAR(pure_pursuit_steer(-kPi / 4, 1.5, 2.5), std::atan(-2.0 * 2.5 * std::sqrt(0.5) / 1.5),
+              1e-12);
   EXPECT_NEAR(pure_pursuit_steer(-kPi / 4, 1.5, 2.5), -1.1695491849, 1e-9);
   // Straight ahead: no steering.
   EXPECT_EQ(pure_pursuit_steer(0.0, 1.0, 0.8), 0.0);
@@ -53,9 +56,9 @@ TEST(Lookahead, ClampedBetweenMinAndMax) {
 }
 
 TEST(ScheduleSpeed, FeedbackAndClamp) {
-  EXPECT_DOUBLE_EQ(schedule_speed(1.0, 5.0, 4.5, 1.0, 1.5), 1.5);   // 1 + 0.5, at the limit
+  EXPECT_DOUBLE_EQ(schedule_speed(1.0, 5.0, 4.5, 1.0, 1.5), 1.5);  // 1 + 0.5, at the limit
   EXPECT_DOUBLE_EQ(schedule_speed(1.0, 5.0, 4.8, 1.0, 1.5), 1.2);
-  EXPECT_DOUBLE_EQ(schedule_speed(0.5, 5.0, 6.0, 1.0, 1.5), 0.0);   // ahead of schedule: wait
+  EXPECT_DOUBLE_EQ(schedule_speed(0.5, 5.0, 6.0, 1.0, 1.5), 0.0);  // ahead of schedule: wait
   EXPECT_DOUBLE_EQ(schedule_speed(1.0, 5.0, 4.0, 2.0, 9.0), 3.0);
   EXPECT_DOUBLE_EQ(stopping_speed(2.0, 1.0), 2.0);
   EXPECT_DOUBLE_EQ(stopping_speed(-1.0, 1.0), 0.0);
@@ -117,7 +120,8 @@ TEST(PurePursuit, SteersTowardsAPathToTheLeft) {
   const double alpha = std::atan2(target.y() - rear.y(), target.x() - rear.x());
   const double expected = std::atan(2 * model.wheelbase * std::sin(alpha) / (target - rear).norm());
   EXPECT_NEAR(out.steer_demanded, expected, 1e-12);
-  EXPECT_TRUE(out.saturated == (std::abs(std::tan(expected)) / model.wheelbase > model.max_curvature()));
+  EXPECT_TRUE(out.saturated ==
+              (std::abs(std::tan(expected)) / model.wheelbase > model.max_curvature()));
   EXPECT_LE(std::abs(out.steer_cmd), model.max_steer);
 }
 
@@ -153,9 +157,11 @@ TEST(PurePursuit, StopsAndLatchesAtTheGoal) {
   // Far from the goal the speed is limited by braking distance: sqrt(2 * 0.8 * 1 * 1) at 1 m.
   state.pose = {4.0, 0.0, 0.0};
   params.speed_gain = 5.0;  // the schedule asks for full speed: 1 + 5 * 1 > max_speed
-  const TrackerOutput braking = pure_pursuit(path, model, params, state, 10.0, TrackerMemory{3, false});
+  const TrackerOutput braking =
+      pure_pursuit(path, model, params, state, 10.0, TrackerMemory{3, false});
   EXPECT_FALSE(braking.arrived);
-  EXPECT_NEAR(braking.speed_cmd, std::sqrt(2.0 * params.goal_decel_fraction * model.max_accel * 1.0), 1e-12);
+  EXPECT_NEAR(braking.speed_cmd,
+              std::sqrt(2.0 * params.goal_decel_fraction * model.max_accel * 1.0), 1e-12);
 }
 
 TEST(PurePursuit, ProgressIsSearchedOnlyWithinTheWindowAheadOfTheHint) {
@@ -208,7 +214,6 @@ TEST(PurePursuit, SpeedKeepsTheSchedule) {
   EXPECT_NEAR(out.speed_cmd, 1.0 + params.speed_gain * 0.3, 1e-12);
 }
 
-
 // The projection and the schedule read the path's segment table (start, delta, 1/|delta|^2,
 // length, arc start). Checked against the definitions on the raw waypoints: the closest
 // point over every segment the window admits, by brute force, and the schedule by
@@ -248,7 +253,8 @@ TEST(Projection, MatchesABruteForceSearchOverTheWindow) {
         if (k > hint + 1 && arc_at(path, k) > arc_at(path, hint) + window) break;
         const Vec2 a = tr.points[k], b = tr.points[k + 1];
         const double len = (b - a).norm();
-        const double f = len > 1e-9 ? std::clamp((query - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
+        const double f =
+            len > 1e-9 ? std::clamp((query - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
         const double d = (query - (a + f * (b - a))).norm();
         if (d < best - 1e-12) {
           best = d;
@@ -297,7 +303,8 @@ TEST(PurePursuit, SensedForwardVectorIsUsedAsGiven) {
     EXPECT_EQ(plain.curvature_demanded, same.curvature_demanded);
     EXPECT_EQ(plain.saturated, same.saturated);
     sensed.forward = Vec2(std::cos(heading + 0.1), std::sin(heading + 0.1));
-    EXPECT_NE(pure_pursuit(path, model, params, sensed, 1.3, {}).curvature_demanded, plain.curvature_demanded);
+    EXPECT_NE(pure_pursuit(path, model, params, sensed, 1.3, {}).curvature_demanded,
+              plain.curvature_demanded);
   }
 }
 

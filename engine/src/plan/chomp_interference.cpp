@@ -4,8 +4,9 @@
 
 namespace fleetbed {
 
-WorkspaceCost pair_interference_cost(const ChompProblem& problem, int r, const Vec2& position_r, const Vec2& direction_r,
-                                     int s, const Vec2& position_s, const Vec2& direction_s) {
+WorkspaceCost pair_interference_cost(const ChompProblem& problem, int r, const Vec2& position_r,
+                                     const Vec2& direction_r, int s, const Vec2& position_s,
+                                     const Vec2& direction_s) {
   const Footprint& fr = problem.footprints[static_cast<size_t>(r)];
   const Footprint& fs = problem.footprints[static_cast<size_t>(s)];
   const bool surface = problem.params.distance == DistanceMode::surface;
@@ -41,8 +42,9 @@ Vec2 right_side_bias(const WaypointMotion& motion, double strength) {
 
 }  // namespace
 
-double interference_term(const ChompProblem& problem, const Waypoints& xi, const Waypoints& directions,
-                         InterferenceScratch& scratch, Waypoints& gradient) {
+double interference_term(const ChompProblem& problem, const Waypoints& xi,
+                         const Waypoints& directions, InterferenceScratch& scratch,
+                         Waypoints& gradient) {
   gradient.setZero(2, xi.cols());
   scratch.pair_count = 0;
   if (problem.vehicles < 2) return 0.0;
@@ -52,9 +54,11 @@ double interference_term(const ChompProblem& problem, const Waypoints& xi, const
   scratch.positions.resize(static_cast<size_t>(problem.vehicles));
   for (int k = 1; k <= problem.waypoints; ++k) {
     // Phase 1: the close pairs at this time index, through the grid.
-    for (int r = 0; r < problem.vehicles; ++r) scratch.positions[static_cast<size_t>(r)] = xi.col(problem.column(r, k));
+    for (int r = 0; r < problem.vehicles; ++r)
+      scratch.positions[static_cast<size_t>(r)] = xi.col(problem.column(r, k));
     scratch.pairs.clear();
-    scratch.grid.find_pairs(scratch.positions, problem.pair_cutoff, problem.grid_cell, scratch.pairs);
+    scratch.grid.find_pairs(scratch.positions, problem.pair_cutoff, problem.grid_cell,
+                            scratch.pairs);
     scratch.pair_count += static_cast<long long>(scratch.pairs.size());
     // Phase 2: each pair's cost and gradient, in the canonical pair order.
     for (const IndexPair& pair : scratch.pairs) {
@@ -62,12 +66,15 @@ double interference_term(const ChompProblem& problem, const Waypoints& xi, const
       const int s = pair.second;
       const int cr = problem.column(r, k);
       const int cs = problem.column(s, k);
-      const WorkspaceCost c = pair_interference_cost(problem, r, xi.col(cr), directions.col(cr), s, xi.col(cs), directions.col(cs));
+      const WorkspaceCost c = pair_interference_cost(problem, r, xi.col(cr), directions.col(cr), s,
+                                                     xi.col(cs), directions.col(cs));
       if (c.value == 0.0 && c.gradient.isZero(0.0)) continue;
-      const WaypointMotion mr = waypoint_motion(problem.point(xi, r, k - 1), xi.col(cr), problem.point(xi, r, k + 1),
-                                                problem.dt, p.velocity);
-      const WaypointMotion ms = waypoint_motion(problem.point(xi, s, k - 1), xi.col(cs), problem.point(xi, s, k + 1),
-                                                problem.dt, p.velocity);
+      const WaypointMotion mr =
+          waypoint_motion(problem.point(xi, r, k - 1), xi.col(cr), problem.point(xi, r, k + 1),
+                          problem.dt, p.velocity);
+      const WaypointMotion ms =
+          waypoint_motion(problem.point(xi, s, k - 1), xi.col(cs), problem.point(xi, s, k + 1),
+                          problem.dt, p.velocity);
       const double vr = mr.velocity.norm();
       const double vs = ms.velocity.norm();
       const bool moving_r = vr >= p.min_speed && vr > 0.0;

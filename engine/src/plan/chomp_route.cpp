@@ -7,21 +7,24 @@
 
 namespace fleetbed {
 
-ClearanceGrid::ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell, int max_cells)
+ClearanceGrid::ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area,
+                             double cell, int max_cells)
     : ClearanceGrid(obstacles, area, cell, max_cells, false) {}
 
-ClearanceGrid::ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell, int max_cells,
-                             bool walls)
+ClearanceGrid::ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area,
+                             double cell, int max_cells, bool walls)
     : obstacles_(obstacles), area_(area), walls_(walls) {
   const double w = std::max(area.width(), 1e-3);
   const double h = std::max(area.height(), 1e-3);
   grid_ = UniformGrid::covering(area, std::max({cell, std::sqrt(w * h / max_cells), 1e-3}));
   clearance_.resize(grid_.cell_count());
   for (int y = 0; y < grid_.rows; ++y)
-    for (int x = 0; x < grid_.columns; ++x) clearance_[grid_.index(x, y)] = clearance_at(grid_.center(x, y));
+    for (int x = 0; x < grid_.columns; ++x)
+      clearance_[grid_.index(x, y)] = clearance_at(grid_.center(x, y));
 }
 
-ClearanceGrid ClearanceGrid::walled(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell) {
+ClearanceGrid ClearanceGrid::walled(const std::vector<Obstacle>& obstacles, const Bounds& area,
+                                    double cell) {
   return ClearanceGrid(obstacles, area, cell, 160000, true);
 }
 
@@ -29,7 +32,8 @@ double ClearanceGrid::clearance_at(const Vec2& p) const {
   double best = std::numeric_limits<double>::infinity();
   for (const Obstacle& o : obstacles_) best = std::min(best, signed_distance(o, p).value);
   if (walls_)
-    best = std::min({best, p.x() - area_.min.x(), area_.max.x() - p.x(), p.y() - area_.min.y(), area_.max.y() - p.y()});
+    best = std::min({best, p.x() - area_.min.x(), area_.max.x() - p.x(), p.y() - area_.min.y(),
+                     area_.max.y() - p.y()});
   return best;
 }
 
@@ -53,7 +57,8 @@ bool ClearanceGrid::in_keepout(const Vec2& p, const std::vector<HeadingKeepout>&
     if (!(k.radius > 0.0)) continue;
     const Vec2 d = p - k.point;
     const double along = d.dot(k.direction);
-    const double across = k.direction.x() * d.y() - k.direction.y() * d.x();  // left of the heading > 0
+    const double across =
+        k.direction.x() * d.y() - k.direction.y() * d.x();  // left of the heading > 0
     // The turning circles, one cell smaller: a grid path may leave at up to ~40 deg.
     const double disc = std::max(k.radius - grid_.cell, 0.0);
     if (Vec2(along, across - k.radius).squaredNorm() < disc * disc) return true;
@@ -140,7 +145,8 @@ std::vector<Vec2> ClearanceGrid::route(const Vec2& from, const Vec2& to, double 
   return route;
 }
 
-std::vector<Vec2> ClearanceGrid::round_corners(const std::vector<Vec2>& polyline, double radius, double clearance,
+std::vector<Vec2> ClearanceGrid::round_corners(const std::vector<Vec2>& polyline, double radius,
+                                               double clearance,
                                                const std::vector<HeadingKeepout>& keepouts) const {
   if (polyline.size() < 3 || !(radius > 0.0)) return polyline;
   std::vector<Vec2> out{polyline.front()};
@@ -150,7 +156,9 @@ std::vector<Vec2> ClearanceGrid::round_corners(const std::vector<Vec2>& polyline
     const Vec2& c = polyline[i + 1];
     const double la = (a - b).norm();
     const double lc = (c - b).norm();
-    const double turn = la > 1e-9 && lc > 1e-9 ? std::acos(std::clamp((b - a).dot(c - b) / (la * lc), -1.0, 1.0)) : 0.0;
+    const double turn = la > 1e-9 && lc > 1e-9
+                            ? std::acos(std::clamp((b - a).dot(c - b) / (la * lc), -1.0, 1.0))
+                            : 0.0;
     if (turn < 1e-3 || turn > kPi - 1e-3) {  // straight on, or a reversal no arc can round
       out.push_back(b);
       continue;
@@ -168,7 +176,8 @@ std::vector<Vec2> ClearanceGrid::round_corners(const std::vector<Vec2>& polyline
       const Vec2 center = b + bisector * (fitted / std::sin(half_interior));
       const Vec2 from = b + tangent * u;
       const double start_angle = std::atan2(from.y() - center.y(), from.x() - center.x());
-      const int samples = std::max(2, static_cast<int>(std::ceil(fitted * turn / (0.5 * grid_.cell))));
+      const int samples =
+          std::max(2, static_cast<int>(std::ceil(fitted * turn / (0.5 * grid_.cell))));
       std::vector<Vec2> arc;
       bool clear = true;
       for (int j = 0; j <= samples && clear; ++j) {
@@ -201,7 +210,8 @@ std::vector<Vec2> resample_polyline(const std::vector<Vec2>& polyline, int count
   double walked = 0.0;  // arc length at the start of `segment`
   for (int i = 0; i < count; ++i) {
     const double s = count == 1 ? 0.0 : total * i / (count - 1);
-    while (segment + 2 < polyline.size() && walked + (polyline[segment + 1] - polyline[segment]).norm() < s) {
+    while (segment + 2 < polyline.size() &&
+           walked + (polyline[segment + 1] - polyline[segment]).norm() < s) {
       walked += (polyline[segment + 1] - polyline[segment]).norm();
       ++segment;
     }

@@ -30,10 +30,12 @@ class ClearanceGrid {
  public:
   /// Samples `obstacles` over `area` with cells of about `cell` m (coarsened so that the
   /// grid holds at most `max_cells` cells). Copies the obstacles.
-  ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell, int max_cells = 160000);
+  ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell,
+                int max_cells = 160000);
 
   /// The same, with the edges of `area` counted as walls (distance to the nearest edge).
-  static ClearanceGrid walled(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell);
+  static ClearanceGrid walled(const std::vector<Obstacle>& obstacles, const Bounds& area,
+                              double cell);
 
   /// A polyline from `from` to `to` (both included) whose sampled points keep at least
   /// `clearance` m from every obstacle, the straight segment when that is clear; empty when
@@ -51,7 +53,8 @@ class ClearanceGrid {
   /// least `clearance` m from obstacles, outside `keepouts`), else of the largest radius
   /// among radius, radius/2, radius/4 that does; a corner where none does is kept. The
   /// ends are kept. Gives the initial route a curvature a car can follow.
-  std::vector<Vec2> round_corners(const std::vector<Vec2>& polyline, double radius, double clearance,
+  std::vector<Vec2> round_corners(const std::vector<Vec2>& polyline, double radius,
+                                  double clearance,
                                   const std::vector<HeadingKeepout>& keepouts) const;
 
   /// True if `p` lies in one of `keepouts` (see HeadingKeepout; cells of this grid).
@@ -62,11 +65,12 @@ class ClearanceGrid {
   bool segment_clear(const Vec2& a, const Vec2& b, double clearance) const;
 
   /// segment_clear() that also keeps every sample out of `keepouts`.
-  bool segment_clear(const Vec2& a, const Vec2& b, double clearance, const std::vector<HeadingKeepout>& keepouts) const;
+  bool segment_clear(const Vec2& a, const Vec2& b, double clearance,
+                     const std::vector<HeadingKeepout>& keepouts) const;
 
  private:
-  ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell, int max_cells,
-                bool walls);
+  ClearanceGrid(const std::vector<Obstacle>& obstacles, const Bounds& area, double cell,
+                int max_cells, bool walls);
   int index(int x, int y) const { return static_cast<int>(grid_.index(x, y)); }
   Vec2 center(int c) const { return grid_.center(c % grid_.columns, c / grid_.columns); }
   double clearance_at(const Vec2& p) const;

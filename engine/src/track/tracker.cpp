@@ -18,7 +18,8 @@ Vec2 unit_heading(double heading) { return {std::cos(heading), std::sin(heading)
 // past the projection).
 Vec2 point_at_arc_length_from(const TrackedPath& path, double s, std::size_t from) {
   const std::size_t segments = path.segments.size();
-  if (segments == 0 || s >= path.total_length || from >= segments || s < path.segments[from].arc_start)
+  if (segments == 0 || s >= path.total_length || from >= segments ||
+      s < path.segments[from].arc_start)
     return point_at_arc_length(path, s);
   std::size_t k = from;
   while (k + 1 < segments && path.segments[k + 1].arc_start <= s) ++k;
@@ -79,8 +80,8 @@ inline double segment_foot(const PathSegment& g, const Vec2& p, double& f) {
 // bound on the distance from p to every other segment searched) - (the best distance), or
 // -1 when the best is not strictly closest. Each segment's bound is its exact distance when
 // it was projected on, and |p - m| - |delta| / 2 when the midpoint test skipped it.
-inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, std::size_t hint, double window,
-                                       double* margin = nullptr) {
+inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, std::size_t hint,
+                                       double window, double* margin = nullptr) {
   if (margin) *margin = -1.0;
   PathProjection best;
   const std::size_t segments = path.segments.size();
@@ -147,8 +148,9 @@ inline PathProjection project_on_segment(const TrackedPath& path, const Vec2& p,
 
 // The tracker's projection: certified (TrackerMemory::margin) when it can be, searched and
 // certified anew otherwise.
-inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centre, const TrackerMemory& memory,
-                                      double window, TrackerMemory& next) {
+inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centre,
+                                      const TrackerMemory& memory, double window,
+                                      TrackerMemory& next) {
   if (memory.margin > 0.0 && memory.segment < path.segments.size() &&
       4.0 * (centre - memory.anchor).squaredNorm() < memory.margin * memory.margin)
     return project_on_segment(path, centre, memory.segment);
@@ -156,13 +158,16 @@ inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centr
   const PathProjection found = project_segments(path, centre, memory.segment, window, &margin);
   // Only a result at the hint is certified: the next search starts there, over the same window.
   next.anchor = centre;
-  next.margin = found.segment == memory.segment && margin > kCertificateSlack ? margin - kCertificateSlack : -1.0;
+  next.margin = found.segment == memory.segment && margin > kCertificateSlack
+                    ? margin - kCertificateSlack
+                    : -1.0;
   return found;
 }
 
 }  // namespace
 
-PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint, double window) {
+PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint,
+                                 double window) {
   return project_segments(path, p, hint, window);
 }
 
@@ -191,7 +196,8 @@ PlanSchedule plan_schedule_at(const TrackedPath& path, double t) {
     schedule.arc_length = path.length();
     return schedule;
   }
-  const std::size_t k = static_cast<std::size_t>(u);  // 0 < u < segments: truncation is the floor, and cheaper
+  const std::size_t k =
+      static_cast<std::size_t>(u);  // 0 < u < segments: truncation is the floor, and cheaper
   const PathSegment& g = path.segments[k];
   schedule.arc_length = g.arc_start + (u - static_cast<double>(k)) * g.length;
   schedule.speed = g.length / path.dt;
@@ -199,7 +205,8 @@ PlanSchedule plan_schedule_at(const TrackedPath& path, double t) {
 }
 
 double lookahead_distance(double speed, const TrackerParams& params) {
-  return std::clamp(params.lookahead_gain * std::abs(speed), params.lookahead, params.lookahead_max);
+  return std::clamp(params.lookahead_gain * std::abs(speed), params.lookahead,
+                    params.lookahead_max);
 }
 
 double pure_pursuit_curvature(double alpha, double distance) {
@@ -211,8 +218,8 @@ double pure_pursuit_steer(double alpha, double distance, double wheelbase) {
   return std::atan(wheelbase * pure_pursuit_curvature(alpha, distance));
 }
 
-double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length, double speed_gain,
-                      double max_speed) {
+double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length,
+                      double speed_gain, double max_speed) {
   const double v = plan_speed + speed_gain * (plan_arc_length - vehicle_arc_length);
   return std::clamp(v, 0.0, max_speed);
 }
@@ -222,8 +229,9 @@ double stopping_speed(double remaining, double decel) {
   return std::sqrt(2.0 * decel * remaining);
 }
 
-TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
-                           const VehicleState& state, double t, const TrackerMemory& memory) {
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
+                           const TrackerParams& params, const VehicleState& state, double t,
+                           const TrackerMemory& memory) {
   const Vec2 forward = state.forward ? *state.forward : unit_heading(state.pose.heading);
   TrackerOutput out;
   out.memory = memory;
@@ -252,7 +260,8 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
 
   // Steering: the rear-axle arc through the lookahead point (DESIGN.md; docs eq. PP-1..3).
   out.lookahead = lookahead_distance(state.speed, params);
-  out.lookahead_point = point_at_arc_length_from(path, out.projection.arc_length + out.lookahead, out.projection.segment);
+  out.lookahead_point = point_at_arc_length_from(path, out.projection.arc_length + out.lookahead,
+                                                 out.projection.segment);
   const Vec2 rear_axle = centre - 0.5 * model.wheelbase * forward;
   const Vec2 to_target = out.lookahead_point - rear_axle;
   // sin(alpha) = (forward x to_target) / D, so kappa = 2 sin(alpha) / D = 2 (forward x
@@ -266,7 +275,8 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
 
   // Speed: keep the schedule, but never faster than braking for the goal allows.
   const double v_schedule =
-      schedule_speed(schedule.speed, schedule.arc_length, out.projection.arc_length, params.speed_gain, model.max_speed);
+      schedule_speed(schedule.speed, schedule.arc_length, out.projection.arc_length,
+                     params.speed_gain, model.max_speed);
   // v_schedule >= 0, so it exceeds sqrt(2 a r) exactly when its square exceeds 2 a r: the
   // square root only when braking.
   const double decel = params.goal_decel_fraction * model.max_accel;

@@ -12,7 +12,7 @@ namespace fleetbed {
 /// rad, speed in m/s (signed, along the heading), steering angles in rad.
 struct TraceSample {
   double t = 0.0;
-  int vehicle = 0;               ///< index into Scenario::vehicles
+  int vehicle = 0;  ///< index into Scenario::vehicles
   double x = 0.0;
   double y = 0.0;
   double heading = 0.0;
@@ -30,13 +30,13 @@ const char* collision_kind_name(CollisionKind kind);
 
 /// A contact that began touching (DESIGN.md, Execution).
 struct CollisionEvent {
-  double t = 0.0;                ///< s
+  double t = 0.0;  ///< s
   CollisionKind kind = CollisionKind::vehicle_vehicle;
-  std::string a;                 ///< a vehicle's name
-  std::string b;                 ///< a vehicle's name, "obstacle[i]" or "wall"
-  double x = 0.0;                ///< contact point, m
+  std::string a;   ///< a vehicle's name
+  std::string b;   ///< a vehicle's name, "obstacle[i]" or "wall"
+  double x = 0.0;  ///< contact point, m
   double y = 0.0;
-  double relative_speed = 0.0;   ///< m/s, speed of a relative to b at the point
+  double relative_speed = 0.0;  ///< m/s, speed of a relative to b at the point
 };
 
 /// Samples in time order, all vehicles of one time together.

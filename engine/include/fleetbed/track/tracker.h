@@ -6,9 +6,9 @@
 /// TrackerMemory (monotone progress along the path, goal latch) that the caller keeps.
 
 #include "fleetbed/core/geometry.h"
-#include "fleetbed/scenario/run_params.h"
 #include "fleetbed/core/trajectory.h"
 #include "fleetbed/core/vehicle_model.h"
+#include "fleetbed/scenario/run_params.h"
 
 #include <cstddef>
 #include <optional>
@@ -54,7 +54,7 @@ struct PathProjection {
   std::size_t segment = 0;  ///< index of the segment (waypoints segment .. segment + 1)
   double arc_length = 0.0;  ///< m from the path's start to the projected point
   Vec2 point = Vec2::Zero();
-  double distance = 0.0;    ///< m from the query point to the projected point (cross-track)
+  double distance = 0.0;  ///< m from the query point to the projected point (cross-track)
 };
 
 /// Closest point of the path to `p`, searched only from segment `hint` forward and only
@@ -62,7 +62,8 @@ struct PathProjection {
 /// always the segment after the hint (so that a segment longer than the window cannot stop
 /// progress). This keeps progress monotone: a vehicle on a self-crossing path never jumps to
 /// a later pass.
-PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint, double window);
+PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint,
+                                 double window);
 
 /// The point at arc length `s` (m) on the path, interpolated along its segment; before the
 /// start it is the start, past the end it continues along end_direction.
@@ -91,8 +92,8 @@ double pure_pursuit_curvature(double alpha, double distance);
 double pure_pursuit_steer(double alpha, double distance, double wheelbase);
 
 /// Schedule-keeping speed: v_plan + k_s (s_plan - s_vehicle), clamped to [0, v_max] (m/s).
-double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length, double speed_gain,
-                      double max_speed);
+double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length,
+                      double speed_gain, double max_speed);
 
 /// Highest speed from which braking at `decel` (m/s^2) stops within `remaining` metres:
 /// sqrt(2 decel remaining) (m/s); 0 when nothing remains.
@@ -133,18 +134,19 @@ struct TrackerOutput {
   bool saturated = false;           ///< |curvature_demanded| > kappa_max
   double lookahead = 0.0;           ///< m, l_d
   Vec2 lookahead_point = Vec2::Zero();
-  PathProjection projection;        ///< of the body centre
-  double plan_arc_length = 0.0;     ///< m, s_plan(t)
-  double schedule_error = 0.0;      ///< m, s_plan(t) - s_vehicle
-  bool arrived = false;             ///< at the goal: speed_cmd is 0, steering held
-  TrackerMemory memory;             ///< to pass to the next call
+  PathProjection projection;     ///< of the body centre
+  double plan_arc_length = 0.0;  ///< m, s_plan(t)
+  double schedule_error = 0.0;   ///< m, s_plan(t) - s_vehicle
+  bool arrived = false;          ///< at the goal: speed_cmd is 0, steering held
+  TrackerMemory memory;          ///< to pass to the next call
 };
 
 /// One pure-pursuit step for a vehicle of `model` at time t (s) (DESIGN.md, Tracking):
 /// project the centre onto the path (monotone), put the lookahead point l_d further along
 /// it, steer the rear-axle arc through it, keep the schedule with the speed, brake for the
 /// goal and stop within tracker.goal_tolerance of it. `model` must not be a point model.
-TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
-                           const VehicleState& state, double t, const TrackerMemory& memory);
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
+                           const TrackerParams& params, const VehicleState& state, double t,
+                           const TrackerMemory& memory);
 
 }  // namespace fleetbed

@@ -5,10 +5,10 @@
 /// (DESIGN.md, Execution and Measurement). This header knows nothing of Box2D: the app,
 /// the batch runner and the renderer use it as plain data.
 
-#include "fleetbed/plan/chomp.h"
 #include "fleetbed/core/fields.h"
-#include "fleetbed/scenario/scenario.h"
+#include "fleetbed/plan/chomp.h"
 #include "fleetbed/record/trace.h"
+#include "fleetbed/scenario/scenario.h"
 
 #include <optional>
 #include <string>
@@ -41,8 +41,8 @@ struct RunWarnings {
 /// Wall-clock time spent in each phase of the run, seconds (STYLE.md 5). Varies from run
 /// to run; everything else in a RunResult is deterministic.
 struct RunProfile {
-  double plan_s = 0.0;      ///< planning (run_scenario only)
-  double setup_s = 0.0;     ///< building the world and the tracked paths
+  double plan_s = 0.0;   ///< planning (run_scenario only)
+  double setup_s = 0.0;  ///< building the world and the tracked paths
   // The phases of Simulation::step(), in their order, summed over the steps:
   double sense_s = 0.0;     ///< reading every car's pose, speed and steering
   double track_s = 0.0;     ///< every car's pure-pursuit decision
@@ -58,35 +58,35 @@ struct RunProfile {
 /// What one vehicle did. Distances in metres, times in seconds of simulated time.
 struct VehicleMetrics {
   std::string name;
-  bool reached_goal = false;       ///< its centre came within tracker.goal_tolerance of the goal
-  double time_to_goal = -1.0;      ///< s at which it first did; -1 when it never did
-  double path_length = 0.0;        ///< m driven by the body centre
-  double cross_track_rms = 0.0;    ///< m, distance of the centre to the planned path, RMS over steps
-  double cross_track_max = 0.0;    ///< m, its largest value
-  double schedule_error_max = 0.0; ///< m, largest |s_plan(t) - s_vehicle| (start-up included)
-  int plan_violations = 0;         ///< planned waypoints whose curvature exceeds kappa_max
+  bool reached_goal = false;     ///< its centre came within tracker.goal_tolerance of the goal
+  double time_to_goal = -1.0;    ///< s at which it first did; -1 when it never did
+  double path_length = 0.0;      ///< m driven by the body centre
+  double cross_track_rms = 0.0;  ///< m, distance of the centre to the planned path, RMS over steps
+  double cross_track_max = 0.0;  ///< m, its largest value
+  double schedule_error_max = 0.0;  ///< m, largest |s_plan(t) - s_vehicle| (start-up included)
+  int plan_violations = 0;          ///< planned waypoints whose curvature exceeds kappa_max
   double plan_curvature_ratio_max = 0.0;  ///< largest |kappa| * R_min over the planned waypoints
-  double steer_saturation_s = 0.0; ///< s during which the tracker demanded more than the lock
+  double steer_saturation_s = 0.0;      ///< s during which the tracker demanded more than the lock
   double demanded_curvature_max = 0.0;  ///< largest demanded |kappa| * R_min while tracking
 };
 
 /// Everything a run produced. Vehicles are in the scenario's order.
 struct RunResult {
   RunStatus status = RunStatus::invalid_input;
-  std::string message;              ///< why, for every status but completed
+  std::string message;                           ///< why, for every status but completed
   PlannerChoice planner = PlannerChoice::chomp;  ///< meaningful for run_scenario() results
-  PlanResult plan;                  ///< the plan that was executed
-  Trace trace;                      ///< sampled every sim.trace_dt (and at the last step)
+  PlanResult plan;                               ///< the plan that was executed
+  Trace trace;                             ///< sampled every sim.trace_dt (and at the last step)
   std::vector<CollisionEvent> collisions;  ///< in time order
   std::vector<VehicleMetrics> vehicles;
-  double simulated_time = 0.0;      ///< s simulated
+  double simulated_time = 0.0;  ///< s simulated
   /// Smallest distance between two vehicles' footprints over the run (m, negative when
   /// overlapping); empty with fewer than two vehicles.
   std::optional<double> min_vehicle_separation;
   /// Smallest distance between a footprint and an obstacle over the run (m, negative when
   /// overlapping; walls not included); empty without obstacles.
   std::optional<double> min_obstacle_clearance;
-  bool success = false;             ///< completed, every vehicle at its goal and no collision
+  bool success = false;  ///< completed, every vehicle at its goal and no collision
   RunWarnings warnings;
   RunProfile profile;
 
