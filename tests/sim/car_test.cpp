@@ -141,5 +141,18 @@ TEST(Car, AfterTheCallTheBodyMovesAsTheBicycle) {
   }
 }
 
+// The simulation drives with tan(steer) = L kappa whenever the actuator reached the angle the
+// tracker demanded (steer == atan(L kappa)), and with std::tan elsewhere: trace.csv depends
+// on which (tan(atan(x)) need not round to x).
+TEST(Car, SteeringTangentIsLKappaAtTheDemandedAngle) {
+  const VehicleModel model;
+  TrackerOutput decision;
+  decision.curvature_demanded = 0.37;
+  decision.steer_demanded = std::atan(model.wheelbase * 0.37);
+  EXPECT_EQ(steering_tangent(decision.steer_demanded, decision, model), model.wheelbase * 0.37);
+  const double held = decision.steer_demanded - 0.01;  // held back by the rate limit
+  EXPECT_EQ(steering_tangent(held, decision, model), std::tan(held));
+}
+
 }  // namespace
 }  // namespace fleetbed::sim
