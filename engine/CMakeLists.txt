@@ -3,7 +3,7 @@
 # Box2D or OpenGL. Public headers are under include/fleetbed/ROOM/, sources and private
 # headers under src/ROOM/.
 add_library(fleetbed_engine)
-# core/: geometry, trajectories, vehicle models, scenario fields, grids, large buffers
+# core/: geometry, trajectories, vehicle models, scenario fields, the uniform grid
 target_sources(fleetbed_engine PRIVATE
   src/core/geometry.cpp
   src/core/uniform_grid.cpp
