@@ -3,12 +3,11 @@
 # Box2D or OpenGL. Public headers are under include/fleetbed/ROOM/, sources and private
 # headers under src/ROOM/.
 add_library(fleetbed_engine)
-# core/: geometry, trajectories, vehicle models, scenario fields, grids, large buffers
+# core/: geometry, trajectories, vehicle models, scenario fields, the uniform grid
 target_sources(fleetbed_engine PRIVATE
   src/core/geometry.cpp
-  src/core/large_buffer.cpp
   src/core/physics_limits.cpp
-  src/core/pair_grid.cpp
+  src/core/uniform_grid.cpp
   src/core/trajectory.cpp
   src/core/vehicle_model.cpp
 )

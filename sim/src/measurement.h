@@ -2,6 +2,7 @@
 // Measurements taken every step (DESIGN.md, Measurement): the per-vehicle tracking
 // figures and the smallest separations. Private to fleetbed::sim.
 
+#include "fleetbed/core/uniform_grid.h"
 #include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/runner.h"
 #include "fleetbed/track/tracker.h"
@@ -30,7 +31,8 @@ struct TrackingAccumulator {
   void add(const TrackerOutput& out, double t, double dt, double min_turning_radius);
 };
 
-inline void TrackingAccumulator::add(const TrackerOutput& out, double t, double dt, double min_turning_radius) {
+inline void TrackingAccumulator::add(const TrackerOutput& out, double t, double dt,
+                                     double min_turning_radius) {
   if (out.arrived) {
     if (time_to_goal < 0.0) time_to_goal = t;
     return;
@@ -41,7 +43,8 @@ inline void TrackingAccumulator::add(const TrackerOutput& out, double t, double 
   cross_track_max = std::max(cross_track_max, e);
   schedule_error_max = std::max(schedule_error_max, std::abs(out.schedule_error));
   if (out.saturated) steer_saturation_s += dt;
-  demanded_ratio_max = std::max(demanded_ratio_max, std::abs(out.curvature_demanded) * min_turning_radius);
+  demanded_ratio_max =
+      std::max(demanded_ratio_max, std::abs(out.curvature_demanded) * min_turning_radius);
 }
 
 /// Smallest distance between two vehicle footprints, over all steps (the first step checks
@@ -75,9 +78,9 @@ class SeparationMeter {
 
  private:
   struct Candidate {
-    unsigned i = 0, j = 0;   // i < j
-    bool known = false;      // the fields below hold the last exact computation
-    double distance = 0.0;   // exact footprint distance then
+    unsigned i = 0, j = 0;       // i < j
+    bool known = false;          // the fields below hold the last exact computation
+    double distance = 0.0;       // exact footprint distance then
     Vec2 offset = Vec2::Zero();  // c_i - c_j then
     double heading_i = 0.0;
     double heading_j = 0.0;
@@ -87,13 +90,13 @@ class SeparationMeter {
   void rebuild(const std::vector<Pose>& poses);
 
   const Scenario& scenario_;
-  std::vector<double> radius_;          // bounding radius of each footprint
+  std::vector<double> radius_;  // bounding radius of each footprint
   double largest_radius_ = 0.0;
   std::vector<Candidate> candidates_, previous_;  // sorted by (i, j); previous_: scratch
-  std::vector<Vec2> anchor_;            // each centre when the list was built
-  std::vector<long long> cell_x_, cell_y_;  // grid cell of each vehicle (rebuilds)
-  std::vector<int> bucket_head_, next_in_bucket_;
-  std::vector<Vec2> footprint_a_, footprint_b_;  // scratch
+  std::vector<Vec2> anchor_;                      // each centre when the list was built
+  ClosePairFinder close_pairs_;                   // rebuilds' search
+  std::vector<IndexPair> pairs_;                  // scratch
+  std::vector<Vec2> footprint_a_, footprint_b_;   // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
   long rebuilds_ = 0;
 };
@@ -115,27 +118,21 @@ class ClearanceMeter {
 
  private:
   void consider(const Pose& pose, const VehicleModel& model, size_t obstacle, bool& have_footprint);
-  /// The grid cells [x0, x1] x [y0, y1] that `b` overlaps, clamped to the grid; false when
-  /// it overlaps none.
-  bool cells_of(const Bounds& b, long& x0, long& x1, long& y0, long& y1) const;
 
   const Scenario& scenario_;
   std::vector<Bounds> obstacle_box_;  // axis-aligned bounding box of each obstacle
-  // The grid: cells of cell_ m from origin_, columns_ x rows_, each listing the obstacles
-  // whose box overlaps it (cell_start_[c] .. cell_start_[c + 1] in cell_obstacles_).
-  Vec2 origin_ = Vec2::Zero();
-  double cell_ = 1.0;
-  long columns_ = 0, rows_ = 0;
-  std::vector<size_t> cell_start_;
-  std::vector<unsigned> cell_obstacles_;
+  // The grid over all boxes, each cell listing the obstacles whose box overlaps it.
+  UniformGrid grid_;
+  GridLists cell_obstacles_;
   std::vector<unsigned> seen_;  // per obstacle: the query that last visited it (dedup)
   unsigned query_ = 0;
-  std::vector<Vec2> footprint_;       // scratch
+  std::vector<Vec2> footprint_;  // scratch
   double minimum_ = std::numeric_limits<double>::infinity();
 };
 
 /// Planned waypoints whose |curvature| exceeds the model's kappa_max, and the worst
 /// |kappa| * R_min.
-void plan_curvature_violations(const Trajectory& trajectory, const VehicleModel& model, int& count, double& worst_ratio);
+void plan_curvature_violations(const Trajectory& trajectory, const VehicleModel& model, int& count,
+                               double& worst_ratio);
 
 }  // namespace fleetbed::sim

@@ -33,8 +33,11 @@ RunTiming run_timing(const RunProfile& p) {
   RunTiming t;
   t.plan_s = p.plan_s;
   t.setup_s = p.setup_s;
-  t.vehicles_s = p.vehicles_s;
+  t.sense_s = p.sense_s;
+  t.track_s = p.track_s;
+  t.record_s = p.record_s;
   t.measure_s = p.measure_s;
+  t.actuate_s = p.actuate_s;
   t.step_s = p.step_s;
   t.contacts_s = p.contacts_s;
   t.total_s = p.total_s;

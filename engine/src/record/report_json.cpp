@@ -76,8 +76,11 @@ template <class Timing, class F>
 void visit_timing(Timing& t, F&& f) {
   f("plan_s", t.plan_s);
   f("setup_s", t.setup_s);
-  f("vehicles_s", t.vehicles_s);
+  f("sense_s", t.sense_s);
+  f("track_s", t.track_s);
+  f("record_s", t.record_s);
   f("measure_s", t.measure_s);
+  f("actuate_s", t.actuate_s);
   f("step_s", t.step_s);
   f("contacts_s", t.contacts_s);
   f("total_s", t.total_s);

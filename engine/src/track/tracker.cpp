@@ -18,7 +18,8 @@ Vec2 unit_heading(double heading) { return {std::cos(heading), std::sin(heading)
 // past the projection).
 Vec2 point_at_arc_length_from(const TrackedPath& path, double s, std::size_t from) {
   const std::size_t segments = path.segments.size();
-  if (segments == 0 || s >= path.total_length || from >= segments || s < path.segments[from].arc_start)
+  if (segments == 0 || s >= path.total_length || from >= segments ||
+      s < path.segments[from].arc_start)
     return point_at_arc_length(path, s);
   std::size_t k = from;
   while (k + 1 < segments && path.segments[k + 1].arc_start <= s) ++k;
@@ -30,32 +31,29 @@ Vec2 point_at_arc_length_from(const TrackedPath& path, double s, std::size_t fro
 
 }  // namespace
 
-TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading,
-                              std::pmr::memory_resource* segment_memory) {
-  // The segment table's memory is fixed when the vector is built (a polymorphic allocator
-  // does not follow assignment), so it is built in place.
-  TrackedPath path{std::pmr::vector<PathSegment>(segment_memory), 0.0, 1.0, Vec2::Zero(), {}, {}, Vec2(1.0, 0.0)};
-  path.points = trajectory.points;
+TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading) {
+  const std::vector<Vec2>& points = trajectory.points;
+  const std::vector<double> arc_length = cumulative_arc_length(trajectory);
+  TrackedPath path;
   path.dt = trajectory.dt;
-  path.arc_length = cumulative_arc_length(trajectory);
   path.end_direction = unit_heading(goal_heading);
-  if (!path.points.empty()) {
-    path.total_length = path.arc_length.back();
-    path.end_point = path.points.back();
-  }
-  path.segments.reserve(path.points.size());
-  for (std::size_t k = 0; k + 1 < path.points.size(); ++k) {
+  if (points.empty()) return path;
+  path.has_waypoints = true;
+  path.total_length = arc_length.back();
+  path.end_point = points.back();
+  path.segments.reserve(points.size() - 1);
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
     PathSegment g;
-    g.arc_start = path.arc_length[k];
-    g.start = path.points[k];
-    g.delta = path.points[k + 1] - path.points[k];
+    g.arc_start = arc_length[k];
+    g.start = points[k];
+    g.delta = points[k + 1] - points[k];
     const double len2 = g.delta.squaredNorm();
     if (len2 > kDegenerateSegment * kDegenerateSegment) g.inverse_squared_length = 1.0 / len2;
     g.length = std::sqrt(len2);
     path.segments.push_back(g);
   }
-  for (std::size_t k = path.points.size(); k-- > 1;) {
-    const Vec2 d = path.points[k] - path.points[k - 1];
+  for (std::size_t k = points.size(); k-- > 1;) {
+    const Vec2 d = points[k] - points[k - 1];
     if (d.norm() > kDegenerateSegment) {
       path.end_direction = d.normalized();
       break;
@@ -82,14 +80,14 @@ inline double segment_foot(const PathSegment& g, const Vec2& p, double& f) {
 // bound on the distance from p to every other segment searched) - (the best distance), or
 // -1 when the best is not strictly closest. Each segment's bound is its exact distance when
 // it was projected on, and |p - m| - |delta| / 2 when the midpoint test skipped it.
-inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, std::size_t hint, double window,
-                                       double* margin = nullptr) {
+inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, std::size_t hint,
+                                       double window, double* margin = nullptr) {
   if (margin) *margin = -1.0;
   PathProjection best;
-  const std::size_t segments = path.segments.size();  // points.size() - 1 (the first cache line)
+  const std::size_t segments = path.segments.size();
   if (segments == 0) {
-    if (path.points.empty()) return best;
-    best.point = path.points.front();
+    if (!path.has_waypoints) return best;
+    best.point = path.end_point;
     best.distance = (p - best.point).norm();
     return best;
   }
@@ -150,8 +148,9 @@ inline PathProjection project_on_segment(const TrackedPath& path, const Vec2& p,
 
 // The tracker's projection: certified (TrackerMemory::margin) when it can be, searched and
 // certified anew otherwise.
-inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centre, const TrackerMemory& memory,
-                                      double window, TrackerMemory& next) {
+inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centre,
+                                      const TrackerMemory& memory, double window,
+                                      TrackerMemory& next) {
   if (memory.margin > 0.0 && memory.segment < path.segments.size() &&
       4.0 * (centre - memory.anchor).squaredNorm() < memory.margin * memory.margin)
     return project_on_segment(path, centre, memory.segment);
@@ -159,27 +158,33 @@ inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centr
   const PathProjection found = project_segments(path, centre, memory.segment, window, &margin);
   // Only a result at the hint is certified: the next search starts there, over the same window.
   next.anchor = centre;
-  next.margin = found.segment == memory.segment && margin > kCertificateSlack ? margin - kCertificateSlack : -1.0;
+  next.margin = found.segment == memory.segment && margin > kCertificateSlack
+                    ? margin - kCertificateSlack
+                    : -1.0;
   return found;
 }
 
 }  // namespace
 
-PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint, double window) {
+PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint,
+                                 double window) {
   return project_segments(path, p, hint, window);
 }
 
 Vec2 point_at_arc_length(const TrackedPath& path, double s) {
-  if (path.points.empty()) return Vec2::Zero();
-  if (s <= 0.0) return path.points.front();
+  if (!path.has_waypoints) return Vec2::Zero();
+  if (s <= 0.0) return path.start_point();
   const double total = path.length();
-  if (s >= total) return path.points.back() + (s - total) * path.end_direction;
-  // First waypoint whose arc length exceeds s; the segment before it contains s.
-  const auto it = std::upper_bound(path.arc_length.begin(), path.arc_length.end(), s);
-  const std::size_t k = static_cast<std::size_t>(it - path.arc_length.begin()) - 1;
-  const double len = path.arc_length[k + 1] - path.arc_length[k];
-  const double f = len > 0.0 ? (s - path.arc_length[k]) / len : 0.0;
-  return path.points[k] + f * (path.points[k + 1] - path.points[k]);
+  if (s >= total) return path.end_point + (s - total) * path.end_direction;
+  // First segment that starts past s; the one before it contains s (0 < s < total).
+  const auto it = std::upper_bound(path.segments.begin(), path.segments.end(), s,
+                                   [](double v, const PathSegment& g) { return v < g.arc_start; });
+  const std::size_t k = static_cast<std::size_t>(it - path.segments.begin()) - 1;
+  const PathSegment& g = path.segments[k];
+  const double end = k + 1 < path.segments.size() ? path.segments[k + 1].arc_start : total;
+  const double len = end - g.arc_start;
+  const double f = len > 0.0 ? (s - g.arc_start) / len : 0.0;
+  return g.start + f * g.delta;
 }
 
 PlanSchedule plan_schedule_at(const TrackedPath& path, double t) {
@@ -191,7 +196,8 @@ PlanSchedule plan_schedule_at(const TrackedPath& path, double t) {
     schedule.arc_length = path.length();
     return schedule;
   }
-  const std::size_t k = static_cast<std::size_t>(u);  // 0 < u < segments: truncation is the floor, and cheaper
+  const std::size_t k =
+      static_cast<std::size_t>(u);  // 0 < u < segments: truncation is the floor, and cheaper
   const PathSegment& g = path.segments[k];
   schedule.arc_length = g.arc_start + (u - static_cast<double>(k)) * g.length;
   schedule.speed = g.length / path.dt;
@@ -199,7 +205,8 @@ PlanSchedule plan_schedule_at(const TrackedPath& path, double t) {
 }
 
 double lookahead_distance(double speed, const TrackerParams& params) {
-  return std::clamp(params.lookahead_gain * std::abs(speed), params.lookahead, params.lookahead_max);
+  return std::clamp(params.lookahead_gain * std::abs(speed), params.lookahead,
+                    params.lookahead_max);
 }
 
 double pure_pursuit_curvature(double alpha, double distance) {
@@ -211,8 +218,8 @@ double pure_pursuit_steer(double alpha, double distance, double wheelbase) {
   return std::atan(wheelbase * pure_pursuit_curvature(alpha, distance));
 }
 
-double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length, double speed_gain,
-                      double max_speed) {
+double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length,
+                      double speed_gain, double max_speed) {
   const double v = plan_speed + speed_gain * (plan_arc_length - vehicle_arc_length);
   return std::clamp(v, 0.0, max_speed);
 }
@@ -222,14 +229,10 @@ double stopping_speed(double remaining, double decel) {
   return std::sqrt(2.0 * decel * remaining);
 }
 
-TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
-                           const VehicleState& state, double t, const TrackerMemory& memory) {
-  return pure_pursuit(path, model, params, state, unit_heading(state.pose.heading), t, memory, model.max_curvature());
-}
-
-TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, const TrackerParams& params,
-                           const VehicleState& state, const Vec2& forward, double t, const TrackerMemory& memory,
-                           double max_curvature) {
+TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
+                           const TrackerParams& params, const VehicleState& state, double t,
+                           const TrackerMemory& memory) {
+  const Vec2 forward = state.forward ? *state.forward : unit_heading(state.pose.heading);
   TrackerOutput out;
   out.memory = memory;
   const Vec2 centre = state.pose.position();
@@ -242,7 +245,7 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   out.schedule_error = schedule.arc_length - out.projection.arc_length;
 
   // Goal: latch arrival once the centre is within tolerance, along the path and in the plane.
-  const Vec2 goal = path.segments.empty() && path.points.empty() ? centre : path.end_point;
+  const Vec2 goal = path.has_waypoints ? path.end_point : centre;
   const double remaining = path.length() - out.projection.arc_length;
   if (!memory.arrived && remaining <= params.goal_tolerance &&
       (goal - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance)
@@ -257,7 +260,8 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
 
   // Steering: the rear-axle arc through the lookahead point (DESIGN.md; docs eq. PP-1..3).
   out.lookahead = lookahead_distance(state.speed, params);
-  out.lookahead_point = point_at_arc_length_from(path, out.projection.arc_length + out.lookahead, out.projection.segment);
+  out.lookahead_point = point_at_arc_length_from(path, out.projection.arc_length + out.lookahead,
+                                                 out.projection.segment);
   const Vec2 rear_axle = centre - 0.5 * model.wheelbase * forward;
   const Vec2 to_target = out.lookahead_point - rear_axle;
   // sin(alpha) = (forward x to_target) / D, so kappa = 2 sin(alpha) / D = 2 (forward x
@@ -266,12 +270,13 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model, c
   const double cross = forward.x() * to_target.y() - forward.y() * to_target.x();
   out.curvature_demanded = distance2 > 0.0 ? 2.0 * cross / distance2 : 0.0;
   out.steer_demanded = std::atan(model.wheelbase * out.curvature_demanded);
-  out.saturated = std::abs(out.curvature_demanded) > max_curvature;
+  out.saturated = std::abs(out.curvature_demanded) > model.max_curvature();
   out.steer_cmd = std::clamp(out.steer_demanded, -model.max_steer, model.max_steer);
 
   // Speed: keep the schedule, but never faster than braking for the goal allows.
   const double v_schedule =
-      schedule_speed(schedule.speed, schedule.arc_length, out.projection.arc_length, params.speed_gain, model.max_speed);
+      schedule_speed(schedule.speed, schedule.arc_length, out.projection.arc_length,
+                     params.speed_gain, model.max_speed);
   // v_schedule >= 0, so it exceeds sqrt(2 a r) exactly when its square exceeds 2 a r: the
   // square root only when braking.
   const double decel = params.goal_decel_fraction * model.max_accel;

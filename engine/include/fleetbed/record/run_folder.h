@@ -51,8 +51,12 @@ struct VehicleExecution {
 struct RunTiming {
   double plan_s = 0.0;
   double setup_s = 0.0;
-  double vehicles_s = 0.0;
+  // The phases of the simulation step, summed over the steps (sim::RunProfile):
+  double sense_s = 0.0;
+  double track_s = 0.0;
+  double record_s = 0.0;
   double measure_s = 0.0;
+  double actuate_s = 0.0;
   double step_s = 0.0;
   double contacts_s = 0.0;
   double total_s = 0.0;  ///< planning included
