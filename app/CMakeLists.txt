@@ -9,6 +9,7 @@ add_library(fleetbed_cli STATIC
   cmd_render.cpp
   render_options.cpp
   cmd_generate.cpp
+  cmd_import.cpp
   cmd_batch.cpp
   cmd_keys.cpp
 )

@@ -20,6 +20,7 @@ void add_generate_command(CLI::App& app, CommandFn& selected);
 void add_batch_command(CLI::App& app, CommandFn& selected);
 void add_merge_command(CLI::App& app, CommandFn& selected);
 void add_keys_command(CLI::App& app, CommandFn& selected);
+void add_import_command(CLI::App& app, CommandFn& selected);
 
 /// The tables of every scenario key printed by `fleetbed keys`.
 std::string scenario_keys_markdown();

@@ -14,6 +14,7 @@ target_sources(fleetbed_engine PRIVATE
 # scenario/: scenario model, loader and its checks, writer, planner presets, generators
 target_sources(fleetbed_engine PRIVATE
   src/scenario/generators.cpp
+  src/scenario/import_clcbs.cpp
   src/scenario/planner_presets.cpp
   src/scenario/scenario_checks.cpp
   src/scenario/scenario_loader.cpp

@@ -6,3 +6,5 @@ fleetbed_add_test(hello_world_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/hello
 fleetbed_add_test(golden_outputs_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/golden_outputs_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(golden_outputs_test fleetbed)
+fleetbed_add_test(import_command_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/import_command_test.cpp)
+add_dependencies(import_command_test fleetbed)

@@ -2,3 +2,4 @@
 fleetbed_add_test(scenario_loader_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_loader_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(scenario_writer_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_writer_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(generators_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/generators_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(import_clcbs_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/import_clcbs_test.cpp LIBS fleetbed::engine)

@@ -52,9 +52,24 @@ std::optional<VehicleModel> named_vehicle_model(const std::string& name) {
     m.mass = 60000.0;
     return m;
   }
+  if (name == "clcbs") {
+    // The car of the CL-CBS benchmark (APRIL-ZJU/CL-CBS, src/config.yaml): 3 m x 2 m, the
+    // rear axle 1 m from the back, minimum turning radius 3 m. With the rear axle
+    // wheelbase / 2 behind the centre, that is a 1 m wheelbase and a lock of atan(1 / 3).
+    m.name = "clcbs";
+    m.length = 3.0;
+    m.width = 2.0;
+    m.wheelbase = 1.0;
+    m.max_steer = std::atan(1.0 / 3.0);
+    m.max_speed = 2.0;
+    m.max_accel = 1.0;
+    m.max_steer_rate = deg_to_rad(30.0);
+    m.mass = 1500.0;
+    return m;
+  }
   return std::nullopt;
 }
 
-std::vector<std::string> named_vehicle_model_names() { return {"agv", "point", "straddle_carrier"}; }
+std::vector<std::string> named_vehicle_model_names() { return {"agv", "clcbs", "point", "straddle_carrier"}; }
 
 }  // namespace fleetbed
