@@ -34,6 +34,7 @@ target_sources(fleetbed_engine PRIVATE
   src/plan/chomp_smoothness.cpp
   src/plan/chomp_speed.cpp
   src/plan/plan_metrics.cpp
+  src/plan/plan_check.cpp
   src/plan/straight_planner.cpp
 )
 # track/: pure pursuit and its projection onto the plan

@@ -14,3 +14,4 @@ fleetbed_add_test(chomp_route_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chom
 target_include_directories(chomp_route_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 fleetbed_add_test(chomp_endpoint_headings_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/chomp_endpoint_headings_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(plan_metrics_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/plan_metrics_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(plan_check_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/plan_check_test.cpp LIBS fleetbed::engine)

@@ -1,0 +1,82 @@
+#pragma once
+/// \file plan_check.h
+/// The plan checker: does a plan do what a car can do in this scenario, judged before it is
+/// executed, the same way for every plan whatever made it (fleetbed's planners, a file, a
+/// Python array). In the spirit of CommonRoad's solution checker.
+///
+/// A plan is valid when every vehicle
+///   - starts at its start pose and ends at its goal pose (position within
+///     `position_tolerance`; the heading is the scenario's at both ends, so the turn out of
+///     the start heading and into the goal heading is part of the plan's curvature);
+///   - never asks for a curvature above its model's kappa_max: at every interior waypoint
+///     (Menger curvature of it and its neighbours), and on the arcs out of the start heading
+///     and into the goal heading (tangent_arc_curvature), within `curvature_tolerance`;
+///   - never asks for a speed above its model's max_speed on any segment;
+/// and no two footprints overlap, and no footprint touches an obstacle or leaves the world's
+/// bounds, at any time. That last check is continuous: the footprints are sampled so that no
+/// point of any footprint moves more than `sample_spacing` between samples, and each
+/// footprint is grown by half that spacing; an overlap at any moment then shows at the
+/// nearest sample, so none is missed, and the price is that gaps narrower than
+/// `sample_spacing` count as touching.
+
+#include "fleetbed/core/trajectory.h"
+#include "fleetbed/scenario/scenario.h"
+
+#include <string>
+#include <vector>
+
+namespace fleetbed {
+
+/// Tolerances of the plan checker.
+struct PlanCheckParams {
+  double position_tolerance = 0.01;   ///< m, plan start and end against start and goal
+  double curvature_tolerance = 1e-6;  ///< relative: kappa <= kappa_max (1 + this) passes
+  double speed_tolerance = 1e-6;      ///< relative: v <= max_speed (1 + this) passes
+  double sample_spacing = 0.05;       ///< m, largest motion of a footprint point per sample
+};
+
+/// What a violation is about.
+enum class PlanViolationKind {
+  start_pose,        ///< the plan does not begin at the start
+  goal_pose,         ///< the plan does not end at the goal
+  curvature,         ///< tighter than the model's R_min
+  speed,             ///< faster than the model's max_speed
+  vehicle_overlap,   ///< two footprints overlap (or come closer than sample_spacing)
+  obstacle_overlap,  ///< a footprint touches an obstacle
+  wall_overlap,      ///< a footprint leaves the world's bounds
+};
+
+/// Its name in reports ("start_pose", "curvature", ...).
+const char* plan_violation_name(PlanViolationKind kind);
+
+/// One violation: what, who, when, where and by how much. For overlaps only the first
+/// moment of each contiguous overlap is reported.
+struct PlanViolation {
+  PlanViolationKind kind = PlanViolationKind::curvature;
+  std::vector<std::string> vehicles;  ///< one name, or two for vehicle_overlap
+  int obstacle = -1;                  ///< index of the obstacle for obstacle_overlap
+  double time = 0.0;                  ///< s into the plan
+  Vec2 place = Vec2::Zero();          ///< m, where (the vehicle's reference point)
+  /// By how much: m off for poses, kappa R_min for curvature (> 1), v / max_speed for speed
+  /// (> 1); for overlaps the deepest overlap of the grown footprints over the contact (m):
+  /// sample_spacing minus the gap between two vehicles (half of it against an obstacle or
+  /// wall), so a real overlap is deeper than sample_spacing (half of it).
+  double amount = 0.0;
+};
+
+/// The checker's verdict.
+struct PlanVerdict {
+  std::vector<PlanViolation> violations;  ///< in the order vehicles, kinds, time
+  int vehicles_checked = 0;
+  bool valid() const { return violations.empty(); }
+};
+
+/// Checks `plan` (one trajectory per vehicle of `scenario`, in its order) against the
+/// scenario. A plan with the wrong number of trajectories, or a trajectory with fewer than
+/// two points or a non-positive dt, is reported as a start_pose violation of that vehicle.
+/// Point vehicles have no footprint and no turning limit: only their poses and speed are
+/// checked.
+PlanVerdict check_plan(const Scenario& scenario, const std::vector<Trajectory>& plan,
+                       const PlanCheckParams& params = {});
+
+}  // namespace fleetbed

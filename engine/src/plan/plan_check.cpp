@@ -1,0 +1,230 @@
+#include "fleetbed/plan/plan_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace fleetbed {
+
+const char* plan_violation_name(PlanViolationKind kind) {
+  switch (kind) {
+    case PlanViolationKind::start_pose:
+      return "start_pose";
+    case PlanViolationKind::goal_pose:
+      return "goal_pose";
+    case PlanViolationKind::curvature:
+      return "curvature";
+    case PlanViolationKind::speed:
+      return "speed";
+    case PlanViolationKind::vehicle_overlap:
+      return "vehicle_overlap";
+    case PlanViolationKind::obstacle_overlap:
+      return "obstacle_overlap";
+    case PlanViolationKind::wall_overlap:
+      return "wall_overlap";
+  }
+  return "unknown";
+}
+
+namespace {
+
+/// A vehicle's plan as the checker samples it: positions, and body headings at the
+/// waypoints (the scenario's at the ends, the chord through the neighbours inside).
+struct SampledPlan {
+  const VehicleSpec* vehicle = nullptr;
+  const Trajectory* trajectory = nullptr;
+  std::vector<double> headings;
+};
+
+/// The shortest signed turn from `a` to `b` (rad).
+double turn(double a, double b) { return std::remainder(b - a, 2.0 * kPi); }
+
+/// Pose at time t (s): linear between waypoints, the heading turned the short way; before
+/// the start and after the end the vehicle stands at its first or last waypoint.
+Pose pose_at(const SampledPlan& p, double t) {
+  const Trajectory& tr = *p.trajectory;
+  const std::size_t last = tr.points.size() - 1;
+  const double u = std::clamp(t / tr.dt, 0.0, static_cast<double>(last));
+  const std::size_t k = std::min(static_cast<std::size_t>(u), last == 0 ? 0 : last - 1);
+  const double f = last == 0 ? 0.0 : u - static_cast<double>(k);
+  const std::size_t k1 = std::min(k + 1, last);
+  const Vec2 x = (1.0 - f) * tr.points[k] + f * tr.points[k1];
+  const double h = p.headings[k] + f * turn(p.headings[k], p.headings[k1]);
+  return {x.x(), x.y(), h};
+}
+
+/// The fastest any point of the footprint moves along the plan (m/s): the reference point's
+/// speed plus the turn rate times the bounding radius, on the worst segment.
+double fastest_point_speed(const SampledPlan& p) {
+  const Trajectory& tr = *p.trajectory;
+  const double r = p.vehicle->model.bounding_radius();
+  double fastest = 0.0;
+  for (std::size_t k = 0; k + 1 < tr.points.size(); ++k) {
+    const double v = (tr.points[k + 1] - tr.points[k]).norm() / tr.dt;
+    const double w = std::abs(turn(p.headings[k], p.headings[k + 1])) / tr.dt;
+    fastest = std::max(fastest, v + w * r);
+  }
+  return fastest;
+}
+
+/// Radius of the circle around the obstacle's centre that contains it (m).
+double obstacle_reach(const Obstacle& o) {
+  double r = o.radius;
+  for (const Vec2& v : o.vertices) r = std::max(r, (v - o.center).norm());
+  return r;
+}
+
+std::vector<Vec2> footprint(const VehicleSpec& v, const Pose& pose) {
+  return rectangle_corners(pose.position(), pose.heading, v.model.length, v.model.width);
+}
+
+/// How far the footprint stays inside the bounds (m; negative when a corner is outside).
+double margin_inside(const Bounds& b, const std::vector<Vec2>& corners) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Vec2& c : corners)
+    m = std::min({m, c.x() - b.min.x(), b.max.x() - c.x(), c.y() - b.min.y(), b.max.y() - c.y()});
+  return m;
+}
+
+/// Reports contiguous runs of one contact: the first moment, and the deepest amount.
+class ContactRuns {
+ public:
+  explicit ContactRuns(std::vector<PlanViolation>& out) : out_(out) {}
+  /// Called at every sample for one contact key: `depth` > 0 means touching.
+  void sample(std::size_t key, double depth, const PlanViolation& at) {
+    if (key >= open_.size()) open_.resize(key + 1);
+    std::optional<std::size_t>& run = open_[key];
+    if (depth <= 0.0) {
+      run.reset();
+      return;
+    }
+    if (!run) {
+      run = out_.size();
+      out_.push_back(at);
+      out_.back().amount = depth;
+    } else {
+      out_[*run].amount = std::max(out_[*run].amount, depth);
+    }
+  }
+
+ private:
+  std::vector<PlanViolation>& out_;
+  std::vector<std::optional<std::size_t>> open_;
+};
+
+void check_poses_curvature_speed(const SampledPlan& p, const PlanCheckParams& params,
+                                 std::vector<PlanViolation>& out) {
+  const VehicleSpec& v = *p.vehicle;
+  const Trajectory& tr = *p.trajectory;
+  const auto add = [&](PlanViolationKind kind, std::size_t k, double amount) {
+    out.push_back({kind, {v.name}, -1, static_cast<double>(k) * tr.dt, tr.points[k], amount});
+  };
+  const double start_off = (tr.points.front() - v.start.position()).norm();
+  if (start_off > params.position_tolerance) add(PlanViolationKind::start_pose, 0, start_off);
+  const double goal_off = (tr.points.back() - v.goal.position()).norm();
+  if (goal_off > params.position_tolerance)
+    add(PlanViolationKind::goal_pose, tr.points.size() - 1, goal_off);
+  if (v.model.point) return;
+
+  const double kappa_max = v.model.max_curvature();
+  const double r_min = v.model.min_turning_radius();
+  const auto curvature = [&](std::size_t k, double kappa) {
+    if (std::abs(kappa) > kappa_max * (1.0 + params.curvature_tolerance))
+      add(PlanViolationKind::curvature, k, std::abs(kappa) * r_min);
+  };
+  const EndCurvatures ends = end_curvatures(tr, v.start.heading, v.goal.heading);
+  curvature(0, ends.start);
+  for (std::size_t k = 1; k + 1 < tr.points.size(); ++k)
+    curvature(k, menger_curvature(tr.points[k - 1], tr.points[k], tr.points[k + 1]));
+  curvature(tr.points.size() - 1, ends.goal);
+
+  for (std::size_t k = 0; k + 1 < tr.points.size(); ++k) {
+    const double speed = (tr.points[k + 1] - tr.points[k]).norm() / tr.dt;
+    if (speed > v.model.max_speed * (1.0 + params.speed_tolerance))
+      add(PlanViolationKind::speed, k, speed / v.model.max_speed);
+  }
+}
+
+void check_footprints(const Scenario& scenario, const std::vector<SampledPlan>& plans,
+                      const PlanCheckParams& params, std::vector<PlanViolation>& out) {
+  std::vector<const SampledPlan*> cars;
+  for (const SampledPlan& p : plans)
+    if (!p.vehicle->model.point) cars.push_back(&p);
+  if (cars.empty()) return;
+  double end = 0.0, fastest = 0.0;
+  for (const SampledPlan* p : cars) {
+    end = std::max(end, p->trajectory->duration());
+    fastest = std::max(fastest, fastest_point_speed(*p));
+  }
+  // No point of any footprint moves more than sample_spacing between samples.
+  const double dt = fastest > 0.0 ? params.sample_spacing / fastest : end;
+  const std::size_t samples = dt > 0.0 ? static_cast<std::size_t>(std::ceil(end / dt)) + 1 : 1;
+  const double s = params.sample_spacing;
+  const std::size_t n = cars.size();
+  const std::vector<Obstacle>& obstacles = scenario.world.obstacles;
+  ContactRuns pairs(out), walls(out), hits(out);
+  std::vector<Pose> pose(n);
+  std::vector<std::vector<Vec2>> corners(n);
+  for (std::size_t i = 0; i < samples; ++i) {
+    const double t = std::min(static_cast<double>(i) * dt, end);
+    for (std::size_t a = 0; a < n; ++a) {
+      pose[a] = pose_at(*cars[a], t);
+      corners[a] = footprint(*cars[a]->vehicle, pose[a]);
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+      const VehicleSpec& va = *cars[a]->vehicle;
+      const double ra = va.model.bounding_radius();
+      PlanViolation at{PlanViolationKind::vehicle_overlap, {va.name}, -1, t, pose[a].position(), 0};
+      for (std::size_t b = a + 1; b < n; ++b) {
+        const VehicleSpec& vb = *cars[b]->vehicle;
+        const double centres = (pose[a].position() - pose[b].position()).norm();
+        double depth = 0.0;
+        if (centres < ra + vb.model.bounding_radius() + s)
+          depth = s - convex_polygon_distance(corners[a], corners[b]);
+        PlanViolation pair = at;
+        pair.vehicles.push_back(vb.name);
+        pairs.sample(a * n + b, depth, pair);
+      }
+      for (std::size_t o = 0; o < obstacles.size(); ++o) {
+        double depth = 0.0;
+        if ((obstacles[o].center - pose[a].position()).norm() <
+            ra + obstacle_reach(obstacles[o]) + 0.5 * s)
+          depth = 0.5 * s - polygon_obstacle_distance(corners[a], obstacles[o]);
+        PlanViolation hit = at;
+        hit.kind = PlanViolationKind::obstacle_overlap;
+        hit.obstacle = static_cast<int>(o);
+        hits.sample(a * obstacles.size() + o, depth, hit);
+      }
+      if (scenario.world.bounds) {
+        PlanViolation wall = at;
+        wall.kind = PlanViolationKind::wall_overlap;
+        walls.sample(a, 0.5 * s - margin_inside(*scenario.world.bounds, corners[a]), wall);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+PlanVerdict check_plan(const Scenario& scenario, const std::vector<Trajectory>& plan,
+                       const PlanCheckParams& params) {
+  PlanVerdict verdict;
+  std::vector<SampledPlan> plans;
+  for (std::size_t i = 0; i < scenario.vehicles.size(); ++i) {
+    const VehicleSpec& v = scenario.vehicles[i];
+    ++verdict.vehicles_checked;
+    if (i >= plan.size() || plan[i].points.size() < 2 || !(plan[i].dt > 0.0)) {
+      verdict.violations.push_back(
+          {PlanViolationKind::start_pose, {v.name}, -1, 0.0, v.start.position(), 0.0});
+      continue;
+    }
+    SampledPlan p{&v, &plan[i], waypoint_headings(plan[i], v.start.heading, v.goal.heading)};
+    check_poses_curvature_speed(p, params, verdict.violations);
+    plans.push_back(p);
+  }
+  check_footprints(scenario, plans, params, verdict.violations);
+  return verdict;
+}
+
+}  // namespace fleetbed

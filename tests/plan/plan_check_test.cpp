@@ -1,0 +1,167 @@
+// The plan checker on hand-made plans whose verdict is known: poses, curvature (interior and
+// the arcs at both ends), speed, and overlaps found continuously in time.
+#include "fleetbed/plan/plan_check.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fleetbed {
+namespace {
+
+VehicleSpec car(const std::string& name, Pose start, Pose goal) {
+  VehicleSpec v;
+  v.name = name;
+  v.start = start;
+  v.goal = goal;
+  v.model = *named_vehicle_model("agv");  // 1.2 m x 0.7 m, R_min = 0.8 / tan 35 deg, 1.5 m/s
+  return v;
+}
+
+/// A straight plan from `a` to `b` with `n` segments of `dt` seconds.
+Trajectory line(const std::string& name, Vec2 a, Vec2 b, int n, double dt) {
+  Trajectory t;
+  t.vehicle = name;
+  t.dt = dt;
+  for (int k = 0; k <= n; ++k) t.points.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  return t;
+}
+
+std::vector<PlanViolationKind> kinds(const PlanVerdict& v) {
+  std::vector<PlanViolationKind> out;
+  for (const PlanViolation& x : v.violations) out.push_back(x.kind);
+  return out;
+}
+
+TEST(PlanCheck, AStraightDriveAtTopSpeedIsValid) {
+  Scenario s;
+  s.vehicles = {car("a", {0, 0, 0}, {15, 0, 0})};
+  const PlanVerdict v = check_plan(s, {line("a", {0, 0}, {15, 0}, 10, 1.0)});  // 1.5 m/s
+  EXPECT_TRUE(v.valid());
+  EXPECT_EQ(v.vehicles_checked, 1);
+}
+
+TEST(PlanCheck, PosesAndSpeed) {
+  Scenario s;
+  s.vehicles = {car("a", {0, 0, 0}, {15, 0, 0})};
+  // Starts 0.5 m off, ends at (15, 0); 10 m in 5 s is 2 m/s > 1.5 m/s on every segment.
+  PlanVerdict v = check_plan(s, {line("a", {0.5, 0}, {15, 0}, 5, 1.45)});
+  ASSERT_FALSE(v.valid());
+  EXPECT_EQ(v.violations[0].kind, PlanViolationKind::start_pose);
+  EXPECT_NEAR(v.violations[0].amount, 0.5, 1e-12);
+  ASSERT_EQ(v.violations.size(), 6u);
+  EXPECT_EQ(v.violations[1].kind, PlanViolationKind::speed);
+  EXPECT_NEAR(v.violations[1].amount, 2.9 / 1.45 / 1.5, 1e-12);
+  v = check_plan(s, {line("a", {0, 0}, {14, 0}, 10, 1.0)});
+  EXPECT_EQ(kinds(v), std::vector<PlanViolationKind>{PlanViolationKind::goal_pose});
+  // A missing trajectory is a violation of that vehicle, not a crash.
+  v = check_plan(s, {});
+  EXPECT_EQ(kinds(v), std::vector<PlanViolationKind>{PlanViolationKind::start_pose});
+}
+
+/// A quarter circle of radius r from (0, 0) heading +x, turning left, in n segments at
+/// speed 1 m/s.
+Trajectory arc(double r, int n) {
+  Trajectory t;
+  t.vehicle = "a";
+  const double step = 0.5 * kPi / n;
+  t.dt = r * step;  // chord ~ arc length r * step at 1 m/s
+  for (int k = 0; k <= n; ++k)
+    t.points.push_back({r * std::sin(k * step), r - r * std::cos(k * step)});
+  return t;
+}
+
+TEST(PlanCheck, CurvatureAgainstTheTurningRadiusInsideAndAtBothEnds) {
+  const double r_min = named_vehicle_model("agv")->min_turning_radius();
+  for (const double factor : {1.1, 0.9}) {
+    const double r = factor * r_min;
+    Scenario s;
+    s.vehicles = {car("a", {0, 0, 0}, {r, r, kPi / 2})};
+    const PlanVerdict v = check_plan(s, {arc(r, 12)});
+    if (factor > 1.0) {
+      EXPECT_TRUE(v.valid()) << plan_violation_name(v.violations[0].kind);
+      continue;
+    }
+    // Every waypoint, ends included, asks for 1 / (0.9 R_min): Menger curvature of points
+    // on a circle and the tangent arc from the circle's own heading are both exact.
+    ASSERT_EQ(v.violations.size(), 13u);
+    for (const PlanViolation& x : v.violations) {
+      EXPECT_EQ(x.kind, PlanViolationKind::curvature);
+      EXPECT_NEAR(x.amount, 1.0 / 0.9, 1e-9);
+    }
+  }
+}
+
+TEST(PlanCheck, TheTurnIntoTheGoalHeadingIsPartOfThePlan) {
+  Scenario s;
+  // A straight plan ending where the car must face +y: the arc into that heading through
+  // the last waypoint 1.5 m back
+  // has its chord at 90 deg to the heading: kappa = 2 / 1.5 > 1 / R_min.
+  s.vehicles = {car("a", {0, 0, 0}, {15, 0, kPi / 2})};
+  const PlanVerdict v = check_plan(s, {line("a", {0, 0}, {15, 0}, 10, 1.0)});
+  ASSERT_EQ(v.violations.size(), 1u);
+  EXPECT_EQ(v.violations[0].kind, PlanViolationKind::curvature);
+  EXPECT_DOUBLE_EQ(v.violations[0].time, 10.0);
+  EXPECT_NEAR(v.violations[0].amount, (2.0 / 1.5) * s.vehicles[0].model.min_turning_radius(), 1e-9);
+}
+
+TEST(PlanCheck, HeadOnOverlapIsFoundBetweenWaypointsOnce) {
+  Scenario s;
+  s.vehicles = {car("a", {-6, 0, 0}, {6, 0, 0}), car("b", {6, 0, kPi}, {-6, 0, kPi})};
+  const PlanVerdict v =
+      check_plan(s, {line("a", {-6, 0}, {6, 0}, 8, 1.0), line("b", {6, 0}, {-6, 0}, 8, 1.0)});
+  ASSERT_EQ(v.violations.size(), 1u);
+  const PlanViolation& x = v.violations[0];
+  EXPECT_EQ(x.kind, PlanViolationKind::vehicle_overlap);
+  EXPECT_EQ(x.vehicles, (std::vector<std::string>{"a", "b"}));
+  // The grown fronts meet when 12 - 3 t = 1.2 + 0.05: t = 3.5833 s, found within one sample
+  // (at most 0.05 m of motion per footprint point).
+  EXPECT_NEAR(x.time, (12.0 - 1.25) / 3.0, 0.05 / 1.5 + 1e-9);
+  // Deepest when the bodies coincide: the smallest separating-axis overlap is their width.
+  EXPECT_NEAR(x.amount, 0.7 + 0.05, 1e-6);
+}
+
+TEST(PlanCheck, CrossingPathsMeetOnlyBetweenTheirTwoWaypoints) {
+  // One segment each: at both waypoint times the cars are 8.5 m apart; at t = 4 s both are at
+  // the origin. A check at equal time indices alone would call this plan valid.
+  Scenario s;
+  s.vehicles = {car("a", {-6, 0, 0}, {6, 0, 0}), car("b", {0, -6, kPi / 2}, {0, 6, kPi / 2})};
+  const PlanVerdict v =
+      check_plan(s, {line("a", {-6, 0}, {6, 0}, 1, 8.0), line("b", {0, -6}, {0, 6}, 1, 8.0)});
+  ASSERT_EQ(v.violations.size(), 1u);
+  EXPECT_EQ(v.violations[0].kind, PlanViolationKind::vehicle_overlap);
+  EXPECT_GT(v.violations[0].time, 3.0);
+  EXPECT_LT(v.violations[0].time, 4.0);
+  // Half a minute later b's plan starts: they pass one after the other, valid.
+  Trajectory late = line("b", {0, -6}, {0, 6}, 9, 1.0);
+  late.points.insert(late.points.begin(), 8, late.points.front());  // wait 8 s, then go
+  EXPECT_TRUE(check_plan(s, {line("a", {-6, 0}, {6, 0}, 1, 8.0), late}).valid());
+}
+
+TEST(PlanCheck, ObstaclesAndWalls) {
+  Scenario s;
+  s.world.bounds = Bounds{Vec2(-10, -10), Vec2(10, 10)};
+  s.vehicles = {car("a", {-8, 0, 0}, {7, 0, 0})};
+  for (const double y : {0.0, 1.15 + 0.2, 1.15 + 0.02}) {
+    // A disc of radius 0.8 whose edge is y - 0.8 - 0.35 from the car's side.
+    s.world.obstacles = {Obstacle::circle(Vec2(0, y), 0.8)};
+    const PlanVerdict v = check_plan(s, {line("a", {-8, 0}, {7, 0}, 10, 1.0)});
+    if (y == 0.0 || y < 1.2) {
+      ASSERT_EQ(v.violations.size(), 1u) << y;
+      EXPECT_EQ(v.violations[0].kind, PlanViolationKind::obstacle_overlap);
+      EXPECT_EQ(v.violations[0].obstacle, 0);
+    } else {
+      EXPECT_TRUE(v.valid()) << y;  // a 0.2 m gap is clear
+    }
+  }
+  s.world.obstacles.clear();
+  s.vehicles = {car("a", {0, 0, 0}, {0, 9.8, kPi / 2})};
+  s.vehicles[0].start.heading = kPi / 2;
+  const PlanVerdict v = check_plan(s, {line("a", {0, 0}, {0, 9.8}, 10, 1.0)});
+  ASSERT_EQ(v.violations.size(), 1u);
+  EXPECT_EQ(v.violations[0].kind, PlanViolationKind::wall_overlap);
+  EXPECT_NEAR(v.violations[0].amount, 0.6 + 0.025 - 0.2, 1e-6);  // the nose 0.4 m past the wall
+}
+
+}  // namespace
+}  // namespace fleetbed
