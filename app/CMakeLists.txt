@@ -10,6 +10,8 @@ add_library(fleetbed_cli STATIC
   render_options.cpp
   cmd_generate.cpp
   cmd_import.cpp
+  cmd_check.cpp
+  check_report.cpp
   cmd_batch.cpp
   cmd_keys.cpp
 )

@@ -21,6 +21,7 @@ void add_batch_command(CLI::App& app, CommandFn& selected);
 void add_merge_command(CLI::App& app, CommandFn& selected);
 void add_keys_command(CLI::App& app, CommandFn& selected);
 void add_import_command(CLI::App& app, CommandFn& selected);
+void add_check_command(CLI::App& app, CommandFn& selected);
 
 /// The tables of every scenario key printed by `fleetbed keys`.
 std::string scenario_keys_markdown();
@@ -30,5 +31,6 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;     ///< an unexpected failure (I/O error, ...)
 constexpr int kExitBadInput = 2;    ///< bad scenario, bad option: nothing was written
 constexpr int kExitNoVideo = 3;     ///< ffmpeg missing: frames were written as PNG instead
+constexpr int kExitInvalidPlan = 4; ///< `fleetbed check`: the plan violates the scenario
 
 }  // namespace fleetbed::app

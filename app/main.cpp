@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   fleetbed::app::add_render_command(app, selected);
   fleetbed::app::add_generate_command(app, selected);
   fleetbed::app::add_import_command(app, selected);
+  fleetbed::app::add_check_command(app, selected);
   fleetbed::app::add_batch_command(app, selected);
   fleetbed::app::add_merge_command(app, selected);
   fleetbed::app::add_keys_command(app, selected);

@@ -8,3 +8,6 @@ fleetbed_add_test(golden_outputs_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/go
 add_dependencies(golden_outputs_test fleetbed)
 fleetbed_add_test(import_command_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/import_command_test.cpp)
 add_dependencies(import_command_test fleetbed)
+fleetbed_add_test(check_command_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/check_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(check_command_test fleetbed)
