@@ -20,6 +20,7 @@ target_sources(fleetbed_engine PRIVATE
   src/scenario/generators_random.cpp
   src/scenario/generators_terminal.cpp
   src/scenario/overrides.cpp
+  src/scenario/import_clcbs.cpp
   src/scenario/planner_presets.cpp
   src/scenario/scenario_checks.cpp
   src/scenario/scenario_loader.cpp
@@ -39,6 +40,7 @@ target_sources(fleetbed_engine PRIVATE
   src/plan/chomp_smoothness.cpp
   src/plan/chomp_speed.cpp
   src/plan/plan_metrics.cpp
+  src/plan/plan_check.cpp
   src/plan/straight_planner.cpp
 )
 # track/: pure pursuit and its projection onto the plan

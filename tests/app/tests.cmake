@@ -10,3 +10,10 @@ add_dependencies(golden_outputs_test fleetbed)
 fleetbed_add_test(cli_input_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_input_test.cpp
   LIBS fleetbed::engine)
 add_dependencies(cli_input_test fleetbed)
+fleetbed_add_test(import_command_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/import_command_test.cpp)
+add_dependencies(import_command_test fleetbed)
+fleetbed_add_test(check_command_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/check_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(check_command_test fleetbed)

@@ -12,3 +12,5 @@ fleetbed_add_test(generators_test
 fleetbed_add_test(overrides_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/overrides_test.cpp
   LIBS fleetbed::engine)
+fleetbed_add_test(import_clcbs_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/import_clcbs_test.cpp LIBS fleetbed::engine)
