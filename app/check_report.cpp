@@ -5,34 +5,6 @@
 
 namespace fleetbed::app {
 
-nlohmann::json plan_check_json(const PlanVerdict& verdict) {
-  nlohmann::json out;
-  out["valid"] = verdict.valid();
-  out["vehicles_checked"] = verdict.vehicles_checked;
-  nlohmann::json counts = nlohmann::json::object();
-  for (const PlanViolationKind kind :
-       {PlanViolationKind::start_pose, PlanViolationKind::goal_pose, PlanViolationKind::curvature,
-        PlanViolationKind::speed, PlanViolationKind::vehicle_overlap,
-        PlanViolationKind::obstacle_overlap, PlanViolationKind::wall_overlap})
-    counts[plan_violation_name(kind)] = 0;
-  nlohmann::json list = nlohmann::json::array();
-  for (const PlanViolation& v : verdict.violations) {
-    counts[plan_violation_name(v.kind)] = counts[plan_violation_name(v.kind)].get<int>() + 1;
-    nlohmann::json entry;
-    entry["kind"] = plan_violation_name(v.kind);
-    entry["vehicles"] = v.vehicles;
-    if (v.kind == PlanViolationKind::obstacle_overlap) entry["obstacle"] = v.obstacle;
-    entry["t"] = v.time;
-    entry["x"] = v.place.x();
-    entry["y"] = v.place.y();
-    entry["amount"] = v.amount;
-    list.push_back(entry);
-  }
-  out["violation_counts"] = counts;
-  out["violations"] = list;
-  return out;
-}
-
 std::string plan_check_summary(const PlanVerdict& verdict) {
   std::ostringstream out;
   if (verdict.valid()) {

@@ -7,6 +7,7 @@
 #include "fleetbed/plan/plan_check.h"
 #include "fleetbed/record/files.h"
 #include "fleetbed/record/output.h"
+#include "fleetbed/record/run_folder.h"
 
 #include <iostream>
 #include <map>
@@ -63,7 +64,7 @@ int run_check(const CheckOptions& opt) {
 
   const PlanVerdict verdict = check_plan(*scenario, *ordered);
   if (opt.json) {
-    std::cout << plan_check_json(verdict).dump(2) << '\n';
+    std::cout << plan_verdict_json(verdict);
   } else {
     std::cout << plan_check_summary(verdict);
   }

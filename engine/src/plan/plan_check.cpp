@@ -1,8 +1,11 @@
 #include "fleetbed/plan/plan_check.h"
 
+#include "fleetbed/core/uniform_grid.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 
 namespace fleetbed {
@@ -87,30 +90,35 @@ double margin_inside(const Bounds& b, const std::vector<Vec2>& corners) {
   return m;
 }
 
-/// Reports contiguous runs of one contact: the first moment, and the deepest amount.
+/// Reports contiguous runs of one contact: the first moment, and the deepest amount. Each
+/// sample is framed by begin_sample() and end_sample(); a contact not touched in between
+/// has ended.
 class ContactRuns {
  public:
   explicit ContactRuns(std::vector<PlanViolation>& out) : out_(out) {}
-  /// Called at every sample for one contact key: `depth` > 0 means touching.
+  void begin_sample() { ++stamp_; }
+  /// One contact key in this sample: `depth` > 0 means touching.
   void sample(std::size_t key, double depth, const PlanViolation& at) {
-    if (key >= open_.size()) open_.resize(key + 1);
-    std::optional<std::size_t>& run = open_[key];
-    if (depth <= 0.0) {
-      run.reset();
-      return;
-    }
-    if (!run) {
-      run = out_.size();
+    if (depth <= 0.0) return;
+    auto [it, fresh] = open_.try_emplace(key, Run{out_.size(), stamp_});
+    if (fresh || it->second.stamp + 1 < stamp_) {  // a new contact
+      it->second.violation = out_.size();
       out_.push_back(at);
       out_.back().amount = depth;
     } else {
-      out_[*run].amount = std::max(out_[*run].amount, depth);
+      out_[it->second.violation].amount = std::max(out_[it->second.violation].amount, depth);
     }
+    it->second.stamp = stamp_;
   }
 
  private:
+  struct Run {
+    std::size_t violation;  // index into out_
+    std::size_t stamp;      // the last sample that touched it
+  };
   std::vector<PlanViolation>& out_;
-  std::vector<std::optional<std::size_t>> open_;
+  std::map<std::size_t, Run> open_;
+  std::size_t stamp_ = 0;
 };
 
 void check_poses_curvature_speed(const SampledPlan& p, const PlanCheckParams& params,
@@ -165,34 +173,47 @@ void check_footprints(const Scenario& scenario, const std::vector<SampledPlan>& 
   const std::vector<Obstacle>& obstacles = scenario.world.obstacles;
   ContactRuns pairs(out), walls(out), hits(out);
   std::vector<Pose> pose(n);
+  std::vector<Vec2> centres(n);
   std::vector<std::vector<Vec2>> corners(n);
+  double reach = 0.0;  // the largest bounding radius
+  for (const SampledPlan* p : cars) reach = std::max(reach, p->vehicle->model.bounding_radius());
+  ClosePairFinder finder;
+  std::vector<IndexPair> close;
   for (std::size_t i = 0; i < samples; ++i) {
     const double t = std::min(static_cast<double>(i) * dt, end);
+    pairs.begin_sample();
+    walls.begin_sample();
+    hits.begin_sample();
     for (std::size_t a = 0; a < n; ++a) {
       pose[a] = pose_at(*cars[a], t);
+      centres[a] = pose[a].position();
       corners[a] = footprint(*cars[a]->vehicle, pose[a]);
+    }
+    // Candidate pairs: bounding circles (grown by the spacing) that meet.
+    close.clear();
+    finder.find_pairs(centres, 2.0 * reach + s, 2.0 * reach + s, close);
+    for (const IndexPair& ab : close) {
+      const std::size_t a = static_cast<std::size_t>(ab.first);
+      const std::size_t b = static_cast<std::size_t>(ab.second);
+      const double depth = s - convex_polygon_distance(corners[a], corners[b]);
+      PlanViolation pair{PlanViolationKind::vehicle_overlap,
+                         {cars[a]->vehicle->name, cars[b]->vehicle->name},
+                         -1,
+                         t,
+                         centres[a],
+                         0.0};
+      pairs.sample(a * n + b, depth, pair);
     }
     for (std::size_t a = 0; a < n; ++a) {
       const VehicleSpec& va = *cars[a]->vehicle;
       const double ra = va.model.bounding_radius();
-      PlanViolation at{PlanViolationKind::vehicle_overlap, {va.name}, -1, t, pose[a].position(), 0};
-      for (std::size_t b = a + 1; b < n; ++b) {
-        const VehicleSpec& vb = *cars[b]->vehicle;
-        const double centres = (pose[a].position() - pose[b].position()).norm();
-        double depth = 0.0;
-        if (centres < ra + vb.model.bounding_radius() + s)
-          depth = s - convex_polygon_distance(corners[a], corners[b]);
-        PlanViolation pair = at;
-        pair.vehicles.push_back(vb.name);
-        pairs.sample(a * n + b, depth, pair);
-      }
+      PlanViolation at{PlanViolationKind::obstacle_overlap, {va.name}, -1, t, centres[a], 0};
       for (std::size_t o = 0; o < obstacles.size(); ++o) {
         double depth = 0.0;
         if ((obstacles[o].center - pose[a].position()).norm() <
             ra + obstacle_reach(obstacles[o]) + 0.5 * s)
           depth = 0.5 * s - polygon_obstacle_distance(corners[a], obstacles[o]);
         PlanViolation hit = at;
-        hit.kind = PlanViolationKind::obstacle_overlap;
         hit.obstacle = static_cast<int>(o);
         hits.sample(a * obstacles.size() + o, depth, hit);
       }

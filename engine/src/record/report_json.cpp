@@ -326,7 +326,39 @@ std::string get_execution(const json& report, const std::string& source, Executi
   return error;
 }
 
+json plan_check_section(const PlanVerdict& verdict) {
+  json out;
+  out["valid"] = verdict.valid();
+  out["vehicles_checked"] = verdict.vehicles_checked;
+  json counts = json::object();
+  for (const PlanViolationKind kind :
+       {PlanViolationKind::start_pose, PlanViolationKind::goal_pose, PlanViolationKind::curvature,
+        PlanViolationKind::speed, PlanViolationKind::vehicle_overlap,
+        PlanViolationKind::obstacle_overlap, PlanViolationKind::wall_overlap})
+    counts[plan_violation_name(kind)] = 0;
+  json list = json::array();
+  for (const PlanViolation& v : verdict.violations) {
+    counts[plan_violation_name(v.kind)] = counts[plan_violation_name(v.kind)].get<int>() + 1;
+    json entry;
+    entry["kind"] = plan_violation_name(v.kind);
+    entry["vehicles"] = v.vehicles;
+    if (v.kind == PlanViolationKind::obstacle_overlap) entry["obstacle"] = v.obstacle;
+    entry["t"] = to_json(v.time);
+    entry["x"] = to_json(v.place.x());
+    entry["y"] = to_json(v.place.y());
+    entry["amount"] = to_json(v.amount);
+    list.push_back(entry);
+  }
+  out["violation_counts"] = counts;
+  out["violations"] = list;
+  return out;
+}
+
 }  // namespace
+
+std::string plan_verdict_json(const PlanVerdict& verdict) {
+  return plan_check_section(verdict).dump(2) + "\n";
+}
 
 std::string report_json(const RunRecord& record) {
   const Scenario& scenario = record.scenario;
@@ -335,6 +367,7 @@ std::string report_json(const RunRecord& record) {
   report["scenario"] = scenario.name;
   report["planner"] = planner_section(scenario, record.plan);
   report["plan"] = plan_section(record.plan, metrics);
+  report["plan_check"] = plan_check_section(check_plan(scenario, record.plan.trajectories));
   json vehicles = plan_vehicle_entries(scenario, metrics);
   if (record.execution) put_execution(*record.execution, report, vehicles);
   report["vehicles"] = vehicles;

@@ -22,6 +22,7 @@
 /// wrote, and read_run_folder() refuses such a folder. It also removes the temporaries of
 /// the folder's files that a killed fleetbed left behind (remove_stale_temporaries()).
 
+#include "fleetbed/plan/plan_check.h"
 #include "fleetbed/plan/plan_result.h"
 #include "fleetbed/record/trace.h"
 #include "fleetbed/scenario/scenario.h"
@@ -99,12 +100,19 @@ const std::vector<std::string>& run_folder_file_names();
 extern const char* const kIncompleteMarker;
 
 /// report.json text of a record, the one builder: {"scenario", "planner": {...}, "plan":
-/// {...}, "vehicles": [...]} and, with an execution, "planner_choice", the execution keys
+/// {...}, "plan_check": {...} (plan_verdict_json() of check_plan() on the plan), "vehicles":
+/// [...]} and, with an execution, "planner_choice", the execution keys
 /// at top level ("status", "success", "collision_count", "collisions", ...), each vehicle's
 /// execution metrics in its object, and "timing". Keys sorted, two-space indent, final
 /// newline. Everything but "timing" and "planner.wall_time_s" is the same for two runs of
 /// the same scenario.
 std::string report_json(const RunRecord& record);
+
+/// The plan checker's verdict as JSON text (report.json's "plan_check", `fleetbed check
+/// --json`): {"valid", "vehicles_checked", "violation_counts": {kind: n, every kind},
+/// "violations": [{"kind", "vehicles", "obstacle" (obstacle_overlap only), "t", "x", "y",
+/// "amount"}]}. Two-space indent, final newline.
+std::string plan_verdict_json(const PlanVerdict& verdict);
 
 /// Reads report.json text back into `record`, whose scenario and plan trajectories must
 /// already be read: the planner's status, message, iterations, final |grad U| (null: NaN)
