@@ -14,12 +14,15 @@ add_library(fleetbed_cli STATIC
   cmd_keys.cpp
 )
 # The built-in default scenario is compiled in, so `fleetbed run` works from any folder.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/port-terminal.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/scenarios/port-terminal.yaml)
 file(READ ${PROJECT_SOURCE_DIR}/scenarios/port-terminal.yaml FLEETBED_DEFAULT_SCENARIO)
 configure_file(default_scenario.h.in ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.h @ONLY)
-target_include_directories(fleetbed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(fleetbed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE
+  ${CMAKE_CURRENT_BINARY_DIR})
 
-target_link_libraries(fleetbed_cli PUBLIC fleetbed::engine CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(fleetbed_cli PUBLIC fleetbed::engine CLI11::CLI11 nlohmann_json::nlohmann_json
+  Threads::Threads)
 if(TARGET fleetbed::sim)
   target_link_libraries(fleetbed_cli PUBLIC fleetbed::sim)
 endif()

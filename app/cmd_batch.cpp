@@ -22,7 +22,7 @@ namespace fleetbed::app {
 namespace {
 
 struct BatchCommandOptions {
-  std::string generator;               ///< KIND[:key=value,...]
+  std::string generator;  ///< KIND[:key=value,...]
   long count = 0;
   std::uint64_t seed = 0;
   std::vector<std::string> scenarios;  ///< scenario files instead of a generator
@@ -38,33 +38,38 @@ struct BatchCommandOptions {
 
 /// The planner settings of the command line, for batch.json.
 nlohmann::json overrides_json(const ScenarioOverrides& o) {
-  return nlohmann::json{{"preset", o.preset}, {"interference", o.interference}, {"max_iterations", o.max_iterations},
+  return nlohmann::json{{"preset", o.preset},
+                        {"interference", o.interference},
+                        {"max_iterations", o.max_iterations},
                         {"sets", o.sets}};
 }
 
 std::string interval_text(const nlohmann::json& p) {
   char buf[128];
-  std::snprintf(buf, sizeof buf, "%ld/%ld = %.3f [%.3f, %.3f]", p["count"].get<long>(), p["runs"].get<long>(),
-                p["rate"].get<double>(), p["wilson95"][0].get<double>(), p["wilson95"][1].get<double>());
+  std::snprintf(buf, sizeof buf, "%ld/%ld = %.3f [%.3f, %.3f]", p["count"].get<long>(),
+                p["runs"].get<long>(), p["rate"].get<double>(), p["wilson95"][0].get<double>(),
+                p["wilson95"][1].get<double>());
   return buf;
 }
 
 void print_summary(const nlohmann::json& s) {
-  std::printf("runs: %ld of %ld (%ld executed)\n", s["runs"].get<long>(), s["expected_runs"].get<long>(),
-              s["executed_runs"].get<long>());
+  std::printf("runs: %ld of %ld (%ld executed)\n", s["runs"].get<long>(),
+              s["expected_runs"].get<long>(), s["executed_runs"].get<long>());
   std::printf("collision rate:   %s (95%% Wilson)\n", interval_text(s["collision"]).c_str());
   std::printf("success rate:     %s\n", interval_text(s["success"]).c_str());
   std::printf("plan R_min viol.: %s\n", interval_text(s["plan_turning_radius_violation"]).c_str());
   std::printf("planner failures: %ld, generator failures: %ld\n", s["planner_failures"].get<long>(),
               s["generator_failures"].get<long>());
   const auto& t = s["timing"]["planning_s"];
-  std::printf("planning time:    p50 %.3f s, p90 %.3f s, p99 %.3f s, max %.3f s\n", t["p50"].get<double>(),
-              t["p90"].get<double>(), t["p99"].get<double>(), t["max"].get<double>());
+  std::printf("planning time:    p50 %.3f s, p90 %.3f s, p99 %.3f s, max %.3f s\n",
+              t["p50"].get<double>(), t["p90"].get<double>(), t["p99"].get<double>(),
+              t["max"].get<double>());
 }
 
 /// Reruns the first `k` failed runs (index order) and writes their outputs, rendered as a
 /// video, into OUT/failures/run-INDEX/. Runs are deterministic, so the rerun is the run.
-int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& rows, int k, const std::string& out) {
+int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& rows, int k,
+                    const std::string& out) {
   int status = kExitOk, rendered = 0;
   for (const sim::RunRow& row : rows) {
     if (rendered >= k) break;
@@ -105,7 +110,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
   if (!opt.generator.empty()) {
     if (opt.count < 1) return fail("--generator needs --count N (N >= 1)");
     GeneratorRequest base;
-    if (auto error = parse_generator_spec(opt.generator, base)) return fail("--generator: " + *error);
+    if (auto error = parse_generator_spec(opt.generator, base))
+      return fail("--generator: " + *error);
     spec.count = opt.count;
     const ScenarioOverrides overrides = opt.overrides;
     const std::uint64_t seed = opt.seed;
@@ -140,8 +146,11 @@ int run_batch_command(const BatchCommandOptions& opt) {
       return fail(*problem);
     nlohmann::json settings = nlohmann::json::array();
     for (const auto& [key, value] : base.settings) settings.push_back({key, value});
-    spec.manifest["source"] = {{"generator", base.kind}, {"settings", settings}, {"vehicles", base.vehicles},
-                               {"seed", opt.seed}, {"count", opt.count}};
+    spec.manifest["source"] = {{"generator", base.kind},
+                               {"settings", settings},
+                               {"vehicles", base.vehicles},
+                               {"seed", opt.seed},
+                               {"count", opt.count}};
   } else {
     auto scenarios = std::make_shared<std::vector<Scenario>>();
     for (const std::string& path : opt.scenarios) {
@@ -177,11 +186,13 @@ int run_batch_command(const BatchCommandOptions& opt) {
   }
   if (!outcome.warning.empty())
     std::fprintf(stderr, "batch: warning: %s\n", outcome.warning.c_str());
-  std::printf("batch %s: %ld runs in shard %s, %ld resumed, %ld executed in %.1f s\n", opt.out.c_str(),
-              outcome.shard_runs, shard->to_string().c_str(), outcome.resumed, outcome.executed, outcome.wall_s);
+  std::printf("batch %s: %ld runs in shard %s, %ld resumed, %ld executed in %.1f s\n",
+              opt.out.c_str(), outcome.shard_runs, shard->to_string().c_str(), outcome.resumed,
+              outcome.executed, outcome.wall_s);
   print_summary(outcome.summary);
   std::printf("wrote %s/{batch.json,results.csv,summary.json}\n", opt.out.c_str());
-  if (opt.render_failures > 0) return render_failures(spec, outcome.rows, opt.render_failures, opt.out);
+  if (opt.render_failures > 0)
+    return render_failures(spec, outcome.rows, opt.render_failures, opt.out);
   return kExitOk;
 }
 
@@ -198,9 +209,12 @@ int run_merge_command(const MergeCommandOptions& opt) {
     std::cerr << "merge: " << e.what() << '\n';
     return kExitBadInput;
   }
-  std::printf("merged %zu folders into %s: %zu runs\n", opt.dirs.size(), opt.out.c_str(), outcome.rows.size());
+  std::printf("merged %zu folders into %s: %zu runs\n", opt.dirs.size(), opt.out.c_str(),
+              outcome.rows.size());
   if (outcome.missing > 0)
-    std::fprintf(stderr, "merge: warning: %ld of the batch's %ld runs are in no folder (summary.json says complete: false)\n",
+    std::fprintf(stderr,
+                 "merge: warning: %ld of the batch's %ld runs are in no folder (summary.json says "
+                 "complete: false)\n",
                  outcome.missing, outcome.expected_runs);
   print_summary(outcome.summary);
   return kExitOk;
@@ -210,9 +224,12 @@ int run_merge_command(const MergeCommandOptions& opt) {
 
 void add_batch_command(CLI::App& app, CommandFn& selected) {
   auto opt = std::make_shared<BatchCommandOptions>();
-  CLI::App* sub = app.add_subcommand("batch", "plan and execute many scenarios headless, in parallel; results.csv and summary.json");
+  CLI::App* sub = app.add_subcommand(
+      "batch",
+      "plan and execute many scenarios headless, in parallel; results.csv and summary.json");
   sub->add_option("scenarios", opt->scenarios, "scenario files (instead of --generator)");
-  sub->add_option("--generator,-g", opt->generator, "KIND[:key=value,...], e.g. antipodal:radius=8,vehicles=6");
+  sub->add_option("--generator,-g", opt->generator,
+                  "KIND[:key=value,...], e.g. antipodal:radius=8,vehicles=6");
   sub->add_option("--count,-c", opt->count, "runs of a generator batch")
       ->check(whole_number_between(1, 1000000000));
   sub->add_option("--seed", opt->seed, "seed of run 0; run i uses seed + i")
@@ -221,16 +238,20 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("--jobs,-j", opt->jobs, "runs at once (default: the number of cores)")
       ->check(whole_number_between(0, 4096));
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
-  const std::map<std::string, sim::PlannerChoice> planners{{"chomp", sim::PlannerChoice::chomp},
-                                                           {"straight", sim::PlannerChoice::straight}};
-  sub->add_option("--planner", opt->planner, "chomp, or straight: the baseline without optimisation")
+  const std::map<std::string, sim::PlannerChoice> planners{
+      {"chomp", sim::PlannerChoice::chomp}, {"straight", sim::PlannerChoice::straight}};
+  sub->add_option("--planner", opt->planner,
+                  "chomp, or straight: the baseline without optimisation")
       ->transform(CLI::CheckedTransformer(planners, CLI::ignore_case))
       ->default_str("chomp");
   add_planner_override_options(sub, opt->overrides);
-  sub->add_option("--shard", opt->shard, "K/N: run only the runs with index % N == K - 1 (K is 1-based)")
+  sub->add_option("--shard", opt->shard,
+                  "K/N: run only the runs with index % N == K - 1 (K is 1-based)")
       ->capture_default_str();
-  sub->add_flag("--resume", opt->resume, "skip the runs already in OUT/results.csv (same batch only)");
-  sub->add_option("--render-failures", opt->render_failures, "render the first K failed runs as videos into OUT/failures/")
+  sub->add_flag("--resume", opt->resume,
+                "skip the runs already in OUT/results.csv (same batch only)");
+  sub->add_option("--render-failures", opt->render_failures,
+                  "render the first K failed runs as videos into OUT/failures/")
       ->check(whole_number_between(0, 1000000000));
   sub->add_flag("--quiet,-q", opt->quiet, "no progress on stderr");
   sub->callback([opt, &selected] { selected = [opt] { return run_batch_command(*opt); }; });
@@ -238,7 +259,8 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
 
 void add_merge_command(CLI::App& app, CommandFn& selected) {
   auto opt = std::make_shared<MergeCommandOptions>();
-  CLI::App* sub = app.add_subcommand("merge", "combine the shards of one batch into one results.csv and summary.json");
+  CLI::App* sub = app.add_subcommand(
+      "merge", "combine the shards of one batch into one results.csv and summary.json");
   sub->add_option("dirs", opt->dirs, "batch folders (the shards)")->required();
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
   sub->callback([opt, &selected] { selected = [opt] { return run_merge_command(*opt); }; });

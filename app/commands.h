@@ -32,9 +32,9 @@ std::string generator_keys_markdown();
 
 /// Exit statuses shared by every subcommand.
 constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;     ///< an unexpected failure (I/O error, ...)
-constexpr int kExitBadInput = 2;    ///< bad scenario, bad option: nothing was written
-constexpr int kExitNoVideo = 3;     ///< ffmpeg missing: frames were written as PNG instead
-constexpr int kExitInvalidPlan = 4; ///< `fleetbed check`: the plan violates the scenario
+constexpr int kExitFailure = 1;      ///< an unexpected failure (I/O error, ...)
+constexpr int kExitBadInput = 2;     ///< bad scenario, bad option: nothing was written
+constexpr int kExitNoVideo = 3;      ///< ffmpeg missing: frames were written as PNG instead
+constexpr int kExitInvalidPlan = 4;  ///< `fleetbed check`: the plan violates the scenario
 
 }  // namespace fleetbed::app

@@ -18,7 +18,8 @@ namespace {
 
 constexpr long kRuns = 24;
 
-fleetbed::sim::BatchSpec batch_of(const std::string& kind, int vehicles, fleetbed::sim::PlannerChoice planner) {
+fleetbed::sim::BatchSpec batch_of(const std::string& kind, int vehicles,
+                                  fleetbed::sim::PlannerChoice planner) {
   fleetbed::sim::BatchSpec spec;
   spec.count = kRuns;
   spec.planner = planner;
@@ -43,12 +44,15 @@ void BM_Batch(benchmark::State& state) {
   const int vehicles = static_cast<int>(state.range(0));
   const int jobs = static_cast<int>(state.range(1));
   const std::string kind = state.range(2) == 0 ? "antipodal" : "terminal";
-  const auto planner = state.range(3) == 0 ? fleetbed::sim::PlannerChoice::chomp : fleetbed::sim::PlannerChoice::straight;
+  const auto planner = state.range(3) == 0 ? fleetbed::sim::PlannerChoice::chomp
+                                           : fleetbed::sim::PlannerChoice::straight;
   const auto spec = batch_of(kind, vehicles, planner);
   fleetbed::sim::BatchOptions options;
   options.jobs = jobs;
   options.progress = false;
-  options.out_dir = (std::filesystem::temp_directory_path() / ("fleetbed-batch-bench-" + std::to_string(::getpid()))).string();
+  options.out_dir = (std::filesystem::temp_directory_path() /
+                     ("fleetbed-batch-bench-" + std::to_string(::getpid())))
+                        .string();
   long runs = 0;
   double seconds = 0.0;
   for (auto _ : state) {

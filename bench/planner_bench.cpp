@@ -1,14 +1,14 @@
 // Planner benchmarks (bench/README.md, planner section): time per CHOMP iteration against
 // waypoints and fleet size, the banded metric solve against the dense-inverse baseline,
 // and the grid pair search against all pairs, each baseline in the same run.
+#include "fleetbed/core/uniform_grid.h"
+#include "fleetbed/plan/chomp.h"
 #include "plan/banded_solver.h"
 #include "plan/chomp_problem.h"
 #include "plan/chomp_terms.h"
-#include "fleetbed/plan/chomp.h"
-#include "fleetbed/core/uniform_grid.h"
 
-#include <Eigen/Dense>
 #include <benchmark/benchmark.h>
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <random>
@@ -37,9 +37,12 @@ Scenario fleet(int vehicles, int waypoints) {
   for (int r = 0; r < vehicles; ++r) {
     const Vec2 start(4.0 * (r % side) + jitter(rng), 4.0 * (r / side) + jitter(rng));
     const double a = angle(rng);
-    s.vehicles.push_back(agv("v" + std::to_string(r), start, start + 8.0 * Vec2(std::cos(a), std::sin(a))));
+    s.vehicles.push_back(
+        agv("v" + std::to_string(r), start, start + 8.0 * Vec2(std::cos(a), std::sin(a))));
   }
-  for (int i = 0; i < 2; ++i) s.world.obstacles.push_back(Obstacle::box({4.0 * side * (i + 0.5) / 2.0, 2.0}, {1.0, 1.0}, 0.2));
+  for (int i = 0; i < 2; ++i)
+    s.world.obstacles.push_back(
+        Obstacle::box({4.0 * side * (i + 0.5) / 2.0, 2.0}, {1.0, 1.0}, 0.2));
   s.planner = *planner_preset("default");
   s.planner.waypoints = waypoints;
   s.planner.grad_tolerance = 0.0;
@@ -62,11 +65,21 @@ void run_iterations(benchmark::State& state, const Scenario& s) {
 }
 
 // Time per iteration against waypoints per vehicle (4 vehicles).
-void BM_IterationVsWaypoints(benchmark::State& state) { run_iterations(state, fleet(4, static_cast<int>(state.range(0)))); }
-BENCHMARK(BM_IterationVsWaypoints)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMicrosecond);
+void BM_IterationVsWaypoints(benchmark::State& state) {
+  run_iterations(state, fleet(4, static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_IterationVsWaypoints)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Unit(benchmark::kMicrosecond);
 
 // Time per iteration against vehicles at constant density (40 waypoints each).
-void BM_IterationVsVehicles(benchmark::State& state) { run_iterations(state, fleet(static_cast<int>(state.range(0)), 40)); }
+void BM_IterationVsVehicles(benchmark::State& state) {
+  run_iterations(state, fleet(static_cast<int>(state.range(0)), 40));
+}
 BENCHMARK(BM_IterationVsVehicles)->RangeMultiplier(2)->Range(2, 128)->Unit(benchmark::kMicrosecond);
 
 // The covariant step of one vehicle: A^-1 g for both axes, banded (what the planner does).
@@ -82,7 +95,13 @@ void BM_MetricSolveBanded(benchmark::State& state) {
     benchmark::DoNotOptimize(x.data());
   }
 }
-BENCHMARK(BM_MetricSolveBanded)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_MetricSolveBanded)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Unit(benchmark::kNanosecond);
 
 // The baseline: a precomputed dense inverse applied to the gradient, as the thesis demo
 // and MoveIt's CHOMP do (here per vehicle and axis, n x n; the demo used the whole
@@ -102,7 +121,13 @@ void BM_MetricSolveDenseInverse(benchmark::State& state) {
     benchmark::DoNotOptimize(x.data());
   }
 }
-BENCHMARK(BM_MetricSolveDenseInverse)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_MetricSolveDenseInverse)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Unit(benchmark::kNanosecond);
 
 // Points at constant density (one per 4 m x 4 m cell), interference reach 3 m.
 std::vector<Vec2> dense_points(int count) {
@@ -153,7 +178,8 @@ void BM_InterferenceTerm(benchmark::State& state) {
   waypoint_directions(problem, xi, directions);
   InterferenceScratch scratch;
   Waypoints gradient;
-  for (auto _ : state) benchmark::DoNotOptimize(interference_term(problem, xi, directions, scratch, gradient));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(interference_term(problem, xi, directions, scratch, gradient));
   state.counters["close_pairs"] = static_cast<double>(scratch.pair_count);
 }
 BENCHMARK(BM_InterferenceTerm)->RangeMultiplier(2)->Range(2, 128)->Unit(benchmark::kMicrosecond);

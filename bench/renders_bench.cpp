@@ -10,9 +10,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 
 namespace {
 
@@ -70,8 +70,11 @@ const BenchRun& bench_run() {
         r.trace.push_back(s);
       }
     }
-    for (int k = 0; k < 300; ++k) r.history.push_back({k, 100.0 * std::exp(-0.03 * k), 0, 0, 0, 0, 0});
-    for (int k = 0; k < 5; ++k) r.collisions.push_back({3.0 + 5 * k, CollisionKind::vehicle_vehicle, "agv1", "agv2", k - 2.0, 1.0, 0.4});
+    for (int k = 0; k < 300; ++k)
+      r.history.push_back({k, 100.0 * std::exp(-0.03 * k), 0, 0, 0, 0, 0});
+    for (int k = 0; k < 5; ++k)
+      r.collisions.push_back(
+          {3.0 + 5 * k, CollisionKind::vehicle_vehicle, "agv1", "agv2", k - 2.0, 1.0, 0.4});
     return r;
   }();
   return run;
@@ -99,9 +102,14 @@ void BM_DrawFrame(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(rgb.data());
   }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DrawFrame)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DrawFrame)
+    ->Args({1280, 720})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Building the picture alone (no GL): the share of the CPU spent before painting.
 void BM_BuildFramePicture(benchmark::State& state) {
@@ -109,7 +117,8 @@ void BM_BuildFramePicture(benchmark::State& state) {
   const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
   const View view = scene_view(scene, 1280, 720, 0.05);
   int i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(build_frame_picture(scene, view, std::fmod(i++ / 30.0, 30.0)));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(build_frame_picture(scene, view, std::fmod(i++ / 30.0, 30.0)));
 }
 BENCHMARK(BM_BuildFramePicture)->Unit(benchmark::kMicrosecond);
 
@@ -121,7 +130,8 @@ void BM_EncodePng(benchmark::State& state) {
   std::string error;
   auto context = create_offscreen_context(width, height, error);
   std::vector<std::uint8_t> rgb;
-  paint_picture(*context, build_frame_picture(scene, scene_view(scene, width, height, 0.05), 12.0), error);
+  paint_picture(*context, build_frame_picture(scene, scene_view(scene, width, height, 0.05), 12.0),
+                error);
   context->read_rgb(rgb, error);
   size_t bytes = 0;
   for (auto _ : state) {
@@ -131,7 +141,11 @@ void BM_EncodePng(benchmark::State& state) {
   }
   state.counters["png_kB"] = static_cast<double>(bytes) / 1024.0;
 }
-BENCHMARK(BM_EncodePng)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EncodePng)
+    ->Args({1280, 720})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The whole video path: render_run with --video for 10 s of the run at 30 fps (301
 // frames) at 720p, ffmpeg encoding in parallel in its own process.
@@ -140,8 +154,8 @@ void BM_VideoEndToEnd(benchmark::State& state) {
   Trace first_ten_seconds;
   for (const TraceSample& s : run.trace)
     if (s.t <= 10.0) first_ten_seconds.push_back(s);
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("fleetbed_bench_video_" + std::to_string(::getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("fleetbed_bench_video_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   RenderRequest request;
   request.video = true;
@@ -150,8 +164,8 @@ void BM_VideoEndToEnd(benchmark::State& state) {
   request.out_dir = dir.string();
   int frames = 0;
   for (auto _ : state) {
-    const RenderOutcome outcome =
-        render_run(request, {run.scenario, run.plan, run.history, first_ten_seconds, run.collisions});
+    const RenderOutcome outcome = render_run(
+        request, {run.scenario, run.plan, run.history, first_ten_seconds, run.collisions});
     if (outcome.status != RenderStatus::ok) {
       state.SkipWithError(outcome.message.c_str());
       break;
@@ -161,7 +175,12 @@ void BM_VideoEndToEnd(benchmark::State& state) {
   std::filesystem::remove_all(dir);
   state.counters["video_frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_VideoEndToEnd)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_VideoEndToEnd)
+    ->Args({1280, 720})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace
 

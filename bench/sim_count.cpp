@@ -12,13 +12,13 @@
 
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
-#define FLEETBED_COUNT_BEGIN() \
-  do {                         \
-    CALLGRIND_ZERO_STATS;      \
+#define FLEETBED_COUNT_BEGIN()       \
+  do {                               \
+    CALLGRIND_ZERO_STATS;            \
     CALLGRIND_START_INSTRUMENTATION; \
   } while (0)
-#define FLEETBED_COUNT_END(label) \
-  do {                            \
+#define FLEETBED_COUNT_END(label)   \
+  do {                              \
     CALLGRIND_STOP_INSTRUMENTATION; \
     CALLGRIND_DUMP_STATS_AT(label); \
   } while (0)
@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   FLEETBED_COUNT_BEGIN();
   for (int k = 0; k < steps; ++k) fleetbed::bench::step_bare(*bare, sc.sim);
   FLEETBED_COUNT_END("bare");
-  std::printf("%d cars, %d steps of each world after %d warm-up steps\n", cars, steps, fleetbed::bench::kWarmUpSteps);
+  std::printf("%d cars, %d steps of each world after %d warm-up steps\n", cars, steps,
+              fleetbed::bench::kWarmUpSteps);
   return 0;
 }

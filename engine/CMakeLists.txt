@@ -26,7 +26,8 @@ target_sources(fleetbed_engine PRIVATE
   src/scenario/scenario_loader.cpp
   src/scenario/scenario_writer.cpp
 )
-# plan/: plans: multi-vehicle CHOMP (problem, iteration, one file per objective term, banded solver, route), straight baseline, plan metrics
+# plan/: plans: multi-vehicle CHOMP (problem, iteration, one file per objective term, banded solver,
+# route), straight baseline, plan metrics
 target_sources(fleetbed_engine PRIVATE
   src/plan/banded_solver.cpp
   src/plan/chomp.cpp
@@ -62,5 +63,6 @@ target_include_directories(fleetbed_engine
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # report.json is written and read with nlohmann_json (record/report_json.cpp); it stays private.
-target_link_libraries(fleetbed_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(fleetbed_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp
+  nlohmann_json::nlohmann_json)
 fleetbed_warnings(fleetbed_engine)

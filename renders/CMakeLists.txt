@@ -20,5 +20,6 @@ target_include_directories(fleetbed_renders
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # stb headers are third-party single-file libraries: SYSTEM keeps their warnings out.
 target_include_directories(fleetbed_renders SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(fleetbed_renders PUBLIC fleetbed::engine PRIVATE PkgConfig::OSMESA Threads::Threads)
+target_link_libraries(fleetbed_renders PUBLIC fleetbed::engine PRIVATE PkgConfig::OSMESA
+  Threads::Threads)
 fleetbed_warnings(fleetbed_renders)

@@ -45,8 +45,12 @@ void draw_shapes(const std::vector<Shape>& shapes, std::vector<char>& scratch) {
   for (const Shape& shape : shapes) {
     set_color(shape.color);
     switch (shape.type) {
-      case ShapeType::fill: emit_points(GL_POLYGON, shape.points); break;
-      case ShapeType::triangles: emit_points(GL_TRIANGLES, shape.points); break;
+      case ShapeType::fill:
+        emit_points(GL_POLYGON, shape.points);
+        break;
+      case ShapeType::triangles:
+        emit_points(GL_TRIANGLES, shape.points);
+        break;
       case ShapeType::line_strip:
         glLineWidth(shape.line_width);
         emit_points(GL_LINE_STRIP, shape.points);
@@ -59,7 +63,9 @@ void draw_shapes(const std::vector<Shape>& shapes, std::vector<char>& scratch) {
         glLineWidth(shape.line_width);
         emit_points(GL_LINES, shape.points);
         break;
-      case ShapeType::text: draw_text(shape, scratch); break;
+      case ShapeType::text:
+        draw_text(shape, scratch);
+        break;
     }
   }
 }
@@ -76,8 +82,8 @@ Point2 text_size_px(const std::string& text, float scale) {
 bool paint_picture(GlContext& context, const Picture& picture, std::string& error) {
   if (picture.width != context.width() || picture.height != context.height()) {
     error = "picture of " + std::to_string(picture.width) + "x" + std::to_string(picture.height) +
-            " painted into a " + std::to_string(context.width()) + "x" + std::to_string(context.height()) +
-            " context";
+            " painted into a " + std::to_string(context.width()) + "x" +
+            std::to_string(context.height()) + " context";
     return false;
   }
   if (!context.make_current(error)) return false;
@@ -99,7 +105,8 @@ bool paint_picture(GlContext& context, const Picture& picture, std::string& erro
   // World layer: orthographic top-down view of the window, y up.
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glOrtho(picture.window.left, picture.window.right, picture.window.bottom, picture.window.top, -1.0, 1.0);
+  glOrtho(picture.window.left, picture.window.right, picture.window.bottom, picture.window.top,
+          -1.0, 1.0);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   draw_shapes(picture.world, scratch);
@@ -116,7 +123,8 @@ bool paint_picture(GlContext& context, const Picture& picture, std::string& erro
   return error.empty();
 }
 
-bool read_framebuffer_rgb(const GlContext& context, std::vector<std::uint8_t>& rgb, std::string& error) {
+bool read_framebuffer_rgb(const GlContext& context, std::vector<std::uint8_t>& rgb,
+                          std::string& error) {
   const int w = context.width();
   const int h = context.height();
   const size_t row_bytes = static_cast<size_t>(w) * 3;
@@ -149,13 +157,26 @@ std::string take_gl_errors(const char* where) {
     if (e == GL_NO_ERROR) break;
     const char* name = "unknown GL error";
     switch (e) {
-      case GL_INVALID_ENUM: name = "GL_INVALID_ENUM"; break;
-      case GL_INVALID_VALUE: name = "GL_INVALID_VALUE"; break;
-      case GL_INVALID_OPERATION: name = "GL_INVALID_OPERATION"; break;
-      case GL_STACK_OVERFLOW: name = "GL_STACK_OVERFLOW"; break;
-      case GL_STACK_UNDERFLOW: name = "GL_STACK_UNDERFLOW"; break;
-      case GL_OUT_OF_MEMORY: name = "GL_OUT_OF_MEMORY"; break;
-      default: break;
+      case GL_INVALID_ENUM:
+        name = "GL_INVALID_ENUM";
+        break;
+      case GL_INVALID_VALUE:
+        name = "GL_INVALID_VALUE";
+        break;
+      case GL_INVALID_OPERATION:
+        name = "GL_INVALID_OPERATION";
+        break;
+      case GL_STACK_OVERFLOW:
+        name = "GL_STACK_OVERFLOW";
+        break;
+      case GL_STACK_UNDERFLOW:
+        name = "GL_STACK_UNDERFLOW";
+        break;
+      case GL_OUT_OF_MEMORY:
+        name = "GL_OUT_OF_MEMORY";
+        break;
+      default:
+        break;
     }
     errors += errors.empty() ? std::string(where) + ": " : std::string(", ");
     errors += name;

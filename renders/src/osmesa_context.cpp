@@ -2,8 +2,8 @@
 // into a buffer in our memory. No display, no GPU.
 #include "fleetbed/renders/gl_context.h"
 
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
 namespace fleetbed::renders {
 namespace {
@@ -11,7 +11,9 @@ namespace {
 class OsmesaContext final : public GlContext {
  public:
   OsmesaContext(OSMesaContext context, int width, int height)
-      : context_(context), width_(width), height_(height),
+      : context_(context),
+        width_(width),
+        height_(height),
         buffer_(static_cast<size_t>(width) * static_cast<size_t>(height) * 4) {}
   ~OsmesaContext() override { OSMesaDestroyContext(context_); }
   OsmesaContext(const OsmesaContext&) = delete;
@@ -22,8 +24,8 @@ class OsmesaContext final : public GlContext {
 
   bool make_current(std::string& error) override {
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
-      error = "OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" + std::to_string(height_) +
-              " buffer";
+      error = "OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" +
+              std::to_string(height_) + " buffer";
       return false;
     }
     return true;
@@ -52,7 +54,8 @@ class OsmesaContext final : public GlContext {
   std::string description() const override {
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    return std::string("OSMesa: ") + (renderer ? renderer : "?") + ", GL " + (version ? version : "?");
+    return std::string("OSMesa: ") + (renderer ? renderer : "?") + ", GL " +
+           (version ? version : "?");
   }
 
  private:
@@ -70,9 +73,17 @@ std::unique_ptr<GlContext> create_offscreen_context(int width, int height, std::
     return nullptr;
   }
   // Compatibility profile: the painter uses client-side arrays and the fixed pipeline.
-  const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                            OSMESA_STENCIL_BITS, 0,           OSMESA_ACCUM_BITS, 0,
-                            OSMESA_PROFILE,      OSMESA_COMPAT_PROFILE,          0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_COMPAT_PROFILE,
+                            0};
   OSMesaContext raw = OSMesaCreateContextAttribs(attributes, nullptr);
   if (raw == nullptr) raw = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
   if (raw == nullptr) {

@@ -23,7 +23,8 @@ std::string format(const char* fmt, double value) {
 void add_panel(double x0, double y0, double x1, double y1, float ui, Picture& picture) {
   const auto r = rect_points(x0, y0, x1, y1);
   picture.overlay.push_back(make_shape(ShapeType::fill, palette::panel, r));
-  picture.overlay.push_back(make_shape(ShapeType::line_loop, palette::panel_edge, r, std::max(1.0f, 0.5f * ui)));
+  picture.overlay.push_back(
+      make_shape(ShapeType::line_loop, palette::panel_edge, r, std::max(1.0f, 0.5f * ui)));
 }
 
 // The largest of 1, 2, 5 x 10^k not above `metres`.
@@ -53,7 +54,9 @@ enum class Symbol { plan, waypoint, trail, now, start_goal, violation, collision
 
 std::vector<std::pair<Symbol, std::string>> legend_symbols(bool figure) {
   std::vector<std::pair<Symbol, std::string>> symbols = {
-      {Symbol::plan, "planned path"}, {Symbol::waypoint, "waypoints (colour: time)"}, {Symbol::trail, "executed path"}};
+      {Symbol::plan, "planned path"},
+      {Symbol::waypoint, "waypoints (colour: time)"},
+      {Symbol::trail, "executed path"}};
   if (!figure) symbols.push_back({Symbol::now, "planned position now"});
   symbols.push_back({Symbol::start_goal, figure ? "start / goal" : "goal"});
   symbols.push_back({Symbol::violation, "curvature > 1/R_min"});
@@ -63,7 +66,8 @@ std::vector<std::pair<Symbol, std::string>> legend_symbols(bool figure) {
 
 std::vector<std::string> legend_names(const SceneData& scene) {
   std::vector<std::string> names;
-  for (size_t i = 0; i < scene.vehicles.size() && i < kMaxLegendVehicles; ++i) names.push_back(scene.vehicles[i].spec->name);
+  for (size_t i = 0; i < scene.vehicles.size() && i < kMaxLegendVehicles; ++i)
+    names.push_back(scene.vehicles[i].spec->name);
   if (scene.vehicles.size() > kMaxLegendVehicles)
     names.push_back("+" + std::to_string(scene.vehicles.size() - kMaxLegendVehicles) + " more");
   return names;
@@ -78,79 +82,94 @@ void add_symbol(Symbol symbol, double ix, double cy, float ui, Picture& picture)
   const double cx = ix + 0.5 * kIcon * ui, icon = kIcon * ui;
   switch (symbol) {
     case Symbol::plan:
-      picture.overlay.push_back(make_shape(ShapeType::lines, lighten(sample, 0.3), {pt(ix, cy), pt(ix + icon, cy)}, 1.5f * ui));
+      picture.overlay.push_back(make_shape(ShapeType::lines, lighten(sample, 0.3),
+                                           {pt(ix, cy), pt(ix + icon, cy)}, 1.5f * ui));
       break;
     case Symbol::waypoint:
       for (int k = 0; k < 3; ++k)
-        picture.overlay.push_back(make_shape(ShapeType::fill, time_color(0.1 + 0.4 * k),
-                                             circle_points(Vec2(ix + (3 + 8 * k) * ui, cy), 2.5 * ui, 12)));
+        picture.overlay.push_back(
+            make_shape(ShapeType::fill, time_color(0.1 + 0.4 * k),
+                       circle_points(Vec2(ix + (3 + 8 * k) * ui, cy), 2.5 * ui, 12)));
       break;
     case Symbol::trail:
-      picture.overlay.push_back(make_shape(ShapeType::lines, darken(sample, 0.15), {pt(ix, cy), pt(ix + icon, cy)}, 2.5f * ui));
+      picture.overlay.push_back(make_shape(ShapeType::lines, darken(sample, 0.15),
+                                           {pt(ix, cy), pt(ix + icon, cy)}, 2.5f * ui));
       break;
     case Symbol::now:
-      picture.overlay.push_back(
-          make_shape(ShapeType::line_loop, darken(sample, 0.3), circle_points(Vec2(cx, cy), 4.5 * ui, 16), 2.0f * ui));
+      picture.overlay.push_back(make_shape(ShapeType::line_loop, darken(sample, 0.3),
+                                           circle_points(Vec2(cx, cy), 4.5 * ui, 16), 2.0f * ui));
       break;
     case Symbol::start_goal:
-      picture.overlay.push_back(make_shape(ShapeType::line_loop, darken(sample, 0.2),
-                                           rect_points(ix + 2 * ui, cy - 3 * ui, ix + icon - 2 * ui, cy + 3 * ui), 1.5f * ui));
+      picture.overlay.push_back(make_shape(
+          ShapeType::line_loop, darken(sample, 0.2),
+          rect_points(ix + 2 * ui, cy - 3 * ui, ix + icon - 2 * ui, cy + 3 * ui), 1.5f * ui));
       break;
     case Symbol::violation:
-      picture.overlay.push_back(
-          make_shape(ShapeType::line_loop, palette::violation, circle_points(Vec2(cx, cy), 5.0 * ui, 16), 1.5f * ui));
+      picture.overlay.push_back(make_shape(ShapeType::line_loop, palette::violation,
+                                           circle_points(Vec2(cx, cy), 5.0 * ui, 16), 1.5f * ui));
       break;
     case Symbol::collision:
-      picture.overlay.push_back(make_shape(ShapeType::lines, palette::collision,
-                                           {pt(cx - 4 * ui, cy - 4 * ui), pt(cx + 4 * ui, cy + 4 * ui),
-                                            pt(cx - 4 * ui, cy + 4 * ui), pt(cx + 4 * ui, cy - 4 * ui)},
-                                           2.5f * ui));
+      picture.overlay.push_back(
+          make_shape(ShapeType::lines, palette::collision,
+                     {pt(cx - 4 * ui, cy - 4 * ui), pt(cx + 4 * ui, cy + 4 * ui),
+                      pt(cx - 4 * ui, cy + 4 * ui), pt(cx + 4 * ui, cy - 4 * ui)},
+                     2.5f * ui));
       break;
   }
 }
 
 // A scale bar of a round length, `x0` at its left end and `y` at its baseline.
-void add_scale_bar_at(const View& view, double x0, double y, double max_px, float ui, Picture& picture) {
+void add_scale_bar_at(const View& view, double x0, double y, double max_px, float ui,
+                      Picture& picture) {
   const double metres = round_length(view.metres(max_px));
   const double len = metres * view.pixels_per_metre;
   const std::string label = length_label(metres);
   const Point2 size = text_size_px(label, ui);
-  picture.overlay.push_back(make_shape(ShapeType::fill, palette::text, rect_points(x0, y - 2.0 * ui, x0 + len, y)));
+  picture.overlay.push_back(
+      make_shape(ShapeType::fill, palette::text, rect_points(x0, y - 2.0 * ui, x0 + len, y)));
   for (double x : {x0, x0 + len - ui})
-    picture.overlay.push_back(make_shape(ShapeType::fill, palette::text, rect_points(x, y - 6.0 * ui, x + ui, y)));
-  picture.overlay.push_back(make_text(label, x0 + 0.5 * (len - size.x), y - size.y - 6.0 * ui, ui, palette::text));
+    picture.overlay.push_back(
+        make_shape(ShapeType::fill, palette::text, rect_points(x, y - 6.0 * ui, x + ui, y)));
+  picture.overlay.push_back(
+      make_text(label, x0 + 0.5 * (len - size.x), y - size.y - 6.0 * ui, ui, palette::text));
 }
 
 // The time colour bar over [0, plan duration] at the top-left (x0, y) with a cursor at t.
-double add_time_bar(const SceneData& scene, double x0, double x1, double y, double t, float ui, Picture& picture) {
+double add_time_bar(const SceneData& scene, double x0, double x1, double y, double t, float ui,
+                    Picture& picture) {
   const double bar_h = 8.0 * ui;
   const int steps = 48;
   for (int i = 0; i < steps; ++i) {
     const double a = x0 + (x1 - x0) * i / steps, b = x0 + (x1 - x0) * (i + 1) / steps;
-    picture.overlay.push_back(make_shape(ShapeType::fill, time_color((i + 0.5) / steps), rect_points(a, y, b, y + bar_h)));
+    picture.overlay.push_back(make_shape(ShapeType::fill, time_color((i + 0.5) / steps),
+                                         rect_points(a, y, b, y + bar_h)));
   }
   const double duration = scene.plan_duration;
   if (t >= 0.0 && duration > 0.0) {
     const double cx = x0 + (x1 - x0) * std::clamp(t / duration, 0.0, 1.0);
     picture.overlay.push_back(
-        make_shape(ShapeType::fill, palette::text, rect_points(cx - ui, y - 2 * ui, cx + ui, y + bar_h + 2 * ui)));
+        make_shape(ShapeType::fill, palette::text,
+                   rect_points(cx - ui, y - 2 * ui, cx + ui, y + bar_h + 2 * ui)));
   }
   const std::string lo = "0 s", hi = format("%.1f s", duration), mid = "plan time";
   const double ty = y + bar_h + 3 * ui;
   picture.overlay.push_back(make_text(lo, x0, ty, ui, palette::text));
   picture.overlay.push_back(make_text(hi, x1 - text_size_px(hi, ui).x, ty, ui, palette::text));
-  picture.overlay.push_back(make_text(mid, 0.5 * (x0 + x1 - text_size_px(mid, ui).x), ty, ui, palette::text));
+  picture.overlay.push_back(
+      make_text(mid, 0.5 * (x0 + x1 - text_size_px(mid, ui).x), ty, ui, palette::text));
   return ty + kRow * ui;
 }
 
-void add_compact_overlay(const SceneData& scene, const View& view, bool figure, double t, float ui, Picture& picture) {
+void add_compact_overlay(const SceneData& scene, const View& view, bool figure, double t, float ui,
+                         Picture& picture) {
   const double pad = kPad * ui;
   if (!figure) {
     const std::string stamp = time_label(t);
     const size_t collisions = collisions_until(scene, t);
     const std::string count = "collisions: " + std::to_string(collisions);
     const Point2 a = text_size_px(stamp, ui), b = text_size_px(count, ui);
-    add_panel(0.5 * pad, 0.5 * pad, 1.5 * pad + std::max(a.x, b.x), 1.5 * pad + a.y + b.y, ui, picture);
+    add_panel(0.5 * pad, 0.5 * pad, 1.5 * pad + std::max(a.x, b.x), 1.5 * pad + a.y + b.y, ui,
+              picture);
     picture.overlay.push_back(make_text(stamp, pad, pad, ui, palette::text));
     picture.overlay.push_back(
         make_text(count, pad, pad + a.y, ui, collisions > 0 ? palette::collision : palette::text));
@@ -164,15 +183,18 @@ void add_compact_overlay(const SceneData& scene, const View& view, bool figure, 
 
 double legend_column_width(const SceneData& scene, bool figure, float ui) {
   double text_w = 0.0;
-  for (const auto& n : legend_names(scene)) text_w = std::max<double>(text_w, text_size_px(n, ui).x);
-  for (const auto& s : legend_symbols(figure)) text_w = std::max<double>(text_w, text_size_px(s.second, ui).x);
+  for (const auto& n : legend_names(scene))
+    text_w = std::max<double>(text_w, text_size_px(n, ui).x);
+  for (const auto& s : legend_symbols(figure))
+    text_w = std::max<double>(text_w, text_size_px(s.second, ui).x);
   double width = (kIcon + kPad) * ui + text_w;
   width = std::max<double>(width, text_size_px(scene.scenario->name + ": plan", ui).x);
   width = std::max<double>(width, text_size_px(time_label(999.99), ui + 1.0f).x);
   return width + 4.0 * kPad * ui;
 }
 
-void add_vehicle_labels(const SceneData& scene, const View& view, double t, float ui, Picture& picture) {
+void add_vehicle_labels(const SceneData& scene, const View& view, double t, float ui,
+                        Picture& picture) {
   for (size_t i = 0; i < scene.vehicles.size(); ++i) {
     const VehicleScene& v = scene.vehicles[i];
     const VehicleState s = vehicle_state_at(scene, i, t);
@@ -180,14 +202,15 @@ void add_vehicle_labels(const SceneData& scene, const View& view, double t, floa
     const double r = v.spec->model.bounding_radius() * view.pixels_per_metre;
     const Point2 size = text_size_px(v.spec->name, ui);
     const double x = p.x() + 0.7 * r + 2.0 * ui, y = p.y() - 0.7 * r - size.y - 2.0 * ui;
-    picture.overlay.push_back(make_shape(ShapeType::fill, with_alpha(palette::background, 170),
-                                         rect_points(x - ui, y - ui, x + size.x + ui, y + 8.0 * ui)));
+    picture.overlay.push_back(
+        make_shape(ShapeType::fill, with_alpha(palette::background, 170),
+                   rect_points(x - ui, y - ui, x + size.x + ui, y + 8.0 * ui)));
     picture.overlay.push_back(make_text(v.spec->name, x, y, ui, darken(v.color, 0.45)));
   }
 }
 
-void add_overlay(const SceneData& scene, const View& view, const std::string& title, bool figure, double t, float ui,
-                 Picture& picture) {
+void add_overlay(const SceneData& scene, const View& view, const std::string& title, bool figure,
+                 double t, float ui, Picture& picture) {
   if (view.reserved_right <= 0.0) {
     add_compact_overlay(scene, view, figure, t, ui, picture);
     return;
@@ -204,7 +227,8 @@ void add_overlay(const SceneData& scene, const View& view, const std::string& ti
     const float big = ui + 1.0f;
     picture.overlay.push_back(make_text(time_label(t), ix, y, big, palette::text));
     y += row * big / ui;
-    picture.overlay.push_back(make_text(format("of %.2f s", scene.end_time), ix, y, ui, palette::text));
+    picture.overlay.push_back(
+        make_text(format("of %.2f s", scene.end_time), ix, y, ui, palette::text));
     y += row;
     const size_t collisions = collisions_until(scene, t);
     picture.overlay.push_back(make_text("collisions: " + std::to_string(collisions), ix, y, ui,
@@ -214,8 +238,8 @@ void add_overlay(const SceneData& scene, const View& view, const std::string& ti
   const auto names = legend_names(scene);
   for (size_t i = 0; i < names.size(); ++i) {
     if (i < scene.vehicles.size() && i < kMaxLegendVehicles)
-      picture.overlay.push_back(
-          make_shape(ShapeType::fill, scene.vehicles[i].color, rect_points(ix, y, ix + icon, y + 7.0 * ui)));
+      picture.overlay.push_back(make_shape(ShapeType::fill, scene.vehicles[i].color,
+                                           rect_points(ix, y, ix + icon, y + 7.0 * ui)));
     picture.overlay.push_back(make_text(names[i], tx, y, ui, palette::text));
     y += row;
   }

@@ -15,12 +15,13 @@ namespace fleetbed::renders::detail {
 double legend_column_width(const SceneData& scene, bool figure, float ui);
 
 /// Vehicle names beside their bodies.
-void add_vehicle_labels(const SceneData& scene, const View& view, double t, float ui, Picture& picture);
+void add_vehicle_labels(const SceneData& scene, const View& view, double t, float ui,
+                        Picture& picture);
 
 /// The legend column in view.reserved_right (title, time stamp at `t` unless `figure`,
 /// vehicles, symbols, time colour bar with a cursor at t, scale bar), or the corner time
 /// stamp and scale bar when nothing is reserved.
-void add_overlay(const SceneData& scene, const View& view, const std::string& title, bool figure, double t, float ui,
-                 Picture& picture);
+void add_overlay(const SceneData& scene, const View& view, const std::string& title, bool figure,
+                 double t, float ui, Picture& picture);
 
 }  // namespace fleetbed::renders::detail

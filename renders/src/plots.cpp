@@ -72,31 +72,39 @@ Picture build_plot_picture(const PlotSpec& plot, int width, int height) {
   if (xr.hi - xr.lo < 1e-12) xr.hi = xr.lo + 1.0;
 
   // Plot area in pixels.
-  const double left = 70.0 * ui, right = width - 20.0 * ui, top = 44.0 * ui, bottom = height - 45.0 * ui;
+  const double left = 70.0 * ui, right = width - 20.0 * ui, top = 44.0 * ui,
+               bottom = height - 45.0 * ui;
   auto px = [&](double x) { return left + (x - xr.lo) / (xr.hi - xr.lo) * (right - left); };
   auto py = [&](double y) { return bottom - (y - yr.lo) / (yr.hi - yr.lo) * (bottom - top); };
 
   // Grid, ticks and tick labels.
   const double xstep = tick_step(xr.hi - xr.lo, 8);
   for (double x = std::ceil(xr.lo / xstep) * xstep; x <= xr.hi + 1e-9 * xstep; x += xstep) {
-    picture.overlay.push_back(make_shape(ShapeType::lines, palette::grid, {pt(px(x), top), pt(px(x), bottom)}, ui));
-    picture.overlay.push_back(make_shape(ShapeType::lines, palette::axis, {pt(px(x), bottom), pt(px(x), bottom + 4 * ui)}, ui));
+    picture.overlay.push_back(
+        make_shape(ShapeType::lines, palette::grid, {pt(px(x), top), pt(px(x), bottom)}, ui));
+    picture.overlay.push_back(make_shape(ShapeType::lines, palette::axis,
+                                         {pt(px(x), bottom), pt(px(x), bottom + 4 * ui)}, ui));
     const std::string label = tick_label(x);
-    picture.overlay.push_back(make_text(label, px(x) - 0.5 * text_size_px(label, ui).x, bottom + 7 * ui, ui, palette::text));
+    picture.overlay.push_back(make_text(label, px(x) - 0.5 * text_size_px(label, ui).x,
+                                        bottom + 7 * ui, ui, palette::text));
   }
   const double ystep = plot.log_y ? 1.0 : tick_step(yr.hi - yr.lo, 6);
   for (double y = std::ceil(yr.lo / ystep) * ystep; y <= yr.hi + 1e-9 * ystep; y += ystep) {
-    picture.overlay.push_back(make_shape(ShapeType::lines, palette::grid, {pt(left, py(y)), pt(right, py(y))}, ui));
-    picture.overlay.push_back(make_shape(ShapeType::lines, palette::axis, {pt(left - 4 * ui, py(y)), pt(left, py(y))}, ui));
+    picture.overlay.push_back(
+        make_shape(ShapeType::lines, palette::grid, {pt(left, py(y)), pt(right, py(y))}, ui));
+    picture.overlay.push_back(make_shape(ShapeType::lines, palette::axis,
+                                         {pt(left - 4 * ui, py(y)), pt(left, py(y))}, ui));
     const std::string label = plot.log_y ? tick_label(std::pow(10.0, y)) : tick_label(y);
     const Point2 size = text_size_px(label, ui);
-    picture.overlay.push_back(make_text(label, left - 7 * ui - size.x, py(y) - 3.5 * ui, ui, palette::text));
+    picture.overlay.push_back(
+        make_text(label, left - 7 * ui - size.x, py(y) - 3.5 * ui, ui, palette::text));
   }
   if (plot.log_y)  // minor ticks at 2..9 x 10^k
     for (double d = yr.lo; d < yr.hi; d += 1.0)
       for (int m = 2; m <= 9; ++m) {
         const double y = py(d + std::log10(m));
-        picture.overlay.push_back(make_shape(ShapeType::lines, palette::axis, {pt(left - 2 * ui, y), pt(left, y)}, ui));
+        picture.overlay.push_back(
+            make_shape(ShapeType::lines, palette::axis, {pt(left - 2 * ui, y), pt(left, y)}, ui));
       }
 
   // Series, clipped to the plot area by construction of the ranges.
@@ -108,30 +116,37 @@ Picture build_plot_picture(const PlotSpec& plot, int width, int height) {
     }
     if (line.size() < 2) continue;
     if (s.dashed)
-      picture.overlay.push_back(make_shape(ShapeType::lines, s.color, detail::dashed(line, 8.0 * ui, 5.0 * ui), 1.5f * ui));
+      picture.overlay.push_back(make_shape(ShapeType::lines, s.color,
+                                           detail::dashed(line, 8.0 * ui, 5.0 * ui), 1.5f * ui));
     else
-      picture.overlay.push_back(make_shape(ShapeType::line_strip, s.color, detail::to_points(line), 2.0f * ui));
+      picture.overlay.push_back(
+          make_shape(ShapeType::line_strip, s.color, detail::to_points(line), 2.0f * ui));
   }
 
   // Frame, title, axis labels, legend.
-  picture.overlay.push_back(
-      make_shape(ShapeType::line_loop, palette::axis, detail::rect_points(left, top, right, bottom), ui));
+  picture.overlay.push_back(make_shape(ShapeType::line_loop, palette::axis,
+                                       detail::rect_points(left, top, right, bottom), ui));
   const Point2 title = text_size_px(plot.title, ui + 1.0f);
-  picture.overlay.push_back(make_text(plot.title, 0.5 * (left + right - title.x), 6 * ui, ui + 1.0f, palette::text));
+  picture.overlay.push_back(
+      make_text(plot.title, 0.5 * (left + right - title.x), 6 * ui, ui + 1.0f, palette::text));
   const Point2 xl = text_size_px(plot.x_label, ui);
-  picture.overlay.push_back(make_text(plot.x_label, 0.5 * (left + right - xl.x), height - 18 * ui, ui, palette::text));
+  picture.overlay.push_back(
+      make_text(plot.x_label, 0.5 * (left + right - xl.x), height - 18 * ui, ui, palette::text));
   picture.overlay.push_back(make_text(plot.y_label, 8 * ui, 30 * ui, ui, palette::text));
   double ly = top + 8 * ui;
   for (const PlotSeries& s : plot.series) {
     if (s.label.empty()) continue;
     const Point2 size = text_size_px(s.label, ui);
     const double lx = right - 10 * ui - size.x;
-    picture.overlay.push_back(make_shape(ShapeType::fill, with_alpha(palette::background, 220),
-                                         detail::rect_points(lx - 30 * ui, ly - 2 * ui, right - 4 * ui, ly + 9 * ui)));
-    const std::vector<Vec2> sample = {Vec2(lx - 26 * ui, ly + 3.5 * ui), Vec2(lx - 6 * ui, ly + 3.5 * ui)};
-    picture.overlay.push_back(make_shape(ShapeType::lines, s.color,
-                                         s.dashed ? detail::dashed(sample, 6.0 * ui, 3.0 * ui) : detail::to_points(sample),
-                                         2.0f * ui));
+    picture.overlay.push_back(
+        make_shape(ShapeType::fill, with_alpha(palette::background, 220),
+                   detail::rect_points(lx - 30 * ui, ly - 2 * ui, right - 4 * ui, ly + 9 * ui)));
+    const std::vector<Vec2> sample = {Vec2(lx - 26 * ui, ly + 3.5 * ui),
+                                      Vec2(lx - 6 * ui, ly + 3.5 * ui)};
+    picture.overlay.push_back(make_shape(
+        ShapeType::lines, s.color,
+        s.dashed ? detail::dashed(sample, 6.0 * ui, 3.0 * ui) : detail::to_points(sample),
+        2.0f * ui));
     picture.overlay.push_back(make_text(s.label, lx, ly, ui, palette::text));
     ly += 11 * ui;
   }
@@ -152,7 +167,8 @@ PlotSpec convergence_plot(const std::vector<IterationRecord>& history, double gr
     const double x1 = history.empty() ? 1.0 : std::max<double>(history.back().iteration, x0 + 1.0);
     char label[64];
     std::snprintf(label, sizeof label, "threshold %g", grad_tolerance);
-    plot.series.push_back({label, palette::threshold, {Vec2(x0, grad_tolerance), Vec2(x1, grad_tolerance)}, true});
+    plot.series.push_back(
+        {label, palette::threshold, {Vec2(x0, grad_tolerance), Vec2(x1, grad_tolerance)}, true});
   }
   return plot;
 }
@@ -180,8 +196,9 @@ PlotSpec curvature_plot(const SceneData& scene) {
     plot.series.push_back(series);
     const double kappa_max = v.spec->model.max_curvature();
     if (!std::isfinite(kappa_max) || s.empty()) continue;
-    auto same = std::find_if(limits.begin(), limits.end(),
-                             [&](const Limit& l) { return std::abs(l.kappa - kappa_max) <= 1e-9 * kappa_max; });
+    auto same = std::find_if(limits.begin(), limits.end(), [&](const Limit& l) {
+      return std::abs(l.kappa - kappa_max) <= 1e-9 * kappa_max;
+    });
     if (same == limits.end()) same = limits.insert(limits.end(), Limit{kappa_max, 0.0, {}});
     same->length = std::max(same->length, std::max(s.back(), 1e-3));
     same->vehicles.push_back(i);
@@ -189,7 +206,8 @@ PlotSpec curvature_plot(const SceneData& scene) {
   for (const Limit& l : limits) {
     char label[64];
     std::snprintf(label, sizeof label, "kappa_max %.3g 1/m", l.kappa);
-    const Color c = l.vehicles.size() == 1 ? darken(scene.vehicles[l.vehicles[0]].color, 0.2) : palette::axis;
+    const Color c =
+        l.vehicles.size() == 1 ? darken(scene.vehicles[l.vehicles[0]].color, 0.2) : palette::axis;
     std::string name = label;
     if (l.vehicles.size() == 1) name += " (" + scene.vehicles[l.vehicles[0]].spec->name + ")";
     plot.series.push_back({name, c, {Vec2(0.0, l.kappa), Vec2(l.length, l.kappa)}, true});

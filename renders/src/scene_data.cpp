@@ -21,15 +21,17 @@ VehicleState state_from_plan(const VehicleScene& v, double t) {
   const Vec2 behind = position_at_time(plan, t - 0.5 * plan.dt);
   s.pose = {p.x(), p.y(), v.spec->start.heading};
   const Vec2 d = ahead - behind;
-  if (t >= plan.duration()) s.pose.heading = v.spec->goal.heading;
-  else if (d.norm() > 1e-9) s.pose.heading = std::atan2(d.y(), d.x());
+  if (t >= plan.duration())
+    s.pose.heading = v.spec->goal.heading;
+  else if (d.norm() > 1e-9)
+    s.pose.heading = std::atan2(d.y(), d.x());
   return s;
 }
 
 }  // namespace
 
-SceneData make_scene_data(const Scenario& scenario, const std::vector<Trajectory>& plan, const Trace& trace,
-                          const std::vector<CollisionEvent>& collisions) {
+SceneData make_scene_data(const Scenario& scenario, const std::vector<Trajectory>& plan,
+                          const Trace& trace, const std::vector<CollisionEvent>& collisions) {
   SceneData scene;
   scene.scenario = &scenario;
   scene.vehicles.resize(scenario.vehicles.size());

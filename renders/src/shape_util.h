@@ -14,7 +14,8 @@ namespace fleetbed::renders::detail {
 inline Point2 pt(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
 inline Point2 pt(double x, double y) { return {static_cast<float>(x), static_cast<float>(y)}; }
 
-inline Shape make_shape(ShapeType type, const Color& color, std::vector<Point2> points, float line_width = 1.0f) {
+inline Shape make_shape(ShapeType type, const Color& color, std::vector<Point2> points,
+                        float line_width = 1.0f) {
   Shape s;
   s.type = type;
   s.color = color;
@@ -46,7 +47,8 @@ inline std::vector<Point2> rect_points(double x0, double y0, double x1, double y
   return {pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)};
 }
 
-inline Shape make_text(const std::string& text, double x, double y, float scale, const Color& color) {
+inline Shape make_text(const std::string& text, double x, double y, float scale,
+                       const Color& color) {
   Shape s;
   s.type = ShapeType::text;
   s.color = color;

@@ -61,7 +61,8 @@ View fit_view(const Bounds& extent, int width, int height, double margin, double
   const double pad = std::max(0.0, std::isfinite(margin) ? margin : 0.0) * std::max(w, h);
   w += 2.0 * pad;
   h += 2.0 * pad;
-  view.reserved_right = std::clamp(std::isfinite(reserved_right) ? reserved_right : 0.0, 0.0, view.width - 1.0);
+  view.reserved_right =
+      std::clamp(std::isfinite(reserved_right) ? reserved_right : 0.0, 0.0, view.width - 1.0);
   const double free_width = view.width - view.reserved_right;
   view.pixels_per_metre = std::min(free_width / w, view.height / h);
   // The world's centre lands in the middle of the free part: shift the view's centre right.

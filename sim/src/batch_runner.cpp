@@ -294,8 +294,7 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
   if (static_cast<long>(outcome.rows.size()) == outcome.shard_runs)
     write_file_atomic(results_path, results_csv_text(outcome.rows));
   outcome.summary = batch_summary(outcome.rows, manifest, outcome.shard_runs);
-  write_file_atomic(join_path(options.out_dir, "summary.json"),
-                    detail::dump_json(outcome.summary));
+  write_file_atomic(join_path(options.out_dir, "summary.json"), detail::dump_json(outcome.summary));
   outcome.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return outcome;
 }

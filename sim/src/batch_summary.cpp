@@ -8,13 +8,15 @@
 namespace fleetbed::sim {
 
 nlohmann::json proportion_json(const Proportion& p) {
-  return nlohmann::json{{"count", p.count}, {"runs", p.runs}, {"rate", p.rate}, {"wilson95", {p.lower, p.upper}}};
+  return nlohmann::json{
+      {"count", p.count}, {"runs", p.runs}, {"rate", p.rate}, {"wilson95", {p.lower, p.upper}}};
 }
 
 namespace {
 
 nlohmann::json quantiles_json(const Quantiles& q) {
-  return nlohmann::json{{"p50", q.p50}, {"p90", q.p90}, {"p99", q.p99}, {"max", q.max}, {"mean", q.mean}};
+  return nlohmann::json{
+      {"p50", q.p50}, {"p90", q.p90}, {"p99", q.p99}, {"max", q.max}, {"mean", q.mean}};
 }
 
 /// The share of `rows` (those passing `among`) for which `counted` holds, with its interval.
@@ -31,8 +33,10 @@ Proportion share(const std::vector<RunRow>& rows, Among among, Counted counted) 
 
 }  // namespace
 
-nlohmann::json batch_summary(std::vector<RunRow> rows, const nlohmann::json& manifest, long expected_runs) {
-  std::sort(rows.begin(), rows.end(), [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
+nlohmann::json batch_summary(std::vector<RunRow> rows, const nlohmann::json& manifest,
+                             long expected_runs) {
+  std::sort(rows.begin(), rows.end(),
+            [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
   auto all = [](const RunRow&) { return true; };
   auto executed = [](const RunRow& r) { return r.executed(); };
 
@@ -41,16 +45,23 @@ nlohmann::json batch_summary(std::vector<RunRow> rows, const nlohmann::json& man
   s["expected_runs"] = expected_runs;
   s["complete"] = static_cast<long>(rows.size()) == expected_runs;
   s["executed_runs"] = std::count_if(rows.begin(), rows.end(), executed);
-  s["collision"] = proportion_json(share(rows, executed, [](const RunRow& r) { return r.collided(); }));
-  s["vehicle_vehicle_collision"] = proportion_json(share(rows, executed, [](const RunRow& r) { return r.vehicle_vehicle > 0; }));
-  s["vehicle_obstacle_collision"] = proportion_json(share(rows, executed, [](const RunRow& r) { return r.vehicle_obstacle > 0; }));
-  s["vehicle_wall_collision"] = proportion_json(share(rows, executed, [](const RunRow& r) { return r.vehicle_wall > 0; }));
+  s["collision"] =
+      proportion_json(share(rows, executed, [](const RunRow& r) { return r.collided(); }));
+  s["vehicle_vehicle_collision"] =
+      proportion_json(share(rows, executed, [](const RunRow& r) { return r.vehicle_vehicle > 0; }));
+  s["vehicle_obstacle_collision"] = proportion_json(
+      share(rows, executed, [](const RunRow& r) { return r.vehicle_obstacle > 0; }));
+  s["vehicle_wall_collision"] =
+      proportion_json(share(rows, executed, [](const RunRow& r) { return r.vehicle_wall > 0; }));
   s["success"] = proportion_json(share(rows, all, [](const RunRow& r) { return r.success; }));
-  s["plan_turning_radius_violation"] = proportion_json(share(rows, executed, [](const RunRow& r) { return r.plan_violations > 0; }));
-  s["steer_saturation"] = proportion_json(share(rows, executed, [](const RunRow& r) { return r.steer_saturation_s > 0.0; }));
-  s["planner_failures"] = std::count_if(rows.begin(), rows.end(), [](const RunRow& r) { return r.planner_failed(); });
-  s["generator_failures"] =
-      std::count_if(rows.begin(), rows.end(), [](const RunRow& r) { return r.status == "generator_failed"; });
+  s["plan_turning_radius_violation"] =
+      proportion_json(share(rows, executed, [](const RunRow& r) { return r.plan_violations > 0; }));
+  s["steer_saturation"] = proportion_json(
+      share(rows, executed, [](const RunRow& r) { return r.steer_saturation_s > 0.0; }));
+  s["planner_failures"] =
+      std::count_if(rows.begin(), rows.end(), [](const RunRow& r) { return r.planner_failed(); });
+  s["generator_failures"] = std::count_if(
+      rows.begin(), rows.end(), [](const RunRow& r) { return r.status == "generator_failed"; });
 
   std::map<std::string, long> planner_status, run_status;
   std::vector<double> separations, planning, simulation;
@@ -68,9 +79,10 @@ nlohmann::json batch_summary(std::vector<RunRow> rows, const nlohmann::json& man
   if (separations.empty()) {
     s["min_vehicle_separation"] = nullptr;
   } else {
-    s["min_vehicle_separation"] = {{"min", *std::min_element(separations.begin(), separations.end())},
-                                   {"p10", quantile(separations, 0.1)},
-                                   {"p50", quantile(separations, 0.5)}};
+    s["min_vehicle_separation"] = {
+        {"min", *std::min_element(separations.begin(), separations.end())},
+        {"p10", quantile(separations, 0.1)},
+        {"p50", quantile(separations, 0.5)}};
   }
   s["batch"] = manifest;
   s["timing"] = {{"planning_s", quantiles_json(summarize_values(planning))},

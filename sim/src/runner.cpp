@@ -20,27 +20,31 @@ std::optional<std::string> execution_problem(const Scenario& scenario) {
     if (m.point)
       return "vehicle " + v.name + " uses the point model '" + m.name +
              "', which has no body to drive; replace every model with --vehicle-model agv";
-    const bool sane = std::isfinite(m.length) && m.length > 0.0 && std::isfinite(m.width) && m.width > 0.0 &&
-                      std::isfinite(m.wheelbase) && m.wheelbase > 0.0 &&
+    const bool sane = std::isfinite(m.length) && m.length > 0.0 && std::isfinite(m.width) &&
+                      m.width > 0.0 && std::isfinite(m.wheelbase) && m.wheelbase > 0.0 &&
                       valid_steering_lock(m.max_steer) && m.max_speed > 0.0 && m.max_accel > 0.0 &&
-                      m.max_steer_rate > 0.0 &&
-                      m.mass > 0.0 && std::isfinite(m.max_speed) && std::isfinite(m.max_accel) &&
-                      std::isfinite(m.max_steer_rate) && std::isfinite(m.mass);
+                      m.max_steer_rate > 0.0 && m.mass > 0.0 && std::isfinite(m.max_speed) &&
+                      std::isfinite(m.max_accel) && std::isfinite(m.max_steer_rate) &&
+                      std::isfinite(m.mass);
     if (!sane)
       return "vehicle " + v.name +
-             ": the model needs positive, finite length, width, wheelbase, max_speed, max_accel, max_steer_rate, mass "
+             ": the model needs positive, finite length, width, wheelbase, max_speed, max_accel, "
+             "max_steer_rate, mass "
              "and a steering lock between 0 and 90 degrees";
   }
   const SimParams& p = scenario.sim;
-  if (!(p.dt > 0.0) || !std::isfinite(p.dt) || !(p.trace_dt > 0.0) || !std::isfinite(p.duration) || p.duration < 0.0 ||
-      p.velocity_iterations < 1 || p.position_iterations < 1)
-    return "sim: dt and trace_dt must be positive, duration finite and not negative, iterations at least 1";
+  if (!(p.dt > 0.0) || !std::isfinite(p.dt) || !(p.trace_dt > 0.0) || !std::isfinite(p.duration) ||
+      p.duration < 0.0 || p.velocity_iterations < 1 || p.position_iterations < 1)
+    return "sim: dt and trace_dt must be positive, duration finite and not negative, iterations at "
+           "least 1";
   const TrackerParams& t = scenario.tracker;
   if (!(t.lookahead > 0.0) || !(t.lookahead_max >= t.lookahead) || !(t.goal_tolerance > 0.0) ||
-      !(t.projection_window > 0.0) || !(t.goal_decel_fraction > 0.0) || !(t.goal_decel_fraction <= 1.0) ||
-      !std::isfinite(t.lookahead_max) || !std::isfinite(t.lookahead_gain) || !std::isfinite(t.speed_gain) ||
+      !(t.projection_window > 0.0) || !(t.goal_decel_fraction > 0.0) ||
+      !(t.goal_decel_fraction <= 1.0) || !std::isfinite(t.lookahead_max) ||
+      !std::isfinite(t.lookahead_gain) || !std::isfinite(t.speed_gain) ||
       !std::isfinite(t.projection_window))
-    return "tracker: lookahead, goal_tolerance and projection_window must be positive, lookahead_max at least "
+    return "tracker: lookahead, goal_tolerance and projection_window must be positive, "
+           "lookahead_max at least "
            "lookahead, goal_decel_fraction in (0, 1], every value finite";
   return std::nullopt;
 }
@@ -71,8 +75,10 @@ RunResult execute_plan(const Scenario& scenario, const PlanResult& plan) {
 
 RunResult run_scenario(const Scenario& scenario, PlannerChoice planner) {
   const auto t0 = std::chrono::steady_clock::now();
-  const PlanResult plan = planner == PlannerChoice::chomp ? plan_chomp(scenario) : plan_straight(scenario);
-  const double plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const PlanResult plan =
+      planner == PlannerChoice::chomp ? plan_chomp(scenario) : plan_straight(scenario);
+  const double plan_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RunResult run = execute_plan(scenario, plan);
   run.planner = planner;
   run.profile.plan_s = plan_s;

@@ -8,7 +8,8 @@
 namespace fleetbed::sim {
 
 Proportion wilson_interval(long count, long runs, double z) {
-  if (count < 0 || runs < 0 || count > runs) throw std::invalid_argument("wilson_interval: need 0 <= count <= runs");
+  if (count < 0 || runs < 0 || count > runs)
+    throw std::invalid_argument("wilson_interval: need 0 <= count <= runs");
   Proportion out;
   out.count = count;
   out.runs = runs;

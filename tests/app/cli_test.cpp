@@ -20,7 +20,8 @@ const std::string kScenarios = std::string(FLEETBED_SOURCE_DIR) + "/scenarios";
 /// Runs the program with `args` (a shell-quoted string made by the test itself),
 /// capturing stderr into `err`; returns the exit status.
 int run(const std::string& args, std::string* err = nullptr) {
-  const fs::path log = fs::temp_directory_path() / ("fleetbed_cli_test_" + std::to_string(::getpid()) + ".log");
+  const fs::path log =
+      fs::temp_directory_path() / ("fleetbed_cli_test_" + std::to_string(::getpid()) + ".log");
   const std::string cmd = kBinary + " " + args + " > /dev/null 2> " + log.string();
   const int raw = std::system(cmd.c_str());
   if (err) {
@@ -34,7 +35,8 @@ int run(const std::string& args, std::string* err = nullptr) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("fleetbed_cli_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("fleetbed_cli_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
@@ -56,20 +58,25 @@ TEST(Cli, PlanWritesItsFiles) {
   // Two vehicles, n = 20 free waypoints plus start and goal each, plus the header.
   EXPECT_EQ(std::count(plan.begin(), plan.end(), '\n'), 1 + 2 * 22);
   const std::string report = read(out / "report.json");
-  for (const char* key : {"\"preset\": \"thesis2015\"", "\"status\"", "\"iterations\"", "\"final_grad_norm\"",
-                          "\"wall_time_s\"", "\"min_separation\"", "\"min_obstacle_clearance\"",
-                          "\"plan_curvature_max\"", "\"plan_violations\"", "\"plan_start_curvature_ratio\"",
-                          "\"plan_end_headings\": false"})  // thesis2015 fixes positions only
+  for (const char* key :
+       {"\"preset\": \"thesis2015\"", "\"status\"", "\"iterations\"", "\"final_grad_norm\"",
+        "\"wall_time_s\"", "\"min_separation\"", "\"min_obstacle_clearance\"",
+        "\"plan_curvature_max\"", "\"plan_violations\"", "\"plan_start_curvature_ratio\"",
+        "\"plan_end_headings\": false"})  // thesis2015 fixes positions only
     EXPECT_NE(report.find(key), std::string::npos) << key;
   const std::string conv = read(out / "convergence.csv");
-  EXPECT_EQ(conv.rfind("iteration,grad_norm,cost_total,cost_smooth,cost_obstacle,cost_interference", 0), 0u);
+  EXPECT_EQ(
+      conv.rfind("iteration,grad_norm,cost_total,cost_smooth,cost_obstacle,cost_interference", 0),
+      0u);
   fs::remove_all(out);
 }
 
 TEST(Cli, ResolvedScenarioRepeatsThePlan) {
   const fs::path a = fresh_dir("repeat_a");
   const fs::path b = fresh_dir("repeat_b");
-  ASSERT_EQ(run("plan " + kScenarios + "/thesis-case-2.yaml --set planner.eta=120 --out " + a.string()), 0);
+  ASSERT_EQ(
+      run("plan " + kScenarios + "/thesis-case-2.yaml --set planner.eta=120 --out " + a.string()),
+      0);
   ASSERT_EQ(run("plan " + (a / "scenario.yaml").string() + " --out " + b.string()), 0);
   EXPECT_EQ(read(a / "plan.csv"), read(b / "plan.csv"));
   EXPECT_EQ(read(a / "convergence.csv"), read(b / "convergence.csv"));
@@ -94,9 +101,15 @@ TEST(Cli, BadScenarioExitsTwoAndWritesNothing) {
 TEST(Cli, BadOverrideExitsTwoAndWritesNothing) {
   const fs::path out = fresh_dir("badset");
   std::string err;
-  EXPECT_EQ(run("plan " + kScenarios + "/thesis-case-1.yaml --set planner.eta=-3 --out " + out.string(), &err), 2);
+  EXPECT_EQ(
+      run("plan " + kScenarios + "/thesis-case-1.yaml --set planner.eta=-3 --out " + out.string(),
+          &err),
+      2);
   EXPECT_NE(err.find("planner.eta"), std::string::npos) << err;
-  EXPECT_EQ(run("plan " + kScenarios + "/thesis-case-1.yaml --preset nonsense --out " + out.string(), &err), 2);
+  EXPECT_EQ(
+      run("plan " + kScenarios + "/thesis-case-1.yaml --preset nonsense --out " + out.string(),
+          &err),
+      2);
   EXPECT_NE(err.find("--preset"), std::string::npos) << err;
   EXPECT_EQ(run("plan " + kScenarios + "/thesis-case-1.yaml --bogus-flag", &err), 2);
   EXPECT_FALSE(fs::exists(out));
@@ -115,16 +128,20 @@ namespace {
 TEST(Cli, RunWithABadFrameSizeExitsTwoAndWritesNothing) {
   const fs::path out = fresh_dir("badsize");
   std::string err;
-  EXPECT_EQ(run("run " + kScenarios + "/thesis-case-1.yaml --vehicle-model agv --size 13x7 --out " + out.string(), &err), 2);
+  EXPECT_EQ(run("run " + kScenarios + "/thesis-case-1.yaml --vehicle-model agv --size 13x7 --out " +
+                    out.string(),
+                &err),
+            2);
   EXPECT_NE(err.find("--size"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(Cli, RunWithFiguresWritesThem) {
   const fs::path out = fresh_dir("figures");
-  ASSERT_EQ(run("run " + kScenarios + "/thesis-case-1.yaml --vehicle-model agv --figures --size 320x240 --out " +
-                out.string()),
-            0);
+  ASSERT_EQ(
+      run("run " + kScenarios +
+          "/thesis-case-1.yaml --vehicle-model agv --figures --size 320x240 --out " + out.string()),
+      0);
   for (const char* f : {"report.json", "trace.csv", "plan.png", "convergence.png", "curvature.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   fs::remove_all(out);
@@ -138,8 +155,10 @@ namespace {
 TEST(Cli, BatchRendersItsFirstFailedRuns) {
   const fs::path out = fresh_dir("render_failures");
   // Straight lines on an antipodal swap collide in every run, so both runs fail.
-  ASSERT_EQ(run("batch --generator antipodal:vehicles=2 --count 2 --seed 7 --jobs 1 --planner straight --quiet "
-                "--render-failures 1 --set render.width=160 --set render.height=120 --set render.fps=4 --out " +
+  ASSERT_EQ(run("batch --generator antipodal:vehicles=2 --count 2 --seed 7 --jobs 1 --planner "
+                "straight --quiet "
+                "--render-failures 1 --set render.width=160 --set render.height=120 --set "
+                "render.fps=4 --out " +
                 out.string()),
             0);
   const fs::path first = out / "failures" / "run-00000";

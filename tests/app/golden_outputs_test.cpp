@@ -102,9 +102,11 @@ std::map<std::string, std::string> fingerprints(const GoldenCase& c, const fs::p
     scenario = (dir.parent_path() / (c.name + ".yaml")).string();
     EXPECT_EQ(run_program("generate " + c.generate + " -o " + scenario), 0) << c.name;
   }
-  EXPECT_EQ(run_program(c.verb + " " + scenario + " --out " + dir.string() + " " + c.options), 0) << c.name;
+  EXPECT_EQ(run_program(c.verb + " " + scenario + " --out " + dir.string() + " " + c.options), 0)
+      << c.name;
   std::map<std::string, std::string> out;
-  for (const char* f : {"plan.csv", "trace.csv", "convergence.csv", "report.json", "scenario.yaml"}) {
+  for (const char* f :
+       {"plan.csv", "trace.csv", "convergence.csv", "report.json", "scenario.yaml"}) {
     if (!fs::exists(dir / f)) continue;
     std::string bytes = read_file(dir / f);
     if (std::string(f) == "report.json") bytes = report_without_times(bytes);
@@ -114,12 +116,14 @@ std::map<std::string, std::string> fingerprints(const GoldenCase& c, const fs::p
 }
 
 TEST(GoldenOutputs, EveryCaseGivesTheRecordedFiles) {
-  const fs::path root = fs::temp_directory_path() / ("fleetbed_golden_" + std::to_string(::getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("fleetbed_golden_" + std::to_string(::getpid()));
   fs::remove_all(root);
   fs::create_directories(root);
   std::ostringstream now;
   for (const GoldenCase& c : kCases)
-    for (const auto& [file, hash] : fingerprints(c, root / c.name)) now << c.name << ' ' << file << ' ' << hash << '\n';
+    for (const auto& [file, hash] : fingerprints(c, root / c.name))
+      now << c.name << ' ' << file << ' ' << hash << '\n';
   fs::remove_all(root);
 
   if (std::getenv("FLEETBED_UPDATE_GOLDEN")) {

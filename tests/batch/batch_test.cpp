@@ -1,7 +1,7 @@
 // Tests of sim/src/batch_*.cpp: results.csv rows, determinism across --jobs, resume after
 // a cut row and after a SIGKILL'ed process, shard + merge equal to one unsharded batch.
-#include "fleetbed/scenario/generators.h"
 #include "fleetbed/sim/batch.h"
+#include "fleetbed/scenario/generators.h"
 
 #include <gtest/gtest.h>
 
@@ -26,7 +26,8 @@ namespace fs = std::filesystem;
 /// A new empty folder. The process id keeps test processes that CTest runs in parallel
 /// (one per test case, each with its own fixture set-up) out of each other's folders.
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(FLEETBED_BINARY_DIR) / "test-output" / "batch" / std::to_string(::getpid()) / name;
+  const fs::path dir =
+      fs::path(FLEETBED_BINARY_DIR) / "test-output" / "batch" / std::to_string(::getpid()) / name;
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   return dir.string();
@@ -125,7 +126,8 @@ TEST(BatchRows, ReadingDropsOnlyAPartialLastLine) {
   EXPECT_TRUE(file.dropped_partial_line);
   ASSERT_EQ(file.rows.size(), 1u);
   EXPECT_EQ(file.complete_bytes, results_csv_text({a}).size());
-  std::ofstream(dir + "/results.csv", std::ios::binary) << results_csv_header() << "\n1,broken\n" << format_row(b);
+  std::ofstream(dir + "/results.csv", std::ios::binary) << results_csv_header() << "\n1,broken\n"
+                                                        << format_row(b);
   EXPECT_THROW(read_results_csv(dir + "/results.csv"), BatchInputError);
   EXPECT_TRUE(read_results_csv(dir + "/missing.csv").rows.empty());
 }
@@ -138,7 +140,8 @@ TEST(Shard, ParsesOneBasedKOverN) {
   EXPECT_TRUE(s->contains(4));
   EXPECT_FALSE(s->contains(3));
   EXPECT_EQ(s->to_string(), "2/3");
-  for (const char* bad : {"0/3", "4/3", "3", "/3", "1/", "a/b", "1/0", "1/3x"}) EXPECT_FALSE(parse_shard(bad, error)) << bad;
+  for (const char* bad : {"0/3", "4/3", "3", "/3", "1/", "a/b", "1/0", "1/3x"})
+    EXPECT_FALSE(parse_shard(bad, error)) << bad;
 }
 
 class BatchFixture : public ::testing::Test {
@@ -146,7 +149,8 @@ class BatchFixture : public ::testing::Test {
   static constexpr long kCount = 12;
   static void SetUpTestSuite() {
     reference_dir_ = fresh_dir("reference");
-    reference_ = new BatchOutcome(run_batch(antipodal_spec(kCount), options_for(reference_dir_, 2)));
+    reference_ =
+        new BatchOutcome(run_batch(antipodal_spec(kCount), options_for(reference_dir_, 2)));
   }
   static void TearDownTestSuite() {
     delete reference_;
@@ -201,7 +205,8 @@ TEST_F(BatchFixture, ResumeAfterARowCutMidWriteGivesTheSameResults) {
   EXPECT_EQ(resumed.resumed, 4);
   EXPECT_EQ(resumed.executed, kCount - 4);
   EXPECT_EQ(deterministic(resumed.rows), deterministic(reference_->rows));
-  EXPECT_EQ(deterministic(read_results_csv(dir + "/results.csv").rows), deterministic(reference_->rows));
+  EXPECT_EQ(deterministic(read_results_csv(dir + "/results.csv").rows),
+            deterministic(reference_->rows));
   EXPECT_EQ(without_timing(resumed.summary), without_timing(reference_->summary));
 
   // Resuming a finished batch runs nothing and changes nothing.
@@ -239,7 +244,8 @@ TEST_F(BatchFixture, ShardsMergedEqualTheUnshardedBatch) {
   const MergeOutcome merged = merge_batches({dirs[2], dirs[0], dirs[1]}, merged_dir);
   EXPECT_EQ(merged.missing, 0);
   EXPECT_EQ(deterministic(merged.rows), deterministic(reference_->rows));
-  EXPECT_EQ(deterministic(read_results_csv(merged_dir + "/results.csv").rows), deterministic(reference_->rows));
+  EXPECT_EQ(deterministic(read_results_csv(merged_dir + "/results.csv").rows),
+            deterministic(reference_->rows));
   EXPECT_EQ(without_timing(merged.summary), without_timing(reference_->summary));
   // Two of three shards: a partial merge that says so.
   const MergeOutcome partial = merge_batches({dirs[0], dirs[1]}, fresh_dir("merged-partial"));
@@ -271,8 +277,11 @@ long complete_lines(const std::string& path) {
 }
 
 TEST(BatchKill, SigkilledBatchResumesToTheSameResults) {
-  const std::vector<std::string> batch{"batch", "--generator", "antipodal:vehicles=3", "--count", "24", "--seed", "5",
-                                       "--planner", "straight", "--jobs", "2", "--quiet", "--out"};
+  const std::vector<std::string> batch{"batch",   "--generator", "antipodal:vehicles=3",
+                                       "--count", "24",          "--seed",
+                                       "5",       "--planner",   "straight",
+                                       "--jobs",  "2",           "--quiet",
+                                       "--out"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = batch;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -292,7 +301,8 @@ TEST(BatchKill, SigkilledBatchResumesToTheSameResults) {
   kill(child, SIGKILL);
   const int status = wait_status(child);
   const long rows_at_kill = complete_lines(killed + "/results.csv") - 1;
-  std::printf("killed: %s after %ld rows\n", WIFSIGNALED(status) ? "by SIGKILL" : "no (it had finished)", rows_at_kill);
+  std::printf("killed: %s after %ld rows\n",
+              WIFSIGNALED(status) ? "by SIGKILL" : "no (it had finished)", rows_at_kill);
   EXPECT_TRUE(WIFSIGNALED(status)) << "the batch finished before the kill; make it longer";
   EXPECT_LT(rows_at_kill, 24);
 

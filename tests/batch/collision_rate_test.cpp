@@ -22,8 +22,8 @@ constexpr std::uint64_t kSeed = 20260;
 
 /// A generator batch of `kRuns` runs of `kind` with `vehicles` vehicles, optionally with
 /// another interference method, run with two threads.
-Proportion collision_rate(const std::string& kind, int vehicles, PlannerChoice planner, const std::string& interference,
-                          Proportion* success = nullptr) {
+Proportion collision_rate(const std::string& kind, int vehicles, PlannerChoice planner,
+                          const std::string& interference, Proportion* success = nullptr) {
   BatchSpec spec;
   spec.count = kRuns;
   spec.planner = planner;
@@ -66,8 +66,9 @@ Proportion collision_rate(const std::string& kind, int vehicles, PlannerChoice p
   };
   const Proportion collisions = proportion(outcome.summary["collision"]);
   if (success) *success = proportion(outcome.summary["success"]);
-  std::printf("%-44s collision rate %3ld/%ld = %.3f  95%% Wilson [%.3f, %.3f]\n", name.c_str(), collisions.count,
-              collisions.runs, collisions.rate, collisions.lower, collisions.upper);
+  std::printf("%-44s collision rate %3ld/%ld = %.3f  95%% Wilson [%.3f, %.3f]\n", name.c_str(),
+              collisions.count, collisions.runs, collisions.rate, collisions.lower,
+              collisions.upper);
   return collisions;
 }
 
@@ -81,7 +82,7 @@ TEST(CollisionRate, ChompDefaultDoesFarBetterOnTheSameAntipodalScenarios) {
   Proportion success;
   const Proportion chomp = collision_rate("antipodal", 4, PlannerChoice::chomp, "", &success);
   EXPECT_LT(chomp.upper, straight.lower);
-  EXPECT_LT(chomp.upper, 0.1);   // measured 0/60, [0.000, 0.060]: at most one collision passes
+  EXPECT_LT(chomp.upper, 0.1);    // measured 0/60, [0.000, 0.060]: at most one collision passes
   EXPECT_GT(success.lower, 0.9);  // measured 60/60, [0.940, 1.000]
 }
 
@@ -96,7 +97,8 @@ TEST(CollisionRate, InterferenceMethodsComparedOnADenseAntipodalRing) {
   // Which one is better is a measured fact, not a requirement: printed, and recorded in
   // docs/batch.md. The intervals tell whether the difference is significant.
   const bool separated = unit.upper < obstacle.lower || obstacle.upper < unit.lower;
-  std::printf("unit vs obstacle: %s (%s)\n", unit.rate < obstacle.rate ? "unit collides less" : "obstacle collides less or equal",
+  std::printf("unit vs obstacle: %s (%s)\n",
+              unit.rate < obstacle.rate ? "unit collides less" : "obstacle collides less or equal",
               separated ? "the 95% intervals do not overlap" : "the 95% intervals overlap");
 }
 

@@ -44,8 +44,12 @@ TEST(Geometry, PolygonGradientMatchesFiniteDifference) {
   for (const Vec2& q : {Vec2(2.0, 2.0), Vec2(4.0, 3.5), Vec2(6.0, 4.0), Vec2(4.0, 7.0)}) {
     const Distance d = signed_distance(p, q);
     const double h = 1e-6;
-    const double gx = (signed_distance(p, q + Vec2(h, 0)).value - signed_distance(p, q - Vec2(h, 0)).value) / (2 * h);
-    const double gy = (signed_distance(p, q + Vec2(0, h)).value - signed_distance(p, q - Vec2(0, h)).value) / (2 * h);
+    const double gx =
+        (signed_distance(p, q + Vec2(h, 0)).value - signed_distance(p, q - Vec2(h, 0)).value) /
+        (2 * h);
+    const double gy =
+        (signed_distance(p, q + Vec2(0, h)).value - signed_distance(p, q - Vec2(0, h)).value) /
+        (2 * h);
     EXPECT_NEAR(d.gradient.x(), gx, 1e-6);
     EXPECT_NEAR(d.gradient.y(), gy, 1e-6);
   }
@@ -59,7 +63,8 @@ TEST(Geometry, Convexity) {
   EXPECT_FALSE(is_convex_polygon({{0, 0}, {1, 0}}));
   // A pentagram winds twice: every turn has the same sign, but it is not convex.
   std::vector<Vec2> star;
-  for (int i = 0; i < 5; ++i) star.emplace_back(std::cos(i * 4 * kPi / 5), std::sin(i * 4 * kPi / 5));
+  for (int i = 0; i < 5; ++i)
+    star.emplace_back(std::cos(i * 4 * kPi / 5), std::sin(i * 4 * kPi / 5));
   EXPECT_FALSE(is_convex_polygon(star));
 }
 
@@ -79,7 +84,8 @@ TEST(Geometry, PolygonDistances) {
 TEST(Geometry, MengerCurvature) {
   // Three points on a circle of radius 2 give curvature 1/2, positive for a left turn.
   const double r = 2.0;
-  const Vec2 p0(r, 0), p1(r * std::cos(0.3), r * std::sin(0.3)), p2(r * std::cos(0.7), r * std::sin(0.7));
+  const Vec2 p0(r, 0), p1(r * std::cos(0.3), r * std::sin(0.3)),
+      p2(r * std::cos(0.7), r * std::sin(0.7));
   EXPECT_NEAR(menger_curvature(p0, p1, p2), 0.5, 1e-12);
   EXPECT_NEAR(menger_curvature(p2, p1, p0), -0.5, 1e-12);
   EXPECT_DOUBLE_EQ(menger_curvature({0, 0}, {1, 0}, {2, 0}), 0.0);
@@ -111,12 +117,14 @@ TEST(Geometry, TangentArcIsTheCircleTangentToTheHeading) {
   const Vec2 left(-std::sin(heading), std::cos(heading));
   for (double chord_angle : {-1.4, -0.8, -0.2, 0.1, 0.6, 1.3}) {
     for (double d : {0.3, 1.0, 4.0}) {
-      const Vec2 to = from + d * Vec2(std::cos(heading + chord_angle), std::sin(heading + chord_angle));
+      const Vec2 to =
+          from + d * Vec2(std::cos(heading + chord_angle), std::sin(heading + chord_angle));
       const double kappa = tangent_arc_curvature(from, heading, to);
       const Vec2 centre = from + left / kappa;
       EXPECT_NEAR((to - centre).norm(), 1.0 / std::abs(kappa), 1e-9) << chord_angle << ' ' << d;
-      EXPECT_NEAR(menger_curvature(from + 1e-5 * Vec2(-std::cos(heading), -std::sin(heading)), from, to), kappa,
-                  1e-4 * std::abs(kappa))
+      EXPECT_NEAR(
+          menger_curvature(from + 1e-5 * Vec2(-std::cos(heading), -std::sin(heading)), from, to),
+          kappa, 1e-4 * std::abs(kappa))
           << "a third point just behind along the heading gives the same circle";
     }
   }

@@ -9,7 +9,9 @@ namespace fleetbed {
 namespace {
 
 // Waits one step at the start, leaves to (1, 1), and arrives at (3, 0) one step early.
-Trajectory waiting_at_both_ends() { return {"v", 1.0, {{0, 0}, {0, 0}, {1, 1}, {2, 1}, {3, 0}, {3, 0}}, std::nullopt}; }
+Trajectory waiting_at_both_ends() {
+  return {"v", 1.0, {{0, 0}, {0, 0}, {1, 1}, {2, 1}, {3, 0}, {3, 0}}, std::nullopt};
+}
 
 TEST(Trajectory, EndCurvaturesUseTheFirstAndLastWaypointThatMoved) {
   const Trajectory tr = waiting_at_both_ends();
@@ -45,7 +47,8 @@ TEST(Trajectory, WaypointCurvaturesHaveEndsOnlyWithPlannedHeadings) {
   // Facing +y, (1, 1) lies 45 deg to the right: kappa -1.
   EXPECT_NEAR(headed.front(), -1.0, 1e-12);
   EXPECT_NEAR(headed.back(), 1.0, 1e-12);
-  for (size_t k = 1; k + 1 < headed.size(); ++k) EXPECT_EQ(headed[k], positions_only[k]) << "waypoint " << k;
+  for (size_t k = 1; k + 1 < headed.size(); ++k)
+    EXPECT_EQ(headed[k], positions_only[k]) << "waypoint " << k;
   EXPECT_NEAR(headed[2], menger_curvature({0, 0}, {1, 1}, {2, 1}), 1e-15);
 }
 

@@ -1,8 +1,8 @@
 // The O(n) metric solve against a dense Eigen solve.
 #include "plan/banded_solver.h"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <random>
 
@@ -57,10 +57,12 @@ TEST(BandedSolver, SolvesBothAxesOfAVehicleBlock) {
     Eigen::Matrix2Xd block = Eigen::Matrix2Xd::Random(2, n);
     const Eigen::Matrix2Xd rhs = block;
     solver.solve_xy_in_place(block.data());
-    const Eigen::MatrixXd a = dense_tridiagonal(n, 2.0 * metric_scale(0.3, n), -metric_scale(0.3, n));
+    const Eigen::MatrixXd a =
+        dense_tridiagonal(n, 2.0 * metric_scale(0.3, n), -metric_scale(0.3, n));
     for (int axis = 0; axis < 2; ++axis) {
       const Eigen::VectorXd expected = a.ldlt().solve(Eigen::VectorXd(rhs.row(axis).transpose()));
-      EXPECT_LT((block.row(axis).transpose() - expected).norm(), 1e-10 * (1.0 + expected.norm())) << "n = " << n;
+      EXPECT_LT((block.row(axis).transpose() - expected).norm(), 1e-10 * (1.0 + expected.norm()))
+          << "n = " << n;
     }
   }
 }
@@ -79,7 +81,8 @@ TEST(BandedSolver, RaisedEndsMatchDenseSolve) {
     solver.solve_xy_in_place(block.data());
     for (int axis = 0; axis < 2; ++axis) {
       const Eigen::VectorXd expected = a.ldlt().solve(Eigen::VectorXd(rhs.row(axis).transpose()));
-      EXPECT_LT((block.row(axis).transpose() - expected).norm(), 1e-10 * (1.0 + expected.norm())) << "n = " << n;
+      EXPECT_LT((block.row(axis).transpose() - expected).norm(), 1e-10 * (1.0 + expected.norm()))
+          << "n = " << n;
     }
   }
 }

@@ -29,19 +29,23 @@ TEST(ChompCosts, ChompMatchesEquation313) {
 }
 
 TEST(ChompCosts, SlopesMatchFiniteDifferencesAndAreContinuous) {
-  for (const CostShape& shape : {CostShape{CostFunction::cubic, 10.0, 4.0, 1.0}, CostShape{CostFunction::chomp, 1.0, 1.0, 3.0}}) {
+  for (const CostShape& shape : {CostShape{CostFunction::cubic, 10.0, 4.0, 1.0},
+                                 CostShape{CostFunction::chomp, 1.0, 1.0, 3.0}}) {
     for (double d = -2.0; d < 5.0; d += 0.173) {
       Eigen::Matrix<double, 1, 1> x;
       x << d;
       Eigen::Matrix<double, 1, 1> slope;
       slope << distance_cost(shape, d).slope;
-      test::check_gradient(x, [&](const Eigen::Matrix<double, 1, 1>& y) { return distance_cost(shape, y(0)).value; }, slope,
-                           std::string("cost slope of ") + enum_name(shape.function));
+      test::check_gradient(
+          x, [&](const Eigen::Matrix<double, 1, 1>& y) { return distance_cost(shape, y(0)).value; },
+          slope, std::string("cost slope of ") + enum_name(shape.function));
     }
     // C^1 at the joins 0 and reach().
     for (double join : {0.0, shape.reach()}) {
-      EXPECT_NEAR(distance_cost(shape, join - 1e-9).value, distance_cost(shape, join + 1e-9).value, 1e-7);
-      EXPECT_NEAR(distance_cost(shape, join - 1e-9).slope, distance_cost(shape, join + 1e-9).slope, 1e-6);
+      EXPECT_NEAR(distance_cost(shape, join - 1e-9).value, distance_cost(shape, join + 1e-9).value,
+                  1e-7);
+      EXPECT_NEAR(distance_cost(shape, join - 1e-9).slope, distance_cost(shape, join + 1e-9).slope,
+                  1e-6);
     }
   }
 }

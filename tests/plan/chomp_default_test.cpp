@@ -33,7 +33,8 @@ void apply_settings(PlannerParams& p, const std::string& text) {
     if (end == std::string::npos) end = text.size();
     const std::string item = text.substr(at, end - at);
     const size_t eq = item.find('=');
-    if (eq != std::string::npos) visit_fields(p, SetNumber{item.substr(0, eq), std::atof(item.c_str() + eq + 1)});
+    if (eq != std::string::npos)
+      visit_fields(p, SetNumber{item.substr(0, eq), std::atof(item.c_str() + eq + 1)});
     at = end + 1;
   }
 }
@@ -43,10 +44,13 @@ test::CarPlanMeasure plan_and_measure(Scenario s) {
   if (const char* e = std::getenv("SET")) apply_settings(s.planner, e);
   const PlanResult plan = plan_chomp(s);
   const test::CarPlanMeasure m = test::measure_car_plan(s, plan);
-  std::printf("%-18s %-14s it %4d |grad| %8.4f  %6.3f s  footprint sep %6.3f  clearance %6.3f  violations %3d  worst kR %5.2f  start %2d kR %5.2f  goal %2d kR %5.2f  max step %5.2f\n",
-              s.name.c_str(), enum_name(plan.status), plan.iterations, plan.final_grad_norm, plan.wall_time_s,
-              m.footprint_separation, m.obstacle_clearance, m.curvature_violations, m.worst_curvature_ratio,
-              m.start_violations, m.worst_start_ratio, m.goal_violations, m.worst_goal_ratio, m.worst_goal_gap);
+  std::printf(
+      "%-18s %-14s it %4d |grad| %8.4f  %6.3f s  footprint sep %6.3f  clearance %6.3f  violations "
+      "%3d  worst kR %5.2f  start %2d kR %5.2f  goal %2d kR %5.2f  max step %5.2f\n",
+      s.name.c_str(), enum_name(plan.status), plan.iterations, plan.final_grad_norm,
+      plan.wall_time_s, m.footprint_separation, m.obstacle_clearance, m.curvature_violations,
+      m.worst_curvature_ratio, m.start_violations, m.worst_start_ratio, m.goal_violations,
+      m.worst_goal_ratio, m.worst_goal_gap);
   if (std::getenv("DUMP"))
     for (const auto& tr : plan.trajectories) {
       std::printf("  %s:", tr.vehicle.c_str());
@@ -57,14 +61,18 @@ test::CarPlanMeasure plan_and_measure(Scenario s) {
 }
 
 // Collision-free at every waypoint with margin, no speeding, few turning-radius violations.
-void expect_good_car_plan(const Scenario& s, const test::CarPlanMeasure& m, const PlanResult& plan) {
+void expect_good_car_plan(const Scenario& s, const test::CarPlanMeasure& m,
+                          const PlanResult& plan) {
   SCOPED_TRACE(s.name);
-  EXPECT_TRUE(plan.status == PlannerStatus::converged || plan.status == PlannerStatus::max_iterations) << plan.message;
+  EXPECT_TRUE(plan.status == PlannerStatus::converged ||
+              plan.status == PlannerStatus::max_iterations)
+      << plan.message;
   EXPECT_GT(m.footprint_separation, 0.5);
   EXPECT_GT(m.obstacle_clearance, 0.5);
   EXPECT_LE(m.curvature_violations, 1);
   for (size_t r = 0; r < plan.trajectories.size(); ++r)
-    EXPECT_LE(m.worst_goal_gap, 1.01 * s.vehicles[r].model.max_speed * plan.trajectories[r].dt) << "faster than max_speed";
+    EXPECT_LE(m.worst_goal_gap, 1.01 * s.vehicles[r].model.max_speed * plan.trajectories[r].dt)
+        << "faster than max_speed";
 }
 
 class ChompDefault : public ::testing::TestWithParam<Scenario> {};
@@ -76,7 +84,9 @@ TEST_P(ChompDefault, EndsCollisionFreeWithFewViolations) {
   expect_good_car_plan(s, plan_and_measure(s), plan);
 }
 
-std::string port_terminal_file() { return std::string(FLEETBED_SOURCE_DIR) + "/scenarios/port-terminal.yaml"; }
+std::string port_terminal_file() {
+  return std::string(FLEETBED_SOURCE_DIR) + "/scenarios/port-terminal.yaml";
+}
 
 TEST(ChompDefaultFiles, PortTerminalLoads) {
   const ScenarioLoad load = load_scenario_file(port_terminal_file());
@@ -92,8 +102,10 @@ void PrintTo(const Scenario& scenario, std::ostream* os) { *os << scenario.name;
 namespace {
 
 std::vector<Scenario> car_scenarios() {
-  std::vector<Scenario> out = {test::two_agvs_crossing(), test::port_yard(), test::antipodal_swap(4, 8.0, test::agv_model()),
-                               test::antipodal_swap(6, 8.0, test::agv_model()), test::antipodal_swap(8, 8.0, test::agv_model())};
+  std::vector<Scenario> out = {test::two_agvs_crossing(), test::port_yard(),
+                               test::antipodal_swap(4, 8.0, test::agv_model()),
+                               test::antipodal_swap(6, 8.0, test::agv_model()),
+                               test::antipodal_swap(8, 8.0, test::agv_model())};
   const ScenarioLoad load = load_scenario_file(port_terminal_file());
   if (load.ok()) out.push_back(*load.scenario);  // ChompDefaultFiles checks that it loads
   for (Scenario& s : out)
@@ -103,7 +115,9 @@ std::vector<Scenario> car_scenarios() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cars, ChompDefault, ::testing::ValuesIn(car_scenarios()),
-                         [](const ::testing::TestParamInfo<Scenario>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Scenario>& info) {
+                           return info.param.name;
+                         });
 
 // Without the keep-right bias the 8-vehicle swap turns too tightly; the curvature term
 // removes those violations.

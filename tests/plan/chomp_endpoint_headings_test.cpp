@@ -11,7 +11,9 @@
 namespace fleetbed {
 namespace {
 
-double angle_between(const Vec2& a, const Vec2& b) { return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)); }
+double angle_between(const Vec2& a, const Vec2& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+}
 double degrees(double radians) { return radians * 180.0 / kPi; }
 
 // One AGV at the origin facing +y (pi/2); its goal lies straight along +x, facing +x.
@@ -36,8 +38,10 @@ EndDirections end_directions(const Scenario& s, const PlanResult& plan) {
   const std::vector<Vec2>& q = plan.trajectories.at(0).points;
   const Pose& start = s.vehicles[0].start;
   const Pose& goal = s.vehicles[0].goal;
-  return {degrees(angle_between(q[1] - q[0], Vec2(std::cos(start.heading), std::sin(start.heading)))),
-          degrees(angle_between(q[q.size() - 1] - q[q.size() - 2], Vec2(std::cos(goal.heading), std::sin(goal.heading))))};
+  return {
+      degrees(angle_between(q[1] - q[0], Vec2(std::cos(start.heading), std::sin(start.heading)))),
+      degrees(angle_between(q[q.size() - 1] - q[q.size() - 2],
+                            Vec2(std::cos(goal.heading), std::sin(goal.heading))))};
 }
 
 TEST(ChompEndpointHeadings, DefaultPresetPlansHeadingsTheThesisDoesNot) {
@@ -56,7 +60,8 @@ TEST(ChompEndpointHeadings, PlansCarryTheHeadingsTheyWereMadeFor) {
   ASSERT_TRUE(plan.trajectories[0].end_headings.has_value());
   EXPECT_EQ(plan.trajectories[0].end_headings->start, s.vehicles[0].start.heading);
   EXPECT_EQ(plan.trajectories[0].end_headings->goal, s.vehicles[0].goal.heading);
-  EXPECT_FALSE(plan.trajectories[1].end_headings.has_value()) << "a point vehicle has no heading to plan";
+  EXPECT_FALSE(plan.trajectories[1].end_headings.has_value())
+      << "a point vehicle has no heading to plan";
   s.planner.endpoint_headings = false;
   plan = plan_chomp(s);
   ASSERT_EQ(plan.trajectories.size(), 2u) << plan.message;
@@ -76,8 +81,9 @@ TEST(ChompEndpointHeadings, CarLeavesAlongItsStartHeadingAndArrivesAlongItsGoalH
   ASSERT_NE(plan.status, PlannerStatus::invalid_input) << plan.message;
   ASSERT_NE(plan.status, PlannerStatus::diverged) << plan.message;
   const EndDirections d = end_directions(on, plan);
-  std::cout << "endpoint_headings on: first step " << d.first_deg << " deg off the start heading, last step "
-            << d.last_deg << " deg off the goal heading, " << plan.iterations << " iterations\n";
+  std::cout << "endpoint_headings on: first step " << d.first_deg
+            << " deg off the start heading, last step " << d.last_deg
+            << " deg off the goal heading, " << plan.iterations << " iterations\n";
   EXPECT_LT(d.first_deg, 25.0);
   EXPECT_LT(d.last_deg, 25.0);
   // The turn from +y to +x stays drivable between the ends, and the car can drive from its
@@ -86,7 +92,8 @@ TEST(ChompEndpointHeadings, CarLeavesAlongItsStartHeadingAndArrivesAlongItsGoalH
   // was 1.7 R_min). The goal arc is held only with goal_heading_arc (next test).
   const test::CarPlanMeasure m = test::measure_car_plan(on, plan);
   EXPECT_LE(m.curvature_violations, 1) << "worst kappa R_min " << m.worst_curvature_ratio;
-  std::cout << "start arc kappa R_min " << m.worst_start_ratio << ", goal arc " << m.worst_goal_ratio << "\n";
+  std::cout << "start arc kappa R_min " << m.worst_start_ratio << ", goal arc "
+            << m.worst_goal_ratio << "\n";
   EXPECT_EQ(m.start_violations, 0);
   EXPECT_LE(m.worst_start_ratio, 1.0);
 }
@@ -101,9 +108,10 @@ TEST(ChompEndpointHeadings, WithGoalHeadingArcTheGoalArcIsHeldToo) {
     const PlanResult plan = plan_chomp(s);
     ASSERT_NE(plan.status, PlannerStatus::diverged) << plan.message;
     const test::CarPlanMeasure m = test::measure_car_plan(s, plan);
-    std::cout << "goal_heading_arc, start heading " << degrees(start_heading) << " deg: start arc kappa R_min "
-              << m.worst_start_ratio << ", goal arc " << m.worst_goal_ratio << " (without the key "
-              << without.worst_goal_ratio << "), interior " << m.worst_curvature_ratio << "\n";
+    std::cout << "goal_heading_arc, start heading " << degrees(start_heading)
+              << " deg: start arc kappa R_min " << m.worst_start_ratio << ", goal arc "
+              << m.worst_goal_ratio << " (without the key " << without.worst_goal_ratio
+              << "), interior " << m.worst_curvature_ratio << "\n";
     EXPECT_EQ(m.start_violations, 0);
     // Measured 0.86 and 1.05 (facing away: the loop round to the goal leaves little room).
     EXPECT_LT(m.worst_goal_ratio, 1.1);
@@ -116,8 +124,9 @@ TEST(ChompEndpointHeadings, WithoutTheKeyTheFirstStepIgnoresTheStartHeading) {
   const Scenario off = car_facing_sideways(false);
   const PlanResult plan = plan_chomp(off);
   const EndDirections d = end_directions(off, plan);
-  std::cout << "endpoint_headings off: first step " << d.first_deg << " deg off the start heading, last step "
-            << d.last_deg << " deg off the goal heading\n";
+  std::cout << "endpoint_headings off: first step " << d.first_deg
+            << " deg off the start heading, last step " << d.last_deg
+            << " deg off the goal heading\n";
   EXPECT_GT(d.first_deg, 60.0) << "the plan leaves along the line to the goal, sideways to the car";
 }
 
@@ -126,7 +135,8 @@ TEST(ChompEndpointHeadings, CarFacingAwayFromItsGoalLeavesForward) {
   s.vehicles[0].start.heading = kPi;  // facing -x, the goal is behind it
   const PlanResult plan = plan_chomp(s);
   const EndDirections d = end_directions(s, plan);
-  std::cout << "facing away: first step " << d.first_deg << " deg, last step " << d.last_deg << " deg\n";
+  std::cout << "facing away: first step " << d.first_deg << " deg, last step " << d.last_deg
+            << " deg\n";
   EXPECT_LT(d.first_deg, 30.0);
   EXPECT_LT(d.last_deg, 30.0);
   const test::CarPlanMeasure m = test::measure_car_plan(s, plan);
@@ -153,7 +163,9 @@ TEST(ChompEndpointHeadings, PointVehiclesAreUnchangedBitForBit) {
     ASSERT_EQ(off.iterations, on.iterations) << preset;
     for (size_t r = 0; r < s.vehicles.size(); ++r)
       EXPECT_EQ(std::memcmp(off.trajectories[r].points.data(), on.trajectories[r].points.data(),
-                            off.trajectories[r].points.size() * sizeof(Vec2)), 0) << preset << ", vehicle " << r;
+                            off.trajectories[r].points.size() * sizeof(Vec2)),
+                0)
+          << preset << ", vehicle " << r;
   }
 }
 

@@ -32,11 +32,13 @@ Rates plan_seeds(const std::string& kind, int seeds) {
     const PlanResult plan = plan_chomp(s);
     const test::CarPlanMeasure m = test::measure_car_plan(s, plan);
     ++rates.plans;
-    if (plan.status == PlannerStatus::diverged || plan.status == PlannerStatus::invalid_input) ++rates.diverged;
+    if (plan.status == PlannerStatus::diverged || plan.status == PlannerStatus::invalid_input)
+      ++rates.diverged;
     if (m.footprint_separation < 0.0) ++rates.overlapping;
     if (m.obstacle_clearance < 0.0) {
       ++rates.hitting;
-      std::printf("  %s seed %d: a footprint %.3f m into an obstacle\n", kind.c_str(), seed, -m.obstacle_clearance);
+      std::printf("  %s seed %d: a footprint %.3f m into an obstacle\n", kind.c_str(), seed,
+                  -m.obstacle_clearance);
     }
     if (m.curvature_violations > 0) ++rates.with_violations;
     if (m.start_violations > 0) ++rates.with_start_violations;
@@ -45,9 +47,11 @@ Rates plan_seeds(const std::string& kind, int seeds) {
     for (const VehicleSpec& v : s.vehicles) fastest = std::max(fastest, v.model.max_speed);
     if (m.worst_goal_gap > 1.01 * fastest * plan.trajectories.front().dt) ++rates.speeding;
   }
-  std::printf("%-12s %2d plans: footprints overlapping %d, obstacle hit %d, with curvature violations %d (at a start %d, at a goal %d), faster than max_speed %d, diverged %d\n",
-              kind.c_str(), rates.plans, rates.overlapping, rates.hitting, rates.with_violations, rates.with_start_violations,
-              rates.with_goal_violations, rates.speeding, rates.diverged);
+  std::printf(
+      "%-12s %2d plans: footprints overlapping %d, obstacle hit %d, with curvature violations %d "
+      "(at a start %d, at a goal %d), faster than max_speed %d, diverged %d\n",
+      kind.c_str(), rates.plans, rates.overlapping, rates.hitting, rates.with_violations,
+      rates.with_start_violations, rates.with_goal_violations, rates.speeding, rates.diverged);
   return rates;
 }
 

@@ -27,9 +27,10 @@ TEST(ChompRoute, GoesAroundALongBoxWithClearance) {
   ASSERT_GE(r.size(), 3u);
   EXPECT_EQ(r.front(), Vec2(0.5, -5));
   EXPECT_EQ(r.back(), Vec2(-0.5, 5));
-  for (size_t i = 1; i < r.size(); ++i) EXPECT_TRUE(grid.segment_clear(r[i - 1], r[i], 0.6)) << "segment " << i;
+  for (size_t i = 1; i < r.size(); ++i)
+    EXPECT_TRUE(grid.segment_clear(r[i - 1], r[i], 0.6)) << "segment " << i;
   EXPECT_LT(polyline_length(r), 2.0 * (4.0 + 5.0 + 1.0));  // around one end, not a wander
-  EXPECT_EQ(r, grid.route({0.5, -5}, {-0.5, 5}, 0.6));      // deterministic
+  EXPECT_EQ(r, grid.route({0.5, -5}, {-0.5, 5}, 0.6));     // deterministic
 }
 
 TEST(ChompRoute, EmptyWhenEnclosed) {
@@ -59,7 +60,8 @@ TEST(ChompRoute, KeepoutsMakeTheRouteLeaveAndArriveAlongTheHeadings) {
   const Vec2 last = (r[r.size() - 1] - r[r.size() - 2]).normalized();
   EXPECT_GT(first.y(), std::cos(45.0 * kPi / 180.0)) << "leaves within 45 deg of +y";
   EXPECT_GT(last.x(), std::cos(45.0 * kPi / 180.0)) << "arrives within 45 deg of +x";
-  for (size_t i = 1; i + 1 < r.size(); ++i) EXPECT_FALSE(grid.in_keepout(r[i], keepouts)) << "point " << i;
+  for (size_t i = 1; i + 1 < r.size(); ++i)
+    EXPECT_FALSE(grid.in_keepout(r[i], keepouts)) << "point " << i;
   // A car facing away from its goal leaves forward, not backwards through its tail.
   const std::vector<HeadingKeepout> facing_away = {{Vec2(0, 0), Vec2(-1, 0), radius, false}};
   const std::vector<Vec2> away = grid.route({0, 0}, {6, 0}, 0.3, facing_away);
@@ -88,7 +90,8 @@ TEST(ChompRoute, PlannerStartsFromTheRouteAndStaysClear) {
   EXPECT_GT(test::measure_car_plan(s, routed).obstacle_clearance, 0.3);
   s.planner.initial = InitialTrajectory::line;
   const PlanResult straight = plan_chomp(s);
-  EXPECT_LT(test::measure_car_plan(s, straight).obstacle_clearance, 0.0) << "the line start stays stuck in the box";
+  EXPECT_LT(test::measure_car_plan(s, straight).obstacle_clearance, 0.0)
+      << "the line start stays stuck in the box";
   // The horizon grows with the route, so the route is driven at cruise speed.
   EXPECT_GT(routed.trajectories[0].dt, straight.trajectories[0].dt);
 }

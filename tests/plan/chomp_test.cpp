@@ -62,7 +62,8 @@ TEST(Chomp, SameInputGivesBitIdenticalPlan) {
                 0);
     }
     ASSERT_EQ(a.history.size(), b.history.size());
-    EXPECT_EQ(std::memcmp(&a.history.back().grad_norm, &b.history.back().grad_norm, sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(&a.history.back().grad_norm, &b.history.back().grad_norm, sizeof(double)),
+              0);
   }
 }
 
@@ -78,8 +79,10 @@ TEST(Chomp, RecordsEveryIteration) {
     const IterationRecord& r = plan.history[i];
     EXPECT_EQ(r.iteration, static_cast<int>(i));
     EXPECT_NEAR(r.cost_total,
-                r.cost_obstacle + s.planner.smoothness_weight * r.cost_smooth + s.planner.interference_weight * r.cost_interference +
-                    s.planner.curvature_weight * r.cost_curvature + s.planner.speed_weight * r.cost_speed,
+                r.cost_obstacle + s.planner.smoothness_weight * r.cost_smooth +
+                    s.planner.interference_weight * r.cost_interference +
+                    s.planner.curvature_weight * r.cost_curvature +
+                    s.planner.speed_weight * r.cost_speed,
                 1e-9 * (1.0 + std::abs(r.cost_total)));
     EXPECT_GE(r.cost_smooth, 0.0);
   }
@@ -187,7 +190,8 @@ TEST(Chomp, WallsRepelThePlanWhenAsked) {
   const double with_walls = closest_to_wall(plan_chomp(s));
   s.planner.walls = false;
   const double without = closest_to_wall(plan_chomp(s));
-  std::cout << "closest waypoint to the wall: " << with_walls << " m with walls, " << without << " m without\n";
+  std::cout << "closest waypoint to the wall: " << with_walls << " m with walls, " << without
+            << " m without\n";
   EXPECT_GT(with_walls, without + 0.1);
   EXPECT_GT(with_walls, 0.5 * test::agv_model().width);
 }

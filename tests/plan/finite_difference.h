@@ -3,8 +3,8 @@
 // central differences of a scalar function of a stacked set of 2-D points, compared
 // coefficient by coefficient with an analytic gradient.
 
-#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
@@ -31,8 +31,8 @@ Matrix central_difference(const Matrix& x, Function&& f, double h = 1e-6) {
 
 // Expects |analytic - numeric| <= abs_tol + rel_tol * max(|numeric|_inf, 1e-300) per coefficient.
 template <class Matrix>
-void expect_gradient_near(const Matrix& analytic, const Matrix& numeric, double rel_tol, double abs_tol,
-                          const std::string& what) {
+void expect_gradient_near(const Matrix& analytic, const Matrix& numeric, double rel_tol,
+                          double abs_tol, const std::string& what) {
   ASSERT_EQ(analytic.rows(), numeric.rows()) << what;
   ASSERT_EQ(analytic.cols(), numeric.cols()) << what;
   const double scale = numeric.cwiseAbs().maxCoeff();

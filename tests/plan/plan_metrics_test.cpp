@@ -84,7 +84,8 @@ TEST(PlanMetrics, EndsCountOnlyWhenThePlanCarriesItsHeadings) {
   EXPECT_EQ(positions.curvature_max, 0.0);
   EXPECT_EQ(positions.start_curvature, 0.0);
   // A point vehicle never violates, ends or not.
-  EXPECT_EQ(plan_curvature_metrics(straight_east(true), *named_vehicle_model("point")).violations, 0);
+  EXPECT_EQ(plan_curvature_metrics(straight_east(true), *named_vehicle_model("point")).violations,
+            0);
 }
 
 TEST(PlanMetrics, EndTurnsAgainstTheLock) {
@@ -96,7 +97,8 @@ TEST(PlanMetrics, EndTurnsAgainstTheLock) {
   EXPECT_EQ(m.violations, 1);
   EXPECT_NEAR(m.worst_violation, r_min, 1e-12);
   // Next waypoint (2, 1): alpha = atan(1/2), d = sqrt 5, kappa = 2 (1/sqrt 5) / sqrt 5 = 0.4.
-  Trajectory gentle{"a", 1.0, {{0, 0}, {2, 1}, {4, 2}, {6, 3}}, EndHeadings{0.0, std::atan2(1.0, 2.0)}};
+  Trajectory gentle{
+      "a", 1.0, {{0, 0}, {2, 1}, {4, 2}, {6, 3}}, EndHeadings{0.0, std::atan2(1.0, 2.0)}};
   m = plan_curvature_metrics(gentle, agv);
   EXPECT_EQ(m.violations, 0);
   EXPECT_NEAR(m.worst_violation, 0.4 * r_min, 1e-12);

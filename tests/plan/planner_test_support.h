@@ -12,7 +12,8 @@
 
 namespace fleetbed::test {
 
-inline VehicleSpec make_vehicle(const std::string& name, const Vec2& start, const Vec2& goal, const VehicleModel& model) {
+inline VehicleSpec make_vehicle(const std::string& name, const Vec2& start, const Vec2& goal,
+                                const VehicleModel& model) {
   VehicleSpec v;
   v.name = name;
   v.start = {start.x(), start.y(), std::atan2(goal.y() - start.y(), goal.x() - start.x())};
@@ -31,7 +32,8 @@ inline double min_separation(const PlanResult& plan) {
     for (size_t b = a + 1; b < plan.trajectories.size(); ++b) {
       const auto& pa = plan.trajectories[a].points;
       const auto& pb = plan.trajectories[b].points;
-      for (size_t k = 0; k < std::min(pa.size(), pb.size()); ++k) best = std::min(best, (pa[k] - pb[k]).norm());
+      for (size_t k = 0; k < std::min(pa.size(), pb.size()); ++k)
+        best = std::min(best, (pa[k] - pb[k]).norm());
     }
   return best;
 }
@@ -53,10 +55,12 @@ namespace fleetbed::test {
 
 // What a car-like plan achieves, measured at its waypoints.
 struct CarPlanMeasure {
-  double footprint_separation = std::numeric_limits<double>::infinity();  // m, between rectangles at equal k
-  double obstacle_clearance = std::numeric_limits<double>::infinity();    // m, rectangle to obstacle surface
-  int curvature_violations = 0;                                           // interior waypoints with |kappa| > kappa_max
-  double worst_curvature_ratio = 0.0;                                     // max |kappa| R_min over those
+  double footprint_separation =
+      std::numeric_limits<double>::infinity();  // m, between rectangles at equal k
+  double obstacle_clearance =
+      std::numeric_limits<double>::infinity();  // m, rectangle to obstacle surface
+  int curvature_violations = 0;                 // interior waypoints with |kappa| > kappa_max
+  double worst_curvature_ratio = 0.0;           // max |kappa| R_min over those
   // The start and goal against the planned headings (waypoint_curvatures: 0 for a plan
   // without end headings), kept apart from the interior: the planner holds the start arc to
   // the limit, the goal arc only with planner.goal_heading_arc (docs/planner.md, "The ends
@@ -67,7 +71,7 @@ struct CarPlanMeasure {
   double worst_start_ratio = 0.0;
   int goal_violations = 0;
   double worst_goal_ratio = 0.0;
-  double worst_goal_gap = 0.0;                                            // m, longest step (a stuck plan jumps)
+  double worst_goal_gap = 0.0;  // m, longest step (a stuck plan jumps)
 };
 
 inline CarPlanMeasure measure_car_plan(const Scenario& s, const PlanResult& plan) {
@@ -81,7 +85,8 @@ inline CarPlanMeasure measure_car_plan(const Scenario& s, const PlanResult& plan
     for (size_t k = 0; k < tr.points.size(); ++k)
       body.push_back(rectangle_corners(tr.points[k], headings[k], v.model.length, v.model.width));
     for (const auto& b : body)
-      for (const Obstacle& o : s.world.obstacles) m.obstacle_clearance = std::min(m.obstacle_clearance, polygon_obstacle_distance(b, o));
+      for (const Obstacle& o : s.world.obstacles)
+        m.obstacle_clearance = std::min(m.obstacle_clearance, polygon_obstacle_distance(b, o));
     bodies.push_back(std::move(body));
     if (!v.model.point) {
       const std::vector<double> kappas = waypoint_curvatures(tr);
@@ -91,7 +96,8 @@ inline CarPlanMeasure measure_car_plan(const Scenario& s, const PlanResult& plan
         if (k == 0 || k + 1 == kappas.size()) {
           m.worst_end_ratio = std::max(m.worst_end_ratio, ratio);
           if (violates) ++m.end_violations;
-          (k == 0 ? m.worst_start_ratio : m.worst_goal_ratio) = std::max(k == 0 ? m.worst_start_ratio : m.worst_goal_ratio, ratio);
+          (k == 0 ? m.worst_start_ratio : m.worst_goal_ratio) =
+              std::max(k == 0 ? m.worst_start_ratio : m.worst_goal_ratio, ratio);
           if (violates) ++(k == 0 ? m.start_violations : m.goal_violations);
         } else {
           m.worst_curvature_ratio = std::max(m.worst_curvature_ratio, ratio);
@@ -105,7 +111,8 @@ inline CarPlanMeasure measure_car_plan(const Scenario& s, const PlanResult& plan
   for (size_t a = 0; a < bodies.size(); ++a)
     for (size_t b = a + 1; b < bodies.size(); ++b)
       for (size_t k = 0; k < std::min(bodies[a].size(), bodies[b].size()); ++k)
-        m.footprint_separation = std::min(m.footprint_separation, convex_polygon_distance(bodies[a][k], bodies[b][k]));
+        m.footprint_separation =
+            std::min(m.footprint_separation, convex_polygon_distance(bodies[a][k], bodies[b][k]));
   return m;
 }
 
@@ -135,7 +142,8 @@ inline Scenario port_yard() {
   Scenario s;
   s.name = "port-yard";
   for (double y : {-4.0, 4.0})
-    for (double x : {-9.0, 0.0, 9.0}) s.world.obstacles.push_back(Obstacle::box({x, y}, {6.0, 2.5}, 0.0));
+    for (double x : {-9.0, 0.0, 9.0})
+      s.world.obstacles.push_back(Obstacle::box({x, y}, {6.0, 2.5}, 0.0));
   s.vehicles.push_back(make_vehicle("agv1", {-14.0, 0.0}, {14.0, 0.0}, agv_model()));
   s.vehicles.push_back(make_vehicle("agv2", {14.0, 0.5}, {-14.0, 0.5}, agv_model()));
   s.vehicles.push_back(make_vehicle("agv3", {-4.5, -9.0}, {-4.5, 9.0}, agv_model()));

@@ -43,7 +43,8 @@ constexpr double kObstacleRadius = 1.5;
 // The thesis pairs `unit` with the chomp cost (eps = 3) and `obstacle` with the cubic one.
 void use_method(PlannerParams& p, InterferenceMethod method) {
   p.interference = method;
-  p.interference_cost = method == InterferenceMethod::unit ? CostFunction::chomp : CostFunction::cubic;
+  p.interference_cost =
+      method == InterferenceMethod::unit ? CostFunction::chomp : CostFunction::cubic;
 }
 
 Scenario built_scenario(const Case& c) {
@@ -72,9 +73,9 @@ Outcome run(Scenario s, InterferenceMethod method, bool thesis_protocol) {
   o.obstacle_distance = test::min_center_distance(o.plan, s.world);
   for (const auto& tr : o.plan.trajectories)
     o.goal_gap = std::max(o.goal_gap, (tr.points.back() - tr.points[tr.points.size() - 2]).norm());
-  std::printf("case %s %-8s %-14s it %4d |grad| %.4f sep %.3f obstacle %.3f goal gap %.3f\n", s.name.c_str(),
-              enum_name(method), enum_name(o.plan.status), o.plan.iterations, o.plan.final_grad_norm, o.separation,
-              o.obstacle_distance, o.goal_gap);
+  std::printf("case %s %-8s %-14s it %4d |grad| %.4f sep %.3f obstacle %.3f goal gap %.3f\n",
+              s.name.c_str(), enum_name(method), enum_name(o.plan.status), o.plan.iterations,
+              o.plan.final_grad_norm, o.separation, o.obstacle_distance, o.goal_gap);
   return o;
 }
 
@@ -118,11 +119,14 @@ void expect_table42(const Scenario& s, int number) {
 
 class ThesisTable42 : public ::testing::TestWithParam<Case> {};
 
-TEST_P(ThesisTable42, BuiltInCode) { expect_table42(built_scenario(GetParam()), GetParam().number); }
+TEST_P(ThesisTable42, BuiltInCode) {
+  expect_table42(built_scenario(GetParam()), GetParam().number);
+}
 
 TEST_P(ThesisTable42, ShippedScenarioFile) {
   const Case& c = GetParam();
-  const std::string path = std::string(FLEETBED_SOURCE_DIR) + "/scenarios/thesis-case-" + std::to_string(c.number) + ".yaml";
+  const std::string path = std::string(FLEETBED_SOURCE_DIR) + "/scenarios/thesis-case-" +
+                           std::to_string(c.number) + ".yaml";
   const ScenarioLoad load = load_scenario_file(path);
   ASSERT_TRUE(load.ok()) << load.error->to_string();
   const Scenario& s = *load.scenario;
@@ -140,7 +144,9 @@ TEST_P(ThesisTable42, ShippedScenarioFile) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, ThesisTable42, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<Case>& info) { return "case" + std::to_string(info.param.number); });
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return "case" + std::to_string(info.param.number);
+                         });
 
 // DESIGN.md: the demo's asymmetric frame is what separates the symmetric cases; the
 // symmetric version (each vehicle in its own frame) fails there. Measured: it reaches the

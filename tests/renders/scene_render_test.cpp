@@ -24,7 +24,8 @@ struct Image {
   std::vector<std::uint8_t> rgb;
   Color at(const Vec2& pixel) const {
     const int c = static_cast<int>(pixel.x()), r = static_cast<int>(pixel.y());
-    const size_t i = (static_cast<size_t>(r) * static_cast<size_t>(width) + static_cast<size_t>(c)) * 3;
+    const size_t i =
+        (static_cast<size_t>(r) * static_cast<size_t>(width) + static_cast<size_t>(c)) * 3;
     return {rgb[i], rgb[i + 1], rgb[i + 2], 255};
   }
 };
@@ -41,9 +42,9 @@ Image read_png(const std::string& path) {
 
 ::testing::AssertionResult same_color(const Color& got, const Color& want) {
   if (got.r == want.r && got.g == want.g && got.b == want.b) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "got (" << int(got.r) << "," << int(got.g) << "," << int(got.b)
-                                       << "), want (" << int(want.r) << "," << int(want.g) << "," << int(want.b)
-                                       << ")";
+  return ::testing::AssertionFailure()
+         << "got (" << int(got.r) << "," << int(got.g) << "," << int(got.b) << "), want ("
+         << int(want.r) << "," << int(want.g) << "," << int(want.b) << ")";
 }
 
 class SceneRenderTest : public ::testing::Test {
@@ -130,7 +131,8 @@ TEST_F(SceneRenderTest, PixelsAreWhereTheWorldPutsThem) {
   // neither wheels nor heading mark are), and not where it was at the start.
   for (size_t i = 0; i < scene.vehicles.size(); ++i) {
     const VehicleState s = vehicle_state_at(scene, i, t);
-    const Vec2 back = s.pose.position() - 0.2 * Vec2(std::cos(s.pose.heading), std::sin(s.pose.heading));
+    const Vec2 back =
+        s.pose.position() - 0.2 * Vec2(std::cos(s.pose.heading), std::sin(s.pose.heading));
     EXPECT_TRUE(same_color(img.at(view.to_pixel(back)), vehicle_color(i))) << "vehicle " << i;
   }
   const VehicleSpec& alpha = run.scenario.vehicles[0];
@@ -147,14 +149,16 @@ TEST_F(SceneRenderTest, FrameMatchesThePoseAtItsTime) {
   const auto& track = scene.vehicles[0].track;
   EXPECT_NEAR(s.pose.x, 0.5 * (track[20].x + track[21].x), 1e-9);
   const Image img = render_frame_png(scene, view, t);
-  EXPECT_TRUE(same_color(img.at(view.to_pixel(s.pose.position() - Vec2(0.2, 0))), vehicle_color(0)));
+  EXPECT_TRUE(
+      same_color(img.at(view.to_pixel(s.pose.position() - Vec2(0.2, 0))), vehicle_color(0)));
 }
 
 TEST_F(SceneRenderTest, DirectReadMatchesGlReadPixels) {
   const test::TestRun run = test::make_test_run();
   const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
   std::string error;
-  ASSERT_TRUE(paint_picture(*context_, build_frame_picture(scene, scene_view(scene, kWidth, kHeight, 0.05), 1.5), error))
+  ASSERT_TRUE(paint_picture(
+      *context_, build_frame_picture(scene, scene_view(scene, kWidth, kHeight, 0.05), 1.5), error))
       << error;
   std::vector<std::uint8_t> direct, generic;
   ASSERT_TRUE(context_->read_rgb(direct, error)) << error;
@@ -179,7 +183,8 @@ TEST(View, FitsTheWorldAndKeepsTheAspect) {
   const View v = fit_view(b, 400, 400, 0.0);
   EXPECT_DOUBLE_EQ(v.pixels_per_metre, 20.0);
   EXPECT_NEAR(v.to_pixel(Vec2(0, 10)).x(), 0.0, 1e-9);
-  EXPECT_NEAR(v.to_pixel(Vec2(0, 10)).y(), 100.0, 1e-9);  // top of the world, 100 px below the frame top
+  EXPECT_NEAR(v.to_pixel(Vec2(0, 10)).y(), 100.0,
+              1e-9);  // top of the world, 100 px below the frame top
   const Vec2 back = v.to_world(v.to_pixel(Vec2(3, 4)));
   EXPECT_NEAR(back.x(), 3.0, 1e-12);
   EXPECT_NEAR(back.y(), 4.0, 1e-12);

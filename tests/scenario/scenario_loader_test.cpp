@@ -64,7 +64,7 @@ planner: {preset: thesis2015, eta: 50, interference: unit}
 )");
   ASSERT_TRUE(load.ok()) << load.error->to_string();
   EXPECT_EQ(load.scenario->planner.preset, "thesis2015");
-  EXPECT_EQ(load.scenario->planner.waypoints, 20);  // from the preset
+  EXPECT_EQ(load.scenario->planner.waypoints, 20);     // from the preset
   EXPECT_DOUBLE_EQ(load.scenario->planner.eta, 50.0);  // overridden
   EXPECT_EQ(load.scenario->planner.interference, InterferenceMethod::unit);
 }
@@ -81,8 +81,8 @@ vehicles:
 }
 
 TEST(ScenarioLoader, ShippedScenariosLoad) {
-  for (const char* name : {"thesis-case-1", "thesis-case-2", "thesis-case-3", "thesis-case-4", "thesis-case-5",
-                           "thesis-case-6", "port-terminal"}) {
+  for (const char* name : {"thesis-case-1", "thesis-case-2", "thesis-case-3", "thesis-case-4",
+                           "thesis-case-5", "thesis-case-6", "port-terminal"}) {
     const std::string path = std::string(FLEETBED_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
     const ScenarioLoad load = load_scenario_file(path);
     EXPECT_TRUE(load.ok()) << (load.error ? load.error->to_string() : "");
@@ -101,86 +101,112 @@ struct Malformed {
   const char* label;
   const char* yaml;
   int line;
-  const char* key;            ///< the error's key must equal this
-  const char* message_part;   ///< and its message must contain this
+  const char* key;           ///< the error's key must equal this
+  const char* message_part;  ///< and its message must contain this
 };
 
 // Line numbers below are 1-based, counted in each string.
 const Malformed kMalformed[] = {
-    {"unknown top-level key", "name: x\ncolour: red\nvehicles:\n  - {start: [0,0,0], goal: [1,0,0]}\n", 2, "colour",
+    {"unknown top-level key",
+     "name: x\ncolour: red\nvehicles:\n  - {start: [0,0,0], goal: [1,0,0]}\n", 2, "colour",
      "unknown key"},
     {"unknown vehicle key",
-     "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n    speed: 3\n", 5, "vehicles[0].speed",
-     "unknown key"},
+     "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n    speed: 3\n", 5,
+     "vehicles[0].speed", "unknown key"},
     {"missing vehicles", "name: x\nworld: {obstacles: []}\n", 1, "vehicles", "missing"},
     {"empty vehicle list", "vehicles: []\n", 1, "vehicles", "non-empty"},
-    {"missing goal", "vehicles:\n  - name: a\n    start: [0, 0, 0]\n", 2, "vehicles[0].goal", "missing"},
+    {"missing goal", "vehicles:\n  - name: a\n    start: [0, 0, 0]\n", 2, "vehicles[0].goal",
+     "missing"},
     {"pose with two numbers", "vehicles:\n  - name: a\n    start: [0, 0]\n    goal: [3, 0, 0]\n", 3,
      "vehicles[0].start", "pose"},
-    {"pose with a word", "vehicles:\n  - name: a\n    start: [0, zero, 0]\n    goal: [3, 0, 0]\n", 3,
-     "vehicles[0].start[1]", "number"},
-    {"non-finite number", "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [.inf, 0, 0]\n", 4,
-     "vehicles[0].goal[0]", "finite"},
-    {"unknown model", "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n    model: truck\n", 5,
+    {"pose with a word", "vehicles:\n  - name: a\n    start: [0, zero, 0]\n    goal: [3, 0, 0]\n",
+     3, "vehicles[0].start[1]", "number"},
+    {"non-finite number", "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [.inf, 0, 0]\n",
+     4, "vehicles[0].goal[0]", "finite"},
+    {"unknown model",
+     "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n    model: truck\n", 5,
      "vehicles[0].model", "unknown vehicle model"},
     {"negative model size",
-     "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n    model:\n      length: -1.2\n", 6,
-     "vehicles[0].model.length", "greater than 0"},
+     "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n    model:\n      length: "
+     "-1.2\n",
+     6, "vehicles[0].model.length", "greater than 0"},
     {"unknown inline model key",
-     "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n    model: {length: 1, colour: red}\n", 5,
-     "vehicles[0].model.colour", "unknown key"},
+     "vehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [3, 0, 0]\n    model: {length: 1, "
+     "colour: red}\n",
+     5, "vehicles[0].model.colour", "unknown key"},
     {"negative circle radius",
-     "world:\n  obstacles:\n    - {circle: {center: [1, 1], radius: -1.5}}\nvehicles:\n  - {name: a, start: [5,5,0], goal: [8,5,0]}\n",
+     "world:\n  obstacles:\n    - {circle: {center: [1, 1], radius: -1.5}}\nvehicles:\n  - {name: "
+     "a, start: [5,5,0], goal: [8,5,0]}\n",
      3, "world.obstacles[0].circle.radius", "greater than 0"},
     {"unknown obstacle shape",
-     "world:\n  obstacles:\n    - {triangle: {center: [1, 1]}}\nvehicles:\n  - {name: a, start: [5,5,0], goal: [8,5,0]}\n",
+     "world:\n  obstacles:\n    - {triangle: {center: [1, 1]}}\nvehicles:\n  - {name: a, start: "
+     "[5,5,0], goal: [8,5,0]}\n",
      3, "world.obstacles[0].triangle", "unknown key"},
     {"box with zero width",
-     "world:\n  obstacles:\n    - {box: {center: [1, 1], size: [2, 0]}}\nvehicles:\n  - {name: a, start: [5,5,0], goal: [8,5,0]}\n",
+     "world:\n  obstacles:\n    - {box: {center: [1, 1], size: [2, 0]}}\nvehicles:\n  - {name: a, "
+     "start: [5,5,0], goal: [8,5,0]}\n",
      3, "world.obstacles[0].box.size", "greater than 0"},
     {"concave polygon",
-     "world:\n  obstacles:\n    - polygon:\n        points: [[0,0], [4,0], [1,1], [0,4]]\nvehicles:\n  - {name: a, start: [5,5,0], goal: [8,5,0]}\n",
+     "world:\n  obstacles:\n    - polygon:\n        points: [[0,0], [4,0], [1,1], "
+     "[0,4]]\nvehicles:\n  - {name: a, start: [5,5,0], goal: [8,5,0]}\n",
      4, "world.obstacles[0].polygon.points", "convex"},
-    {"bounds reversed", "world:\n  bounds: [10, -10, -10, 10]\nvehicles:\n  - {name: a, start: [0,0,0], goal: [1,0,0]}\n", 2,
-     "world.bounds", "xmin < xmax"},
+    {"bounds reversed",
+     "world:\n  bounds: [10, -10, -10, 10]\nvehicles:\n  - {name: a, start: [0,0,0], goal: "
+     "[1,0,0]}\n",
+     2, "world.bounds", "xmin < xmax"},
     {"start inside an obstacle",
-     "world:\n  obstacles:\n    - {circle: {center: [0, 0], radius: 2}}\nvehicles:\n  - name: a\n    start: [0.5, 0, 0]\n    goal: [8, 0, 0]\n",
+     "world:\n  obstacles:\n    - {circle: {center: [0, 0], radius: 2}}\nvehicles:\n  - name: a\n  "
+     "  start: [0.5, 0, 0]\n    goal: [8, 0, 0]\n",
      6, "vehicles[0].start", "overlaps obstacle 0"},
     {"goal outside the bounds",
-     "world:\n  bounds: [-5, -5, 5, 5]\nvehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: [9, 0, 0]\n", 6,
-     "vehicles[0].goal", "outside the world bounds"},
+     "world:\n  bounds: [-5, -5, 5, 5]\nvehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: "
+     "[9, 0, 0]\n",
+     6, "vehicles[0].goal", "outside the world bounds"},
     {"vehicles overlapping at the start",
-     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\n  - {name: b, start: [0.5, 0.2, 0], goal: [9, 5, 0]}\n", 3,
-     "vehicles[1].start", "overlaps vehicle 'a'"},
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\n  - {name: b, start: [0.5, 0.2, "
+     "0], goal: [9, 5, 0]}\n",
+     3, "vehicles[1].start", "overlaps vehicle 'a'"},
     {"duplicate vehicle name",
-     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\n  - {name: a, start: [0, 5, 0], goal: [9, 5, 0]}\n", 3,
-     "vehicles[1].name", "already named"},
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\n  - {name: a, start: [0, 5, 0], "
+     "goal: [9, 5, 0]}\n",
+     3, "vehicles[1].name", "already named"},
     {"unknown planner key",
-     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  preset: default\n  etta: 10\n", 5,
-     "planner.etta", "unknown key"},
-    {"unknown preset", "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner: {preset: fast}\n", 3,
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  preset: default\n  "
+     "etta: 10\n",
+     5, "planner.etta", "unknown key"},
+    {"unknown preset",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner: {preset: fast}\n", 3,
      "planner.preset", "unknown preset"},
     {"bad enum value",
-     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  interference: magnetic\n", 4,
-     "planner.interference", "unit|obstacle"},
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  interference: "
+     "magnetic\n",
+     4, "planner.interference", "unit|obstacle"},
     {"integer expected",
-     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  waypoints: 20.5\n", 4,
-     "planner.waypoints", "integer"},
-    {"zero waypoints", "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  waypoints: 0\n", 4,
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  waypoints: 20.5\n",
+     4, "planner.waypoints", "integer"},
+    {"zero waypoints",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  waypoints: 0\n", 4,
      "planner.waypoints", "at least 1"},
-    {"negative eta", "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  eta: -100\n", 4,
+    {"negative eta",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  eta: -100\n", 4,
      "planner.eta", "greater than 0"},
-    {"negative sim step", "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nsim:\n  dt: -0.01\n", 4,
+    {"negative sim step",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nsim:\n  dt: -0.01\n", 4,
      "sim.dt", "greater than 0"},
     {"tracker lookahead_max below lookahead",
-     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\ntracker:\n  lookahead: 3\n  lookahead_max: 1\n", 5,
-     "tracker.lookahead_max", "smaller"},
-    {"duplicate key", "name: a\nname: b\nvehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\n", 2, "name",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\ntracker:\n  lookahead: 3\n  "
+     "lookahead_max: 1\n",
+     5, "tracker.lookahead_max", "smaller"},
+    {"duplicate key",
+     "name: a\nname: b\nvehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\n", 2, "name",
      "duplicate"},
-    {"YAML syntax error", "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]\nplanner: x\n", 3, "(syntax)", ""},
-    {"section not a map", "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nsim: fast\n", 3, "sim",
+    {"YAML syntax error",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]\nplanner: x\n", 3, "(syntax)", ""},
+    {"section not a map",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nsim: fast\n", 3, "sim",
      "expected a map"},
-    {"render size too small", "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nrender: {width: 4}\n", 3,
+    {"render size too small",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nrender: {width: 4}\n", 3,
      "render.width", "between"},
 };
 

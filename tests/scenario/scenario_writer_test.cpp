@@ -45,9 +45,12 @@ void expect_same(const Scenario& a, const Scenario& b) {
     auto collect = [](std::vector<std::string>& out) {
       return [&out](const char* key, auto&& value, const char*) {
         using T = std::decay_t<decltype(value)>;
-        if constexpr (std::is_same_v<T, Degrees>) out.push_back(std::string(key) + std::to_string(value.radians));
-        else if constexpr (std::is_enum_v<T>) out.push_back(std::string(key) + enum_name(value));
-        else if constexpr (std::is_same_v<T, std::string>) out.push_back(std::string(key) + value);
+        if constexpr (std::is_same_v<T, Degrees>)
+          out.push_back(std::string(key) + std::to_string(value.radians));
+        else if constexpr (std::is_enum_v<T>)
+          out.push_back(std::string(key) + enum_name(value));
+        else if constexpr (std::is_same_v<T, std::string>)
+          out.push_back(std::string(key) + value);
         else {
           char buf[40];
           std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(value));
@@ -68,7 +71,8 @@ void expect_same(const Scenario& a, const Scenario& b) {
 
 TEST(ScenarioWriter, RoundTripsEveryShippedScenario) {
   for (const char* name : {"thesis-case-1", "thesis-case-4", "port-terminal"}) {
-    const ScenarioLoad first = load_scenario_file(std::string(FLEETBED_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    const ScenarioLoad first =
+        load_scenario_file(std::string(FLEETBED_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
     ASSERT_TRUE(first.ok()) << first.error->to_string();
     const std::string yaml = scenario_to_yaml(*first.scenario);
     const ScenarioLoad second = load_scenario_text(yaml, "resolved.yaml");

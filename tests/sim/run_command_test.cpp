@@ -60,23 +60,30 @@ TEST(RunCommand, WritesEveryFileAndIsDeterministic) {
   for (const char* f : {"scenario.yaml", "plan.csv", "convergence.csv", "trace.csv", "report.json"})
     EXPECT_TRUE(fs::exists(a / f)) << f;
   EXPECT_EQ(read(a / "trace.csv"), read(b / "trace.csv"));
-  EXPECT_EQ(without_wall_times(read(a / "report.json")), without_wall_times(read(b / "report.json")));
+  EXPECT_EQ(without_wall_times(read(a / "report.json")),
+            without_wall_times(read(b / "report.json")));
 
   const nlohmann::json report = nlohmann::json::parse(read(a / "report.json"));
-  for (const char* key : {"success", "collision_count", "collisions", "min_vehicle_separation", "min_obstacle_clearance",
-                          "planner", "vehicles"})
+  for (const char* key : {"success", "collision_count", "collisions", "min_vehicle_separation",
+                          "min_obstacle_clearance", "planner", "vehicles"})
     EXPECT_TRUE(report.contains(key)) << key;
   for (const auto& v : report["vehicles"])
-    for (const char* key : {"reached_goal", "time_to_goal", "path_length", "cross_track_rms", "cross_track_max",
-                            "schedule_error_max", "plan_violations", "steer_saturation_s", "demanded_curvature_max"})
+    for (const char* key :
+         {"reached_goal", "time_to_goal", "path_length", "cross_track_rms", "cross_track_max",
+          "schedule_error_max", "plan_violations", "steer_saturation_s", "demanded_curvature_max"})
       EXPECT_TRUE(v.contains(key)) << key;
-  EXPECT_EQ(read(a / "trace.csv").rfind("t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n", 0), 0u);
+  EXPECT_EQ(
+      read(a / "trace.csv").rfind("t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n", 0),
+      0u);
 }
 
 TEST(RunCommand, TheResolvedScenarioRepeatsTheRun) {
   const fs::path a = fresh_dir("run-first"), b = fresh_dir("run-again");
-  ASSERT_EQ(run_command({"--planner", "straight", "--duration", "15", "--out", a.string()}), kExitOk);
-  ASSERT_EQ(run_command({(a / "scenario.yaml").string(), "--planner", "straight", "--out", b.string()}), kExitOk);
+  ASSERT_EQ(run_command({"--planner", "straight", "--duration", "15", "--out", a.string()}),
+            kExitOk);
+  ASSERT_EQ(
+      run_command({(a / "scenario.yaml").string(), "--planner", "straight", "--out", b.string()}),
+      kExitOk);
   EXPECT_EQ(read(a / "trace.csv"), read(b / "trace.csv"));
   EXPECT_EQ(read(a / "scenario.yaml"), read(b / "scenario.yaml"));
 }

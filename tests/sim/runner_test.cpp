@@ -1,8 +1,8 @@
 // Plans executed in Box2D and measured: tracking, schedule, collisions, turning radius,
 // determinism. Scenarios and plans are built in code so that the expected figures can be
 // derived by hand.
-#include "fleetbed/sim/run_report.h"
 #include "fleetbed/sim/runner.h"
+#include "fleetbed/sim/run_report.h"
 #include "sim_test_support.h"
 
 #include <gtest/gtest.h>
@@ -13,8 +13,8 @@
 namespace fleetbed {
 namespace {
 
-using sim::RunResult;
 using sim::execute_plan;
+using sim::RunResult;
 using test::agv;
 using test::plan_of;
 using test::ramp_schedule;
@@ -22,12 +22,14 @@ using test::sampled_trajectory;
 
 Vec2 on_x_axis_from(Vec2 origin, Vec2 direction, double s) { return origin + s * direction; }
 
-Trajectory straight_line(const std::string& name, Vec2 from, Vec2 to, double accel, double speed, double dt = 0.1) {
+Trajectory straight_line(const std::string& name, Vec2 from, Vec2 to, double accel, double speed,
+                         double dt = 0.1) {
   const double length = (to - from).norm();
   const Vec2 dir = (to - from) / length;
   const double duration = speed / accel + length / speed;  // a little past the arrival
-  return sampled_trajectory(name, dt, duration, [=](double s) { return on_x_axis_from(from, dir, s); },
-                            ramp_schedule(accel, speed, length));
+  return sampled_trajectory(
+      name, dt, duration, [=](double s) { return on_x_axis_from(from, dir, s); },
+      ramp_schedule(accel, speed, length));
 }
 
 // --- tracking ---------------------------------------------------------------------------
@@ -41,7 +43,7 @@ TEST(Tracking, StraightLineFromALateralOffsetSettlesBelowTwoCentimetres) {
   EXPECT_TRUE(run.vehicles[0].reached_goal);
   EXPECT_GT(run.vehicles[0].cross_track_max, 0.25);  // the offset was seen...
   const double settled = test::cross_track_max_after(run.trace, 0, plan, 8.0);
-  EXPECT_LT(settled, 0.02);                          // ...and tracked out
+  EXPECT_LT(settled, 0.02);  // ...and tracked out
   std::printf("straight: cross-track after 8 s %.4f m\n", settled);
 }
 
@@ -89,7 +91,8 @@ TEST(Tracking, KeepsTheScheduleThroughASpeedChange) {
     const double s = 8.0 + 0.8 * ramp + 0.25 * ramp * ramp;
     return std::min(40.0, s + 1.2 * std::max(0.0, t - 10.8));
   };
-  const Trajectory plan = sampled_trajectory("a", 0.2, 36.0, [](double s) { return Vec2(s, 0.0); }, s_of_t);
+  const Trajectory plan = sampled_trajectory(
+      "a", 0.2, 36.0, [](double s) { return Vec2(s, 0.0); }, s_of_t);
   const RunResult run = execute_plan(sc, plan_of({plan}));
   test::expect_clean(run);
   const TrackedPath path = make_tracked_path(plan, 0.0);
@@ -199,7 +202,8 @@ Trajectory corner(double r) {
 RunResult run_corner(double r) {
   Scenario sc;
   const Trajectory plan = corner(r);
-  sc.vehicles.push_back(agv("a", {0.0, 0.0, 0.0}, {plan.points.back().x(), plan.points.back().y(), kPi / 2}));
+  sc.vehicles.push_back(
+      agv("a", {0.0, 0.0, 0.0}, {plan.points.back().x(), plan.points.back().y(), kPi / 2}));
   return execute_plan(sc, plan_of({plan}));
 }
 
@@ -345,10 +349,12 @@ TEST(NumericalFailure, ARunawayControllerStopsTheRunWithAStatus) {
   EXPECT_EQ(run.status, sim::RunStatus::numerical_failure);
   EXPECT_FALSE(run.success);
   EXPECT_GE(run.warnings.non_finite_state, 1);
-  EXPECT_NE(run.message.find("vehicle runaway: non-finite body state"), std::string::npos) << run.message;
+  EXPECT_NE(run.message.find("vehicle runaway: non-finite body state"), std::string::npos)
+      << run.message;
   EXPECT_LT(run.simulated_time, 1.0);  // stopped at once, not run to its 5 s
   ASSERT_FALSE(run.trace.empty());
-  for (const TraceSample& s : run.trace) EXPECT_TRUE(std::isfinite(s.x) && std::isfinite(s.y)) << s.t;
+  for (const TraceSample& s : run.trace)
+    EXPECT_TRUE(std::isfinite(s.x) && std::isfinite(s.y)) << s.t;
   ASSERT_EQ(run.vehicles.size(), 1u);
   EXPECT_FALSE(run.vehicles[0].reached_goal);
   // The same run with a sane gain completes.

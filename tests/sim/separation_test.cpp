@@ -21,8 +21,10 @@ double brute_force_minimum(const Scenario& scenario, const std::vector<Pose>& po
     for (size_t j = i + 1; j < poses.size(); ++j) {
       const VehicleModel& a = scenario.vehicles[i].model;
       const VehicleModel& b = scenario.vehicles[j].model;
-      best = std::min(best, convex_polygon_distance(rectangle_corners(poses[i].position(), poses[i].heading, a.length, a.width),
-                                                    rectangle_corners(poses[j].position(), poses[j].heading, b.length, b.width)));
+      best = std::min(
+          best, convex_polygon_distance(
+                    rectangle_corners(poses[i].position(), poses[i].heading, a.length, a.width),
+                    rectangle_corners(poses[j].position(), poses[j].heading, b.length, b.width)));
     }
   return best;
 }
@@ -61,7 +63,8 @@ TEST(SeparationMeter, MatchesTheBruteForceMinimumEveryStep) {
         p.x += speed[i] * std::cos(p.heading) * dt;
         p.y += speed[i] * std::sin(p.heading) * dt;
         // A soft yard: steer back towards the middle when far out.
-        if (std::hypot(p.x, p.y) > 15.0) p.heading = wrap_angle(std::atan2(-p.y, -p.x) + 0.3 * u(rng));
+        if (std::hypot(p.x, p.y) > 15.0)
+          p.heading = wrap_angle(std::atan2(-p.y, -p.x) + 0.3 * u(rng));
       }
     }
     EXPECT_GT(meter.rebuilds(), 20) << "the vehicles travel about 20 m each, far beyond the skin";
@@ -89,9 +92,13 @@ TEST(ClearanceMeter, MatchesTheBruteForceMinimumEveryStep) {
     for (int k = 0; k < 120; ++k) {
       const Vec2 c(20.0 * u(rng), 20.0 * u(rng));
       const double size = k % 10 == 0 ? 6.0 : 0.6 + 0.4 * u(rng);
-      if (k % 3 == 0) scenario.world.obstacles.push_back(Obstacle::circle(c, 0.5 * size));
-      else if (k % 3 == 1) scenario.world.obstacles.push_back(Obstacle::box(c, Vec2(size, 0.5 * size), kPi * u(rng)));
-      else scenario.world.obstacles.push_back(Obstacle::polygon({c, c + Vec2(size, 0.1), c + Vec2(0.3, size)}));
+      if (k % 3 == 0)
+        scenario.world.obstacles.push_back(Obstacle::circle(c, 0.5 * size));
+      else if (k % 3 == 1)
+        scenario.world.obstacles.push_back(Obstacle::box(c, Vec2(size, 0.5 * size), kPi * u(rng)));
+      else
+        scenario.world.obstacles.push_back(
+            Obstacle::polygon({c, c + Vec2(size, 0.1), c + Vec2(0.3, size)}));
     }
     const int n = 12;
     std::vector<Pose> poses(n);
@@ -109,8 +116,10 @@ TEST(ClearanceMeter, MatchesTheBruteForceMinimumEveryStep) {
       meter.add(poses);
       for (size_t i = 0; i < poses.size(); ++i) {
         const VehicleModel& m = scenario.vehicles[i].model;
-        const std::vector<Vec2> footprint = rectangle_corners(poses[i].position(), poses[i].heading, m.length, m.width);
-        for (const Obstacle& o : scenario.world.obstacles) expected = std::min(expected, polygon_obstacle_distance(footprint, o));
+        const std::vector<Vec2> footprint =
+            rectangle_corners(poses[i].position(), poses[i].heading, m.length, m.width);
+        for (const Obstacle& o : scenario.world.obstacles)
+          expected = std::min(expected, polygon_obstacle_distance(footprint, o));
       }
       ASSERT_EQ(meter.minimum(), expected) << "seed " << seed << " step " << step;
       for (size_t i = 0; i < poses.size(); ++i) {
@@ -119,7 +128,8 @@ TEST(ClearanceMeter, MatchesTheBruteForceMinimumEveryStep) {
         p.heading = wrap_angle(p.heading + turn[i] * 0.1);
         p.x += 0.25 * std::cos(p.heading);
         p.y += 0.25 * std::sin(p.heading);
-        if (std::hypot(p.x, p.y) > 30.0) p.heading = wrap_angle(std::atan2(-p.y, -p.x) + 0.3 * u(rng));
+        if (std::hypot(p.x, p.y) > 30.0)
+          p.heading = wrap_angle(std::atan2(-p.y, -p.x) + 0.3 * u(rng));
       }
     }
     EXPECT_LT(expected, 0.0) << "the wanderers ran into something: overlaps were measured";
@@ -136,8 +146,10 @@ TEST(ClearanceMeter, FollowsAVehicleApproachingFromEverySide) {
   for (int k = 0; k < 120; ++k) {
     const Vec2 c(20.0 * u(rng), 20.0 * u(rng));
     const double size = k % 10 == 0 ? 6.0 : 0.6 + 0.4 * u(rng);
-    if (k % 2 == 0) scenario.world.obstacles.push_back(Obstacle::circle(c, 0.5 * size));
-    else scenario.world.obstacles.push_back(Obstacle::box(c, Vec2(size, 0.5 * size), kPi * u(rng)));
+    if (k % 2 == 0)
+      scenario.world.obstacles.push_back(Obstacle::circle(c, 0.5 * size));
+    else
+      scenario.world.obstacles.push_back(Obstacle::box(c, Vec2(size, 0.5 * size), kPi * u(rng)));
   }
   scenario.vehicles.push_back(VehicleSpec{});
   const VehicleModel& m = scenario.vehicles[0].model;
@@ -146,14 +158,17 @@ TEST(ClearanceMeter, FollowsAVehicleApproachingFromEverySide) {
     const Obstacle& target = scenario.world.obstacles[static_cast<size_t>(path * 5 % 120)];
     const double angle = kPi * path / 24.0;  // 48 directions around the circle
     const Vec2 towards(-std::cos(angle), -std::sin(angle));
-    Pose pose{target.center.x() - 12.0 * towards.x(), target.center.y() - 12.0 * towards.y(), kPi * u(rng)};
+    Pose pose{target.center.x() - 12.0 * towards.x(), target.center.y() - 12.0 * towards.y(),
+              kPi * u(rng)};
     ClearanceMeter meter(scenario);
     double expected = std::numeric_limits<double>::infinity();
     for (int step = 0; step < 110; ++step) {
       meter.add({pose});
-      const std::vector<Vec2> footprint = rectangle_corners(pose.position(), pose.heading, m.length, m.width);
+      const std::vector<Vec2> footprint =
+          rectangle_corners(pose.position(), pose.heading, m.length, m.width);
       double now = std::numeric_limits<double>::infinity();
-      for (const Obstacle& o : scenario.world.obstacles) now = std::min(now, polygon_obstacle_distance(footprint, o));
+      for (const Obstacle& o : scenario.world.obstacles)
+        now = std::min(now, polygon_obstacle_distance(footprint, o));
       if (now < expected) ++records;
       expected = std::min(expected, now);
       ASSERT_EQ(meter.minimum(), expected) << "path " << path << " step " << step;

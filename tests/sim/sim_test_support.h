@@ -42,7 +42,8 @@ inline Trajectory sampled_trajectory(const std::string& vehicle, double dt, doub
 inline std::function<double(double)> ramp_schedule(double accel, double speed, double length) {
   return [=](double t) {
     const double t_ramp = speed / accel;
-    const double s = t < t_ramp ? 0.5 * accel * t * t : 0.5 * accel * t_ramp * t_ramp + speed * (t - t_ramp);
+    const double s =
+        t < t_ramp ? 0.5 * accel * t * t : 0.5 * accel * t_ramp * t_ramp + speed * (t - t_ramp);
     return std::min(s, length);
   };
 }
@@ -64,7 +65,8 @@ inline std::vector<TraceSample> samples_of(const Trace& trace, int vehicle) {
 }
 
 /// Largest distance of the vehicle's centre to its planned path over samples with t >= from.
-inline double cross_track_max_after(const Trace& trace, int vehicle, const Trajectory& plan, double from) {
+inline double cross_track_max_after(const Trace& trace, int vehicle, const Trajectory& plan,
+                                    double from) {
   const TrackedPath path = make_tracked_path(plan, 0.0);
   double worst = 0.0;
   for (const TraceSample& s : samples_of(trace, vehicle))

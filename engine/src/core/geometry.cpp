@@ -45,7 +45,8 @@ bool is_convex_polygon(const std::vector<Vec2>& points) {
   return std::abs(std::abs(total_turn) - 2.0 * kPi) < 1e-6;
 }
 
-std::vector<Vec2> rectangle_corners(const Vec2& center, double heading, double length, double width) {
+std::vector<Vec2> rectangle_corners(const Vec2& center, double heading, double length,
+                                    double width) {
   const Vec2 u(std::cos(heading), std::sin(heading));
   const Vec2 w(-u.y(), u.x());
   const Vec2 hl = 0.5 * length * u;
@@ -190,7 +191,8 @@ double tangent_arc_curvature(const Vec2& from, double heading, const Vec2& to) {
   if (d < 1e-12) return 0.0;
   const Vec2 h(std::cos(heading), std::sin(heading));
   double sin_alpha = (h.x() * chord.y() - h.y() * chord.x()) / d;
-  if (h.dot(chord) < 0.0) sin_alpha = sin_alpha < 0.0 ? -1.0 : 1.0;  // behind: hold the 90 deg bound
+  if (h.dot(chord) < 0.0)
+    sin_alpha = sin_alpha < 0.0 ? -1.0 : 1.0;  // behind: hold the 90 deg bound
   return 2.0 * sin_alpha / d;
 }
 

@@ -5,7 +5,8 @@
 
 namespace fleetbed {
 
-std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading, double goal_heading) {
+std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading,
+                                      double goal_heading) {
   const size_t n = tr.points.size();
   std::vector<double> h(n, start_heading);
   if (n == 0) return h;
@@ -44,7 +45,8 @@ EndCurvatures end_curvatures(const Trajectory& tr, double start_heading, double 
 std::vector<double> waypoint_curvatures(const Trajectory& tr) {
   const size_t n = tr.points.size();
   std::vector<double> c(n, 0.0);
-  for (size_t k = 1; k + 1 < n; ++k) c[k] = menger_curvature(tr.points[k - 1], tr.points[k], tr.points[k + 1]);
+  for (size_t k = 1; k + 1 < n; ++k)
+    c[k] = menger_curvature(tr.points[k - 1], tr.points[k], tr.points[k + 1]);
   if (tr.end_headings && n >= 2) {
     const EndCurvatures ends = end_curvatures(tr, tr.end_headings->start, tr.end_headings->goal);
     c.front() = ends.start;
@@ -55,7 +57,8 @@ std::vector<double> waypoint_curvatures(const Trajectory& tr) {
 
 std::vector<double> cumulative_arc_length(const Trajectory& tr) {
   std::vector<double> s(tr.points.size(), 0.0);
-  for (size_t k = 1; k < tr.points.size(); ++k) s[k] = s[k - 1] + (tr.points[k] - tr.points[k - 1]).norm();
+  for (size_t k = 1; k < tr.points.size(); ++k)
+    s[k] = s[k - 1] + (tr.points[k] - tr.points[k - 1]).norm();
   return s;
 }
 

@@ -11,7 +11,9 @@ bool TridiagonalLdlt::factorize(int n, double diagonal, double off_diagonal) {
 bool TridiagonalLdlt::factorize(int n, double diagonal, double off_diagonal, double end_extra) {
   lower_.clear();
   inverse_pivot_.clear();
-  if (n < 1 || !std::isfinite(diagonal) || !std::isfinite(off_diagonal) || !std::isfinite(end_extra)) return false;
+  if (n < 1 || !std::isfinite(diagonal) || !std::isfinite(off_diagonal) ||
+      !std::isfinite(end_extra))
+    return false;
   // Diagonal entry i: `diagonal`, plus end_extra in the first and in the last row (both in
   // the one row of a 1 x 1 matrix). With end_extra = 0 the arithmetic is the plain one.
   const auto diagonal_at = [&](int i) {
@@ -38,6 +40,8 @@ bool TridiagonalLdlt::factorize(int n, double diagonal, double off_diagonal, dou
   return true;
 }
 
-double metric_scale(double dt, int count) { return 1.0 / (dt * dt * (static_cast<double>(count) + 1.0)); }
+double metric_scale(double dt, int count) {
+  return 1.0 / (dt * dt * (static_cast<double>(count) + 1.0));
+}
 
 }  // namespace fleetbed

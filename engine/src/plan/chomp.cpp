@@ -13,7 +13,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // The changing state of a run (STYLE.md item 4): trajectory, gradients, buffers.
 struct ChompState {
@@ -26,7 +28,8 @@ struct ChompState {
 };
 
 // Evaluates U and grad U at state.xi into state.gradient (DESIGN.md, Objective).
-IterationRecord evaluate_objective(const ChompProblem& problem, ChompState& state, PlannerProfile& profile) {
+IterationRecord evaluate_objective(const ChompProblem& problem, ChompState& state,
+                                   PlannerProfile& profile) {
   const PlannerParams& p = problem.params;
   IterationRecord record;
   // Footprint directions, held fixed by every term.
@@ -44,7 +47,8 @@ IterationRecord evaluate_objective(const ChompProblem& problem, ChompState& stat
   // Interference between vehicles at equal time index.
   t0 = Clock::now();
   if (p.interference_weight > 0.0) {
-    record.cost_interference = interference_term(problem, state.xi, state.directions, state.interference, state.term_gradient);
+    record.cost_interference = interference_term(problem, state.xi, state.directions,
+                                                 state.interference, state.term_gradient);
     state.gradient += p.interference_weight * state.term_gradient;
     profile.close_pairs += state.interference.pair_count;
   }
@@ -62,21 +66,25 @@ IterationRecord evaluate_objective(const ChompProblem& problem, ChompState& stat
   }
   profile.curvature_s += seconds_since(t0);
   record.cost_total = record.cost_obstacle + p.smoothness_weight * record.cost_smooth +
-                      p.interference_weight * record.cost_interference + p.curvature_weight * record.cost_curvature +
+                      p.interference_weight * record.cost_interference +
+                      p.curvature_weight * record.cost_curvature +
                       p.speed_weight * record.cost_speed;
   record.grad_norm = state.gradient.norm();
   return record;
 }
 
 bool finite_record(const IterationRecord& r) {
-  return std::isfinite(r.grad_norm) && std::isfinite(r.cost_total) && std::isfinite(r.cost_smooth) &&
-         std::isfinite(r.cost_obstacle) && std::isfinite(r.cost_interference) && std::isfinite(r.cost_curvature) && std::isfinite(r.cost_speed);
+  return std::isfinite(r.grad_norm) && std::isfinite(r.cost_total) &&
+         std::isfinite(r.cost_smooth) && std::isfinite(r.cost_obstacle) &&
+         std::isfinite(r.cost_interference) && std::isfinite(r.cost_curvature) &&
+         std::isfinite(r.cost_speed);
 }
 
 // Waypoints beyond this (m) are a blow-up even while still finite.
 constexpr double kDivergedCoordinate = 1e12;
 
-std::vector<Trajectory> trajectories_of(const Scenario& scenario, const ChompProblem& problem, const Waypoints& xi) {
+std::vector<Trajectory> trajectories_of(const Scenario& scenario, const ChompProblem& problem,
+                                        const Waypoints& xi) {
   std::vector<Trajectory> out;
   for (int r = 0; r < problem.vehicles; ++r) {
     Trajectory tr;
@@ -85,7 +93,8 @@ std::vector<Trajectory> trajectories_of(const Scenario& scenario, const ChompPro
     tr.points.reserve(static_cast<size_t>(problem.waypoints) + 2);
     for (int k = 0; k <= problem.waypoints + 1; ++k) tr.points.push_back(problem.point(xi, r, k));
     const size_t i = static_cast<size_t>(r);
-    if (problem.endpoint_headings[i]) tr.end_headings = EndHeadings{problem.start_headings[i], problem.goal_headings[i]};
+    if (problem.endpoint_headings[i])
+      tr.end_headings = EndHeadings{problem.start_headings[i], problem.goal_headings[i]};
     out.push_back(std::move(tr));
   }
   return out;
@@ -110,10 +119,12 @@ PlanResult plan_chomp(const Scenario& scenario) {
   TridiagonalLdlt metric;
   TridiagonalLdlt headed_metric;
   bool any_headed = false;
-  for (int r = 0; r < problem.vehicles; ++r) any_headed = any_headed || problem.endpoint_headings[static_cast<size_t>(r)];
+  for (int r = 0; r < problem.vehicles; ++r)
+    any_headed = any_headed || problem.endpoint_headings[static_cast<size_t>(r)];
   if (!metric.factorize(problem.waypoints, 2.0 * problem.metric_scale, -problem.metric_scale) ||
-      (any_headed && !headed_metric.factorize(problem.waypoints, 2.0 * problem.metric_scale, -problem.metric_scale,
-                                              endpoint_metric_extra(problem)))) {
+      (any_headed &&
+       !headed_metric.factorize(problem.waypoints, 2.0 * problem.metric_scale,
+                                -problem.metric_scale, endpoint_metric_extra(problem)))) {
     result.status = PlannerStatus::invalid_input;
     result.message = "the smoothness metric could not be factorised";
     result.wall_time_s = seconds_since(t_start);
@@ -147,7 +158,8 @@ PlanResult plan_chomp(const Scenario& scenario) {
     const auto t_solve = Clock::now();
     state.step = state.gradient;
     for (int r = 0; r < problem.vehicles; ++r) {
-      const TridiagonalLdlt& block = problem.endpoint_headings[static_cast<size_t>(r)] ? headed_metric : metric;
+      const TridiagonalLdlt& block =
+          problem.endpoint_headings[static_cast<size_t>(r)] ? headed_metric : metric;
       block.solve_xy_in_place(state.step.data() + 2 * static_cast<size_t>(r) * n);
     }
     result.profile.solve_s += seconds_since(t_solve);
@@ -163,8 +175,8 @@ PlanResult plan_chomp(const Scenario& scenario) {
     if (!state.xi.allFinite() || state.xi.cwiseAbs().maxCoeff() > kDivergedCoordinate) {
       state.xi = previous;
       result.status = PlannerStatus::diverged;
-      result.message = "the trajectory left the finite range at iteration " + std::to_string(iteration + 1) +
-                       "; returning the last finite one";
+      result.message = "the trajectory left the finite range at iteration " +
+                       std::to_string(iteration + 1) + "; returning the last finite one";
       break;
     }
   }

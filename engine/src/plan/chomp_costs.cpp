@@ -25,10 +25,11 @@ CostValue distance_cost(const CostShape& shape, double d) {
   return chomp_cost(d, shape.epsilon);
 }
 
-WaypointMotion waypoint_motion(const Vec2& previous, const Vec2& current, const Vec2& next, double dt,
-                               VelocityScheme scheme) {
+WaypointMotion waypoint_motion(const Vec2& previous, const Vec2& current, const Vec2& next,
+                               double dt, VelocityScheme scheme) {
   WaypointMotion m;
-  m.velocity = scheme == VelocityScheme::forward ? Vec2((next - current) / dt) : Vec2((next - previous) / (2.0 * dt));
+  m.velocity = scheme == VelocityScheme::forward ? Vec2((next - current) / dt)
+                                                 : Vec2((next - previous) / (2.0 * dt));
   m.acceleration = (next - 2.0 * current + previous) / (dt * dt);
   return m;
 }
@@ -40,7 +41,8 @@ Vec2 curvature_vector(const WaypointMotion& motion) {
   return projected / speed2;
 }
 
-Vec2 arc_length_functional_gradient(const WaypointMotion& motion, double cost, const Vec2& workspace_gradient) {
+Vec2 arc_length_functional_gradient(const WaypointMotion& motion, double cost,
+                                    const Vec2& workspace_gradient) {
   const double speed = motion.velocity.norm();
   const Vec2 unit = motion.velocity / speed;
   const Vec2 projected = workspace_gradient - unit * unit.dot(workspace_gradient);

@@ -44,8 +44,8 @@ struct WaypointMotion {
 };
 
 /// Velocity by `scheme` and acceleration (q_next - 2 q + q_prev) / dt^2.
-WaypointMotion waypoint_motion(const Vec2& previous, const Vec2& current, const Vec2& next, double dt,
-                               VelocityScheme scheme);
+WaypointMotion waypoint_motion(const Vec2& previous, const Vec2& current, const Vec2& next,
+                               double dt, VelocityScheme scheme);
 
 /// Curvature vector kappa = P a / |v|^2 with P = I - v^ v^T (thesis eq. 2.8, 3.11), 1/m.
 /// The caller ensures |v| > 0.
@@ -54,6 +54,7 @@ Vec2 curvature_vector(const WaypointMotion& motion);
 /// CHOMP functional gradient of the arc-length-weighted cost integral
 /// int c(x(t)) |x'(t)| dt at one waypoint (thesis eq. 3.10 with J = I):
 /// |v| (P grad_c - c kappa). The caller ensures |v| > 0.
-Vec2 arc_length_functional_gradient(const WaypointMotion& motion, double cost, const Vec2& workspace_gradient);
+Vec2 arc_length_functional_gradient(const WaypointMotion& motion, double cost,
+                                    const Vec2& workspace_gradient);
 
 }  // namespace fleetbed

@@ -70,8 +70,8 @@ double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoint
     const double limit = problem.curvature_limits[static_cast<size_t>(r)];
     if (!std::isfinite(limit)) continue;
     for (int k = 1; k <= n; ++k) {
-      const MengerGradient m =
-          menger_curvature_gradient(problem.point(xi, r, k - 1), problem.point(xi, r, k), problem.point(xi, r, k + 1));
+      const MengerGradient m = menger_curvature_gradient(
+          problem.point(xi, r, k - 1), problem.point(xi, r, k), problem.point(xi, r, k + 1));
       if (!m.defined) continue;
       const double excess = std::abs(m.curvature) - limit;
       if (excess <= 0.0) continue;
@@ -89,7 +89,8 @@ double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoint
     // Only a free waypoint has a gradient.
     const size_t i = static_cast<size_t>(r);
     const auto add_arc = [&](const Vec2& end, double heading, int k) {
-      const TangentArcGradient arc = tangent_arc_gradient(end, Vec2(std::cos(heading), std::sin(heading)), problem.point(xi, r, k));
+      const TangentArcGradient arc = tangent_arc_gradient(
+          end, Vec2(std::cos(heading), std::sin(heading)), problem.point(xi, r, k));
       const double excess = arc.curvature - limit;
       if (!arc.defined || excess <= 0.0) return;
       cost += 0.5 * excess * excess;
@@ -108,11 +109,13 @@ double curvature_term(const ChompProblem& problem, const Waypoints& xi, Waypoint
         }
       continue;
     }
-    const MengerGradient at_goal = menger_curvature_gradient(problem.point(xi, r, n), problem.goals[i], problem.after_goal[i]);
+    const MengerGradient at_goal =
+        menger_curvature_gradient(problem.point(xi, r, n), problem.goals[i], problem.after_goal[i]);
     const double excess = std::abs(at_goal.curvature) - limit;
     if (at_goal.defined && excess > 0.0) {
       cost += 0.5 * excess * excess;
-      gradient.col(problem.column(r, n)) += (at_goal.curvature > 0.0 ? excess : -excess) * at_goal.d_a;
+      gradient.col(problem.column(r, n)) +=
+          (at_goal.curvature > 0.0 ? excess : -excess) * at_goal.d_a;
     }
   }
   return cost;

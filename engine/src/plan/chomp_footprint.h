@@ -6,8 +6,8 @@
 /// mode.
 
 #include "fleetbed/core/geometry.h"
-#include "fleetbed/scenario/planner_params.h"
 #include "fleetbed/core/vehicle_model.h"
+#include "fleetbed/scenario/planner_params.h"
 
 #include <vector>
 
@@ -29,8 +29,8 @@ struct Footprint {
 Footprint make_footprint(const VehicleModel& model, DistanceMode mode);
 
 /// World position of disc `i` for a vehicle at `position` with `heading` (rad).
-inline Vec2 disc_center(const Footprint& footprint, size_t i, const Vec2& position, double heading_cos,
-                        double heading_sin) {
+inline Vec2 disc_center(const Footprint& footprint, size_t i, const Vec2& position,
+                        double heading_cos, double heading_sin) {
   const double o = footprint.offsets[i];
   return position + Vec2(o * heading_cos, o * heading_sin);
 }

@@ -3,9 +3,9 @@
 /// Private: the constant data of one multi-vehicle CHOMP run (built once from the
 /// scenario) and the stacked trajectory xi it optimises.
 
+#include "fleetbed/scenario/scenario.h"
 #include "plan/chomp_costs.h"
 #include "plan/chomp_footprint.h"
-#include "fleetbed/scenario/scenario.h"
 
 #include <Eigen/Core>
 
@@ -22,9 +22,9 @@ using Waypoints = Eigen::Matrix2Xd;
 /// Everything a run needs that does not change while it runs (STYLE.md item 4).
 struct ChompProblem {
   int vehicles = 0;
-  int waypoints = 0;             ///< n, free waypoints per vehicle
-  double dt = 1.0;               ///< s between waypoints
-  double metric_scale = 1.0;     ///< s of the metric: 1 / (dt^2 (count + 1))
+  int waypoints = 0;          ///< n, free waypoints per vehicle
+  double dt = 1.0;            ///< s between waypoints
+  double metric_scale = 1.0;  ///< s of the metric: 1 / (dt^2 (count + 1))
   PlannerParams params;
   std::vector<Vec2> starts;
   std::vector<Vec2> goals;
@@ -44,8 +44,8 @@ struct ChompProblem {
   std::vector<double> obstacle_reach;  ///< m, radius around each obstacle's centre holding it
   CostShape obstacle_cost;
   CostShape interference_cost;
-  double pair_cutoff = 0.0;      ///< m between reference points beyond which a pair costs nothing
-  double grid_cell = 0.0;        ///< m, pair-search cell
+  double pair_cutoff = 0.0;  ///< m between reference points beyond which a pair costs nothing
+  double grid_cell = 0.0;    ///< m, pair-search cell
   std::vector<std::vector<Vec2>> routes;  ///< initial polylines for InitialTrajectory::route
 
   /// Column of waypoint k (1 ... n) of vehicle r in Waypoints.

@@ -15,14 +15,18 @@ double smoothness_term(const ChompProblem& problem, const Waypoints& xi, Waypoin
   gradient.setZero(2, xi.cols());
   double sum = 0.0;
   for (int r = 0; r < problem.vehicles; ++r) {
-    for (int k = 0; k <= n; ++k) sum += (problem.point(xi, r, k + 1) - problem.point(xi, r, k)).squaredNorm();
+    for (int k = 0; k <= n; ++k)
+      sum += (problem.point(xi, r, k + 1) - problem.point(xi, r, k)).squaredNorm();
     for (int k = 1; k <= n; ++k)
       gradient.col(problem.column(r, k)) =
-          s * (2.0 * problem.point(xi, r, k) - problem.point(xi, r, k - 1) - problem.point(xi, r, k + 1));
+          s * (2.0 * problem.point(xi, r, k) - problem.point(xi, r, k - 1) -
+               problem.point(xi, r, k + 1));
     if (!problem.endpoint_headings[static_cast<size_t>(r)]) continue;
     const size_t i = static_cast<size_t>(r);
-    const Vec2 lead_in = problem.point(xi, r, 1) - (2.0 * problem.starts[i] - problem.before_start[i]);
-    const Vec2 lead_out = problem.point(xi, r, n) - (2.0 * problem.goals[i] - problem.after_goal[i]);
+    const Vec2 lead_in =
+        problem.point(xi, r, 1) - (2.0 * problem.starts[i] - problem.before_start[i]);
+    const Vec2 lead_out =
+        problem.point(xi, r, n) - (2.0 * problem.goals[i] - problem.after_goal[i]);
     sum += lead_in.squaredNorm() + lead_out.squaredNorm();
     gradient.col(problem.column(r, 1)) += s * lead_in;
     gradient.col(problem.column(r, n)) += s * lead_out;

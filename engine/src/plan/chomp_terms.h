@@ -4,8 +4,8 @@
 /// (DESIGN.md, Planner), each returning its cost and writing its gradient with respect to
 /// the free waypoints. Footprint headings come in as `directions` and are held fixed.
 
-#include "plan/chomp_problem.h"
 #include "fleetbed/core/uniform_grid.h"
+#include "plan/chomp_problem.h"
 
 #include <vector>
 
@@ -23,13 +23,15 @@ WorkspaceCost obstacle_workspace_cost(const ChompProblem& problem, const Vec2& x
 
 /// Obstacle cost of vehicle r's footprint at `position` along unit `direction`, summed over
 /// its discs; gradient with respect to `position` (direction held).
-WorkspaceCost footprint_obstacle_cost(const ChompProblem& problem, int r, const Vec2& position, const Vec2& direction);
+WorkspaceCost footprint_obstacle_cost(const ChompProblem& problem, int r, const Vec2& position,
+                                      const Vec2& direction);
 
 /// Interference cost of vehicles r and s at the given positions and unit directions,
 /// summed over all pairs of their discs; gradient with respect to r's position (the
 /// gradient with respect to s's position is its negative).
-WorkspaceCost pair_interference_cost(const ChompProblem& problem, int r, const Vec2& position_r, const Vec2& direction_r,
-                                     int s, const Vec2& position_s, const Vec2& direction_s);
+WorkspaceCost pair_interference_cost(const ChompProblem& problem, int r, const Vec2& position_r,
+                                     const Vec2& direction_r, int s, const Vec2& position_s,
+                                     const Vec2& direction_s);
 
 /// F_smooth = s/2 sum_{t=0..n} |q_{t+1} - q_t|^2 (thesis eq. 3.2-3.9), plus, for vehicles
 /// with endpoint headings, the second differences through the virtual waypoints before the
@@ -42,7 +44,8 @@ double endpoint_metric_extra(const ChompProblem& problem);
 
 /// F_obs = sum_t c(q_t) |v_t| dt with the CHOMP functional gradient |v| (P grad c - c kappa)
 /// (thesis eq. 3.10, 3.11). Waypoints slower than params.min_speed are skipped.
-double obstacle_term(const ChompProblem& problem, const Waypoints& xi, const Waypoints& directions, Waypoints& gradient);
+double obstacle_term(const ChompProblem& problem, const Waypoints& xi, const Waypoints& directions,
+                     Waypoints& gradient);
 
 /// Reusable buffers of the interference term.
 struct InterferenceScratch {
@@ -56,8 +59,9 @@ struct InterferenceScratch {
 /// gradient of sum c(d), eq. 3.16-3.18) or `obstacle` (functional gradient, eq. 3.19, in
 /// the frame params.interference_frame says), plus the deliberate side bias of
 /// params.interference_side_bias (not a gradient of any cost; see docs/planner.md).
-double interference_term(const ChompProblem& problem, const Waypoints& xi, const Waypoints& directions,
-                         InterferenceScratch& scratch, Waypoints& gradient);
+double interference_term(const ChompProblem& problem, const Waypoints& xi,
+                         const Waypoints& directions, InterferenceScratch& scratch,
+                         Waypoints& gradient);
 
 /// Menger curvature of (a, b, c) (1/m, signed) and its gradient with respect to each point.
 struct MengerGradient {

@@ -68,10 +68,11 @@ std::string plan_csv(const Scenario& scenario, const PlanResult& plan) {
 
 std::string convergence_csv(const PlanResult& plan) {
   std::ostringstream out;
-  out << "iteration,grad_norm,cost_total,cost_smooth,cost_obstacle,cost_interference,cost_curvature,cost_speed\n";
+  out << "iteration,grad_norm,cost_total,cost_smooth,cost_obstacle,cost_interference,cost_"
+         "curvature,cost_speed\n";
   for (const IterationRecord& r : plan.history) {
-    out << r.iteration << ',' << format_double(r.grad_norm) << ',' << format_double(r.cost_total) << ','
-        << format_double(r.cost_smooth) << ',' << format_double(r.cost_obstacle) << ','
+    out << r.iteration << ',' << format_double(r.grad_norm) << ',' << format_double(r.cost_total)
+        << ',' << format_double(r.cost_smooth) << ',' << format_double(r.cost_obstacle) << ','
         << format_double(r.cost_interference) << ',' << format_double(r.cost_curvature) << ','
         << format_double(r.cost_speed) << '\n';
   }

@@ -9,9 +9,12 @@ namespace fleetbed {
 
 const char* collision_kind_name(CollisionKind kind) {
   switch (kind) {
-    case CollisionKind::vehicle_vehicle: return "vehicle-vehicle";
-    case CollisionKind::vehicle_obstacle: return "vehicle-obstacle";
-    case CollisionKind::vehicle_wall: return "vehicle-wall";
+    case CollisionKind::vehicle_vehicle:
+      return "vehicle-vehicle";
+    case CollisionKind::vehicle_obstacle:
+      return "vehicle-obstacle";
+    case CollisionKind::vehicle_wall:
+      return "vehicle-wall";
   }
   return "?";
 }

@@ -32,18 +32,18 @@ std::optional<PlannerParams> planner_preset(const std::string& name) {
     p.distance = DistanceMode::center;
     p.safety_margin = 0.0;
     p.initial = InitialTrajectory::start;
-    p.endpoint_headings = false;   // point robots: the thesis fixes positions only
-    p.walls = false;               // the thesis' obstacles are its only obstacles
+    p.endpoint_headings = false;  // point robots: the thesis fixes positions only
+    p.walls = false;              // the thesis' obstacles are its only obstacles
     p.velocity = VelocityScheme::forward;
     p.metric = MetricScaling::total_waypoints;
     p.grad_tolerance = 0.1;
     p.max_iterations = 1000;
     p.grid_cell = 0.0;
-    p.min_speed = 1e-3;            // the demo skips |v| < 1e-3 (pixels per step)
+    p.min_speed = 1e-3;              // the demo skips |v| < 1e-3 (pixels per step)
     p.interference_side_bias = 0.0;  // the demo's asymmetry is the first-listed frame only
     p.curvature_margin = 1.0;
-    p.speed_weight = 0.0;          // the thesis has no speed limit
-    p.max_step = 0.0;              // plain covariant steps, no trust region
+    p.speed_weight = 0.0;  // the thesis has no speed limit
+    p.max_step = 0.0;      // plain covariant steps, no trust region
     return p;
   }
   return std::nullopt;

@@ -44,14 +44,18 @@ std::string quoted(const std::string& s) {
 }
 
 std::string point(const Vec2& p) { return "[" + shortest(p.x()) + ", " + shortest(p.y()) + "]"; }
-std::string pose(const Pose& p) { return "[" + shortest(p.x) + ", " + shortest(p.y) + ", " + degrees(p.heading) + "]"; }
+std::string pose(const Pose& p) {
+  return "[" + shortest(p.x) + ", " + shortest(p.y) + ", " + degrees(p.heading) + "]";
+}
 
 /// Writes the fields of a configuration struct as one `key: value` line each.
 struct FieldWriter {
   std::ostringstream& out;
   std::string indent;
 
-  void line(const char* key, const std::string& value) { out << indent << key << ": " << value << '\n'; }
+  void line(const char* key, const std::string& value) {
+    out << indent << key << ": " << value << '\n';
+  }
   void operator()(const char* key, double& v, const char*) { line(key, shortest(v)); }
   void operator()(const char* key, int& v, const char*) { line(key, std::to_string(v)); }
   void operator()(const char* key, bool& v, const char*) { line(key, v ? "true" : "false"); }
@@ -68,17 +72,20 @@ struct FieldWriter {
 std::string scenario_to_yaml(const Scenario& scenario) {
   Scenario s = scenario;  // visit_fields takes non-const references
   std::ostringstream out;
-  out << "# Resolved scenario: every setting written out, so that this file alone repeats the run.\n";
+  out << "# Resolved scenario: every setting written out, so that this file alone repeats the "
+         "run.\n";
   out << "name: " << quoted(s.name) << '\n';
   out << "world:\n";
   if (s.world.bounds)
-    out << "  bounds: [" << shortest(s.world.bounds->min.x()) << ", " << shortest(s.world.bounds->min.y()) << ", "
-        << shortest(s.world.bounds->max.x()) << ", " << shortest(s.world.bounds->max.y()) << "]\n";
+    out << "  bounds: [" << shortest(s.world.bounds->min.x()) << ", "
+        << shortest(s.world.bounds->min.y()) << ", " << shortest(s.world.bounds->max.x()) << ", "
+        << shortest(s.world.bounds->max.y()) << "]\n";
   out << "  obstacles:" << (s.world.obstacles.empty() ? " []" : "") << '\n';
   for (const Obstacle& o : s.world.obstacles) {
     switch (o.kind) {
       case ShapeKind::circle:
-        out << "    - {circle: {center: " << point(o.center) << ", radius: " << shortest(o.radius) << "}}\n";
+        out << "    - {circle: {center: " << point(o.center) << ", radius: " << shortest(o.radius)
+            << "}}\n";
         break;
       case ShapeKind::box:
         out << "    - {box: {center: " << point(o.center) << ", size: " << point(o.size)
@@ -86,7 +93,8 @@ std::string scenario_to_yaml(const Scenario& scenario) {
         break;
       case ShapeKind::polygon: {
         out << "    - {polygon: {points: [";
-        for (size_t i = 0; i < o.vertices.size(); ++i) out << (i ? ", " : "") << point(o.vertices[i]);
+        for (size_t i = 0; i < o.vertices.size(); ++i)
+          out << (i ? ", " : "") << point(o.vertices[i]);
         out << "]}}\n";
         break;
       }

@@ -59,10 +59,10 @@ enum class ShapeKind { circle, box, polygon };
 struct Obstacle {
   ShapeKind kind = ShapeKind::circle;
   Vec2 center = Vec2::Zero();
-  double radius = 0.0;            ///< circle radius, m
-  Vec2 size = Vec2::Zero();       ///< box length along its angle and width across, m
-  double angle = 0.0;             ///< box rotation, rad
-  std::vector<Vec2> vertices;     ///< box corners or polygon points, counter-clockwise
+  double radius = 0.0;         ///< circle radius, m
+  Vec2 size = Vec2::Zero();    ///< box length along its angle and width across, m
+  double angle = 0.0;          ///< box rotation, rad
+  std::vector<Vec2> vertices;  ///< box corners or polygon points, counter-clockwise
 
   /// Makes a circle of the given centre and radius (m).
   static Obstacle circle(const Vec2& center, double radius);
@@ -75,8 +75,8 @@ struct Obstacle {
 
 /// A signed distance and its gradient with respect to the query point.
 struct Distance {
-  double value = 0.0;              ///< m, negative inside the shape
-  Vec2 gradient = Vec2::Zero();    ///< d value / d point, unit length where defined
+  double value = 0.0;            ///< m, negative inside the shape
+  Vec2 gradient = Vec2::Zero();  ///< d value / d point, unit length where defined
 };
 
 /// Signed distance from `p` to the surface of `obstacle` (negative inside), with gradient.
@@ -95,8 +95,10 @@ bool is_convex_polygon(const std::vector<Vec2>& points);
 /// Twice the signed area of a polygon (positive when counter-clockwise).
 double polygon_signed_area2(const std::vector<Vec2>& points);
 
-/// The four corners of a rectangle centred at `center`, `length` along `heading`, counter-clockwise.
-std::vector<Vec2> rectangle_corners(const Vec2& center, double heading, double length, double width);
+/// The four corners of a rectangle centred at `center`, `length` along `heading`,
+/// counter-clockwise.
+std::vector<Vec2> rectangle_corners(const Vec2& center, double heading, double length,
+                                    double width);
 
 /// Distance between two convex counter-clockwise polygons: positive gap when apart,
 /// zero or negative (minus the smallest separating-axis overlap) when they intersect.

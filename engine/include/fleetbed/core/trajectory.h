@@ -21,7 +21,7 @@ struct EndHeadings {
 /// points[0] the start and points[n + 1] the goal.
 struct Trajectory {
   std::string vehicle;
-  double dt = 1.0;               ///< s between waypoints
+  double dt = 1.0;  ///< s between waypoints
   std::vector<Vec2> points;
   /// Set by a planner that planned the start and goal headings as boundary conditions
   /// (plan_chomp with planner.endpoint_headings, car-like vehicles); unset when only the
@@ -31,12 +31,15 @@ struct Trajectory {
   std::optional<EndHeadings> end_headings;
 
   /// Time of the last waypoint (s).
-  double duration() const { return dt * static_cast<double>(points.size() > 0 ? points.size() - 1 : 0); }
+  double duration() const {
+    return dt * static_cast<double>(points.size() > 0 ? points.size() - 1 : 0);
+  }
 };
 
 /// Heading at each waypoint (rad): direction of the chord through its neighbours, the
 /// start and goal headings at the two ends. Zero-length chords keep the previous heading.
-std::vector<double> waypoint_headings(const Trajectory& trajectory, double start_heading, double goal_heading);
+std::vector<double> waypoint_headings(const Trajectory& trajectory, double start_heading,
+                                      double goal_heading);
 
 /// Curvature at the two ends against the given headings (1/m, signed): at the start the arc
 /// leaving it along `start_heading` through the first waypoint that differs from it, at the
@@ -46,7 +49,8 @@ struct EndCurvatures {
   double start = 0.0;
   double goal = 0.0;
 };
-EndCurvatures end_curvatures(const Trajectory& trajectory, double start_heading, double goal_heading);
+EndCurvatures end_curvatures(const Trajectory& trajectory, double start_heading,
+                             double goal_heading);
 
 /// Curvature at each waypoint (1/m, signed): the Menger curvature of it and its two
 /// neighbours inside; at the two ends end_curvatures() against trajectory.end_headings when

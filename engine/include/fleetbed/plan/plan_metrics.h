@@ -15,10 +15,12 @@ namespace fleetbed {
 /// the path, but only when the plan was made to respect those headings
 /// (Trajectory::end_headings, `ends_counted`).
 struct PlanVehicleMetrics {
-  double curvature_max = 0.0;       ///< largest |curvature| over the waypoints, 1/m
-  int violations = 0;               ///< waypoints with |curvature| > kappa_max (0 for the point model)
-  double worst_violation = 0.0;     ///< largest |curvature| * R_min (above 1 is a violation; 0 for point)
-  bool ends_counted = false;        ///< the start and goal are among the waypoints above (the plan carries end headings)
+  double curvature_max = 0.0;  ///< largest |curvature| over the waypoints, 1/m
+  int violations = 0;          ///< waypoints with |curvature| > kappa_max (0 for the point model)
+  double worst_violation =
+      0.0;  ///< largest |curvature| * R_min (above 1 is a violation; 0 for point)
+  bool ends_counted =
+      false;  ///< the start and goal are among the waypoints above (the plan carries end headings)
   /// |curvature| of the arc from the start pose, along its heading, to the first waypoint
   /// that moved, and of the arc from the last one into the goal along its heading, 1/m
   /// (end_curvatures). Counted above only when ends_counted; otherwise measured against the
@@ -26,15 +28,16 @@ struct PlanVehicleMetrics {
   /// them 0 then).
   double start_curvature = 0.0;
   double goal_curvature = 0.0;
-  double length = 0.0;              ///< path length, m
+  double length = 0.0;  ///< path length, m
 };
 
 /// The whole plan. Distances in metres; infinity where there is nothing to measure
 /// (one vehicle, no obstacles).
 struct PlanMetrics {
-  double min_separation = 0.0;            ///< between two vehicles' waypoints of the same time index
-  double min_footprint_separation = 0.0;  ///< between their footprints there (heading from the path)
-  double min_obstacle_clearance = 0.0;    ///< waypoint (point model) or footprint to obstacle surface
+  double min_separation = 0.0;  ///< between two vehicles' waypoints of the same time index
+  double min_footprint_separation =
+      0.0;                              ///< between their footprints there (heading from the path)
+  double min_obstacle_clearance = 0.0;  ///< waypoint (point model) or footprint to obstacle surface
   std::vector<PlanVehicleMetrics> vehicles;
 };
 

@@ -4,9 +4,9 @@
 /// every setting of the planner, tracker, simulation and renderer. Constant during a run.
 
 #include "fleetbed/core/geometry.h"
+#include "fleetbed/core/vehicle_model.h"
 #include "fleetbed/scenario/planner_params.h"
 #include "fleetbed/scenario/run_params.h"
-#include "fleetbed/core/vehicle_model.h"
 
 #include <optional>
 #include <string>
@@ -31,7 +31,7 @@ struct World {
 /// A complete scenario, as loaded from a YAML file (see scenarios/README.md).
 struct Scenario {
   std::string name = "unnamed";
-  std::string source;            ///< file it was loaded from, for messages
+  std::string source;  ///< file it was loaded from, for messages
   World world;
   std::vector<VehicleSpec> vehicles;
   PlannerParams planner;

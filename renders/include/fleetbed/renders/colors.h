@@ -17,9 +17,9 @@ constexpr Color wall{40, 40, 40, 255};
 constexpr Color wheel{25, 25, 25, 255};
 constexpr Color heading_mark{255, 255, 255, 255};
 constexpr Color collision{220, 0, 0, 255};
-constexpr Color violation{255, 0, 200, 255};   ///< turning-radius-violation rings
+constexpr Color violation{255, 0, 200, 255};  ///< turning-radius-violation rings
 constexpr Color text{20, 20, 20, 255};
-constexpr Color panel{255, 255, 255, 215};     ///< translucent box behind the legend
+constexpr Color panel{255, 255, 255, 215};  ///< translucent box behind the legend
 constexpr Color panel_edge{150, 150, 150, 255};
 constexpr Color grid{225, 225, 225, 255};
 constexpr Color axis{60, 60, 60, 255};

@@ -42,7 +42,8 @@ std::unique_ptr<GlContext> create_offscreen_context(int width, int height, std::
 /// row first (GL's origin is bottom-left, so rows are flipped here). Calls glFinish first.
 /// `rgb` is resized to width * height * 3. Returns false (and fills `error`) on a GL error.
 /// Works for any context; GlContext::read_rgb() may be faster.
-bool read_framebuffer_rgb(const GlContext& context, std::vector<std::uint8_t>& rgb, std::string& error);
+bool read_framebuffer_rgb(const GlContext& context, std::vector<std::uint8_t>& rgb,
+                          std::string& error);
 
 /// Drains glGetError(); returns "" when there was none, else the names of the errors
 /// prefixed by `where`.

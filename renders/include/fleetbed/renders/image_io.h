@@ -17,6 +17,7 @@ std::vector<std::uint8_t> encode_png(int width, int height, const std::vector<st
 
 /// Writes `rgb` (width x height, RGB, top row first) as a PNG at `path` atomically.
 /// Throws std::runtime_error naming the path on failure.
-void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+void write_png(const std::string& path, int width, int height,
+               const std::vector<std::uint8_t>& rgb);
 
 }  // namespace fleetbed::renders

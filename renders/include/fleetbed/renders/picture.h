@@ -42,8 +42,8 @@ enum class ShapeType {
 struct Shape {
   ShapeType type = ShapeType::fill;
   Color color;
-  float line_width = 1.0f;       ///< px, for line types
-  float text_scale = 1.0f;       ///< for text: glyph size multiplier
+  float line_width = 1.0f;  ///< px, for line types
+  float text_scale = 1.0f;  ///< for text: glyph size multiplier
   std::vector<Point2> points;
   std::string text;
 };
@@ -58,12 +58,12 @@ struct WorldWindow {
 
 /// Everything to draw in one image, in drawing order (world shapes first, then overlay).
 struct Picture {
-  int width = 0;                 ///< px
-  int height = 0;                ///< px
+  int width = 0;   ///< px
+  int height = 0;  ///< px
   Color background{255, 255, 255, 255};
   WorldWindow window;
-  std::vector<Shape> world;      ///< metres, y up
-  std::vector<Shape> overlay;    ///< pixels, y down from the top-left corner
+  std::vector<Shape> world;    ///< metres, y up
+  std::vector<Shape> overlay;  ///< pixels, y down from the top-left corner
 };
 
 /// Width and height in pixels of `text` drawn at `scale` (stb_easy_font metrics; lines

@@ -15,7 +15,7 @@ namespace fleetbed::renders {
 
 /// One line of a plot: data points (x, y), drawn solid or dashed.
 struct PlotSeries {
-  std::string label;               ///< in the legend; empty: not listed
+  std::string label;  ///< in the legend; empty: not listed
   Color color;
   std::vector<Vec2> points;
   bool dashed = false;

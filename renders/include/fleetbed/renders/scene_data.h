@@ -4,10 +4,10 @@
 /// scenario, the planned trajectories, the trace and the collisions. Frames then only
 /// look things up in it (DESIGN.md, Rendering: build the picture's data first, then draw).
 
+#include "fleetbed/core/trajectory.h"
+#include "fleetbed/record/trace.h"
 #include "fleetbed/renders/picture.h"
 #include "fleetbed/scenario/scenario.h"
-#include "fleetbed/record/trace.h"
-#include "fleetbed/core/trajectory.h"
 
 #include <cstddef>
 #include <optional>
@@ -23,12 +23,12 @@ struct VehicleState {
 
 /// One vehicle's share of the scene.
 struct VehicleScene {
-  const VehicleSpec* spec = nullptr;       ///< points into SceneData::scenario
+  const VehicleSpec* spec = nullptr;  ///< points into SceneData::scenario
   Color color;
-  std::optional<Trajectory> plan;          ///< its planned trajectory, if there is one
-  std::vector<double> plan_times;          ///< s, time of each waypoint
-  std::vector<std::size_t> violations;     ///< waypoints with |Menger curvature| > max_curvature()
-  std::vector<TraceSample> track;          ///< its trace samples in time order
+  std::optional<Trajectory> plan;       ///< its planned trajectory, if there is one
+  std::vector<double> plan_times;       ///< s, time of each waypoint
+  std::vector<std::size_t> violations;  ///< waypoints with |Menger curvature| > max_curvature()
+  std::vector<TraceSample> track;       ///< its trace samples in time order
 };
 
 /// Everything the frames and the plan figure of one run need. Holds a reference to the
@@ -38,13 +38,13 @@ struct SceneData {
   std::vector<VehicleScene> vehicles;      ///< in the scenario's order
   std::vector<CollisionEvent> collisions;  ///< in time order
   double plan_duration = 0.0;              ///< s, the longest plan: the time colour map's end
-  double end_time = 0.0;                   ///< s, last trace sample (the plan's end without a trace)
+  double end_time = 0.0;  ///< s, last trace sample (the plan's end without a trace)
 };
 
 /// Builds the scene of a run. Plans are matched to vehicles by name, else by position;
 /// trace samples by their vehicle index (out-of-range indices are dropped).
-SceneData make_scene_data(const Scenario& scenario, const std::vector<Trajectory>& plan, const Trace& trace,
-                          const std::vector<CollisionEvent>& collisions);
+SceneData make_scene_data(const Scenario& scenario, const std::vector<Trajectory>& plan,
+                          const Trace& trace, const std::vector<CollisionEvent>& collisions);
 
 /// The state of vehicle `index` at time `t` (s): interpolated linearly between the two
 /// trace samples around t (heading and steering along the shorter arc), held at the first

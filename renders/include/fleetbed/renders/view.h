@@ -12,11 +12,11 @@ namespace fleetbed::renders {
 /// A view of `width` x `height` pixels centred on `center` at `pixels_per_metre`. The
 /// same scale on both axes: the aspect ratio of the world is preserved.
 struct View {
-  int width = 0;                   ///< px
-  int height = 0;                  ///< px
-  Vec2 center = Vec2::Zero();      ///< m, world point at the frame's centre
+  int width = 0;               ///< px
+  int height = 0;              ///< px
+  Vec2 center = Vec2::Zero();  ///< m, world point at the frame's centre
   double pixels_per_metre = 1.0;
-  double reserved_right = 0.0;     ///< px at the right edge kept clear of the world (legend column)
+  double reserved_right = 0.0;  ///< px at the right edge kept clear of the world (legend column)
 
   /// The world rectangle shown, as the projection window.
   WorldWindow window() const;
@@ -36,6 +36,7 @@ Bounds scenario_extent(const Scenario& scenario);
 /// The view that shows `extent` plus `margin` (a share of its larger side) on every side,
 /// centred in the frame minus `reserved_right` pixels at its right edge, as large as fits.
 /// An empty extent gets a 1 m one.
-View fit_view(const Bounds& extent, int width, int height, double margin, double reserved_right = 0.0);
+View fit_view(const Bounds& extent, int width, int height, double margin,
+              double reserved_right = 0.0);
 
 }  // namespace fleetbed::renders
