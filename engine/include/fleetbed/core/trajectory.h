@@ -5,6 +5,7 @@
 
 #include "fleetbed/core/geometry.h"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,9 @@ struct EndHeadings {
   double start = 0.0;
   double goal = 0.0;
 };
+
+/// The direction a vehicle drives a segment of its trajectory in.
+enum class Gear : signed char { forward = 1, reverse = -1 };
 
 /// One vehicle's trajectory: points[k] is reached at time k * dt, k = 0 ... n + 1, with
 /// points[0] the start and points[n + 1] the goal.
@@ -29,6 +33,19 @@ struct Trajectory {
   /// back from plan.csv: read_run_folder() restores them from report.json). Decides
   /// whether the ends have a curvature (waypoint_curvatures).
   std::optional<EndHeadings> end_headings;
+  /// gears[k] is the gear the vehicle drives from points[k] to points[k + 1] in; empty when
+  /// every segment is driven forward (fleetbed's own planners). Where the gear changes the
+  /// vehicle stops and changes gear: a cusp.
+  std::vector<Gear> gears;
+
+  /// The gear of segment k (forward when gears is empty).
+  Gear gear(std::size_t k) const { return gears.empty() ? Gear::forward : gears[k]; }
+  /// True if any segment is driven in reverse.
+  bool has_reverse() const {
+    for (Gear g : gears)
+      if (g == Gear::reverse) return true;
+    return false;
+  }
 
   /// Time of the last waypoint (s).
   double duration() const {
