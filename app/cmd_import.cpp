@@ -2,6 +2,7 @@
 // file or a whole folder, and say which instances are infeasible for exact footprints.
 #include "commands.h"
 
+#include "fleetbed/record/csv.h"
 #include "fleetbed/record/files.h"
 #include "fleetbed/scenario/import_clcbs.h"
 
@@ -30,14 +31,6 @@ std::string scenario_file(const ClcbsImport& import) {
     for (const std::string& why : import.infeasible) text += "#   " + why + "\n";
   }
   return text + scenario_to_yaml(import.scenario);
-}
-
-/// One CSV cell; quoted when it holds a comma or a quote.
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 /// Imports one instance, adding the loader's own verdict to the footprint conflicts (so an

@@ -1,6 +1,7 @@
 #include "fleetbed/renders/run_render.h"
 
 #include "fleetbed/record/files.h"
+#include "fleetbed/scenario/run_params.h"
 
 #include "fleetbed/renders/gl_context.h"
 #include "fleetbed/renders/gl_painter.h"
@@ -27,14 +28,32 @@ bool draw(GlContext& context, const Picture& picture, std::vector<std::uint8_t>&
   return paint_picture(context, picture, error) && context.read_rgb(rgb, error);
 }
 
-// Frames of an earlier, longer render would otherwise stay behind the new ones.
+// True if `name` is a frame_file_name(): `frame_DIGITS.png`, five digits or more.
+bool is_frame_name(const std::string& name) {
+  const std::string head = "frame_";
+  const std::string png = ".png";
+  if (name.size() < head.size() + 5 + png.size() || name.rfind(head, 0) != 0) return false;
+  const std::size_t digits = name.size() - head.size() - png.size();
+  return name.compare(head.size() + digits, png.size(), png) == 0 &&
+         name.find_first_not_of("0123456789", head.size()) == head.size() + digits;
+}
+
+// Frames of an earlier, longer render would otherwise stay behind the new ones, and the
+// temporaries of a render that was killed while writing a frame would stay forever (those
+// of a live process, another render into the same folder, are kept).
 void remove_old_frames(const std::string& frames_dir) {
+  std::vector<std::string> with_temporaries;
   for (const auto& entry : std::filesystem::directory_iterator(frames_dir)) {
     const std::string name = entry.path().filename().string();
-    if (name.size() == 15 && name.rfind("frame_", 0) == 0 && name.compare(11, 4, ".png") == 0 &&
-        name.find_first_not_of("0123456789", 6) == 11)
-      std::filesystem::remove(entry.path());
+    if (is_frame_name(name)) std::filesystem::remove(entry.path());
+    const std::size_t tmp = name.find(".png.tmp.");
+    if (tmp != std::string::npos && is_frame_name(name.substr(0, tmp + 4)))
+      with_temporaries.push_back(name.substr(0, tmp + 4));
   }
+  std::sort(with_temporaries.begin(), with_temporaries.end());
+  with_temporaries.erase(std::unique(with_temporaries.begin(), with_temporaries.end()),
+                         with_temporaries.end());
+  remove_stale_temporaries(frames_dir, with_temporaries);
 }
 
 RenderOutcome failure(RenderOutcome outcome, const std::string& message) {
@@ -58,8 +77,13 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
   if (!(p.fps > 0.0) || p.fps > 1000.0)
     return failure(outcome, "frame rate must be in (0, 1000], got " + std::to_string(p.fps));
 
-  // Phase 1: the scene's data, once.
+  // Phase 1: the scene's data, once. A run lasts at most limits::kMaxSimDuration; a trace
+  // that claims more (an edited file) is refused rather than rendered for ever.
   const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
+  if (!(scene.end_time <= limits::kMaxSimDuration))
+    return failure(outcome, "the run lasts " + std::to_string(scene.end_time) +
+                                " s, longer than any run can (" +
+                                std::to_string(limits::kMaxSimDuration) + " s): nothing drawn");
   std::string error;
   std::unique_ptr<GlContext> context = create_offscreen_context(p.width, p.height, error);
   if (!context) return failure(outcome, "cannot render: " + error);

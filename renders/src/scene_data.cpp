@@ -1,6 +1,7 @@
 #include "fleetbed/renders/scene_data.h"
 
 #include "fleetbed/renders/colors.h"
+#include "fleetbed/scenario/run_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,7 +91,9 @@ VehicleState vehicle_state_at(const SceneData& scene, size_t index, double t) {
 
 int frame_count(const SceneData& scene, double fps) {
   if (!(fps > 0.0) || !std::isfinite(fps) || !std::isfinite(scene.end_time)) return 1;
-  return static_cast<int>(std::floor(std::max(scene.end_time, 0.0) * fps + 1e-9)) + 1;
+  // Within the limits the count fits an int (1e5 s at 1000 fps); beyond them it is cut.
+  const double seconds = std::clamp(scene.end_time, 0.0, limits::kMaxSimDuration);
+  return static_cast<int>(std::floor(std::min(seconds * fps, 1e9) + 1e-9)) + 1;
 }
 
 }  // namespace fleetbed::renders

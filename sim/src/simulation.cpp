@@ -62,6 +62,20 @@ void check_plan(const Scenario& scenario, const PlanResult& plan) {
 
 }  // namespace
 
+namespace {
+
+/// The physics steps of a run of `duration` s at `dt` s a step, at most
+/// limits::kMaxSimSteps. The loader and the external-plan reader keep runs within that
+/// limit with a clear message; a plan that reaches the simulation without passing either is
+/// cut there instead of overflowing the count (NaN gives no step).
+long step_count(double duration, double dt) {
+  const double steps = std::ceil(duration / dt - 1e-9);
+  if (!(steps > 0.0)) return 0;
+  return static_cast<long>(std::min(steps, limits::kMaxSimSteps));
+}
+
+}  // namespace
+
 double run_duration(const Scenario& scenario, const PlanResult& plan) {
   if (scenario.sim.duration > 0.0) return scenario.sim.duration;
   double longest = 0.0;
@@ -73,9 +87,7 @@ double run_duration(const Scenario& scenario, const PlanResult& plan) {
 /// and turning radius, the step and its count.
 struct Simulation::Model {
   Model(const Scenario& s, const PlanResult& plan)
-      : scenario(s),
-        dt(s.sim.dt),
-        steps_limit(static_cast<long>(std::ceil(run_duration(s, plan) / s.sim.dt - 1e-9))) {
+      : scenario(s), dt(s.sim.dt), steps_limit(step_count(run_duration(s, plan), s.sim.dt)) {
     for (size_t i = 0; i < s.vehicles.size(); ++i) {
       paths.push_back(make_tracked_path(plan.trajectories[i], s.vehicles[i].goal.heading));
       min_turning_radius.push_back(s.vehicles[i].model.min_turning_radius());

@@ -15,6 +15,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace fleetbed::renders {
 namespace {
 
@@ -108,6 +111,46 @@ TEST(RunRender, MissingFfmpegWritesThePngFramesInstead) {
   render_run(request,
              {shorter.scenario, shorter.plan, shorter.history, shorter.trace, shorter.collisions});
   EXPECT_EQ(count_pngs(dir.path / "frames"), 6u);
+}
+
+// A render killed while writing a frame leaves its temporary (frame_NNNNN.png.tmp.PID.N); the
+// next render into the folder removes it, and keeps a live process's temporary and other
+// files. A frame numbered past five digits is a frame too.
+TEST(RunRender, StaleFrameTemporariesAndLongFrameNamesAreCleanedUp) {
+  const test::TestRun run = test::make_test_run(5, 0.1);
+  test::TempDir dir("render_stale_frames");
+  const fs::path frames = dir.path / "frames";
+  fs::create_directories(frames);
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);
+  const std::string dead = std::to_string(child), alive = std::to_string(::getpid());
+  const std::vector<std::string> stale = {"frame_00003.png.tmp." + dead + ".0", "frame_123456.png"};
+  const std::vector<std::string> kept = {"frame_00003.png.tmp." + alive + ".7", "notes.txt",
+                                         "frame_12.png"};
+  for (const auto& name : stale) std::ofstream(frames / name) << "old";
+  for (const auto& name : kept) std::ofstream(frames / name) << "keep";
+  RenderRequest request = small_request(dir.path.string());
+  request.frames = true;
+  render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  for (const auto& name : stale) EXPECT_FALSE(fs::exists(frames / name)) << name;
+  for (const auto& name : kept) EXPECT_TRUE(fs::exists(frames / name)) << name;
+  EXPECT_EQ(count_pngs(frames), 6u + 1u);  // the new frames and frame_12.png
+}
+
+// No run lasts longer than limits::kMaxSimDuration: a trace that claims to (an edited
+// trace.csv) is refused with a message instead of being rendered for days.
+TEST(RunRender, ATraceLongerThanAnyRunIsRefused) {
+  test::TestRun run = test::make_test_run(5, 0.1);
+  run.trace.back().t = 1e300;
+  test::TempDir dir("render_long_trace");
+  RenderRequest request = small_request(dir.path.string());
+  request.frames = true;
+  const RenderOutcome outcome =
+      render_run(request, {run.scenario, run.plan, run.history, run.trace, run.collisions});
+  EXPECT_EQ(outcome.status, RenderStatus::failed);
+  EXPECT_NE(outcome.message.find("longer than any run"), std::string::npos) << outcome.message;
+  EXPECT_EQ(outcome.frames, 0);
 }
 
 TEST(RunRender, FailingFfmpegIsAnErrorNotAHang) {

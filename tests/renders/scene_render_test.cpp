@@ -8,6 +8,8 @@
 #include "fleetbed/renders/view.h"
 #include "record/test_scene.h"
 
+#include "fleetbed/scenario/run_params.h"
+
 #include <gtest/gtest.h>
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -176,6 +178,10 @@ TEST(SceneData, ViolationsAndFrameTiming) {
   EXPECT_DOUBLE_EQ(scene.end_time, 4.0);
   EXPECT_EQ(frame_count(scene, 30.0), 121);  // t = 0, 1/30, ..., 4
   EXPECT_EQ(frame_count(scene, 10.0), 41);
+  // An end time no run can reach counts as the longest run (no overflow of the count).
+  SceneData endless = scene;
+  endless.end_time = 1e300;
+  EXPECT_EQ(frame_count(endless, 1000.0), static_cast<int>(limits::kMaxSimDuration * 1000.0) + 1);
 }
 
 TEST(View, FitsTheWorldAndKeepsTheAspect) {

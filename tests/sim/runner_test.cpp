@@ -3,6 +3,7 @@
 // derived by hand.
 #include "fleetbed/sim/runner.h"
 #include "fleetbed/sim/run_report.h"
+#include "fleetbed/sim/simulation.h"
 #include "sim_test_support.h"
 
 #include <gtest/gtest.h>
@@ -303,6 +304,21 @@ TEST(Execution, BadPlansComeBackAsAStatus) {
   PlanResult failed;
   failed.status = PlannerStatus::invalid_input;
   EXPECT_EQ(execute_plan(sc, failed).status, sim::RunStatus::plan_failed);
+}
+
+// A plan's duration decides a run's length when sim.duration is 0. The loader and the
+// external-plan reader refuse plans beyond the limits; one that reaches the simulation
+// anyway is cut at limits::kMaxSimSteps instead of overflowing the step count.
+TEST(Execution, AHugePlanDurationIsCutAtTheStepLimit) {
+  Scenario sc;
+  sc.vehicles.push_back(agv("a", {0.0, 0.0, 0.0}, {5.0, 0.0, 0.0}));
+  Trajectory plan = straight_line("a", {0, 0}, {5, 0}, 0.5, 1.0);
+  plan.dt = 1e300;
+  const sim::Simulation huge(sc, plan_of({plan}));
+  EXPECT_EQ(huge.max_steps(), static_cast<long>(limits::kMaxSimSteps));
+  plan.dt = 0.5;
+  const sim::Simulation normal(sc, plan_of({plan}));
+  EXPECT_EQ(normal.max_steps(), std::lround((plan.duration() + 20.0) / sc.sim.dt));
 }
 
 TEST(Execution, EndsEarlyOnceEveryVehicleRestsAtItsGoal) {

@@ -52,6 +52,7 @@ SceneData make_scene_data(const Scenario& scenario, const std::vector<Trajectory
 VehicleState vehicle_state_at(const SceneData& scene, std::size_t index, double t);
 
 /// Number of frames of a video at `fps` over [0, scene.end_time]: frame i is at t = i / fps.
+/// An end time beyond limits::kMaxSimDuration counts as that limit (no run lasts longer).
 int frame_count(const SceneData& scene, double fps);
 
 }  // namespace fleetbed::renders
