@@ -18,7 +18,8 @@ double steer_toward(double current, double command, const VehicleModel& model, d
 
 double speed_toward(double current, double command, const VehicleModel& model, double dt) {
   const double max_change = model.max_accel * dt;
-  return current + std::clamp(command - current, -max_change, max_change);
+  const double target = std::clamp(command, -model.max_reverse_speed, model.max_speed);
+  return current + std::clamp(target - current, -max_change, max_change);
 }
 
 double steering_tangent(double steer, const TrackerOutput& decision, const VehicleModel& model) {

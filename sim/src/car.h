@@ -14,8 +14,8 @@ namespace fleetbed::sim {
 /// max_steer_rate dt and stays within +/- max_steer.
 double steer_toward(double current, double command, const VehicleModel& model, double dt);
 
-/// The speed along the heading after one step (m/s): it moves toward `command` by at most
-/// max_accel dt.
+/// The signed speed along the heading after one step (m/s; negative in reverse): it moves
+/// toward `command`, held within [-max_reverse_speed, max_speed], by at most max_accel dt.
 double speed_toward(double current, double command, const VehicleModel& model, double dt);
 
 /// tan(steer) for the steering angle `steer` (rad) the actuator reached after `decision`:
@@ -25,12 +25,12 @@ double steering_tangent(double steer, const TrackerOutput& decision, const Vehic
 
 /// Applies, before a world step, the three constraints of the bicycle at once: no lateral
 /// velocity at the rear axle, none at the front axle (across the front wheel turned by an
-/// angle of tangent `tan_steer`), and the rear axle's speed along the heading brought to
-/// speed_toward(current, speed_command). Three constraints on the three velocities of a
-/// planar body leave exactly one velocity, the kinematic bicycle's (docs/execution.md, eq.
-/// CAR-1 and CAR-2): the body's linear and angular velocity are set to it, which is what
-/// the constraint impulses would do, without solving for them. The body is the car's
-/// rectangle, its centre of mass at its centre.
+/// angle of tangent `tan_steer`), and the rear axle's signed speed along the heading brought
+/// to speed_toward(current, speed_command): a negative command drives the car backwards. Three
+/// constraints on the three velocities of a planar body leave exactly one velocity, the kinematic
+/// bicycle's (docs/execution.md, eq. CAR-1 and CAR-2): the body's linear and angular velocity are
+/// set to it, which is what the constraint impulses would do, without solving for them. The body is
+/// the car's rectangle, its centre of mass at its centre.
 void apply_bicycle_velocity(b2Body& body, const VehicleModel& model, double tan_steer,
                             double speed_command, double dt);
 

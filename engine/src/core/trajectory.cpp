@@ -5,6 +5,28 @@
 
 namespace fleetbed {
 
+std::vector<GearStretch> gear_stretches(const Trajectory& tr) {
+  std::vector<GearStretch> stretches;
+  const size_t n = tr.points.size();
+  if (n < 2) return stretches;
+  GearStretch current{0, 1, tr.gear(0)};
+  for (size_t k = 1; k + 1 < n; ++k) {
+    if (tr.gear(k) != current.gear) {
+      stretches.push_back(current);
+      current = GearStretch{k, k, tr.gear(k)};
+    }
+    current.last = k + 1;
+  }
+  stretches.push_back(current);
+  return stretches;
+}
+
+bool is_cusp(const Trajectory& tr, size_t k) {
+  return k > 0 && k + 1 < tr.points.size() && tr.gear(k - 1) != tr.gear(k);
+}
+
+Vec2 unfolded_next(const Trajectory& tr, size_t k) { return 2.0 * tr.points[k] - tr.points[k + 1]; }
+
 std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading,
                                       double goal_heading) {
   const size_t n = tr.points.size();
@@ -12,8 +34,13 @@ std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading
   if (n == 0) return h;
   double previous = start_heading;
   for (size_t k = 1; k + 1 < n; ++k) {
-    const Vec2 chord = tr.points[k + 1] - tr.points[k - 1];
-    if (chord.norm() > 1e-9) previous = std::atan2(chord.y(), chord.x());
+    const Vec2 next = is_cusp(tr, k) ? unfolded_next(tr, k) : tr.points[k + 1];
+    const Vec2 chord = next - tr.points[k - 1];
+    if (chord.norm() > 1e-9) {
+      previous = std::atan2(chord.y(), chord.x());
+      // In reverse the car faces away from its motion (the gear it arrives in at a cusp).
+      if (tr.gear(k - 1) == Gear::reverse) previous = wrap_angle(previous + kPi);
+    }
     h[k] = previous;
   }
   h.back() = goal_heading;
@@ -24,19 +51,24 @@ std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading
 // A waypoint closer than this to an end (m) is the vehicle still standing there.
 constexpr double kSamePoint = 1e-9;
 
+// The direction of motion of a car facing `heading` in `gear` (rad).
+double motion_heading(double heading, Gear gear) {
+  return gear == Gear::reverse ? heading + kPi : heading;
+}
+
 EndCurvatures end_curvatures(const Trajectory& tr, double start_heading, double goal_heading) {
   EndCurvatures c;
   const std::vector<Vec2>& q = tr.points;
   if (q.size() < 2) return c;
   for (size_t k = 1; k < q.size(); ++k) {
     if ((q[k] - q.front()).norm() <= kSamePoint) continue;
-    c.start = tangent_arc_curvature(q.front(), start_heading, q[k]);
+    c.start = tangent_arc_curvature(q.front(), motion_heading(start_heading, tr.gear(k - 1)), q[k]);
     break;
   }
   // Driven backwards from the goal the arc turns the other way.
   for (size_t k = q.size() - 1; k-- > 0;) {
     if ((q[k] - q.back()).norm() <= kSamePoint) continue;
-    c.goal = -tangent_arc_curvature(q.back(), goal_heading + kPi, q[k]);
+    c.goal = -tangent_arc_curvature(q.back(), motion_heading(goal_heading, tr.gear(k)) + kPi, q[k]);
     break;
   }
   return c;
@@ -45,8 +77,10 @@ EndCurvatures end_curvatures(const Trajectory& tr, double start_heading, double 
 std::vector<double> waypoint_curvatures(const Trajectory& tr) {
   const size_t n = tr.points.size();
   std::vector<double> c(n, 0.0);
-  for (size_t k = 1; k + 1 < n; ++k)
-    c[k] = menger_curvature(tr.points[k - 1], tr.points[k], tr.points[k + 1]);
+  for (size_t k = 1; k + 1 < n; ++k) {
+    const Vec2 next = is_cusp(tr, k) ? unfolded_next(tr, k) : tr.points[k + 1];
+    c[k] = menger_curvature(tr.points[k - 1], tr.points[k], next);
+  }
   if (tr.end_headings && n >= 2) {
     const EndCurvatures ends = end_curvatures(tr, tr.end_headings->start, tr.end_headings->goal);
     c.front() = ends.start;

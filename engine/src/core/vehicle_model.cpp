@@ -61,6 +61,7 @@ std::optional<VehicleModel> named_vehicle_model(const std::string& name) {
     m.wheelbase = 6.0;
     m.max_steer = deg_to_rad(30.0);
     m.max_speed = 4.0;
+    m.max_reverse_speed = 2.0;
     m.max_accel = 0.5;
     m.max_steer_rate = deg_to_rad(20.0);
     m.mass = 60000.0;
@@ -76,6 +77,7 @@ std::optional<VehicleModel> named_vehicle_model(const std::string& name) {
     m.wheelbase = 1.0;
     m.max_steer = std::atan(1.0 / 3.0);
     m.max_speed = 2.0;
+    m.max_reverse_speed = 2.0;  // CL-CBS's motion primitives reverse at the forward step
     m.max_accel = 1.0;
     m.max_steer_rate = deg_to_rad(30.0);
     m.mass = 1500.0;

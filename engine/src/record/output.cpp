@@ -50,7 +50,7 @@ std::string format_shortest(double value) {
 
 std::string plan_csv(const Scenario& scenario, const PlanResult& plan) {
   std::ostringstream out;
-  out << "vehicle,k,t,x,y,heading,curvature\n";
+  out << "vehicle,k,t,x,y,heading,curvature,direction\n";
   for (size_t r = 0; r < plan.trajectories.size(); ++r) {
     const Trajectory& tr = plan.trajectories[r];
     const VehicleSpec& v = scenario.vehicles[r];
@@ -58,9 +58,13 @@ std::string plan_csv(const Scenario& scenario, const PlanResult& plan) {
     const auto curvatures = waypoint_curvatures(tr);
     const std::string vehicle = csv_cell(tr.vehicle);
     for (size_t k = 0; k < tr.points.size(); ++k) {
+      // The gear of the segment that leaves waypoint k; the last row repeats the last one's.
+      const size_t segment = k + 1 < tr.points.size() ? k : (k > 0 ? k - 1 : 0);
+      const int direction = tr.points.size() >= 2 ? static_cast<int>(tr.gear(segment)) : 1;
       out << vehicle << ',' << k << ',' << format_double(tr.dt * static_cast<double>(k)) << ','
           << format_double(tr.points[k].x()) << ',' << format_double(tr.points[k].y()) << ','
-          << format_double(headings[k]) << ',' << format_double(curvatures[k]) << '\n';
+          << format_double(headings[k]) << ',' << format_double(curvatures[k]) << ',' << direction
+          << '\n';
     }
   }
   return out.str();
@@ -180,13 +184,27 @@ RunFileRead<std::vector<Trajectory>> parse_plan_csv(const std::string& text,
                      if (static_cast<size_t>(k) != tr.points.size())
                        return "waypoint " + std::to_string(k) + " of " + name +
                               " out of order (expected " + std::to_string(tr.points.size()) + ")";
+                     Gear gear = Gear::forward;
+                     if (col.has("direction")) {
+                       const std::string& cell = c[col.at("direction")];
+                       if (cell == "-1")
+                         gear = Gear::reverse;
+                       else if (cell != "1")
+                         return "bad direction '" + cell + "' (expected 1 or -1)";
+                     }
                      tr.points.emplace_back(v[1], v[2]);
+                     // Row k's direction is segment k's; the last row's only repeats it.
+                     tr.gears.push_back(gear);
                      times[it->second].push_back(v[0]);
                      return "";
                    });
   if (!result.ok()) {
     result.value.clear();
     return result;
+  }
+  for (Trajectory& tr : result.value) {
+    tr.gears.pop_back();                      // one gear per segment, none for the last row
+    if (!tr.has_reverse()) tr.gears.clear();  // all forward: the empty form
   }
   for (size_t r = 0; r < result.value.size(); ++r) {
     const auto& t = times[r];

@@ -86,6 +86,7 @@ std::optional<ScenarioIssue> check_vehicle_model(const VehicleModel& m, const st
   c.positive("wheelbase", m.wheelbase);
   c.positive("max_steer_deg", m.max_steer);
   c.positive("max_speed", m.max_speed);
+  c.non_negative("max_reverse_speed", m.max_reverse_speed);
   c.positive("max_accel", m.max_accel);
   c.positive("max_steer_rate_deg", m.max_steer_rate);
   c.positive("mass", m.mass);

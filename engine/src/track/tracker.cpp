@@ -13,13 +13,15 @@ constexpr double kDegenerateSegment = 1e-9;  // m: shorter segments carry no dir
 
 Vec2 unit_heading(double heading) { return {std::cos(heading), std::sin(heading)}; }
 
-// point_at_arc_length() for an s at or after the start of segment `from`: walks forward
-// from there instead of searching the whole path (the lookahead point is a few segments
-// past the projection).
-Vec2 point_at_arc_length_from(const TrackedPath& path, double s, std::size_t from) {
+// point_at_arc_length() on `stretch` for an s at or after the start of segment `from`:
+// walks forward from there instead of searching the whole path (the lookahead point is a few
+// segments past the projection); past the stretch's end it continues along its direction.
+Vec2 point_at_arc_length_from(const TrackedPath& path, const PathStretch& stretch, double s,
+                              std::size_t from) {
   const std::size_t segments = path.segments.size();
-  if (segments == 0 || s >= path.total_length || from >= segments ||
-      s < path.segments[from].arc_start)
+  if (segments != 0 && s >= stretch.end_arc)
+    return stretch.end_point + (s - stretch.end_arc) * stretch.end_direction;
+  if (segments == 0 || from >= segments || s < path.segments[from].arc_start)
     return point_at_arc_length(path, s);
   std::size_t k = from;
   while (k + 1 < segments && path.segments[k + 1].arc_start <= s) ++k;
@@ -59,6 +61,29 @@ TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading)
       break;
     }
   }
+  for (const GearStretch& g : gear_stretches(trajectory)) {
+    PathStretch st;
+    st.first_segment = g.first;
+    st.end_segment = g.last;
+    st.gear = g.gear;
+    st.end_arc = arc_length[g.last];
+    st.end_point = points[g.last];
+    // Travel past the end: its last segment that has a direction, else the goal heading's
+    // in its gear (the whole path's end_direction for a forward last stretch).
+    if (g.last + 1 == points.size() && g.gear == Gear::forward) {
+      st.end_direction = path.end_direction;
+    } else {
+      st.end_direction = gear_sign(g.gear) * unit_heading(goal_heading);
+      for (std::size_t k = g.last; k > g.first; --k) {
+        const Vec2 d = points[k] - points[k - 1];
+        if (d.norm() > kDegenerateSegment) {
+          st.end_direction = d.normalized();
+          break;
+        }
+      }
+    }
+    path.stretches.push_back(st);
+  }
   return path;
 }
 
@@ -80,18 +105,21 @@ inline double segment_foot(const PathSegment& g, const Vec2& p, double& f) {
 // bound on the distance from p to every other segment searched) - (the best distance), or
 // -1 when the best is not strictly closest. Each segment's bound is its exact distance when
 // it was projected on, and |p - m| - |delta| / 2 when the midpoint test skipped it.
+// The search covers segments first ... end - 1 only (a stretch; 0 and the segment count for
+// the whole path).
 inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, std::size_t hint,
-                                       double window, double* margin = nullptr) {
+                                       double window, std::size_t first, std::size_t end,
+                                       double* margin = nullptr) {
   if (margin) *margin = -1.0;
   PathProjection best;
-  const std::size_t segments = path.segments.size();
-  if (segments == 0) {
+  const std::size_t segments = end;
+  if (path.segments.empty()) {
     if (!path.has_waypoints) return best;
     best.point = path.end_point;
     best.distance = (p - best.point).norm();
     return best;
   }
-  hint = std::min(hint, segments - 1);
+  hint = std::clamp(hint, first, segments - 1);
   double best_dist2 = std::numeric_limits<double>::infinity();
   double best_dist = best_dist2;
   double best_f = 0.0;
@@ -148,14 +176,15 @@ inline PathProjection project_on_segment(const TrackedPath& path, const Vec2& p,
 
 // The tracker's projection: certified (TrackerMemory::margin) when it can be, searched and
 // certified anew otherwise.
-inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centre,
-                                      const TrackerMemory& memory, double window,
-                                      TrackerMemory& next) {
-  if (memory.margin > 0.0 && memory.segment < path.segments.size() &&
+inline PathProjection project_tracked(const TrackedPath& path, const PathStretch& stretch,
+                                      const Vec2& centre, const TrackerMemory& memory,
+                                      double window, TrackerMemory& next) {
+  if (memory.margin > 0.0 && memory.segment < stretch.end_segment &&
       4.0 * (centre - memory.anchor).squaredNorm() < memory.margin * memory.margin)
     return project_on_segment(path, centre, memory.segment);
   double margin = -1.0;
-  const PathProjection found = project_segments(path, centre, memory.segment, window, &margin);
+  const PathProjection found = project_segments(
+      path, centre, memory.segment, window, stretch.first_segment, stretch.end_segment, &margin);
   // Only a result at the hint is certified: the next search starts there, over the same window.
   next.anchor = centre;
   next.margin = found.segment == memory.segment && margin > kCertificateSlack
@@ -168,7 +197,7 @@ inline PathProjection project_tracked(const TrackedPath& path, const Vec2& centr
 
 PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint,
                                  double window) {
-  return project_segments(path, p, hint, window);
+  return project_segments(path, p, hint, window, 0, path.segments.size());
 }
 
 Vec2 point_at_arc_length(const TrackedPath& path, double s) {
@@ -236,20 +265,48 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
   TrackerOutput out;
   out.memory = memory;
   const Vec2 centre = state.pose.position();
+  // The stretch being tracked; a path without segments is one point, its own end.
+  PathStretch point_stretch;
+  point_stretch.end_point = path.end_point;
+  point_stretch.end_direction = path.end_direction;
+  const bool has_stretches = memory.stretch < path.stretches.size();
+  const PathStretch& stretch = has_stretches ? path.stretches[memory.stretch] : point_stretch;
+  const bool last_stretch = memory.stretch + 1 >= path.stretches.size();
 
-  // Progress: project the body centre, never behind the last projection.
-  out.projection = project_tracked(path, centre, memory, params.projection_window, out.memory);
+  // Progress: project the body centre onto the stretch, never behind the last projection.
+  out.projection =
+      project_tracked(path, stretch, centre, memory, params.projection_window, out.memory);
   out.memory.segment = std::max(memory.segment, out.projection.segment);
   const PlanSchedule schedule = plan_schedule_at(path, t);
   out.plan_arc_length = schedule.arc_length;
   out.schedule_error = schedule.arc_length - out.projection.arc_length;
 
-  // Goal: latch arrival once the centre is within tolerance, along the path and in the plane.
-  const Vec2 goal = path.has_waypoints ? path.end_point : centre;
-  const double remaining = path.length() - out.projection.arc_length;
-  if (!memory.arrived && remaining <= params.goal_tolerance &&
-      (goal - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance)
+  // The stretch's end: latch arrival once the centre is within tolerance, along the path and
+  // in the plane; at the goal for good, at a cusp until the vehicle has stopped there.
+  const Vec2 end = path.has_waypoints ? stretch.end_point : centre;
+  const double remaining = stretch.end_arc - out.projection.arc_length;
+  const bool within = remaining <= params.goal_tolerance &&
+                      (end - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance;
+  if (!last_stretch) {
+    out.memory.at_cusp = memory.at_cusp || within;
+    if (out.memory.at_cusp) {
+      if (std::abs(state.speed) < kCuspStopSpeed) {
+        // Stopped at the cusp: change gear and take the next stretch from its start.
+        TrackerMemory next = out.memory;
+        next.stretch = memory.stretch + 1;
+        next.segment = path.stretches[next.stretch].first_segment;
+        next.at_cusp = false;
+        next.margin = -1.0;
+        return pure_pursuit(path, model, params, state, t, next);
+      }
+      out.steer_cmd = state.steer;
+      out.steer_demanded = state.steer;
+      out.speed_cmd = 0.0;
+      return out;
+    }
+  } else if (!memory.arrived && within) {
     out.memory.arrived = true;
+  }
   out.arrived = out.memory.arrived;
   if (out.arrived) {
     out.steer_cmd = state.steer;
@@ -259,8 +316,14 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
   }
 
   // Steering: the rear-axle arc through the lookahead point (DESIGN.md; docs eq. PP-1..3).
+  // In reverse the point lies behind the car, l_d + L past the centre's projection (about
+  // l_d + L/2 behind the rear axle, as it is ahead of it in forward); the arc tangent to the
+  // heading at the rear axle through it has the same curvature formula, and a bicycle
+  // driven backwards on it steers the same way (w = u tan(delta) / L with u < 0).
+  const bool reverse = stretch.gear == Gear::reverse;
   out.lookahead = lookahead_distance(state.speed, params);
-  out.lookahead_point = point_at_arc_length_from(path, out.projection.arc_length + out.lookahead,
+  const double ahead = reverse ? out.lookahead + model.wheelbase : out.lookahead;
+  out.lookahead_point = point_at_arc_length_from(path, stretch, out.projection.arc_length + ahead,
                                                  out.projection.segment);
   const Vec2 rear_axle = centre - 0.5 * model.wheelbase * forward;
   const Vec2 to_target = out.lookahead_point - rear_axle;
@@ -273,16 +336,18 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
   out.saturated = std::abs(out.curvature_demanded) > model.max_curvature();
   out.steer_cmd = std::clamp(out.steer_demanded, -model.max_steer, model.max_steer);
 
-  // Speed: keep the schedule, but never faster than braking for the goal allows.
+  // Speed: keep the schedule, but never faster than braking for the stretch's end allows;
+  // negative in reverse.
   const double v_schedule =
       schedule_speed(schedule.speed, schedule.arc_length, out.projection.arc_length,
-                     params.speed_gain, model.max_speed);
+                     params.speed_gain, reverse ? model.max_reverse_speed : model.max_speed);
   // v_schedule >= 0, so it exceeds sqrt(2 a r) exactly when its square exceeds 2 a r: the
   // square root only when braking.
   const double decel = params.goal_decel_fraction * model.max_accel;
   out.speed_cmd = v_schedule;
   if (v_schedule * v_schedule > 2.0 * decel * remaining)
     out.speed_cmd = std::min(v_schedule, stopping_speed(remaining, decel));
+  if (reverse) out.speed_cmd = -out.speed_cmd;
   return out;
 }
 

@@ -21,6 +21,9 @@ struct EndHeadings {
 /// The direction a vehicle drives a segment of its trajectory in.
 enum class Gear : signed char { forward = 1, reverse = -1 };
 
+/// +1 for forward, -1 for reverse: the sign of the speed along the heading in that gear.
+inline double gear_sign(Gear gear) { return gear == Gear::reverse ? -1.0 : 1.0; }
+
 /// One vehicle's trajectory: points[k] is reached at time k * dt, k = 0 ... n + 1, with
 /// points[0] the start and points[n + 1] the goal.
 struct Trajectory {
@@ -53,15 +56,40 @@ struct Trajectory {
   }
 };
 
-/// Heading at each waypoint (rad): direction of the chord through its neighbours, the
-/// start and goal headings at the two ends. Zero-length chords keep the previous heading.
+/// A maximal run of segments driven in one gear: waypoints `first` ... `last` (segments
+/// first ... last - 1). Consecutive stretches share their cusp waypoint.
+struct GearStretch {
+  std::size_t first = 0;
+  std::size_t last = 0;
+  Gear gear = Gear::forward;
+};
+
+/// The stretches between the cusps of `trajectory`, in order: one forward stretch over the
+/// whole trajectory when it has no gears, none when it has fewer than two waypoints.
+/// `trajectory.gears` must be empty or hold one gear per segment.
+std::vector<GearStretch> gear_stretches(const Trajectory& trajectory);
+
+/// True if interior waypoint k is a cusp: the segments before and after it have different
+/// gears (the vehicle stops there and changes gear).
+bool is_cusp(const Trajectory& trajectory, std::size_t k);
+
+/// Heading of the car at each waypoint (rad): the start and goal headings at the two ends;
+/// inside, the direction of the chord through its neighbours, plus pi where the waypoint is
+/// driven in reverse (the car faces away from its motion). At a cusp the chord is that of
+/// the unfolded path (the waypoint after it mirrored through it, unfolded_next()), in the
+/// gear the car arrives in. Zero-length chords keep the previous heading.
 std::vector<double> waypoint_headings(const Trajectory& trajectory, double start_heading,
                                       double goal_heading);
 
-/// Curvature at the two ends against the given headings (1/m, signed): at the start the arc
-/// leaving it along `start_heading` through the first waypoint that differs from it, at the
-/// goal the arc through the last such waypoint arriving along `goal_heading`
-/// (tangent_arc_curvature). 0 at an end with no distinct waypoint.
+/// The waypoint after cusp k mirrored through it, 2 points[k] - points[k + 1]: the path
+/// unfolded at the cusp, along which the car's heading turns as it does on the folded path.
+Vec2 unfolded_next(const Trajectory& trajectory, std::size_t k);
+
+/// Curvature at the two ends against the given car headings (1/m, signed): at the start the
+/// arc leaving it along `start_heading` through the first waypoint that differs from it, at
+/// the goal the arc through the last such waypoint arriving along `goal_heading`
+/// (tangent_arc_curvature). An end driven in reverse leaves or arrives along the heading +
+/// pi. 0 at an end with no distinct waypoint.
 struct EndCurvatures {
   double start = 0.0;
   double goal = 0.0;
@@ -69,10 +97,13 @@ struct EndCurvatures {
 EndCurvatures end_curvatures(const Trajectory& trajectory, double start_heading,
                              double goal_heading);
 
-/// Curvature at each waypoint (1/m, signed): the Menger curvature of it and its two
-/// neighbours inside; at the two ends end_curvatures() against trajectory.end_headings when
-/// the trajectory carries them, otherwise 0 (a plan that fixes only positions asks nothing
-/// of the heading there).
+/// Curvature at each waypoint (1/m, signed, of the path in the direction of motion),
+/// measured per stretch between cusps: the Menger curvature of it and its two neighbours
+/// inside a stretch; at a cusp, whose folded corner is no curve, the Menger curvature of the
+/// unfolded path (the previous waypoint, the cusp, unfolded_next()), which is what the car's
+/// heading must turn through there; at the two ends end_curvatures() against
+/// trajectory.end_headings when the trajectory carries them, otherwise 0 (a plan that fixes
+/// only positions asks nothing of the heading there).
 std::vector<double> waypoint_curvatures(const Trajectory& trajectory);
 
 /// Cumulative arc length at each waypoint (m); 0 at the start.

@@ -20,8 +20,12 @@ struct VehicleModel {
   double length = 1.2;       ///< m, along the heading
   double width = 0.7;        ///< m
   double wheelbase = 0.8;    ///< m, rear axle to front axle
-  double max_steer = 0.6108652381980153;       ///< rad, steering lock (35 deg)
-  double max_speed = 1.5;                      ///< m/s
+  double max_steer = 0.6108652381980153;  ///< rad, steering lock (35 deg)
+  double max_speed = 1.5;                 ///< m/s, forward
+  /// m/s, the fastest it drives in reverse; 0: it cannot reverse. The named models back up
+  /// at half their forward speed (the driver or the sensors see less behind), except
+  /// `clcbs`, whose benchmark car reverses as fast as it drives forward.
+  double max_reverse_speed = 0.75;
   double max_accel = 1.0;                      ///< m/s^2, drive and brake limit
   double max_steer_rate = 1.0471975511965976;  ///< rad/s, steering rate limit (60 deg/s)
   double mass = 400.0;                         ///< kg

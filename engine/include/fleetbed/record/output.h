@@ -24,13 +24,19 @@ struct RunFileRead {
   bool ok() const { return error.empty(); }
 };
 
-/// plan.csv: `vehicle,k,t,x,y,heading,curvature`, one row per waypoint k = 0 ... n + 1.
+/// plan.csv: `vehicle,k,t,x,y,heading,curvature,direction`, one row per waypoint
+/// k = 0 ... n + 1. heading is the car's (waypoint_headings(): the chord direction + pi on
+/// a reverse segment), curvature waypoint_curvatures(), direction the gear of the segment
+/// that leaves waypoint k (1 forward, -1 reverse; the last row repeats the last segment's).
 std::string plan_csv(const Scenario& scenario, const PlanResult& plan);
 
 /// Parses plan.csv text: one Trajectory per vehicle in order of first appearance,
-/// waypoints by k, dt from the times of waypoints 0 and 1 (1 for a single waypoint). The
-/// end headings are not in the file (run_folder.h restores them from report.json).
-/// `source` names the file in errors.
+/// waypoints by k, dt from the times of waypoints 0 and 1 (1 for a single waypoint), the
+/// gears from the direction column (optional: absent means all forward; a value other than
+/// 1 or -1 is an error naming the file and line; the last row's is checked, not used). A plan
+/// driven forward throughout comes back with empty gears. Heading and curvature are derived, not
+/// read. The end headings are not in the file (run_folder.h restores them from
+/// report.json). `source` names the file in errors.
 RunFileRead<std::vector<Trajectory>> parse_plan_csv(const std::string& text,
                                                     const std::string& source = "plan.csv");
 

@@ -48,6 +48,7 @@ void visit_fields(VehicleModel& m, V&& v) {
   v("wheelbase", m.wheelbase, "m, rear axle to front axle");
   v("max_steer_deg", Degrees{m.max_steer}, "deg, steering lock");
   v("max_speed", m.max_speed, "m/s, top speed");
+  v("max_reverse_speed", m.max_reverse_speed, "m/s, top speed in reverse (0: cannot reverse)");
   v("max_accel", m.max_accel, "m/s^2, drive and brake limit");
   v("max_steer_rate_deg", Degrees{m.max_steer_rate}, "deg/s, steering rate limit");
   v("mass", m.mass, "kg");

@@ -26,11 +26,24 @@ struct PathSegment {
   double arc_start = 0.0;             ///< m, arc length of the path at start
 };
 
+/// A stretch of a tracked path driven in one gear, between two cusps or a cusp and an end
+/// (gear_stretches()): segments first_segment ... end_segment - 1.
+struct PathStretch {
+  std::size_t first_segment = 0;
+  std::size_t end_segment = 0;  ///< one past its last segment
+  Gear gear = Gear::forward;
+  double end_arc = 0.0;                 ///< m, arc length at its last waypoint
+  Vec2 end_point = Vec2::Zero();        ///< m, its last waypoint (a cusp or the goal)
+  Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector of travel continued past its end
+};
+
 /// A planned trajectory prepared for tracking: its segments with their arc length, the
-/// time step and the direction in which the path is continued past its end (the last
-/// non-degenerate segment's, else the goal heading). Build it with make_tracked_path().
+/// time step, the direction in which the path is continued past its end (the last
+/// non-degenerate segment's, else the goal heading), and its stretches between cusps (one
+/// for a plan without reverse). Build it with make_tracked_path().
 struct TrackedPath {
   std::vector<PathSegment> segments;    ///< segment k joins waypoints k and k + 1
+  std::vector<PathStretch> stretches;   ///< in order; empty only without segments
   Vec2 end_point = Vec2::Zero();        ///< m, the last waypoint (zero without waypoints)
   double total_length = 0.0;            ///< m, arc length at the last waypoint
   double dt = 1.0;                      ///< s between waypoints
@@ -45,8 +58,9 @@ struct TrackedPath {
   Vec2 start_point() const { return segments.empty() ? end_point : segments.front().start; }
 };
 
-/// Prepares `trajectory` for tracking. `goal_heading` (rad) continues a path whose every
-/// segment has zero length.
+/// Prepares `trajectory` for tracking. `goal_heading` (rad) continues a path (or a stretch)
+/// whose every segment has zero length. `trajectory.gears` must be empty or hold one gear
+/// per segment.
 TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading);
 
 /// Where a point projects onto a path.
@@ -92,6 +106,7 @@ double pure_pursuit_curvature(double alpha, double distance);
 double pure_pursuit_steer(double alpha, double distance, double wheelbase);
 
 /// Schedule-keeping speed: v_plan + k_s (s_plan - s_vehicle), clamped to [0, v_max] (m/s).
+/// A magnitude: in reverse the tracker commands its negative, v_max the max_reverse_speed.
 double schedule_speed(double plan_speed, double plan_arc_length, double vehicle_arc_length,
                       double speed_gain, double max_speed);
 
@@ -123,12 +138,17 @@ struct TrackerMemory {
   /// result is the full search's, bit for bit. Negative: no certificate.
   Vec2 anchor = Vec2::Zero();
   double margin = -1.0;
+  std::size_t stretch = 0;  ///< the stretch being tracked (TrackedPath::stretches)
+  bool at_cusp = false;     ///< latched at the end of a stretch: braking to change gear
 };
+
+/// Slower than this (m/s) a vehicle at a cusp has stopped and may change gear.
+constexpr double kCuspStopSpeed = 0.01;
 
 /// One tracker decision and what it measured on the way.
 struct TrackerOutput {
   double steer_cmd = 0.0;           ///< rad, demanded steering clamped to +/- max_steer
-  double speed_cmd = 0.0;           ///< m/s, in [0, max_speed]
+  double speed_cmd = 0.0;           ///< m/s, in [-max_reverse_speed, max_speed]
   double steer_demanded = 0.0;      ///< rad, before the clamp
   double curvature_demanded = 0.0;  ///< 1/m, signed, pure_pursuit_curvature()
   bool saturated = false;           ///< |curvature_demanded| > kappa_max
@@ -141,10 +161,15 @@ struct TrackerOutput {
   TrackerMemory memory;          ///< to pass to the next call
 };
 
-/// One pure-pursuit step for a vehicle of `model` at time t (s) (DESIGN.md, Tracking):
-/// project the centre onto the path (monotone), put the lookahead point l_d further along
-/// it, steer the rear-axle arc through it, keep the schedule with the speed, brake for the
-/// goal and stop within tracker.goal_tolerance of it. `model` must not be a point model.
+/// One pure-pursuit step for a vehicle of `model` at time t (s) (DESIGN.md, Tracking;
+/// docs/execution.md, "Reverse and cusps"): project the centre onto the stretch being
+/// tracked (monotone), put the lookahead point further along it (l_d ahead of the centre's
+/// projection in forward; l_d + L behind it in reverse, so that it lies about l_d + L/2 from
+/// the rear axle in both gears), steer the rear-axle arc through it, keep the schedule with
+/// the speed (negative in reverse), brake for the stretch's end and stop within
+/// tracker.goal_tolerance of it. At a cusp the vehicle stops (below kCuspStopSpeed) before
+/// it takes the next stretch in the other gear; at the goal it stops for good. `model` must
+/// not be a point model.
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
                            const TrackerParams& params, const VehicleState& state, double t,
                            const TrackerMemory& memory);
