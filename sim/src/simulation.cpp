@@ -57,6 +57,10 @@ void check_plan(const Scenario& scenario, const PlanResult& plan) {
     for (const Vec2& p : tr.points)
       if (!p.allFinite())
         throw std::invalid_argument("trajectory of " + tr.vehicle + " has a non-finite waypoint");
+    if (!tr.gears.empty() && tr.gears.size() + 1 != tr.points.size())
+      throw std::invalid_argument("trajectory of " + tr.vehicle + " has " +
+                                  std::to_string(tr.gears.size()) + " gears for " +
+                                  std::to_string(tr.points.size() - 1) + " segments");
   }
 }
 

@@ -74,13 +74,15 @@ EndCurvatures end_curvatures(const Trajectory& tr, double start_heading, double 
   return c;
 }
 
+double interior_curvature(const Trajectory& tr, size_t k) {
+  const Vec2 next = is_cusp(tr, k) ? unfolded_next(tr, k) : tr.points[k + 1];
+  return menger_curvature(tr.points[k - 1], tr.points[k], next);
+}
+
 std::vector<double> waypoint_curvatures(const Trajectory& tr) {
   const size_t n = tr.points.size();
   std::vector<double> c(n, 0.0);
-  for (size_t k = 1; k + 1 < n; ++k) {
-    const Vec2 next = is_cusp(tr, k) ? unfolded_next(tr, k) : tr.points[k + 1];
-    c[k] = menger_curvature(tr.points[k - 1], tr.points[k], next);
-  }
+  for (size_t k = 1; k + 1 < n; ++k) c[k] = interior_curvature(tr, k);
   if (tr.end_headings && n >= 2) {
     const EndCurvatures ends = end_curvatures(tr, tr.end_headings->start, tr.end_headings->goal);
     c.front() = ends.start;

@@ -33,7 +33,8 @@ const char* plan_violation_name(PlanViolationKind kind) {
 namespace {
 
 /// A vehicle's plan as the checker samples it: positions, and body headings at the
-/// waypoints (the scenario's at the ends, the chord through the neighbours inside).
+/// waypoints (the scenario's at the ends, waypoint_headings() inside: the chord through the
+/// neighbours, turned by pi on a reverse segment).
 struct SampledPlan {
   const VehicleSpec* vehicle = nullptr;
   const Trajectory* trajectory = nullptr;
@@ -143,14 +144,16 @@ void check_poses_curvature_speed(const SampledPlan& p, const PlanCheckParams& pa
   };
   const EndCurvatures ends = end_curvatures(tr, v.start.heading, v.goal.heading);
   curvature(0, ends.start);
-  for (std::size_t k = 1; k + 1 < tr.points.size(); ++k)
-    curvature(k, menger_curvature(tr.points[k - 1], tr.points[k], tr.points[k + 1]));
+  // Per stretch between cusps; a cusp is measured on the path unfolded there.
+  for (std::size_t k = 1; k + 1 < tr.points.size(); ++k) curvature(k, interior_curvature(tr, k));
   curvature(tr.points.size() - 1, ends.goal);
 
   for (std::size_t k = 0; k + 1 < tr.points.size(); ++k) {
     const double speed = (tr.points[k + 1] - tr.points[k]).norm() / tr.dt;
-    if (speed > v.model.max_speed * (1.0 + params.speed_tolerance))
-      add(PlanViolationKind::speed, k, speed / v.model.max_speed);
+    const double limit =
+        tr.gear(k) == Gear::reverse ? v.model.max_reverse_speed : v.model.max_speed;
+    if (speed > limit * (1.0 + params.speed_tolerance))
+      add(PlanViolationKind::speed, k, limit > 0.0 ? speed / limit : speed);
   }
 }
 
@@ -235,7 +238,8 @@ PlanVerdict check_plan(const Scenario& scenario, const std::vector<Trajectory>& 
   for (std::size_t i = 0; i < scenario.vehicles.size(); ++i) {
     const VehicleSpec& v = scenario.vehicles[i];
     ++verdict.vehicles_checked;
-    if (i >= plan.size() || plan[i].points.size() < 2 || !(plan[i].dt > 0.0)) {
+    if (i >= plan.size() || plan[i].points.size() < 2 || !(plan[i].dt > 0.0) ||
+        (!plan[i].gears.empty() && plan[i].gears.size() + 1 != plan[i].points.size())) {
       verdict.violations.push_back(
           {PlanViolationKind::start_pose, {v.name}, -1, 0.0, v.start.position(), 0.0});
       continue;

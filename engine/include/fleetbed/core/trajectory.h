@@ -97,6 +97,11 @@ struct EndCurvatures {
 EndCurvatures end_curvatures(const Trajectory& trajectory, double start_heading,
                              double goal_heading);
 
+/// Curvature at interior waypoint k (1/m, signed, 0 < k < last): the Menger curvature of it
+/// and its neighbours, with unfolded_next() for the next one at a cusp. The one rule of
+/// waypoint_curvatures() and the plan checker.
+double interior_curvature(const Trajectory& trajectory, std::size_t k);
+
 /// Curvature at each waypoint (1/m, signed, of the path in the direction of motion),
 /// measured per stretch between cusps: the Menger curvature of it and its two neighbours
 /// inside a stretch; at a cusp, whose folded corner is no curve, the Menger curvature of the

@@ -8,12 +8,18 @@
 ///   - starts at its start pose and ends at its goal pose (position within
 ///     `position_tolerance`; the heading is the scenario's at both ends, so the turn out of
 ///     the start heading and into the goal heading is part of the plan's curvature);
-///   - never asks for a curvature above its model's kappa_max: at every interior waypoint
-///     (Menger curvature of it and its neighbours), and on the arcs out of the start heading
-///     and into the goal heading (tangent_arc_curvature), within `curvature_tolerance`;
-///   - never asks for a speed above its model's max_speed on any segment;
+///   - never asks for a curvature above its model's kappa_max, measured per stretch
+///     between cusps (a plan's segments carry their gear, Trajectory::gears): at every
+///     interior waypoint of a stretch (Menger curvature of it and its neighbours), at every
+///     cusp on the path unfolded there (interior_curvature(): the car's heading must not
+///     jump), and on the arcs out of the start heading and into the goal heading
+///     (end_curvatures(), along heading + pi where that end is driven in reverse), within
+///     `curvature_tolerance`;
+///   - never asks for a speed above its model's max_speed on a forward segment, nor above
+///     its max_reverse_speed on a reverse one;
 /// and no two footprints overlap, and no footprint touches an obstacle or leaves the world's
-/// bounds, at any time. That last check is continuous: the footprints are sampled so that no
+/// bounds, at any time (a footprint faces the car's heading: against its motion in reverse,
+/// waypoint_headings()). That last check is continuous: the footprints are sampled so that no
 /// point of any footprint moves more than `sample_spacing` between samples, and each
 /// footprint is grown by half that spacing; an overlap at any moment then shows at the
 /// nearest sample, so none is missed, and the price is that gaps narrower than
@@ -40,7 +46,7 @@ enum class PlanViolationKind {
   start_pose,        ///< the plan does not begin at the start
   goal_pose,         ///< the plan does not end at the goal
   curvature,         ///< tighter than the model's R_min
-  speed,             ///< faster than the model's max_speed
+  speed,             ///< faster than max_speed (forward) or max_reverse_speed (reverse)
   vehicle_overlap,   ///< two footprints overlap (or come closer than sample_spacing)
   obstacle_overlap,  ///< a footprint touches an obstacle
   wall_overlap,      ///< a footprint leaves the world's bounds
@@ -57,10 +63,11 @@ struct PlanViolation {
   int obstacle = -1;                  ///< index of the obstacle for obstacle_overlap
   double time = 0.0;                  ///< s into the plan
   Vec2 place = Vec2::Zero();          ///< m, where (the vehicle's reference point)
-  /// By how much: m off for poses, kappa R_min for curvature (> 1), v / max_speed for speed
-  /// (> 1); for overlaps the deepest overlap of the grown footprints over the contact (m):
-  /// sample_spacing minus the gap between two vehicles (half of it against an obstacle or
-  /// wall), so a real overlap is deeper than sample_spacing (half of it).
+  /// By how much: m off for poses, kappa R_min for curvature (> 1), v / limit for speed
+  /// (> 1; v itself in m/s against a limit of 0, a model that cannot reverse); for overlaps the
+  /// deepest overlap of the grown footprints over the contact (m): sample_spacing minus the gap
+  /// between two vehicles (half of it against an obstacle or wall), so a real overlap is deeper
+  /// than sample_spacing (half of it).
   double amount = 0.0;
 };
 
@@ -73,7 +80,8 @@ struct PlanVerdict {
 
 /// Checks `plan` (one trajectory per vehicle of `scenario`, in its order) against the
 /// scenario. A plan with the wrong number of trajectories, or a trajectory with fewer than
-/// two points or a non-positive dt, is reported as a start_pose violation of that vehicle.
+/// two points, a non-positive dt or gears that are neither empty nor one per segment, is
+/// reported as a start_pose violation of that vehicle.
 /// Point vehicles have no footprint and no turning limit: only their poses and speed are
 /// checked.
 PlanVerdict check_plan(const Scenario& scenario, const std::vector<Trajectory>& plan,
