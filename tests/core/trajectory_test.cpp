@@ -10,7 +10,7 @@ namespace {
 
 // Waits one step at the start, leaves to (1, 1), and arrives at (3, 0) one step early.
 Trajectory waiting_at_both_ends() {
-  return {"v", 1.0, {{0, 0}, {0, 0}, {1, 1}, {2, 1}, {3, 0}, {3, 0}}, std::nullopt};
+  return {"v", 1.0, {{0, 0}, {0, 0}, {1, 1}, {2, 1}, {3, 0}, {3, 0}}, std::nullopt, {}};
 }
 
 TEST(Trajectory, EndCurvaturesUseTheFirstAndLastWaypointThatMoved) {
@@ -30,7 +30,7 @@ TEST(Trajectory, EndCurvaturesUseTheFirstAndLastWaypointThatMoved) {
 }
 
 TEST(Trajectory, EndCurvaturesOfAVehicleThatNeverMoves) {
-  const Trajectory tr{"v", 1.0, {{2, 2}, {2, 2}, {2, 2}}, std::nullopt};
+  const Trajectory tr{"v", 1.0, {{2, 2}, {2, 2}, {2, 2}}, std::nullopt, {}};
   const EndCurvatures c = end_curvatures(tr, 1.0, 2.0);
   EXPECT_EQ(c.start, 0.0);
   EXPECT_EQ(c.goal, 0.0);
@@ -50,6 +50,82 @@ TEST(Trajectory, WaypointCurvaturesHaveEndsOnlyWithPlannedHeadings) {
   for (size_t k = 1; k + 1 < headed.size(); ++k)
     EXPECT_EQ(headed[k], positions_only[k]) << "waypoint " << k;
   EXPECT_NEAR(headed[2], menger_curvature({0, 0}, {1, 1}, {2, 1}), 1e-15);
+}
+
+// Forward 2 m east, then 2 m back west on the same line: one cusp at (2, 0), where the car
+// faces east all along.
+Trajectory there_and_back() {
+  Trajectory tr{"v", 1.0, {{0, 0}, {1, 0}, {2, 0}, {1, 0}, {0, 0}}, std::nullopt, {}};
+  tr.gears = {Gear::forward, Gear::forward, Gear::reverse, Gear::reverse};
+  return tr;
+}
+
+TEST(Trajectory, GearStretchesSplitAtCusps) {
+  const Trajectory tr = there_and_back();
+  const std::vector<GearStretch> s = gear_stretches(tr);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].first, 0u);
+  EXPECT_EQ(s[0].last, 2u);
+  EXPECT_EQ(s[0].gear, Gear::forward);
+  EXPECT_EQ(s[1].first, 2u);
+  EXPECT_EQ(s[1].last, 4u);
+  EXPECT_EQ(s[1].gear, Gear::reverse);
+  EXPECT_TRUE(is_cusp(tr, 2));
+  EXPECT_FALSE(is_cusp(tr, 1));
+  EXPECT_FALSE(is_cusp(tr, 3));
+  Trajectory forward = tr;
+  forward.gears.clear();
+  ASSERT_EQ(gear_stretches(forward).size(), 1u);
+  EXPECT_EQ(gear_stretches(forward)[0].last, 4u);
+}
+
+TEST(Trajectory, HeadingsFaceAwayFromTheMotionInReverse) {
+  const Trajectory tr = there_and_back();
+  const std::vector<double> h = waypoint_headings(tr, 0.0, 0.0);
+  // East on the way out, still east backing west, and east at the cusp (the unfolded chord).
+  for (double x : h) EXPECT_NEAR(x, 0.0, 1e-15);
+  // Folded forward-only, the same points turn the car round.
+  Trajectory forward = tr;
+  forward.gears.clear();
+  EXPECT_NEAR(std::abs(waypoint_headings(forward, 0.0, 0.0)[3]), kPi, 1e-15);
+}
+
+TEST(Trajectory, CurvatureOfACuspIsThatOfThePathUnfoldedThere) {
+  // Straight back along the way in: no curvature anywhere, the ends included.
+  Trajectory tr = there_and_back();
+  tr.end_headings = EndHeadings{0.0, 0.0};
+  for (double c : waypoint_curvatures(tr)) EXPECT_NEAR(c, 0.0, 1e-15);
+  // Backing out slightly to the left of the way in: the heading turns by atan(0.1) at the
+  // cusp. Unfolded, the next point is (3, -0.1): Menger of (1, 0), (2, 0), (3, -0.1) is
+  // 2 (-0.1) / (1 sqrt(1.01) sqrt(4.01)), about -0.1; the folded corner (1, 0), (2, 0),
+  // (1, 0.1) would read 2 (0.1) / (1 sqrt(1.01) 0.1), about 2.
+  Trajectory corner{"v", 1.0, {{0, 0}, {1, 0}, {2, 0}, {1, 0.1}, {0, 0.2}}, std::nullopt, {}};
+  corner.gears = {Gear::forward, Gear::forward, Gear::reverse, Gear::reverse};
+  EXPECT_NEAR(unfolded_next(corner, 2).x(), 3.0, 1e-15);
+  EXPECT_NEAR(unfolded_next(corner, 2).y(), -0.1, 1e-15);
+  const double unfolded = -0.2 / (std::sqrt(1.01) * std::sqrt(4.01));
+  EXPECT_NEAR(interior_curvature(corner, 2), unfolded, 1e-12);
+  EXPECT_NEAR(waypoint_curvatures(corner)[2], unfolded, 1e-12);
+  // Inside the reverse stretch the Menger curvature of the points as they are: collinear.
+  EXPECT_NEAR(waypoint_curvatures(corner)[3], 0.0, 1e-12);
+}
+
+TEST(Trajectory, EndCurvaturesOfReverseEndsLeaveAndArriveBackwards) {
+  // Backing out of the start facing east, towards (-1, 1): the arc leaves along west
+  // (heading + pi). Tangent to west at the origin through (-1, 1): radius 1, turning right
+  // for the motion (curvature -1).
+  Trajectory tr{"v", 1.0, {{0, 0}, {-1, 1}, {-2, 2}}, std::nullopt, {}};
+  tr.gears = {Gear::reverse, Gear::reverse};
+  const EndCurvatures c = end_curvatures(tr, 0.0, 0.0);
+  EXPECT_NEAR(c.start, -1.0, 1e-12);
+  // Arriving backwards at (-2, 2) facing east: along west, from (-1, 1): the same circle
+  // turned, curvature +1 for the motion.
+  EXPECT_NEAR(c.goal, 1.0, 1e-12);
+  // Driven forward the same points leave along east: three quarters of the same circle
+  // turning left.
+  Trajectory forward = tr;
+  forward.gears.clear();
+  EXPECT_NEAR(end_curvatures(forward, 0.0, 0.0).start, 1.0, 1e-12);
 }
 
 }  // namespace

@@ -28,6 +28,61 @@ TEST(RunFiles, PlanRoundTripsBitIdentically) {
   }
 }
 
+TEST(RunFiles, PlanGearsRoundTripThroughTheDirectionColumn) {
+  test::TestRun run = test::make_test_run();
+  ASSERT_GE(run.plan.size(), 1u);
+  Trajectory& tr = run.plan[0];
+  ASSERT_GE(tr.points.size(), 4u);
+  // Forward, then reverse from waypoint 2 on (a cusp at 2).
+  tr.gears.assign(tr.points.size() - 1, Gear::forward);
+  for (size_t k = 2; k < tr.gears.size(); ++k) tr.gears[k] = Gear::reverse;
+  PlanResult plan;
+  plan.trajectories = run.plan;
+  const std::string text = plan_csv(run.scenario, plan);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "vehicle,k,t,x,y,heading,curvature,direction");
+  const auto back = parse_plan_csv(text);
+  ASSERT_TRUE(back.ok()) << back.error;
+  EXPECT_EQ(back.value[0].gears, tr.gears);
+  EXPECT_EQ(back.value[0].points, tr.points);
+  // A plan driven forward throughout comes back in the empty form.
+  for (size_t r = 1; r < back.value.size(); ++r) EXPECT_TRUE(back.value[r].gears.empty());
+  // Row k carries segment k's gear, the last row the last segment's: 1, 1, -1, ..., -1.
+  std::vector<std::string> directions;
+  size_t at = text.find('\n') + 1;
+  while (at < text.size()) {
+    const size_t end = text.find('\n', at);
+    const std::string row = text.substr(at, end - at);
+    if (row.rfind(tr.vehicle + ",", 0) == 0) directions.push_back(row.substr(row.rfind(',') + 1));
+    at = end + 1;
+  }
+  ASSERT_EQ(directions.size(), tr.points.size());
+  for (size_t k = 0; k < directions.size(); ++k)
+    EXPECT_EQ(directions[k], k < 2 ? "1" : "-1") << "row " << k;
+}
+
+TEST(RunFiles, PlanDirectionIsOptionalAndCheckedOnRead) {
+  // Without the column every segment is forward (files of earlier versions, hand-made plans).
+  const auto old = parse_plan_csv(
+      "vehicle,k,t,x,y,heading,curvature\na,0,0,0,0,0,0\n"
+      "a,1,1,1,0,0,0\na,2,2,2,0,0,0\n");
+  ASSERT_TRUE(old.ok()) << old.error;
+  EXPECT_TRUE(old.value[0].gears.empty());
+  const auto reverse = parse_plan_csv(
+      "vehicle,k,t,x,y,heading,curvature,direction\n"
+      "a,0,0,0,0,0,0,-1\na,1,1,-1,0,0,0,1\na,2,2,0,0,0,0,1\n");
+  ASSERT_TRUE(reverse.ok()) << reverse.error;
+  EXPECT_EQ(reverse.value[0].gears, (std::vector<Gear>{Gear::reverse, Gear::forward}));
+  for (const char* bad : {"0", "2", "forward", "", "-1.0"}) {
+    const auto r = parse_plan_csv(std::string("vehicle,k,t,x,y,heading,curvature,direction\n"
+                                              "a,0,0,0,0,0,0,1\na,1,1,1,0,0,0,") +
+                                      bad + "\n",
+                                  "p.csv");
+    EXPECT_FALSE(r.ok()) << bad;
+    EXPECT_NE(r.error.find("p.csv:3: bad direction"), std::string::npos) << r.error;
+    EXPECT_TRUE(r.value.empty());
+  }
+}
+
 TEST(RunFiles, TraceAndConvergenceRoundTrip) {
   const test::TestRun run = test::make_test_run();
   const auto trace = parse_trace_csv(trace_csv(run.trace, {"alpha", "bravo"}), {"alpha", "bravo"});

@@ -154,5 +154,70 @@ TEST(Car, SteeringTangentIsLKappaAtTheDemandedAngle) {
   EXPECT_EQ(steering_tangent(held, decision, model), std::tan(held));
 }
 
+TEST(Car, SignedSpeedTracksAReverseCommandWithinItsLimits) {
+  const VehicleModel m;  // agv: 1 m/s^2, 1.5 m/s forward, 0.75 m/s in reverse
+  const double dt = 0.01;
+  EXPECT_NEAR(speed_toward(0.0, -5.0, m, dt), -m.max_accel * dt, 1e-15);
+  EXPECT_EQ(speed_toward(-0.745, -5.0, m, dt), -m.max_reverse_speed);
+  EXPECT_EQ(speed_toward(-m.max_reverse_speed, -5.0, m, dt), -m.max_reverse_speed);
+  EXPECT_EQ(speed_toward(1.495, 5.0, m, dt), m.max_speed);
+  // From forward to reverse through zero, at most max_accel dt per step.
+  EXPECT_NEAR(speed_toward(0.005, -1.0, m, dt), 0.005 - m.max_accel * dt, 1e-15);
+  VehicleModel no_reverse = m;
+  no_reverse.max_reverse_speed = 0.0;
+  EXPECT_EQ(speed_toward(0.0, -1.0, no_reverse, dt), 0.0);
+}
+
+// Backing at full lock the rear axle drives the circle of radius R = L / tan(delta_max), as
+// forward, and the heading turns the other way: w = u tan(delta) / L with u < 0. Tolerance:
+// each step Box2D moves the body by dt times its velocity and turns it by theta = w dt, a
+// rigid motion that is an exact rotation about a point fixed in the body (so the path is an
+// exact circle), offset from the instantaneous centre by theta / 2 times the distance to the
+// centre of mass; on the rear axle's radius that is |theta| L / 4 to first order, below
+// theta^2 R beyond it; 2e-5 m more for Box2D's float positions.
+TEST(Car, FullLockInReverseDrivesTheMinimumTurningCircleBackwards) {
+  for (const char* name : {"agv", "clcbs", "straddle_carrier"}) {
+    Scenario scenario;
+    VehicleSpec v = spec_at_origin();
+    v.model = *named_vehicle_model(name);
+    const VehicleModel& m = v.model;
+    auto world = make_world(scenario);
+    b2Body* body = add_car_body(*world, v, 0);
+    const double dt = 0.01;
+    const double speed = -0.3;
+    const double radius = m.wheelbase / std::tan(m.max_steer);
+    const double lap = 2 * kPi * radius / std::abs(speed);
+    const int steps = static_cast<int>(std::ceil((1.0 + lap) / dt));
+    std::vector<Vec2> rear_axle;
+    double min_speed = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      apply_bicycle_impulses(*body, m, m.max_steer, speed, dt);
+      world->Step(static_cast<float>(dt), 8, 3);
+      const VehicleState s = read_car_state(*body, m.max_steer);
+      min_speed = std::min(min_speed, s.speed);
+      if (k * dt > 1.0) {  // at speed after 0.3 s of acceleration
+        EXPECT_NEAR(body->GetAngularVelocity(), speed * std::tan(m.max_steer) / m.wheelbase, 1e-5)
+            << name;
+        rear_axle.push_back(s.pose.position() -
+                            0.5 * m.wheelbase *
+                                Vec2(std::cos(s.pose.heading), std::sin(s.pose.heading)));
+      }
+    }
+    EXPECT_GE(min_speed, speed - 1e-6) << name;
+    const double theta = std::abs(speed) * std::tan(m.max_steer) / m.wheelbase * dt;
+    const double tolerance = theta * m.wheelbase / 4 + theta * theta * radius + 2e-5;
+    Vec2 centre;
+    EXPECT_NEAR(fitted_radius(rear_axle, centre), radius, tolerance) << name;
+    for (const Vec2& p : rear_axle) EXPECT_NEAR((p - centre).norm(), radius, tolerance) << name;
+    // Steering left and backing, the circle's centre is on the car's left, R from the rear
+    // axle's start (-L/2, 0), up to the offset of the rotation's fixed point above:
+    // |theta| / 2 times the centre of mass's distance hypot(R, L/2) (doubled for the
+    // acceleration at the start).
+    const double offset = theta * std::hypot(radius, 0.5 * m.wheelbase) + tolerance;
+    EXPECT_NEAR(centre.x(), -0.5 * m.wheelbase, offset) << name;
+    EXPECT_NEAR(centre.y(), radius, offset) << name;
+  }
+}
+
 }  // namespace
 }  // namespace fleetbed::sim

@@ -15,3 +15,6 @@ target_include_directories(separation_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src
 # One steering-lock rule through the loader, the checks, the planner and the runner.
 fleetbed_add_test(steering_lock_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/steering_lock_test.cpp
   LIBS fleetbed::sim)
+# Reverse gear end to end: the checker and the tracker in Box2D on plans with cusps.
+fleetbed_add_test(reverse_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/reverse_test.cpp LIBS
+  fleetbed::sim)
