@@ -121,11 +121,11 @@ TEST(Trajectory, EndCurvaturesOfReverseEndsLeaveAndArriveBackwards) {
   // Arriving backwards at (-2, 2) facing east: along west, from (-1, 1): the same circle
   // turned, curvature +1 for the motion.
   EXPECT_NEAR(c.goal, 1.0, 1e-12);
-  // Driven forward the same points leave along east: three quarters of the same circle
-  // turning left.
+  // Driven forward the same points lie behind the start: the arc is held at its 90 deg
+  // bound 2 / d = sqrt 2 (tangent_arc_curvature), tighter than the reverse arc.
   Trajectory forward = tr;
   forward.gears.clear();
-  EXPECT_NEAR(end_curvatures(forward, 0.0, 0.0).start, 1.0, 1e-12);
+  EXPECT_NEAR(end_curvatures(forward, 0.0, 0.0).start, std::sqrt(2.0), 1e-12);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
+#include <cfloat>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -174,7 +175,9 @@ TEST(Car, SignedSpeedTracksAReverseCommandWithinItsLimits) {
 // rigid motion that is an exact rotation about a point fixed in the body (so the path is an
 // exact circle), offset from the instantaneous centre by theta / 2 times the distance to the
 // centre of mass; on the rear axle's radius that is |theta| L / 4 to first order, below
-// theta^2 R beyond it; 2e-5 m more for Box2D's float positions.
+// theta^2 R beyond it. Box2D keeps positions in float: each step's update rounds by at most
+// half an ulp, FLT_EPSILON / 2 times the extent 2 R + L, and over N steps at most N times
+// that (the rounding errors of a steady turn need not cancel).
 TEST(Car, FullLockInReverseDrivesTheMinimumTurningCircleBackwards) {
   for (const char* name : {"agv", "clcbs", "straddle_carrier"}) {
     Scenario scenario;
@@ -205,7 +208,8 @@ TEST(Car, FullLockInReverseDrivesTheMinimumTurningCircleBackwards) {
     }
     EXPECT_GE(min_speed, speed - 1e-6) << name;
     const double theta = std::abs(speed) * std::tan(m.max_steer) / m.wheelbase * dt;
-    const double tolerance = theta * m.wheelbase / 4 + theta * theta * radius + 2e-5;
+    const double rounding = steps * 0.5 * FLT_EPSILON * (2.0 * radius + m.wheelbase);
+    const double tolerance = theta * m.wheelbase / 4 + theta * theta * radius + rounding;
     Vec2 centre;
     EXPECT_NEAR(fitted_radius(rear_axle, centre), radius, tolerance) << name;
     for (const Vec2& p : rear_axle) EXPECT_NEAR((p - centre).norm(), radius, tolerance) << name;

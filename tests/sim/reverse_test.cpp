@@ -182,6 +182,25 @@ TEST(Reverse, TrackerExecutesAThreePointTurnToItsGoalWithoutContact) {
   EXPECT_TRUE(run.success);
   const auto samples = samples_of(run.trace, 0);
   ASSERT_FALSE(samples.empty());
+  // It changed gear twice, each time at rest and at a cusp: a gear change is where a
+  // nonzero speed command takes the other sign than the last nonzero one.
+  std::vector<Vec2> cusps;
+  for (const GearStretch& g : gear_stretches(tr))
+    if (g.last + 1 < tr.points.size()) cusps.push_back(tr.points[g.last]);
+  ASSERT_EQ(cusps.size(), 2u);
+  std::vector<Vec2> changes;
+  double last_sign = 1.0;
+  for (const TraceSample& x : samples) {
+    if (x.speed_cmd == 0.0 || (x.speed_cmd > 0.0) == (last_sign > 0.0)) continue;
+    last_sign = -last_sign;
+    EXPECT_LT(std::abs(x.speed), 0.02) << "t = " << x.t;
+    changes.emplace_back(x.x, x.y);
+  }
+  ASSERT_EQ(changes.size(), 2u);
+  // At rest within the goal tolerance of the cusp along the path (the tracker's rule); in
+  // the plane within twice that: the cross-track error out of a 60 deg arc adds to it.
+  for (size_t c = 0; c < 2; ++c)
+    EXPECT_LE((changes[c] - cusps[c]).norm(), 2.0 * s.tracker.goal_tolerance) << "cusp " << c;
   // It drove both gears, and never faster than each allows.
   const VehicleModel model;
   double slowest = 0.0;

@@ -103,20 +103,26 @@ TEST(PurePursuitReverse, StopsAtTheCuspThenChangesGear) {
   // Before the cusp the lookahead point continues east past it, not onto the way back.
   state.pose = {4.5, 0.0, 0.0};
   state.speed = 0.5;
-  TrackerMemory memory{4, false};
+  const TrackerMemory memory{4, false};
   const TrackerOutput before = pure_pursuit(path, model, params, state, 4.5, memory);
   EXPECT_GT(before.lookahead_point.x(), 5.0);
   EXPECT_GT(before.speed_cmd, 0.0);
-  EXPECT_FALSE(before.memory.at_cusp);
-  // Within the goal tolerance of the cusp, still rolling: brake (speed 0), same stretch.
+  EXPECT_EQ(before.memory.stretch, 0u);
+  // At rest short of the cusp: still the forward stretch.
+  state.pose = {3.0, 0.0, 0.0};
+  state.speed = 0.0;
+  const TrackerOutput resting = pure_pursuit(path, model, params, state, 3.5, memory);
+  EXPECT_EQ(resting.memory.stretch, 0u);
+  EXPECT_GT(resting.speed_cmd, 0.0);
+  // Within the goal tolerance of the cusp, still rolling: braking for it (eq. PP-4 with
+  // 0.1 m left: sqrt(2 * 0.8 * 1 * 0.1)), same stretch.
   state.pose = {4.9, 0.02, 0.0};
   state.speed = 0.3;
   const TrackerOutput braking = pure_pursuit(path, model, params, state, 5.0, before.memory);
-  EXPECT_TRUE(braking.memory.at_cusp);
   EXPECT_EQ(braking.memory.stretch, 0u);
-  EXPECT_EQ(braking.speed_cmd, 0.0);
+  EXPECT_NEAR(braking.speed_cmd, std::sqrt(2.0 * params.goal_decel_fraction * 0.1), 1e-12);
   EXPECT_FALSE(braking.arrived);
-  // Latched: rolling on a little past the tolerance it keeps braking.
+  // Rolling on past it: nothing left to drive, speed 0, still the same stretch.
   state.pose.x = 5.1;
   state.speed = 0.1;
   const TrackerOutput still = pure_pursuit(path, model, params, state, 5.1, braking.memory);
@@ -126,7 +132,6 @@ TEST(PurePursuitReverse, StopsAtTheCuspThenChangesGear) {
   state.speed = 0.0;
   const TrackerOutput reversing = pure_pursuit(path, model, params, state, 6.0, still.memory);
   EXPECT_EQ(reversing.memory.stretch, 1u);
-  EXPECT_FALSE(reversing.memory.at_cusp);
   EXPECT_LT(reversing.speed_cmd, 0.0);
   EXPECT_LT(reversing.lookahead_point.x(), 5.0);
   EXPECT_GE(reversing.projection.segment, 5u);

@@ -281,31 +281,24 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
   out.plan_arc_length = schedule.arc_length;
   out.schedule_error = schedule.arc_length - out.projection.arc_length;
 
-  // The stretch's end: latch arrival once the centre is within tolerance, along the path and
-  // in the plane; at the goal for good, at a cusp until the vehicle has stopped there.
-  const Vec2 end = path.has_waypoints ? stretch.end_point : centre;
+  // The stretch's end. At a cusp: once the vehicle has braked to a stop there (eq. PP-4
+  // brings it to rest at the end; within goal_tolerance of it along the path), change gear
+  // and take the next stretch from its start. At the goal: latch arrival once the centre
+  // is within tolerance, along the path and in the plane.
   const double remaining = stretch.end_arc - out.projection.arc_length;
-  const bool within = remaining <= params.goal_tolerance &&
-                      (end - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance;
   if (!last_stretch) {
-    out.memory.at_cusp = memory.at_cusp || within;
-    if (out.memory.at_cusp) {
-      if (std::abs(state.speed) < kCuspStopSpeed) {
-        // Stopped at the cusp: change gear and take the next stretch from its start.
-        TrackerMemory next = out.memory;
-        next.stretch = memory.stretch + 1;
-        next.segment = path.stretches[next.stretch].first_segment;
-        next.at_cusp = false;
-        next.margin = -1.0;
-        return pure_pursuit(path, model, params, state, t, next);
-      }
-      out.steer_cmd = state.steer;
-      out.steer_demanded = state.steer;
-      out.speed_cmd = 0.0;
-      return out;
+    if (remaining <= params.goal_tolerance && std::abs(state.speed) < kCuspStopSpeed) {
+      TrackerMemory next = out.memory;
+      next.stretch = memory.stretch + 1;
+      next.segment = path.stretches[next.stretch].first_segment;
+      next.margin = -1.0;
+      return pure_pursuit(path, model, params, state, t, next);
     }
-  } else if (!memory.arrived && within) {
-    out.memory.arrived = true;
+  } else {
+    const Vec2 goal = path.has_waypoints ? path.end_point : centre;
+    if (!memory.arrived && remaining <= params.goal_tolerance &&
+        (goal - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance)
+      out.memory.arrived = true;
   }
   out.arrived = out.memory.arrived;
   if (out.arrived) {

@@ -139,10 +139,10 @@ struct TrackerMemory {
   Vec2 anchor = Vec2::Zero();
   double margin = -1.0;
   std::size_t stretch = 0;  ///< the stretch being tracked (TrackedPath::stretches)
-  bool at_cusp = false;     ///< latched at the end of a stretch: braking to change gear
 };
 
-/// Slower than this (m/s) a vehicle at a cusp has stopped and may change gear.
+/// Slower than this (m/s) a vehicle at a cusp (within goal_tolerance of it along the path)
+/// has stopped and changes gear.
 constexpr double kCuspStopSpeed = 0.01;
 
 /// One tracker decision and what it measured on the way.
@@ -166,10 +166,10 @@ struct TrackerOutput {
 /// tracked (monotone), put the lookahead point further along it (l_d ahead of the centre's
 /// projection in forward; l_d + L behind it in reverse, so that it lies about l_d + L/2 from
 /// the rear axle in both gears), steer the rear-axle arc through it, keep the schedule with
-/// the speed (negative in reverse), brake for the stretch's end and stop within
-/// tracker.goal_tolerance of it. At a cusp the vehicle stops (below kCuspStopSpeed) before
-/// it takes the next stretch in the other gear; at the goal it stops for good. `model` must
-/// not be a point model.
+/// the speed (negative in reverse), brake to rest at the stretch's end (eq. PP-4). At a
+/// cusp, stopped (below kCuspStopSpeed) within tracker.goal_tolerance of it along the path,
+/// the vehicle takes the next stretch in the other gear; at the goal it latches arrival
+/// within goal_tolerance and stops for good. `model` must not be a point model.
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
                            const TrackerParams& params, const VehicleState& state, double t,
                            const TrackerMemory& memory);
