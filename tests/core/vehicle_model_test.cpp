@@ -1,11 +1,13 @@
 // Tests of engine/src/core/vehicle_model.cpp: the one footprint (body_rectangle,
 // vehicle_footprint) and the one steering-lock rule (valid_steering_lock).
 #include "fleetbed/core/vehicle_model.h"
+#include "fleetbed/scenario/scenario_loader.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace fleetbed {
 namespace {
@@ -80,6 +82,33 @@ TEST(VehicleFootprint, BodyGrowsByTheMarginOnEverySide) {
   const Pose beside{(m.width + 0.25 + 1e-6) * across.x(), (m.width + 0.25 + 1e-6) * across.y(),
                     0.7};
   EXPECT_GT(convex_polygon_distance(grown, body_rectangle(m, beside)), 0.0);
+}
+
+TEST(ReverseSpeed, NamedModelsReverseAtHalfTheirSpeedButTheClcbsCar) {
+  for (const std::string& name : named_vehicle_model_names()) {
+    const VehicleModel m = *named_vehicle_model(name);
+    EXPECT_EQ(m.max_reverse_speed, name == "clcbs" ? m.max_speed : 0.5 * m.max_speed) << name;
+  }
+}
+
+TEST(ReverseSpeed, KeyIsReadCheckedAndWrittenBack) {
+  const std::string head =
+      "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [3, 0, 0], model: {max_reverse_speed: ";
+  const ScenarioLoad ok = load_scenario_text(head + "0.4}}\n");
+  ASSERT_TRUE(ok.ok()) << ok.error->to_string();
+  EXPECT_EQ(ok.scenario->vehicles[0].model.max_reverse_speed, 0.4);
+  const ScenarioLoad back = load_scenario_text(scenario_to_yaml(*ok.scenario));
+  ASSERT_TRUE(back.ok()) << back.error->to_string();
+  EXPECT_EQ(back.scenario->vehicles[0].model.max_reverse_speed, 0.4);
+  // 0 is a car that cannot reverse; a negative or non-finite speed is an error at the key.
+  EXPECT_TRUE(load_scenario_text(head + "0}}\n").ok());
+  for (const char* bad : {"-0.1", ".nan", ".inf"}) {
+    const ScenarioLoad r = load_scenario_text(head + bad + "}}\n", "s.yaml");
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.error->key, "vehicles[0].model.max_reverse_speed") << bad;
+    EXPECT_EQ(r.error->file, "s.yaml");
+    EXPECT_EQ(r.error->line, 2) << bad;
+  }
 }
 
 }  // namespace
