@@ -54,7 +54,7 @@ TEST(Cli, PlanWritesItsFiles) {
   for (const char* f : {"plan.csv", "convergence.csv", "report.json", "scenario.yaml"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const std::string plan = read(out / "plan.csv");
-  EXPECT_EQ(plan.rfind("vehicle,k,t,x,y,heading,curvature\n", 0), 0u);
+  EXPECT_EQ(plan.rfind("vehicle,k,t,x,y,heading,curvature,direction\n", 0), 0u);
   // Two vehicles, n = 20 free waypoints plus start and goal each, plus the header.
   EXPECT_EQ(std::count(plan.begin(), plan.end(), '\n'), 1 + 2 * 22);
   const std::string report = read(out / "report.json");
