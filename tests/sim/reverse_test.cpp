@@ -172,6 +172,35 @@ TEST(Reverse, CheckerRejectsAReverseStretchTighterThanTheMinimumRadius) {
   EXPECT_GT(curvature, 0);
 }
 
+TEST(Reverse, CheckerHoldsReverseSegmentsToTheReverseSpeed) {
+  // 1 m/s straight back: within the agv's 1.5 m/s forward, above its 0.75 m/s in reverse.
+  Scenario s;
+  s.vehicles.push_back(test::agv("car", Pose{0, 0, 0}, Pose{-4, 0, 0}));
+  Trajectory tr;
+  tr.vehicle = "car";
+  tr.dt = 1.0;
+  for (int k = 0; k <= 4; ++k) tr.points.emplace_back(-k, 0.0);
+  tr.gears.assign(4, Gear::reverse);
+  const PlanVerdict verdict = check_plan(s, {tr});
+  ASSERT_EQ(verdict.violations.size(), 4u);
+  for (const PlanViolation& v : verdict.violations) {
+    EXPECT_EQ(v.kind, PlanViolationKind::speed);
+    EXPECT_NEAR(v.amount, 1.0 / 0.75, 1e-12);
+  }
+  // A car that cannot reverse: the amount is the speed itself.
+  s.vehicles[0].model.max_reverse_speed = 0.0;
+  const PlanVerdict none = check_plan(s, {tr});
+  ASSERT_EQ(none.violations.size(), 4u);
+  EXPECT_EQ(none.violations[0].amount, 1.0);
+  // Facing west and driving forward the same points ask for nothing.
+  Scenario west = s;
+  west.vehicles[0].start.heading = kPi;
+  west.vehicles[0].goal.heading = kPi;
+  Trajectory forward = tr;
+  forward.gears.clear();
+  EXPECT_TRUE(check_plan(west, {forward}).valid());
+}
+
 TEST(Reverse, TrackerExecutesAThreePointTurnToItsGoalWithoutContact) {
   const Trajectory tr = three_point_turn(2.0, 2.0);
   const Scenario s = scenario_for(tr, 0.0, kPi, 0.5);
