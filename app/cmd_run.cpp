@@ -1,6 +1,7 @@
-// `fleetbed run [SCENARIO]`: plan, execute the plan in Box2D with car-like bodies steered
-// by pure pursuit, measure, and write scenario.yaml, plan.csv, convergence.csv, trace.csv
-// and report.json (DESIGN.md, Execution and Measurement).
+// `fleetbed run [SCENARIO] [--plan FILE]`: plan (or read a plan made elsewhere), execute the
+// plan in Box2D with car-like bodies steered by pure pursuit, measure, and write
+// scenario.yaml, plan.csv, convergence.csv, trace.csv and report.json (DESIGN.md, Execution
+// and Measurement; docs/interop.md for external plans).
 #include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
@@ -24,6 +25,8 @@ struct RunOptions {
   std::string scenario;
   std::string out = "out";
   std::string planner = "chomp";
+  std::string plan;        ///< an external plan file (plan.csv or a CL-CBS solution)
+  double step_time = 0.0;  ///< s per CL-CBS step; 0 = the smallest within max_speed
   ScenarioOverrides overrides;
   RenderOptions render;  ///< --video, --frames, --figures, --fps, --size
 };
@@ -45,10 +48,14 @@ void print_summary(const RunRecord& record, const std::string& out) {
   const Scenario& scenario = record.scenario;
   const PlanResult& plan = record.plan;
   const ExecutionReport& run = *record.execution;
-  std::printf("%s: %zu vehicles, planner %s (preset %s): %s after %d iterations, %.3f s\n",
-              scenario.name.c_str(), scenario.vehicles.size(), run.planner_choice.c_str(),
-              scenario.planner.preset.c_str(), enum_name(plan.status), plan.iterations,
-              plan.wall_time_s);
+  if (plan.status == PlannerStatus::external)
+    std::printf("%s: %zu vehicles, external plan %s: %s\n", scenario.name.c_str(),
+                scenario.vehicles.size(), plan.source.c_str(), plan.message.c_str());
+  else
+    std::printf("%s: %zu vehicles, planner %s (preset %s): %s after %d iterations, %.3f s\n",
+                scenario.name.c_str(), scenario.vehicles.size(), run.planner_choice.c_str(),
+                scenario.planner.preset.c_str(), enum_name(plan.status), plan.iterations,
+                plan.wall_time_s);
   const double sim_wall = run.timing.total_s - run.timing.plan_s;
   std::printf("run: %s, %.2f s simulated in %.3f s (%.0fx real time)%s%s\n", run.status.c_str(),
               run.simulated_time, sim_wall, sim_wall > 0.0 ? run.simulated_time / sim_wall : 0.0,
@@ -97,9 +104,14 @@ int run_run(const RunOptions& opt) {
 
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
   parse_enum(opt.planner, planner);  // checked by the option
-  sim::RunResult run = sim::run_scenario(*scenario, planner);
+  ExternalPlanOptions plan_options;
+  plan_options.step_time = opt.step_time;
+  sim::RunResult run = opt.plan.empty() ? sim::run_scenario(*scenario, planner)
+                                        : sim::run_plan_file(*scenario, opt.plan, plan_options);
   if (run.status == sim::RunStatus::plan_failed || run.status == sim::RunStatus::invalid_input) {
-    std::cerr << scenario->source << ": " << run.message << '\n';
+    // The plan reader's errors name the plan file; the others concern the scenario.
+    const bool plan_file_error = !opt.plan.empty() && run.status == sim::RunStatus::plan_failed;
+    std::cerr << (plan_file_error ? "" : scenario->source + ": ") << run.message << '\n';
     return kExitBadInput;
   }
 
@@ -119,10 +131,20 @@ void add_run_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("scenario", opt->scenario,
                   "scenario file (YAML); omitted: the built-in port-terminal scenario");
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
-  sub->add_option("--planner", opt->planner,
-                  "chomp, or straight: the baseline without optimisation")
-      ->check(CLI::IsMember({"chomp", "straight"}))
-      ->capture_default_str();
+  CLI::Option* planner = sub->add_option("--planner", opt->planner,
+                                         "chomp, or straight: the baseline without optimisation")
+                             ->check(CLI::IsMember({"chomp", "straight"}))
+                             ->capture_default_str();
+  CLI::Option* plan =
+      sub->add_option("--plan", opt->plan,
+                      "execute this plan instead of planning: fleetbed's plan.csv (FILE.csv) or "
+                      "a CL-CBS solution (YAML); docs/interop.md")
+          ->excludes(planner);
+  sub->add_option("--step-time", opt->step_time,
+                  "s per step of a CL-CBS solution (default: the smallest at which no step "
+                  "needs more than the vehicle's max_speed)")
+      ->check(number_between(0.0, 3600.0, true))
+      ->needs(plan);
   sub->add_option("--vehicle-model", opt->overrides.vehicle_model,
                   "replace every vehicle's model by a named one (e.g. agv: drive the point-robot "
                   "thesis cases)");

@@ -74,6 +74,12 @@ RunResult execute_plan(const Scenario& scenario, const PlanResult& plan) {
 }
 
 RunResult run_scenario(const Scenario& scenario, PlannerChoice planner) {
+  if (planner == PlannerChoice::external) {
+    RunResult failed;
+    failed.planner = planner;
+    failed.message = "run_scenario: an external plan has no planner to call; use run_plan_file()";
+    return failed;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const PlanResult plan =
       planner == PlannerChoice::chomp ? plan_chomp(scenario) : plan_straight(scenario);
@@ -83,6 +89,35 @@ RunResult run_scenario(const Scenario& scenario, PlannerChoice planner) {
   run.planner = planner;
   run.profile.plan_s = plan_s;
   run.profile.total_s += plan_s;
+  return run;
+}
+
+RunResult run_external_plan(const Scenario& scenario, const PlanResult& plan) {
+  RunResult run = execute_plan(scenario, plan);
+  run.planner = PlannerChoice::external;
+  return run;
+}
+
+RunResult run_plan_file(const Scenario& scenario, const std::string& path,
+                        const ExternalPlanOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ExternalPlanRead read = read_external_plan_file(scenario, path, options);
+  const double read_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RunResult run;
+  if (read.ok()) {
+    read.plan->wall_time_s = read_s;
+    run = run_external_plan(scenario, *read.plan);
+  } else {
+    run.planner = PlannerChoice::external;
+    run.status = RunStatus::plan_failed;
+    run.message = read.error;
+    run.plan.status = PlannerStatus::invalid_input;
+    run.plan.message = read.error;
+    run.plan.source = path;
+  }
+  run.profile.plan_s = read_s;
+  run.profile.total_s += read_s;
   return run;
 }
 

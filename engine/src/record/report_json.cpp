@@ -189,6 +189,13 @@ std::string get_object(const json& parent, const char* key, const std::string& w
 
 json planner_section(const Scenario& scenario, const PlanResult& plan) {
   json j;
+  if (plan.status == PlannerStatus::external) {  // read from a file: no planner setting applies
+    j["name"] = "external";
+    j["source"] = plan.source;
+    visit_planner(plan, Put{j});
+    j["dt"] = plan.trajectories.empty() ? 0.0 : plan.trajectories.front().dt;
+    return j;
+  }
   j["preset"] = scenario.planner.preset;
   j["interference"] = enum_name(scenario.planner.interference);
   visit_planner(plan, Put{j});
@@ -381,6 +388,10 @@ std::string parse_report_json(const std::string& text, RunRecord& record,
   std::string error = get_object(report, "planner", source, record.plan,
                                  [](auto& v, auto&& f) { visit_planner(v, f); });
   if (!error.empty()) return error;
+  if (const auto planner = report.find("planner"); planner != report.end()) {
+    const auto file = planner->find("source");  // the file an external plan was read from
+    if (file != planner->end() && file->is_string()) record.plan.source = file->get<std::string>();
+  }
   if (report.contains("vehicles")) {
     if (!report["vehicles"].is_array()) return source + ": vehicles is not an array";
     error = get_end_headings(report["vehicles"], source, record);

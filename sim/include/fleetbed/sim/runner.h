@@ -7,6 +7,7 @@
 
 #include "fleetbed/core/fields.h"
 #include "fleetbed/plan/chomp.h"
+#include "fleetbed/record/external_plan.h"
 #include "fleetbed/record/trace.h"
 #include "fleetbed/scenario/scenario.h"
 
@@ -16,10 +17,11 @@
 
 namespace fleetbed::sim {
 
-/// Which planner run_scenario() calls.
+/// Which planner made the plan: the one run_scenario() calls, or none (external).
 enum class PlannerChoice {
   chomp,     ///< plan_chomp(): multi-vehicle CHOMP with scenario.planner
   straight,  ///< plan_straight(): the baseline, straight lines at constant speed
+  external,  ///< a plan made elsewhere, read from a file (run_plan_file()); nothing planned
 };
 
 /// How a run ended. Collisions and missed goals are outcomes, not statuses.
@@ -105,7 +107,19 @@ std::optional<std::string> execution_problem(const Scenario& scenario);
 RunResult execute_plan(const Scenario& scenario, const PlanResult& plan);
 
 /// Plans the scenario with the chosen planner, then executes the plan (execute_plan()).
+/// PlannerChoice::external has no planner to call: status invalid_input (use run_plan_file()).
 RunResult run_scenario(const Scenario& scenario, PlannerChoice planner);
+
+/// Executes a plan made elsewhere (status PlannerStatus::external, read by
+/// read_external_plan_file()) and measures it exactly as a planned run; planner external.
+RunResult run_external_plan(const Scenario& scenario, const PlanResult& plan);
+
+/// Reads the plan file at `path` (read_external_plan_file()) and runs it
+/// (run_external_plan()); RunProfile::plan_s is the time spent reading. A file that cannot
+/// be read gives status plan_failed, the reader's error as message and a plan with status
+/// invalid_input; nothing is executed.
+RunResult run_plan_file(const Scenario& scenario, const std::string& path,
+                        const ExternalPlanOptions& options = {});
 
 }  // namespace fleetbed::sim
 
@@ -113,8 +127,10 @@ namespace fleetbed {
 
 template <>
 struct EnumTable<sim::PlannerChoice> {
-  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 2> entries{
-      {{sim::PlannerChoice::chomp, "chomp"}, {sim::PlannerChoice::straight, "straight"}}};
+  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 3> entries{
+      {{sim::PlannerChoice::chomp, "chomp"},
+       {sim::PlannerChoice::straight, "straight"},
+       {sim::PlannerChoice::external, "external"}}};
 };
 
 template <>
