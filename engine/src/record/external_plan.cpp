@@ -114,7 +114,8 @@ PlanResult read_clcbs_solution(const Scenario& scenario, const std::string& text
     const std::string key = "schedule." + name;
     const int index = vehicle_index(scenario, name);
     if (index < 0)
-      fail_at(file, entry.first, key, "no vehicle '" + name + "' in the scenario " + scenario.name);
+      fail_at(file, entry.first, key,
+              "vehicle '" + name + "' is not in the scenario " + scenario.name);
     if (by_index.count(index)) fail_at(file, entry.first, key, "a second schedule for " + name);
     const YAML::Node states = entry.second;
     if (!states.IsSequence() || states.size() == 0)
@@ -221,7 +222,7 @@ PlanResult read_plan_csv(const Scenario& scenario, const std::string& text, cons
     const int index = vehicle_index(scenario, tr.vehicle);
     if (index < 0)
       fail(file, rows.first_line.at(tr.vehicle), 1, "vehicle",
-           "no vehicle '" + tr.vehicle + "' in the scenario " + scenario.name);
+           "vehicle '" + tr.vehicle + "' is not in the scenario " + scenario.name);
     waypoints += tr.points.size();
     by_index.emplace(index, std::move(tr));
   }
