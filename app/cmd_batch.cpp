@@ -5,6 +5,7 @@
 #include "common.h"
 #include "render_options.h"
 
+#include "fleetbed/record/external_plan.h"
 #include "fleetbed/record/files.h"
 #include "fleetbed/record/run_folder.h"
 #include "fleetbed/scenario/generators.h"
@@ -14,6 +15,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -26,6 +28,8 @@ struct BatchCommandOptions {
   long count = 0;
   std::uint64_t seed = 0;
   std::vector<std::string> scenarios;  ///< scenario files instead of a generator
+  std::string plans;                   ///< folder of external plans, one per scenario file
+  double step_time = 0.0;              ///< s per CL-CBS step; 0 = the smallest within max_speed
   int jobs = 0;
   std::string out = "batch";
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
@@ -66,6 +70,32 @@ void print_summary(const nlohmann::json& s) {
               t["max"].get<double>());
 }
 
+/// The plan file for the scenario file `scenario` in the folder `plans`: DIR/NAME.yaml or
+/// DIR/NAME.csv for NAME.yaml; "" when there is none; an error when there are both, or when
+/// the plan cannot be read for any reason but an empty file (what CL-CBS writes when it
+/// finds no solution: a planner failure, kept as the run's row).
+std::string find_plan_file(const std::string& plans, const std::string& scenario_path,
+                           const Scenario& scenario, const ExternalPlanOptions& options,
+                           std::string& error) {
+  const std::string stem = std::filesystem::path(scenario_path).stem().string();
+  const std::string yaml = join_path(plans, stem + ".yaml"), csv = join_path(plans, stem + ".csv");
+  const bool has_yaml = std::filesystem::is_regular_file(yaml);
+  const bool has_csv = std::filesystem::is_regular_file(csv);
+  if (has_yaml && has_csv) {
+    error = scenario_path + ": two plans, " + yaml + " and " + csv + "; keep one";
+    return "";
+  }
+  if (!has_yaml && !has_csv) return "";
+  const std::string path = has_yaml ? yaml : csv;
+  const std::optional<std::string> text = read_file_if_exists(path);
+  const bool empty = text && text->find_first_not_of(" \t\r\n") == std::string::npos;
+  if (!empty) {
+    const ExternalPlanRead read = read_external_plan_file(scenario, path, options);
+    if (!read.ok()) error = read.error;
+  }
+  return path;
+}
+
 /// Reruns the first `k` failed runs (index order) and writes their outputs, rendered as a
 /// video, into OUT/failures/run-INDEX/. Runs are deterministic, so the rerun is the run.
 int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& rows, int k,
@@ -75,13 +105,16 @@ int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& 
     if (rendered >= k) break;
     if (row.success) continue;
     const sim::RunInput input = spec.make_run(row.index);
-    if (!input.scenario) continue;
+    if (!input.scenario || input.plan_missing) continue;
     ++rendered;
     const Scenario& scenario = *input.scenario;
     char name[32];
     std::snprintf(name, sizeof name, "run-%05ld", row.index);
     const std::string dir = join_path(join_path(out, "failures"), name);
-    const RunRecord record = sim::run_record(scenario, sim::run_scenario(scenario, spec.planner));
+    const RunRecord record = sim::run_record(
+        scenario, input.plan_file.empty()
+                      ? sim::run_scenario(scenario, spec.planner)
+                      : sim::run_plan_file(scenario, input.plan_file, spec.plan_options));
     write_run_folder(dir, record);
     RenderOptions video;
     video.video = true;
@@ -98,6 +131,10 @@ int run_batch_command(const BatchCommandOptions& opt) {
   };
   if (opt.generator.empty() == opt.scenarios.empty())
     return fail("give either --generator KIND --count N, or scenario files (not both)");
+  if (!opt.plans.empty() && opt.scenarios.empty())
+    return fail("--plans needs scenario files: the plan of NAME.yaml is PLANS/NAME.yaml or .csv");
+  if (!opt.plans.empty() && !std::filesystem::is_directory(opt.plans))
+    return fail("--plans " + opt.plans + ": no such folder");
   std::string shard_error;
   const auto shard = sim::parse_shard(opt.shard, shard_error);
   if (!shard) return fail(shard_error);
@@ -153,23 +190,41 @@ int run_batch_command(const BatchCommandOptions& opt) {
                                {"count", opt.count}};
   } else {
     auto scenarios = std::make_shared<std::vector<Scenario>>();
+    auto plan_files = std::make_shared<std::vector<std::string>>();
+    spec.plan_options.step_time = opt.step_time;
     for (const std::string& path : opt.scenarios) {
       auto scenario = load_scenario_for_command(path, opt.overrides);
       if (!scenario) return kExitBadInput;
       if (auto problem = sim::execution_problem(*scenario)) return fail(path + ": " + *problem);
       if (auto problem = render_request_problem(failure_video, *scenario))
         return fail(path + ": " + *problem);
+      if (!opt.plans.empty()) {  // every plan is read once up front: a bad one stops the batch
+        std::string error;
+        plan_files->push_back(find_plan_file(opt.plans, path, *scenario, spec.plan_options, error));
+        if (!error.empty()) {
+          std::cerr << error << '\n';
+          return kExitBadInput;
+        }
+      }
       scenarios->push_back(std::move(*scenario));
     }
     spec.count = static_cast<long>(scenarios->size());
     const std::vector<std::string> paths = opt.scenarios;
-    spec.make_run = [scenarios, paths](long index) {
+    const bool external = !opt.plans.empty();
+    if (external) spec.planner = sim::PlannerChoice::external;
+    spec.make_run = [scenarios, paths, plan_files, external](long index) {
+      const auto i = static_cast<std::size_t>(index);
       sim::RunInput input;
-      input.scenario_id = paths[static_cast<std::size_t>(index)];
-      input.scenario = (*scenarios)[static_cast<std::size_t>(index)];
+      input.scenario_id = paths[i];
+      input.scenario = (*scenarios)[i];
+      if (external) {
+        input.plan_file = (*plan_files)[i];
+        input.plan_missing = input.plan_file.empty();
+      }
       return input;
     };
     spec.manifest["source"] = {{"files", opt.scenarios}};
+    if (external) spec.manifest["plans"] = {{"folder", opt.plans}, {"step_time", opt.step_time}};
   }
 
   sim::BatchOptions options;
@@ -190,6 +245,9 @@ int run_batch_command(const BatchCommandOptions& opt) {
               opt.out.c_str(), outcome.shard_runs, shard->to_string().c_str(), outcome.resumed,
               outcome.executed, outcome.wall_s);
   print_summary(outcome.summary);
+  if (!opt.plans.empty())  // outside every rate but success's (a run without a plan fails)
+    std::printf("plans missing:    %ld (row status plan_missing)\n",
+                outcome.summary["run_status"].value("plan_missing", 0L));
   std::printf("wrote %s/{batch.json,results.csv,summary.json}\n", opt.out.c_str());
   if (opt.render_failures > 0)
     return render_failures(spec, outcome.rows, opt.render_failures, opt.out);
@@ -240,10 +298,20 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
   const std::map<std::string, sim::PlannerChoice> planners{
       {"chomp", sim::PlannerChoice::chomp}, {"straight", sim::PlannerChoice::straight}};
-  sub->add_option("--planner", opt->planner,
-                  "chomp, or straight: the baseline without optimisation")
-      ->transform(CLI::CheckedTransformer(planners, CLI::ignore_case))
-      ->default_str("chomp");
+  CLI::Option* planner = sub->add_option("--planner", opt->planner,
+                                         "chomp, or straight: the baseline without optimisation")
+                             ->transform(CLI::CheckedTransformer(planners, CLI::ignore_case))
+                             ->default_str("chomp");
+  CLI::Option* plans =
+      sub->add_option("--plans", opt->plans,
+                      "folder of external plans: scenario NAME.yaml runs DIR/NAME.yaml (a CL-CBS "
+                      "solution) or DIR/NAME.csv (plan.csv); none: row status plan_missing")
+          ->excludes(planner);
+  sub->add_option("--step-time", opt->step_time,
+                  "s per step of the CL-CBS solutions (default: the smallest at which no step "
+                  "needs more than the vehicle's max_speed)")
+      ->check(number_between(0.0, 3600.0, true))
+      ->needs(plans);
   add_planner_override_options(sub, opt->overrides);
   sub->add_option("--shard", opt->shard,
                   "K/N: run only the runs with index % N == K - 1 (K is 1-based)")

@@ -155,6 +155,17 @@ class Progress {
   Clock::time_point last_print_;
 };
 
+/// The row of a scenario without its external plan (`fleetbed batch --plans`).
+RunRow plan_missing_row(long index, const RunInput& input, const Scenario& scenario) {
+  RunRow r;
+  r.index = index;
+  r.scenario = input.scenario_id;
+  r.seed = input.seed;
+  r.vehicles = static_cast<int>(scenario.vehicles.size());
+  r.status = "plan_missing";
+  return r;
+}
+
 /// Checks the folder against the batch and returns the rows already done (for --resume).
 std::vector<RunRow> prepare_folder(const BatchSpec& spec, const BatchOptions& options,
                                    const nlohmann::json& manifest) {
@@ -244,6 +255,12 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
           const RunInput input = spec.make_run(index);
           if (!input.scenario) {
             row = generator_failed_row(index, input.scenario_id, input.seed.value_or(0), 0);
+          } else if (input.plan_missing) {
+            row = plan_missing_row(index, input, *input.scenario);
+          } else if (!input.plan_file.empty()) {
+            const RunResult run =
+                run_plan_file(*input.scenario, input.plan_file, spec.plan_options);
+            row = make_row(index, input.scenario_id, input.seed, run);
           } else {
             const RunResult run = run_scenario(*input.scenario, spec.planner);
             row = make_row(index, input.scenario_id, input.seed, run);

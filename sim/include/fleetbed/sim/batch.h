@@ -141,6 +141,12 @@ struct RunInput {
   std::string scenario_id;
   std::optional<std::uint64_t> seed;  ///< the generator seed, if generated
   std::string error;                  ///< why there is no scenario
+  /// An external plan to execute instead of planning (`fleetbed batch --plans`): read with
+  /// BatchSpec::plan_options by run_plan_file(); empty: plan with BatchSpec::planner.
+  std::string plan_file;
+  /// The batch executes external plans and this scenario has none: its row has status
+  /// "plan_missing" and nothing else (not planned, not executed, no planner failure).
+  bool plan_missing = false;
 };
 
 /// What a batch is. `make_run` is called concurrently from the worker threads and must be
@@ -149,6 +155,7 @@ struct BatchSpec {
   long count = 0;  ///< runs in the whole batch, indices 0 ... count - 1
   std::function<RunInput(long index)> make_run;
   PlannerChoice planner = PlannerChoice::chomp;
+  ExternalPlanOptions plan_options;  ///< how RunInput::plan_file is read
   /// Describes the batch for batch.json (generator, seed, files, planner settings...);
   /// run_batch() adds "runs", "planner" and "shard". Two processes may resume or merge
   /// each other's results only when their manifests agree (merge ignores "shard").
