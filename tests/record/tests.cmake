@@ -12,3 +12,6 @@ fleetbed_add_test(run_folder_test
 fleetbed_add_test(csv_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/csv_test.cpp
   LIBS fleetbed::engine)
+fleetbed_add_test(external_plan_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/external_plan_test.cpp
+  LIBS fleetbed::engine)
