@@ -24,3 +24,7 @@ fleetbed_add_test(check_command_test
 add_dependencies(check_command_test fleetbed)
 # The tree's layout rules: clang-format, 100 columns, 450 lines, the engine's rooms.
 add_test(NAME layout COMMAND ${PROJECT_SOURCE_DIR}/tools/check-layout.sh ${PROJECT_SOURCE_DIR})
+fleetbed_add_test(external_plan_command_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/external_plan_command_test.cpp
+  LIBS fleetbed::engine nlohmann_json::nlohmann_json)
+add_dependencies(external_plan_command_test fleetbed)
