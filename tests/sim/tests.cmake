@@ -15,3 +15,5 @@ target_include_directories(separation_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src
 # One steering-lock rule through the loader, the checks, the planner and the runner.
 fleetbed_add_test(steering_lock_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/steering_lock_test.cpp
   LIBS fleetbed::sim)
+fleetbed_add_test(external_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/external_run_test.cpp
+  LIBS fleetbed::sim)
