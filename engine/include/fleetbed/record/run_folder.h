@@ -66,7 +66,7 @@ struct RunTiming {
 
 /// The measured execution of a plan (report.json's top level, DESIGN.md, Measurement).
 struct ExecutionReport {
-  std::string planner_choice = "chomp";          ///< "chomp" or "straight"
+  std::string planner_choice = "chomp";          ///< "chomp", "straight" or "external"
   std::string status;                            ///< the run's status name ("completed", ...)
   std::string message;                           ///< why, for every status but completed
   bool success = false;                          ///< every vehicle at its goal and no collision
