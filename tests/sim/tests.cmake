@@ -18,3 +18,6 @@ fleetbed_add_test(steering_lock_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/ste
 # Reverse gear end to end: the checker and the tracker in Box2D on plans with cusps.
 fleetbed_add_test(reverse_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/reverse_test.cpp LIBS
   fleetbed::sim)
+# An external plan runs and measures as the same trajectories given in code.
+fleetbed_add_test(external_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/external_run_test.cpp
+  LIBS fleetbed::sim)
