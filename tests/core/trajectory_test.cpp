@@ -108,6 +108,13 @@ TEST(Trajectory, CurvatureOfACuspIsThatOfThePathUnfoldedThere) {
   EXPECT_NEAR(waypoint_curvatures(corner)[2], unfolded, 1e-12);
   // Inside the reverse stretch the Menger curvature of the points as they are: collinear.
   EXPECT_NEAR(waypoint_curvatures(corner)[3], 0.0, 1e-12);
+  // Waiting at the cusp first does not hide the turn: the cusp is measured from the last
+  // waypoint before the wait.
+  Trajectory waiting{
+      "v", 1.0, {{0, 0}, {1, 0}, {2, 0}, {2, 0}, {1, 0.1}, {0, 0.2}}, std::nullopt, {}};
+  waiting.gears = {Gear::forward, Gear::forward, Gear::forward, Gear::reverse, Gear::reverse};
+  ASSERT_TRUE(is_cusp(waiting, 3));
+  EXPECT_NEAR(interior_curvature(waiting, 3), unfolded, 1e-12);
 }
 
 TEST(Trajectory, EndCurvaturesOfReverseEndsLeaveAndArriveBackwards) {

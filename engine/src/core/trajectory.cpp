@@ -75,8 +75,11 @@ EndCurvatures end_curvatures(const Trajectory& tr, double start_heading, double 
 }
 
 double interior_curvature(const Trajectory& tr, size_t k) {
-  const Vec2 next = is_cusp(tr, k) ? unfolded_next(tr, k) : tr.points[k + 1];
-  return menger_curvature(tr.points[k - 1], tr.points[k], next);
+  if (!is_cusp(tr, k)) return menger_curvature(tr.points[k - 1], tr.points[k], tr.points[k + 1]);
+  // A car that waited at the cusp arrived from the last waypoint it stood elsewhere.
+  size_t before = k - 1;
+  while (before > 0 && (tr.points[before] - tr.points[k]).norm() <= kSamePoint) --before;
+  return menger_curvature(tr.points[before], tr.points[k], unfolded_next(tr, k));
 }
 
 std::vector<double> waypoint_curvatures(const Trajectory& tr) {

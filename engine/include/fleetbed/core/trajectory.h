@@ -97,9 +97,9 @@ struct EndCurvatures {
 EndCurvatures end_curvatures(const Trajectory& trajectory, double start_heading,
                              double goal_heading);
 
-/// Curvature at interior waypoint k (1/m, signed, 0 < k < last): the Menger curvature of it
-/// and its neighbours, with unfolded_next() for the next one at a cusp. The one rule of
-/// waypoint_curvatures() and the plan checker.
+/// Curvature at interior waypoint k (1/m, signed, 0 < k < last): Menger of it and its neighbours;
+/// at a cusp of the last earlier waypoint apart from it (a car may wait there), it and
+/// unfolded_next(). The one rule of waypoint_curvatures() and the plan checker.
 double interior_curvature(const Trajectory& trajectory, std::size_t k);
 
 /// Curvature at each waypoint (1/m, signed, of the path in the direction of motion),
