@@ -192,12 +192,17 @@ TEST_F(ExternalPlanCommand, BatchRunsAFolderOfSolutions) {
   const fs::path plans = dir_ / "plans";
   fs::create_directories(plans);
   fs::copy_file(kSolution, plans / (kInstance + ".yaml"));
+  const std::string ten = "map_50by50_obst25_agents10_ex0";  // a second real solution
+  fs::copy_file(kData / "solutions" / (ten + ".yaml"), plans / (ten + ".yaml"));
+  ASSERT_EQ(run("import clcbs " + (kData / (ten + ".yaml")).string() + " -o " +
+                (dir_ / "scenarios" / (ten + ".yaml")).string()),
+            0);
   fs::copy_file(scenario_, dir_ / "scenarios" / "lonely.yaml");    // no plan
   fs::copy_file(scenario_, dir_ / "scenarios" / "unsolved.yaml");  // CL-CBS found none
   std::ofstream(plans / "unsolved.yaml");                          // its empty output
   const std::string scenarios = (dir_ / "scenarios").string();
   const std::string files = scenarios + "/" + kInstance + ".yaml " + scenarios + "/lonely.yaml " +
-                            scenarios + "/unsolved.yaml";
+                            scenarios + "/unsolved.yaml " + scenarios + "/" + ten + ".yaml";
   const fs::path out = dir_ / "batch";
   std::string log;
   ASSERT_EQ(
@@ -205,15 +210,17 @@ TEST_F(ExternalPlanCommand, BatchRunsAFolderOfSolutions) {
       << log;
   EXPECT_NE(log.find("plans missing:    1"), std::string::npos) << log;
   const auto rows = csv_rows(out / "results.csv");
-  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].at("status"), "completed");
   EXPECT_EQ(rows[0].at("planner_status"), "external");
   EXPECT_EQ(rows[1].at("status"), "plan_missing");
   EXPECT_EQ(rows[1].at("planner_status"), "");
   EXPECT_EQ(rows[2].at("status"), "plan_failed");
   EXPECT_EQ(rows[2].at("planner_status"), "invalid_input");
+  EXPECT_EQ(rows[3].at("status"), "completed");
+  EXPECT_EQ(rows[3].at("vehicles"), "10");
   const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
-  EXPECT_EQ(summary["executed_runs"], 1);
+  EXPECT_EQ(summary["executed_runs"], 2);
   EXPECT_EQ(summary["planner_failures"], 1);  // the empty solution, not the missing one
   EXPECT_EQ(summary["run_status"]["plan_missing"], 1);
   const nlohmann::json manifest = nlohmann::json::parse(slurp(out / "batch.json"));
