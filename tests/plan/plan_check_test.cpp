@@ -82,12 +82,16 @@ TEST(PlanCheck, CurvatureAgainstTheTurningRadiusInsideAndAtBothEnds) {
       EXPECT_TRUE(v.valid()) << plan_violation_name(v.violations[0].kind);
       continue;
     }
-    // Every waypoint, ends included, asks for 1 / (0.9 R_min): Menger curvature of points
-    // on a circle and the tangent arc from the circle's own heading are both exact.
+    // Every waypoint, ends included, asks the body centre for 1 / (0.9 R_min): Menger
+    // curvature of points on a circle and the tangent arc from the circle's own heading are
+    // both exact. The rear axle, L / 2 behind the centre, then runs a circle of radius
+    // sqrt(r^2 - (L/2)^2), which the checker measures.
+    const double half = 0.5 * s.vehicles[0].model.wheelbase;
+    const double axle_radius = std::sqrt(r * r - half * half);
     ASSERT_EQ(v.violations.size(), 13u);
     for (const PlanViolation& x : v.violations) {
       EXPECT_EQ(x.kind, PlanViolationKind::curvature);
-      EXPECT_NEAR(x.amount, 1.0 / 0.9, 1e-9);
+      EXPECT_NEAR(x.amount, r_min / axle_radius, 1e-9);
     }
   }
 }
@@ -102,7 +106,65 @@ TEST(PlanCheck, TheTurnIntoTheGoalHeadingIsPartOfThePlan) {
   ASSERT_EQ(v.violations.size(), 1u);
   EXPECT_EQ(v.violations[0].kind, PlanViolationKind::curvature);
   EXPECT_DOUBLE_EQ(v.violations[0].time, 10.0);
-  EXPECT_NEAR(v.violations[0].amount, (2.0 / 1.5) * s.vehicles[0].model.min_turning_radius(), 1e-9);
+  // Measured at the rear axle, 0.4 m behind the centre (below): a little less than the
+  // centre's 2 / 1.5, far above 1 / R_min.
+  const double r_min = s.vehicles[0].model.min_turning_radius();
+  EXPECT_GT(v.violations[0].amount, 1.2 * r_min);
+  EXPECT_LT(v.violations[0].amount, (2.0 / 1.5) * r_min);
+}
+
+/// The body-centre plan of a car whose rear axle runs a circle of radius `axle_radius` about
+/// the origin counter-clockwise from angle 0, `n` steps of `step` m of axle arc, 1 s each.
+/// The car's heading is the axle circle's tangent; the centre leads the axle by L / 2.
+struct AxleArc {
+  Trajectory plan;
+  Pose start, goal;
+};
+AxleArc axle_arc(double axle_radius, double wheelbase, int n, double step) {
+  AxleArc a;
+  a.plan.vehicle = "a";
+  a.plan.dt = 1.0;
+  const auto pose_at = [&](double phi) {
+    const double heading = phi + 0.5 * kPi;
+    return Pose{axle_radius * std::cos(phi) + 0.5 * wheelbase * std::cos(heading),
+                axle_radius * std::sin(phi) + 0.5 * wheelbase * std::sin(heading), heading};
+  };
+  for (int k = 0; k <= n; ++k) a.plan.points.push_back(pose_at(k * step / axle_radius).position());
+  a.start = pose_at(0.0);
+  a.goal = pose_at(n * step / axle_radius);
+  return a;
+}
+
+// The steering bounds the rear axle's path (R_min = L / tan(max_steer) is its radius), and a
+// plan is the body centre's, which on an arc runs a wider circle and leaves the start 9.5 deg
+// off the heading for the clcbs car (atan(0.5 / 3)). A car at full lock is valid, inside and
+// at both ends; its axle on 0.98 R_min is not, by 1 / 0.98 everywhere; and a plan that puts
+// the centre on a circle of R_min asks the axle for sqrt(R^2 - (L/2)^2) < R_min.
+TEST(PlanCheck, CurvatureIsTheRearAxlesAtFullLockAndAtBothEnds) {
+  const VehicleModel model = *named_vehicle_model("clcbs");  // L = 1 m, R_min = 3 m, 2 m/s
+  const double r_min = model.min_turning_radius();
+  const auto check = [&](double axle_radius) {
+    const AxleArc a = axle_arc(axle_radius, model.wheelbase, 6, 2.0);
+    Scenario s;
+    s.vehicles = {car("a", a.start, a.goal)};
+    s.vehicles[0].model = model;
+    return check_plan(s, {a.plan});
+  };
+  const PlanVerdict full_lock = check(r_min);
+  EXPECT_TRUE(full_lock.valid()) << plan_violation_name(full_lock.violations[0].kind) << " at "
+                                 << full_lock.violations[0].time << ": "
+                                 << full_lock.violations[0].amount;
+  const PlanVerdict tight = check(0.98 * r_min);
+  ASSERT_EQ(tight.violations.size(), 7u);
+  for (const PlanViolation& x : tight.violations) {
+    EXPECT_EQ(x.kind, PlanViolationKind::curvature);
+    EXPECT_NEAR(x.amount, 1.0 / 0.98, 1e-9);
+  }
+  // The centre on a circle of R_min: the axle runs sqrt(R_min^2 - 1/4).
+  const double centre_on_r_min = std::sqrt(r_min * r_min - 0.25);
+  const PlanVerdict centre = check(centre_on_r_min);
+  ASSERT_EQ(centre.violations.size(), 7u);
+  EXPECT_NEAR(centre.violations[3].amount, r_min / centre_on_r_min, 1e-9);
 }
 
 TEST(PlanCheck, HeadOnOverlapIsFoundBetweenWaypointsOnce) {

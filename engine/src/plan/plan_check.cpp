@@ -122,6 +122,64 @@ class ContactRuns {
   std::size_t stamp_ = 0;
 };
 
+// A plan is the path of the body centre; the steering bounds the path of the rear axle
+// (kappa_max = tan(max_steer) / L is its curvature, R_min its radius), which the centre leads
+// by L / 2. On an arc of the axle of radius R the centre runs a circle of radius
+// sqrt(R^2 + (L/2)^2), so a centre curvature kappa_c asks the axle for
+// kappa_c / sqrt(1 - (kappa_c L / 2)^2): exact on arcs; infinite from 2 / L on.
+double rear_axle_curvature(double kappa_centre, double wheelbase) {
+  const double lead = 0.5 * wheelbase * kappa_centre;
+  if (!(std::abs(lead) < 1.0)) return std::copysign(std::numeric_limits<double>::infinity(), lead);
+  return kappa_centre / std::sqrt(1.0 - lead * lead);
+}
+
+Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+// The curvature of the rear axle's arc at one end of a plan: the axle sits L / 2 behind the
+// centre `end` along `car_heading` and moves along `motion_heading` (the car heading, + pi in
+// reverse; at the goal the arc is driven backwards from it, so + pi once more). At the
+// neighbouring waypoint the axle lies L / 2 behind it along the car's heading there, which
+// on the axle's tangent arc has turned by twice the chord's angle: a fixed point, found by
+// iteration. It contracts by about L / d (d the distance to the neighbour); where it does not
+// settle, a neighbour closer than about L, the centre's tangent arc is kept, converted.
+double end_arc_curvature(const Vec2& end, double car_heading, double motion_heading,
+                         const Vec2& neighbour, double wheelbase) {
+  const double half = 0.5 * wheelbase;
+  const Vec2 axle = end - half * unit(car_heading);
+  double heading_there = car_heading;
+  for (int i = 0; i < 60; ++i) {
+    const Vec2 chord = neighbour - half * unit(heading_there) - axle;
+    const double alpha = wrap_angle(std::atan2(chord.y(), chord.x()) - motion_heading);
+    const double next = car_heading + 2.0 * alpha;
+    if (std::abs(wrap_angle(next - heading_there)) < 1e-13)
+      return tangent_arc_curvature(axle, motion_heading, neighbour - half * unit(next));
+    heading_there = next;
+  }
+  return rear_axle_curvature(tangent_arc_curvature(end, motion_heading, neighbour), wheelbase);
+}
+
+// end_curvatures() of the rear axle (end_arc_curvature()), same waypoints and signs.
+EndCurvatures rear_axle_end_curvatures(const Trajectory& tr, double start_heading,
+                                       double goal_heading, double wheelbase) {
+  EndCurvatures c;
+  const std::vector<Vec2>& q = tr.points;
+  constexpr double kSamePoint = 1e-9;  // as end_curvatures(): the car still standing there
+  for (std::size_t k = 1; k < q.size(); ++k) {
+    if ((q[k] - q.front()).norm() <= kSamePoint) continue;
+    const double reverse = tr.gear(k - 1) == Gear::reverse ? kPi : 0.0;
+    c.start = end_arc_curvature(q.front(), start_heading, start_heading + reverse, q[k], wheelbase);
+    break;
+  }
+  for (std::size_t k = q.size() - 1; q.size() > 1 && k-- > 0;) {
+    if ((q[k] - q.back()).norm() <= kSamePoint) continue;
+    const double reverse = tr.gear(k) == Gear::reverse ? kPi : 0.0;
+    c.goal =
+        -end_arc_curvature(q.back(), goal_heading, goal_heading + reverse + kPi, q[k], wheelbase);
+    break;
+  }
+  return c;
+}
+
 void check_poses_curvature_speed(const SampledPlan& p, const PlanCheckParams& params,
                                  std::vector<PlanViolation>& out) {
   const VehicleSpec& v = *p.vehicle;
@@ -142,10 +200,13 @@ void check_poses_curvature_speed(const SampledPlan& p, const PlanCheckParams& pa
     if (std::abs(kappa) > kappa_max * (1.0 + params.curvature_tolerance))
       add(PlanViolationKind::curvature, k, std::abs(kappa) * r_min);
   };
-  const EndCurvatures ends = end_curvatures(tr, v.start.heading, v.goal.heading);
+  const double wheelbase = v.model.wheelbase;
+  const EndCurvatures ends =
+      rear_axle_end_curvatures(tr, v.start.heading, v.goal.heading, wheelbase);
   curvature(0, ends.start);
   // Per stretch between cusps; a cusp is measured on the path unfolded there.
-  for (std::size_t k = 1; k + 1 < tr.points.size(); ++k) curvature(k, interior_curvature(tr, k));
+  for (std::size_t k = 1; k + 1 < tr.points.size(); ++k)
+    curvature(k, rear_axle_curvature(interior_curvature(tr, k), wheelbase));
   curvature(tr.points.size() - 1, ends.goal);
 
   for (std::size_t k = 0; k + 1 < tr.points.size(); ++k) {

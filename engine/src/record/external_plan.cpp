@@ -300,10 +300,15 @@ std::vector<Gear> gears_from_motion(const std::vector<Pose>& poses) {
 double clcbs_step_time(const Scenario& scenario, const std::vector<Trajectory>& trajectories) {
   double dt = 0.0;
   for (std::size_t r = 0; r < trajectories.size() && r < scenario.vehicles.size(); ++r) {
-    const auto& points = trajectories[r].points;
-    const double max_speed = scenario.vehicles[r].model.max_speed;
-    for (std::size_t k = 0; k + 1 < points.size(); ++k)
-      dt = std::max(dt, (points[k + 1] - points[k]).norm() / max_speed);
+    const Trajectory& tr = trajectories[r];
+    const VehicleModel& model = scenario.vehicles[r].model;
+    for (std::size_t k = 0; k + 1 < tr.points.size(); ++k) {
+      // A reverse step within the reverse speed; a model that cannot reverse is held to its
+      // forward speed here and its reverse steps are the checker's violations.
+      const bool reverse = tr.gear(k) == Gear::reverse && model.max_reverse_speed > 0.0;
+      const double limit = reverse ? model.max_reverse_speed : model.max_speed;
+      dt = std::max(dt, (tr.points[k + 1] - tr.points[k]).norm() / limit);
+    }
   }
   return dt > 0.0 ? dt : 1.0;
 }

@@ -12,9 +12,14 @@
 ///     between cusps (a plan's segments carry their gear, Trajectory::gears): at every
 ///     interior waypoint of a stretch (Menger curvature of it and its neighbours), at every
 ///     cusp on the path unfolded there (interior_curvature(): the car's heading must not
-///     jump), and on the arcs out of the start heading and into the goal heading
-///     (end_curvatures(), along heading + pi where that end is driven in reverse), within
-///     `curvature_tolerance`;
+///     jump), and on the arcs out of the start heading and into the goal heading (along
+///     heading + pi where that end is driven in reverse), within `curvature_tolerance`.
+///     The curvature is the rear axle's, which the steering bounds, not the body centre's
+///     that the plan lists: inside, the centre's curvature kappa_c converted as on an arc,
+///     kappa_c / sqrt(1 - (kappa_c L / 2)^2); at the ends, the tangent arc of the axle itself
+///     (its position at the end is exact, at the neighbouring waypoint found with the
+///     heading the arc gives there), or, where the neighbour is closer than about L and that
+///     does not settle, the centre's tangent arc (end_curvatures()) converted;
 ///   - never asks for a speed above its model's max_speed on a forward segment, nor above
 ///     its max_reverse_speed on a reverse one;
 /// and no two footprints overlap, and no footprint touches an obstacle or leaves the world's

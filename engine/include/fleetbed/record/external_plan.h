@@ -69,7 +69,8 @@ ExternalPlanRead read_external_plan_file(const Scenario& scenario, const std::st
 std::vector<Gear> gears_from_motion(const std::vector<Pose>& poses);
 
 /// The time per CL-CBS step: the smallest dt at which no step of any vehicle needs more
-/// than its model's max_speed, max over vehicles and steps of |p[k+1] - p[k]| / max_speed
+/// than its model's speed limit in that step's gear, max over vehicles and steps of
+/// |p[k+1] - p[k]| / limit, the limit max_speed forward and max_reverse_speed in reverse
 /// (body-centre chords, the speed the plan checker measures). `trajectories` are in the
 /// scenario's order; 1 s when no vehicle moves.
 double clcbs_step_time(const Scenario& scenario, const std::vector<Trajectory>& trajectories);
