@@ -50,7 +50,8 @@ int run_generate(const GenerateOptions& opt) {
     std::cerr << "command line: " << result.error << '\n';
     return kExitBadInput;
   }
-  const std::string yaml = scenario_to_yaml(*result.scenario);
+  const std::string yaml =
+      generator_file_comment(request, *result.scenario) + scenario_to_yaml(*result.scenario);
   if (opt.out.empty()) {
     std::cout << yaml;
   } else {

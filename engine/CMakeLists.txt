@@ -14,6 +14,7 @@ target_sources(fleetbed_engine PRIVATE
 # scenario/: scenario model, loader and its checks, writer, planner presets, generators
 # (the registry and entry points in generators.cpp, one file per generator)
 target_sources(fleetbed_engine PRIVATE
+  src/scenario/departure.cpp
   src/scenario/generators.cpp
   src/scenario/generators_antipodal.cpp
   src/scenario/generators_intersection.cpp

@@ -14,3 +14,5 @@ fleetbed_add_test(overrides_test
   LIBS fleetbed::engine)
 fleetbed_add_test(import_clcbs_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/import_clcbs_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(departure_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/departure_test.cpp LIBS fleetbed::engine)

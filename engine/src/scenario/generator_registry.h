@@ -113,8 +113,9 @@ Pose rounded_pose(double x, double y, double heading);
 Scenario empty_scenario(const std::string& kind, const GeneratorRequest& request, int count,
                         const std::string& model_name);
 
-/// Validity of a finished placement: validate_scenario(), and the vehicles' bodies at
-/// their goals grown by `goal_gap / 2` do not touch.
+/// Validity of a finished placement: validate_scenario(), the vehicles' bodies at their
+/// goals grown by `goal_gap / 2` do not touch, and every start can be left and every goal
+/// reached forward (unleaveable_end(), departure.h).
 bool placement_valid(const Scenario& scenario, double goal_gap);
 
 }  // namespace fleetbed::detail

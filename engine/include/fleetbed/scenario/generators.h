@@ -1,7 +1,8 @@
 #pragma once
 /// \file generators.h
 /// Seeded scenario generators (`antipodal`, `intersection`, `random`, `terminal`) for
-/// batches and collision-rate tests. The same request gives the same scenario on every
+/// batches and collision-rate tests. Every start they place can be left, and every goal
+/// reached, driving forward (departure.h). The same request gives the same scenario on every
 /// platform: random numbers come from std::mt19937_64 (whose output the C++ standard
 /// fixes) through the mappings of SeededRandom, never through std::*_distribution, and
 /// every generated coordinate is rounded to a millimetre and every heading to 0.01 deg.
@@ -66,6 +67,13 @@ struct GeneratorKey {
 /// The result passed validate_scenario(); its planner, tracker, sim and render sections
 /// hold their defaults.
 GeneratorResult generate_scenario(const GeneratorRequest& request);
+
+/// The comment lines (each "# ...\n") that `fleetbed generate` writes above the scenario
+/// of `request`: the command that made it and what its starts and goals guarantee (every
+/// start can be left and every goal reached forward on an arc of R_min or straight over
+/// departure_distance(), departure.h). YAML comments are not read back: a run's resolved
+/// scenario.yaml does not repeat them.
+std::string generator_file_comment(const GeneratorRequest& request, const Scenario& scenario);
 
 /// The generator kinds, in a stable order.
 std::vector<std::string> generator_names();
