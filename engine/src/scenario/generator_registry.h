@@ -5,6 +5,7 @@
 // checks, and the placement helpers (rounding, validity).
 
 #include "fleetbed/core/fields.h"
+#include "fleetbed/scenario/departure.h"
 #include "fleetbed/scenario/generators.h"
 
 #include <functional>
@@ -112,6 +113,43 @@ Pose rounded_pose(double x, double y, double heading);
 /// called agv1, agv2, ...
 Scenario empty_scenario(const std::string& kind, const GeneratorRequest& request, int count,
                         const std::string& model_name);
+
+/// The starts and goals a generator has placed so far, kept leaveable as it adds more: a
+/// start can be left, and a goal reached, forward past the other vehicles' starts (goals)
+/// placed before and after it, the rule of unleaveable_end() checked one vehicle at a
+/// time. Every vehicle has the same model. Holds a reference to `world`, whose contents
+/// may change between clear() calls.
+class LeaveableEnds {
+ public:
+  LeaveableEnds(const World& world, const VehicleModel& model)
+      : world_(world), model_(model), distance_(departure_distance(model)) {}
+
+  /// True if `pose` can be `end` of a new vehicle by itself: it can be left (reached)
+  /// clear of the world's obstacles and walls, whatever else is placed.
+  bool clear_of_world(const Pose& pose, TripEnd end) const;
+  /// Adds vehicle `vehicle`'s start and goal if each can be left (reached) past the
+  /// other vehicles' ends of its kind, every placed end keeps a clear turn with them
+  /// there, and the bodies at the goals grown by `goal_gap / 2` stay apart (as
+  /// placement_valid() asks); otherwise adds nothing and returns false.
+  bool add_vehicle(int vehicle, const Pose& start, const Pose& goal, double goal_gap);
+  /// Forgets every placed end (a new layout).
+  void clear() { ends_.clear(); }
+
+ private:
+  struct PlacedEnd {
+    int vehicle;
+    TripEnd end;
+    Pose pose;
+    std::vector<Vec2> footprint;
+    unsigned turns;  ///< bit k: kArcTurns[k] is still clear
+  };
+  bool add(int vehicle, TripEnd end, const Pose& pose);
+
+  const World& world_;
+  VehicleModel model_;
+  double distance_;
+  std::vector<PlacedEnd> ends_;
+};
 
 /// Validity of a finished placement: validate_scenario(), the vehicles' bodies at their
 /// goals grown by `goal_gap / 2` do not touch, and every start can be left and every goal

@@ -100,6 +100,48 @@ const GeneratorEntry* find_generator(const std::string& kind) {
 
 }  // namespace
 
+bool LeaveableEnds::clear_of_world(const Pose& pose, TripEnd end) const {
+  return departure_clear(model_, pose, end, distance_, world_, {});
+}
+
+bool LeaveableEnds::add(int vehicle, TripEnd end, const Pose& pose) {
+  std::vector<std::vector<Vec2>> others;
+  for (const PlacedEnd& e : ends_)
+    if (e.vehicle != vehicle && e.end == end) others.push_back(e.footprint);
+  unsigned turns = 0;
+  for (unsigned k = 0; k < 3; ++k)
+    if (leave_arc_clear(model_, pose, end, kArcTurns[k], distance_, world_, others))
+      turns |= 1u << k;
+  if (turns == 0) return false;
+  const std::vector<std::vector<Vec2>> mine{vehicle_footprint(model_, pose)};
+  const World open;  // the placed ends have cleared the world already
+  std::vector<unsigned> kept;
+  for (const PlacedEnd& e : ends_) {
+    kept.push_back(e.turns);
+    if (e.vehicle == vehicle || e.end != end) continue;
+    for (unsigned k = 0; k < 3; ++k)
+      if ((kept.back() >> k & 1u) &&
+          !leave_arc_clear(model_, e.pose, e.end, kArcTurns[k], distance_, open, mine))
+        kept.back() &= ~(1u << k);
+    if (kept.back() == 0) return false;
+  }
+  for (std::size_t n = 0; n < ends_.size(); ++n) ends_[n].turns = kept[n];
+  ends_.push_back({vehicle, end, pose, mine.front(), turns});
+  return true;
+}
+
+bool LeaveableEnds::add_vehicle(int vehicle, const Pose& start, const Pose& goal, double goal_gap) {
+  const auto grown_goal = body_rectangle(model_, goal, 0.5 * goal_gap);
+  for (const PlacedEnd& e : ends_)
+    if (e.end == TripEnd::goal && e.vehicle != vehicle &&
+        convex_polygon_distance(grown_goal, body_rectangle(model_, e.pose, 0.5 * goal_gap)) <= 0.0)
+      return false;
+  const std::vector<PlacedEnd> before = ends_;
+  if (add(vehicle, TripEnd::start, start) && add(vehicle, TripEnd::goal, goal)) return true;
+  ends_ = before;
+  return false;
+}
+
 bool placement_valid(const Scenario& s, double goal_gap) {
   return !validate_scenario(s) && goals_apart(s, goal_gap) && !unleaveable_end(s);
 }

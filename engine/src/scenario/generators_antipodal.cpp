@@ -1,5 +1,6 @@
 // The `antipodal` generator: N vehicles on a circle, each driving to the diametrically
-// opposite point, heading through the centre (docs/batch.md).
+// opposite point, heading through the centre; every start leaveable and every goal
+// reachable forward (departure.h, docs/batch.md).
 #include "scenario/generator_registry.h"
 
 #include <algorithm>
@@ -53,21 +54,31 @@ GeneratorResult antipodal(const GeneratorRequest& request, int count) {
   const double extent =
       radius + p.radius_jitter + s.vehicles.front().model.bounding_radius() + p.margin;
   if (p.walls) s.world.bounds = Bounds{Vec2(-extent, -extent), Vec2(extent, extent)};
-  // The whole ring turns by a random phase; each vehicle then jitters around its slot.
+  // The whole ring turns by a random phase; each vehicle then jitters around its slot,
+  // drawn again (alone) until it can leave its start and reach its goal past the vehicles
+  // placed before it.
   const double phase = rng.uniform(0.0, 2.0 * kPi / count);
+  LeaveableEnds ends(s.world, s.vehicles.front().model);
   for (int attempt = 0; attempt < kPlacementAttempts; ++attempt) {
-    for (int i = 0; i < count; ++i) {
-      const double angle = phase + 2.0 * kPi * i / count +
-                           deg_to_rad(rng.uniform(-p.angle_jitter_deg, p.angle_jitter_deg));
-      const double r = radius + rng.uniform(-p.radius_jitter, p.radius_jitter);
-      const double toward_centre = angle + kPi;
-      const double heading =
-          toward_centre + deg_to_rad(rng.uniform(-p.heading_jitter_deg, p.heading_jitter_deg));
+    ends.clear();
+    bool placed_all = true;
+    for (int i = 0; i < count && placed_all; ++i) {
       VehicleSpec& v = s.vehicles[i];
-      v.start = rounded_pose(r * std::cos(angle), r * std::sin(angle), heading);
-      v.goal = rounded_pose(-v.start.x, -v.start.y, toward_centre);
+      bool placed = false;
+      for (int draw = 0; draw < kPlacementAttempts && !placed; ++draw) {
+        const double angle = phase + 2.0 * kPi * i / count +
+                             deg_to_rad(rng.uniform(-p.angle_jitter_deg, p.angle_jitter_deg));
+        const double r = radius + rng.uniform(-p.radius_jitter, p.radius_jitter);
+        const double toward_centre = angle + kPi;
+        const double heading =
+            toward_centre + deg_to_rad(rng.uniform(-p.heading_jitter_deg, p.heading_jitter_deg));
+        v.start = rounded_pose(r * std::cos(angle), r * std::sin(angle), heading);
+        v.goal = rounded_pose(-v.start.x, -v.start.y, toward_centre);
+        placed = ends.add_vehicle(i, v.start, v.goal, 0.2);
+      }
+      placed_all = placed;
     }
-    if (placement_valid(s, 0.2)) return {s, {}};
+    if (placed_all && placement_valid(s, 0.2)) return {s, {}};
   }
   return {std::nullopt, "generator antipodal: no valid placement found; give a larger radius"};
 }

@@ -1,6 +1,5 @@
 // The `random` generator: a walled yard with random obstacles and random start and goal
 // poses that a car can leave and reach forward (departure.h, docs/batch.md).
-#include "fleetbed/scenario/departure.h"
 #include "scenario/generator_registry.h"
 
 #include <algorithm>
@@ -59,7 +58,7 @@ GeneratorResult random_yard(const GeneratorRequest& request, int count) {
   if (inset * 2.0 >= std::min(p.width, p.height))
     return {std::nullopt, "generator random: the yard is too small for the vehicle"};
 
-  const double leave = departure_distance(model);
+  LeaveableEnds ends(s.world, model);
   // A pose whose grown body clears the obstacles and the poses placed before it, and that
   // can be left (a start) or reached (a goal) forward clear of the obstacles and walls.
   auto free_pose = [&](const std::vector<Pose>& placed, TripEnd end) -> std::optional<Pose> {
@@ -74,46 +73,9 @@ GeneratorResult random_yard(const GeneratorRequest& request, int count) {
       for (const Pose& q : placed)
         clear =
             clear && convex_polygon_distance(grown, body_rectangle(model, q, p.clearance)) > 0.0;
-      if (clear && departure_clear(model, pose, end, leave, s.world, {})) return pose;
+      if (clear && ends.clear_of_world(pose, end)) return pose;
     }
     return std::nullopt;
-  };
-
-  // The ends placed so far, each with the turns (bit k for kArcTurns[k]) on which it can
-  // still be left (reached) past the other vehicles' starts (goals): unleaveable_end().
-  struct PlacedEnd {
-    int vehicle;
-    TripEnd end;
-    Pose pose;
-    std::vector<Vec2> footprint;
-    unsigned turns;
-  };
-  std::vector<PlacedEnd> ends;
-  // Adds `pose` as `vehicle`'s `end` if it can be left (reached) past the other vehicles'
-  // placed ends of its kind and every one of those keeps a clear turn with it there.
-  auto accept_end = [&](int vehicle, TripEnd end, const Pose& pose) {
-    std::vector<std::vector<Vec2>> others;
-    for (const PlacedEnd& e : ends)
-      if (e.vehicle != vehicle && e.end == end) others.push_back(e.footprint);
-    unsigned turns = 0;
-    for (unsigned k = 0; k < 3; ++k)
-      if (leave_arc_clear(model, pose, end, kArcTurns[k], leave, s.world, others)) turns |= 1u << k;
-    if (turns == 0) return false;
-    const std::vector<std::vector<Vec2>> mine{vehicle_footprint(model, pose)};
-    const World open;  // the placed ends have cleared the world already
-    std::vector<unsigned> kept;
-    for (const PlacedEnd& e : ends) {
-      kept.push_back(e.turns);
-      if (e.vehicle == vehicle || e.end != end) continue;
-      for (unsigned k = 0; k < 3; ++k)
-        if ((kept.back() >> k & 1u) &&
-            !leave_arc_clear(model, e.pose, e.end, kArcTurns[k], leave, open, mine))
-          kept.back() &= ~(1u << k);
-      if (kept.back() == 0) return false;
-    }
-    for (std::size_t n = 0; n < ends.size(); ++n) ends[n].turns = kept[n];
-    ends.push_back({vehicle, end, pose, mine.front(), turns});
-    return true;
   };
 
   for (int layout = 0; layout < 20; ++layout) {
@@ -139,11 +101,7 @@ GeneratorResult random_yard(const GeneratorRequest& request, int count) {
         auto goal = free_pose(goals, TripEnd::goal);
         if (!start || !goal) break;
         if ((start->position() - goal->position()).norm() < p.min_trip) continue;
-        const std::vector<PlacedEnd> before = ends;
-        if (!accept_end(i, TripEnd::start, *start) || !accept_end(i, TripEnd::goal, *goal)) {
-          ends = before;
-          continue;
-        }
+        if (!ends.add_vehicle(i, *start, *goal, p.clearance)) continue;
         starts.push_back(*start);
         goals.push_back(*goal);
         found = true;
