@@ -10,6 +10,7 @@
 #include "fleetbed/scenario/generators.h"
 #include "fleetbed/scenario/scenario_loader.h"
 #include "fleetbed/sim/batch.h"
+#include "fleetbed/sim/statistics.h"
 
 #include <gtest/gtest.h>
 
@@ -118,7 +119,7 @@ TEST(CollisionRate, InterferenceMethodsComparedOnADenseAntipodalRing) {
 // otherwise undecided (more runs needed), which fails the requirement tests as well.
 constexpr double kCollisionRateRequired = 0.02;
 constexpr long kRequirementRuns = 190;  // the fewest runs in which 0 collisions decide "met"
-constexpr long kKnownFailureRuns = 60;  // enough to show a shortfall of 5 % or more
+constexpr long kKnownFailureRuns = 80;  // shows today's shortfall (9/80 each, lower bound 0.060)
 
 enum class Verdict { met, missed, undecided };
 
@@ -159,6 +160,15 @@ void expect_known_failure(const std::string& kind, const std::string& test_name)
               : "The planner no longer clearly misses the requirement: rerun with more seeds "
                 "(kRequirementRuns); when it meets it, promote " +
                     test_name + " to a requirement test and update docs/batch.md.");
+}
+
+// The verdict itself, on intervals computed by hand: 0/190 has upper bound 0.0198 (met),
+// 9/80 lower bound 0.060 (missed), 3/60 [0.017, 0.137] and 0/180 [0, 0.0209] (undecided).
+TEST(CollisionRate, VerdictIsDecidedByTheWilsonInterval) {
+  EXPECT_EQ(judge(wilson_interval(0, 190)), Verdict::met);
+  EXPECT_EQ(judge(wilson_interval(9, 80)), Verdict::missed);
+  EXPECT_EQ(judge(wilson_interval(3, 60)), Verdict::undecided);
+  EXPECT_EQ(judge(wilson_interval(0, 180)), Verdict::undecided);
 }
 
 TEST(CollisionRate, Antipodal4_AtMostTwoPercentOfRunsCollide) {
