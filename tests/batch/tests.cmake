@@ -7,6 +7,9 @@ fleetbed_add_test(batch_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_tes
 add_dependencies(batch_test fleetbed)
 fleetbed_add_test(collision_rate_test SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/batch/collision_rate_test.cpp LIBS fleetbed::sim)
+# The requirement tests: too slow for the sanitizer subset (.ci/run).
+fleetbed_add_test(generator_collision_rate_test SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/batch/generator_collision_rate_test.cpp LIBS fleetbed::sim)
 fleetbed_add_test(batch_guard_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_guard_test.cpp LIBS fleetbed::sim)
 # batch_guard_test starts the real program under ulimits.
