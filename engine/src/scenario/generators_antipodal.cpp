@@ -78,7 +78,8 @@ GeneratorResult antipodal(const GeneratorRequest& request, int count) {
       }
       placed_all = placed;
     }
-    if (placed_all && placement_valid(s, 0.2)) return {s, {}};
+    if (!placed_all) break;  // a slot with no room in as many draws will not get any
+    if (placement_valid(s, 0.2)) return {s, {}};
   }
   return {std::nullopt, "generator antipodal: no valid placement found; give a larger radius"};
 }
