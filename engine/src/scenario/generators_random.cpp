@@ -1,5 +1,5 @@
 // The `random` generator: a walled yard with random obstacles and random start and goal
-// poses (docs/batch.md).
+// poses that a car can leave and reach forward (departure.h, docs/batch.md).
 #include "scenario/generator_registry.h"
 
 #include <algorithm>
@@ -58,8 +58,10 @@ GeneratorResult random_yard(const GeneratorRequest& request, int count) {
   if (inset * 2.0 >= std::min(p.width, p.height))
     return {std::nullopt, "generator random: the yard is too small for the vehicle"};
 
-  // A pose whose grown body clears the obstacles and the poses placed before it.
-  auto free_pose = [&](const std::vector<Pose>& placed) -> std::optional<Pose> {
+  LeaveableEnds ends(s.world, model);
+  // A pose whose grown body clears the obstacles and the poses placed before it, and that
+  // can be left (a start) or reached (a goal) forward clear of the obstacles and walls.
+  auto free_pose = [&](const std::vector<Pose>& placed, TripEnd end) -> std::optional<Pose> {
     for (int attempt = 0; attempt < kPlacementAttempts; ++attempt) {
       const Pose pose =
           rounded_pose(rng.uniform(-half.x() + inset, half.x() - inset),
@@ -71,7 +73,7 @@ GeneratorResult random_yard(const GeneratorRequest& request, int count) {
       for (const Pose& q : placed)
         clear =
             clear && convex_polygon_distance(grown, body_rectangle(model, q, p.clearance)) > 0.0;
-      if (clear) return pose;
+      if (clear && ends.clear_of_world(pose, end)) return pose;
     }
     return std::nullopt;
   };
@@ -90,14 +92,16 @@ GeneratorResult random_yard(const GeneratorRequest& request, int count) {
         s.world.obstacles.push_back(Obstacle::box(centre, Vec2(size_a, size_b), angle));
     }
     std::vector<Pose> starts, goals;
+    ends.clear();
     bool placed_all = true;
     for (int i = 0; i < count && placed_all; ++i) {
       bool found = false;
       for (int attempt = 0; attempt < kPlacementAttempts && !found; ++attempt) {
-        auto start = free_pose(starts);
-        auto goal = free_pose(goals);
+        auto start = free_pose(starts, TripEnd::start);
+        auto goal = free_pose(goals, TripEnd::goal);
         if (!start || !goal) break;
         if ((start->position() - goal->position()).norm() < p.min_trip) continue;
+        if (!ends.add_vehicle(i, *start, *goal, p.clearance)) continue;
         starts.push_back(*start);
         goals.push_back(*goal);
         found = true;
