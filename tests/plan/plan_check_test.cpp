@@ -106,11 +106,13 @@ TEST(PlanCheck, TheTurnIntoTheGoalHeadingIsPartOfThePlan) {
   ASSERT_EQ(v.violations.size(), 1u);
   EXPECT_EQ(v.violations[0].kind, PlanViolationKind::curvature);
   EXPECT_DOUBLE_EQ(v.violations[0].time, 10.0);
-  // Measured at the rear axle, 0.4 m behind the centre (below): a little less than the
-  // centre's 2 / 1.5, far above 1 / R_min.
+  // Measured at the rear axle, 0.4 m behind the centre (below): the chord of the axle is
+  // at least 90 deg off the heading too, so the curvature is at least 2 / d for an axle
+  // chord d of at most 1.5 + 0.8 m and at most 2 / (1.5 - 0.8): far above 1 / R_min.
   const double r_min = s.vehicles[0].model.min_turning_radius();
-  EXPECT_GT(v.violations[0].amount, 1.2 * r_min);
-  EXPECT_LT(v.violations[0].amount, (2.0 / 1.5) * r_min);
+  EXPECT_GE(v.violations[0].amount, 2.0 / 2.3 * r_min);
+  EXPECT_LE(v.violations[0].amount, 2.0 / 0.7 * r_min);
+  EXPECT_GT(v.violations[0].amount, 1.2);
 }
 
 /// The body-centre plan of a car whose rear axle runs a circle of radius `axle_radius` about

@@ -162,11 +162,14 @@ TEST(Reverse, CheckerRejectsAReverseStretchTighterThanTheMinimumRadius) {
   int curvature = 0;
   for (const PlanViolation& v : verdict.violations) {
     ASSERT_EQ(v.kind, PlanViolationKind::curvature);
-    // Only inside the reverse stretch, by the ratio R_min / R = 1.25 (+- the path's sampling).
+    // Only inside the reverse stretch, by R_min over the rear axle's radius (the checker
+    // measures the axle, L / 2 behind the centre whose arc has R = 0.8 R_min):
+    // R_min / sqrt(R^2 - (L/2)^2), +- the path's sampling.
     const double k = v.time / tr.dt;
     EXPECT_GT(k, static_cast<double>(stretches[1].first) - 0.5);
     EXPECT_LT(k, static_cast<double>(stretches[1].last) + 0.5);
-    EXPECT_NEAR(v.amount, 1.25, 0.01);
+    const double half = 0.5 * VehicleModel{}.wheelbase, r = 0.8 * r_min;
+    EXPECT_NEAR(v.amount, r_min / std::sqrt(r * r - half * half), 0.01);
     ++curvature;
   }
   EXPECT_GT(curvature, 0);
