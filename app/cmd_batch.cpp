@@ -52,12 +52,32 @@ std::string interval_text(const nlohmann::json& p) {
   return buf;
 }
 
+/// "p50 / p90 / max" of a quantiles object, or "-" when it is null.
+std::string quantiles_text(const nlohmann::json& q) {
+  if (q.is_null()) return "-";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "p50 %.3f s, p90 %.3f s, max %.3f s", q["p50"].get<double>(),
+                q["p90"].get<double>(), q["max"].get<double>());
+  return buf;
+}
+
 void print_summary(const nlohmann::json& s) {
-  std::printf("runs: %ld of %ld (%ld executed)\n", s["runs"].get<long>(),
-              s["expected_runs"].get<long>(), s["executed_runs"].get<long>());
+  std::printf("runs: %ld of %ld (%ld executed, %ld invalid instances outside the rates)\n",
+              s["runs"].get<long>(), s["expected_runs"].get<long>(), s["executed_runs"].get<long>(),
+              s["invalid_instances"].get<long>());
   std::printf("collision rate:   %s (95%% Wilson)\n", interval_text(s["collision"]).c_str());
   std::printf("success rate:     %s\n", interval_text(s["success"]).c_str());
+  std::printf("timeout rate:     %s\n", interval_text(s["timeout"]).c_str());
+  const auto& v = s["per_vehicle"];
+  std::printf("per vehicle:      success %s, collision %s, timeout %s, heading off %s\n",
+              interval_text(v["success"]).c_str(), interval_text(v["collision"]).c_str(),
+              interval_text(v["timeout"]).c_str(), interval_text(v["heading_off"]).c_str());
+  std::printf("plan valid:       %s (plan checker)\n", interval_text(s["plan_valid"]).c_str());
   std::printf("plan R_min viol.: %s\n", interval_text(s["plan_turning_radius_violation"]).c_str());
+  std::printf("valid, collided:  %s (of the runs with a valid plan)\n",
+              interval_text(s["plan_valid_collided"]).c_str());
+  std::printf("makespan:         %s; flowtime %s (successful runs)\n",
+              quantiles_text(s["makespan_s"]).c_str(), quantiles_text(s["flowtime_s"]).c_str());
   std::printf("planner failures: %ld, generator failures: %ld\n", s["planner_failures"].get<long>(),
               s["generator_failures"].get<long>());
   const auto& t = s["timing"]["planning_s"];
@@ -73,7 +93,7 @@ int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& 
   int status = kExitOk, rendered = 0;
   for (const sim::RunRow& row : rows) {
     if (rendered >= k) break;
-    if (row.success) continue;
+    if (row.success || row.invalid_instance()) continue;
     const sim::RunInput input = spec.make_run(row.index);
     if (!input.scenario) continue;
     ++rendered;
@@ -154,7 +174,9 @@ int run_batch_command(const BatchCommandOptions& opt) {
   } else {
     auto scenarios = std::make_shared<std::vector<Scenario>>();
     for (const std::string& path : opt.scenarios) {
-      auto scenario = load_scenario_for_command(path, opt.overrides);
+      // Placement unchecked: an instance whose starts or goals conflict becomes a row
+      // "invalid_instance" (run_batch(), footprint_conflicts()), not a refused batch.
+      auto scenario = load_scenario_for_command(path, opt.overrides, PlacementCheck::off);
       if (!scenario) return kExitBadInput;
       if (auto problem = sim::execution_problem(*scenario)) return fail(path + ": " + *problem);
       if (auto problem = render_request_problem(failure_video, *scenario))

@@ -69,16 +69,24 @@ void print_summary(const RunRecord& record, const std::string& out) {
       std::snprintf(goal, sizeof goal, "goal at %.2f s", *v.time_to_goal);
     else
       std::snprintf(goal, sizeof goal, "goal NOT reached");
+    std::string outcome = v.succeeded ? "succeeded" : "failed:";
+    for (const std::string& why : v.failures) outcome += " " + why;
     std::printf(
-        "  %-12s %s, cross-track rms %.3f max %.3f m, schedule error max %.3f m, plan violations "
-        "%d, "
-        "steer saturation %.2f s (worst kappa R_min %.2f)\n",
+        "  %-12s %s, cross-track rms %.3f max %.3f m, schedule error max %.3f m, steer "
+        "saturation %.2f s (worst kappa R_min %.2f); at the end %.3f m and %.1f deg off the "
+        "goal%s: %s\n",
         v.name.c_str(), goal, v.cross_track_rms, v.cross_track_max, v.schedule_error_max,
-        v.plan_violations, v.steer_saturation_s, v.demanded_curvature_max);
+        v.steer_saturation_s, v.demanded_curvature_max, v.goal_distance,
+        rad_to_deg(v.heading_error), v.at_rest ? ", at rest" : ", moving", outcome.c_str());
   }
   const int warnings = run.non_finite_state + run.non_finite_command;
   if (warnings > 0) std::printf("warnings: %d numerical (see report.json)\n", warnings);
-  std::printf("success: %s\n", run.success ? "yes" : "no");
+  const PlanVerdict verdict = check_plan(scenario, plan.trajectories);
+  std::printf("plan check: %s (%zu violations)\n", verdict.valid() ? "valid" : "invalid",
+              verdict.violations.size());
+  std::printf("success: %s (goal within %.3f m and %.1f deg, at rest, no contact)\n",
+              run.success ? "yes" : "no", scenario.tracker.goal_tolerance,
+              rad_to_deg(scenario.tracker.heading_tolerance));
   std::printf("wrote %s/{scenario.yaml,plan.csv,convergence.csv,trace.csv,report.json}\n",
               out.c_str());
 }

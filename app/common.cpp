@@ -24,16 +24,17 @@ void add_planner_override_options(CLI::App* sub, ScenarioOverrides& o) {
 }
 
 std::optional<Scenario> load_scenario_for_command(const std::string& path,
-                                                  const ScenarioOverrides& o) {
+                                                  const ScenarioOverrides& o,
+                                                  PlacementCheck placement) {
   ScenarioLoad load =
       path.empty() ? load_scenario_text(builtin_default_scenario_yaml(), "<built-in port-terminal>")
-                   : load_scenario_file(path);
+                   : load_scenario_file(path, placement);
   if (!load.ok()) {
     std::cerr << load.error->to_string() << '\n';
     return std::nullopt;
   }
   Scenario s = std::move(*load.scenario);
-  if (auto error = apply_scenario_overrides(s, o)) {
+  if (auto error = apply_scenario_overrides(s, o, placement)) {
     std::cerr << *error << '\n';
     return std::nullopt;
   }

@@ -18,8 +18,10 @@ void add_planner_override_options(CLI::App* sub, ScenarioOverrides& o);
 /// Loads `path` (empty: the built-in default scenario) and applies the overrides. On bad
 /// input prints "file:line:column: key: message" to stderr and returns nullopt; the
 /// caller then exits with kExitBadInput without writing anything.
+/// `placement` as for the loader (a batch of imported instances passes off).
 std::optional<Scenario> load_scenario_for_command(const std::string& path,
-                                                  const ScenarioOverrides& o);
+                                                  const ScenarioOverrides& o,
+                                                  PlacementCheck placement = PlacementCheck::on);
 
 /// The YAML text of the built-in default scenario (scenarios/port-terminal.yaml, compiled in).
 const char* builtin_default_scenario_yaml();

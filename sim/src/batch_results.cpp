@@ -6,6 +6,7 @@
 #include "fleetbed/record/files.h"
 #include "fleetbed/record/output.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -27,9 +28,17 @@ constexpr const char* kColumns[] = {"index",
                                     "vehicle_obstacle",
                                     "vehicle_wall",
                                     "goals_reached",
+                                    "vehicles_succeeded",
+                                    "vehicles_collided",
+                                    "vehicles_timed_out",
+                                    "vehicles_heading_off",
+                                    "makespan",
+                                    "flowtime",
                                     "min_vehicle_separation",
                                     "min_obstacle_clearance",
+                                    "plan_valid",
                                     "plan_violations",
+                                    "plan_curvature_violations",
                                     "steer_saturation_s",
                                     "planner_status",
                                     "planner_iterations",
@@ -37,6 +46,13 @@ constexpr const char* kColumns[] = {"index",
                                     "sim_wall_s",
                                     "checksum"};
 constexpr std::size_t kColumnCount = sizeof kColumns / sizeof kColumns[0];
+
+/// The header of results.csv before the vehicles' outcomes and the plan checker's verdict
+/// (its plan_violations counted waypoints): recognised only to refuse it clearly.
+constexpr const char* kHeaderBeforeOutcomes =
+    "index,scenario,seed,vehicles,success,status,collisions,vehicle_vehicle,vehicle_obstacle,"
+    "vehicle_wall,goals_reached,min_vehicle_separation,min_obstacle_clearance,plan_violations,"
+    "steer_saturation_s,planner_status,planner_iterations,plan_wall_s,sim_wall_s,checksum";
 
 /// The last column: FNV-1a (64 bit) of the row's text before it, as 16 hex digits. A row
 /// edited by hand (or by a disk) no longer matches, and --resume and merge refuse it.
@@ -104,10 +120,14 @@ std::string format_row(const RunRow& r) {
       << (r.seed ? std::to_string(*r.seed) : std::string()) << ',' << r.vehicles << ','
       << (r.success ? 1 : 0) << ',' << csv_cell(r.status) << ',' << r.collisions << ','
       << r.vehicle_vehicle << ',' << r.vehicle_obstacle << ',' << r.vehicle_wall << ','
-      << r.goals_reached << ',' << optional_double(r.min_vehicle_separation) << ','
-      << optional_double(r.min_obstacle_clearance) << ',' << r.plan_violations << ','
-      << format_double(r.steer_saturation_s) << ',' << csv_cell(r.planner_status) << ','
-      << r.planner_iterations << ',' << wall_time(r.plan_wall_s) << ',' << wall_time(r.sim_wall_s);
+      << r.goals_reached << ',' << r.vehicles_succeeded << ',' << r.vehicles_collided << ','
+      << r.vehicles_timed_out << ',' << r.vehicles_heading_off << ',' << optional_double(r.makespan)
+      << ',' << optional_double(r.flowtime) << ',' << optional_double(r.min_vehicle_separation)
+      << ',' << optional_double(r.min_obstacle_clearance) << ','
+      << (r.plan_valid ? (*r.plan_valid ? "1" : "0") : "") << ',' << r.plan_violations << ','
+      << r.plan_curvature_violations << ',' << format_double(r.steer_saturation_s) << ','
+      << csv_cell(r.planner_status) << ',' << r.planner_iterations << ','
+      << wall_time(r.plan_wall_s) << ',' << wall_time(r.sim_wall_s);
   const std::string fields = out.str();
   return fields + ',' + row_checksum(fields) + '\n';
 }
@@ -137,23 +157,30 @@ std::optional<std::string> parse_row(const std::string& line, RunRow& r) {
   if (f[4] != "0" && f[4] != "1") return bad(4);
   r.success = f[4] == "1";
   r.status = f[5];
-  int* counts[] = {&r.collisions, &r.vehicle_vehicle, &r.vehicle_obstacle, &r.vehicle_wall,
-                   &r.goals_reached};
-  for (std::size_t k = 0; k < 5; ++k)
+  int* counts[] = {&r.collisions,        &r.vehicle_vehicle,    &r.vehicle_obstacle,
+                   &r.vehicle_wall,      &r.goals_reached,      &r.vehicles_succeeded,
+                   &r.vehicles_collided, &r.vehicles_timed_out, &r.vehicles_heading_off};
+  for (std::size_t k = 0; k < 9; ++k)
     if (!parse_int(f[6 + k], *counts[k])) return bad(6 + k);
-  std::optional<double>* distances[] = {&r.min_vehicle_separation, &r.min_obstacle_clearance};
-  for (std::size_t k = 0; k < 2; ++k) {
-    if (f[11 + k].empty()) continue;
+  std::optional<double>* optionals[] = {&r.makespan, &r.flowtime, &r.min_vehicle_separation,
+                                        &r.min_obstacle_clearance};
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (f[15 + k].empty()) continue;
     double v = 0.0;
-    if (!parse_double(f[11 + k], v)) return bad(11 + k);
-    *distances[k] = v;
+    if (!parse_double(f[15 + k], v)) return bad(15 + k);
+    *optionals[k] = v;
   }
-  if (!parse_int(f[13], r.plan_violations)) return bad(13);
-  if (!parse_double(f[14], r.steer_saturation_s)) return bad(14);
-  r.planner_status = f[15];
-  if (!parse_int(f[16], r.planner_iterations)) return bad(16);
-  if (!parse_double(f[17], r.plan_wall_s)) return bad(17);
-  if (!parse_double(f[18], r.sim_wall_s)) return bad(18);
+  if (f[19] == "0" || f[19] == "1")
+    r.plan_valid = f[19] == "1";
+  else if (!f[19].empty())
+    return bad(19);
+  if (!parse_int(f[20], r.plan_violations)) return bad(20);
+  if (!parse_int(f[21], r.plan_curvature_violations)) return bad(21);
+  if (!parse_double(f[22], r.steer_saturation_s)) return bad(22);
+  r.planner_status = f[23];
+  if (!parse_int(f[24], r.planner_iterations)) return bad(24);
+  if (!parse_double(f[25], r.plan_wall_s)) return bad(25);
+  if (!parse_double(f[26], r.sim_wall_s)) return bad(26);
   return std::nullopt;
 }
 
@@ -170,10 +197,32 @@ RunRow make_row(long index, const std::string& scenario_id, std::optional<std::u
   r.vehicle_vehicle = run.collision_count(CollisionKind::vehicle_vehicle);
   r.vehicle_obstacle = run.collision_count(CollisionKind::vehicle_obstacle);
   r.vehicle_wall = run.collision_count(CollisionKind::vehicle_wall);
+  bool all_arrived = !run.vehicles.empty();
+  double makespan = 0.0, flowtime = 0.0;
   for (const VehicleMetrics& v : run.vehicles) {
+    const auto has = [&](VehicleFailure f) {
+      return std::find(v.outcome.failures.begin(), v.outcome.failures.end(), f) !=
+             v.outcome.failures.end();
+    };
     r.goals_reached += v.reached_goal ? 1 : 0;
-    r.plan_violations += v.plan_violations;
+    r.vehicles_succeeded += v.outcome.succeeded() ? 1 : 0;
+    r.vehicles_collided += v.outcome.collisions > 0 ? 1 : 0;
+    r.vehicles_timed_out += has(VehicleFailure::timeout) ? 1 : 0;
+    r.vehicles_heading_off += has(VehicleFailure::heading) ? 1 : 0;
     r.steer_saturation_s += v.steer_saturation_s;
+    all_arrived = all_arrived && v.reached_goal;
+    makespan = std::max(makespan, v.time_to_goal);
+    flowtime += v.time_to_goal;
+  }
+  if (all_arrived) {
+    r.makespan = makespan;
+    r.flowtime = flowtime;
+  }
+  if (run.plan_check) {
+    r.plan_valid = run.plan_check->valid();
+    r.plan_violations = static_cast<int>(run.plan_check->violations.size());
+    for (const PlanViolation& v : run.plan_check->violations)
+      r.plan_curvature_violations += v.kind == PlanViolationKind::curvature ? 1 : 0;
   }
   r.min_vehicle_separation = run.min_vehicle_separation;
   r.min_obstacle_clearance = run.min_obstacle_clearance;
@@ -192,6 +241,17 @@ RunRow generator_failed_row(long index, const std::string& scenario_id, std::uin
   r.seed = seed;
   r.vehicles = vehicles;
   r.status = "generator_failed";
+  return r;
+}
+
+RunRow invalid_instance_row(long index, const std::string& scenario_id,
+                            std::optional<std::uint64_t> seed, int vehicles) {
+  RunRow r;
+  r.index = index;
+  r.scenario = scenario_id;
+  r.seed = seed;
+  r.vehicles = vehicles;
+  r.status = "invalid_instance";
   return r;
 }
 
@@ -220,6 +280,11 @@ ResultsFile read_results_csv(const std::string& path) {
     ++line_number;
     const std::string line = text.substr(pos, newline - pos);
     if (line_number == 1) {
+      if (line == kHeaderBeforeOutcomes)
+        throw BatchInputError(path +
+                              ":1: written by an older fleetbed, before the vehicles' outcomes "
+                              "and the plan checker's verdict were columns; rerun that batch "
+                              "into a new folder");
       if (line != results_csv_header())
         throw BatchInputError(path + ":1: not a fleetbed results.csv (unexpected header)");
     } else {

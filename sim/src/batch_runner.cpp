@@ -6,6 +6,7 @@
 #include "batch_files.h"
 
 #include "fleetbed/record/files.h"
+#include "fleetbed/scenario/import_clcbs.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -244,6 +245,10 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
           const RunInput input = spec.make_run(index);
           if (!input.scenario) {
             row = generator_failed_row(index, input.scenario_id, input.seed.value_or(0), 0);
+          } else if (!footprint_conflicts(*input.scenario).empty()) {
+            // Starts or goals on an obstacle or on each other: no plan can be executed.
+            row = invalid_instance_row(index, input.scenario_id, input.seed,
+                                       static_cast<int>(input.scenario->vehicles.size()));
           } else {
             const RunResult run = run_scenario(*input.scenario, spec.planner);
             row = make_row(index, input.scenario_id, input.seed, run);

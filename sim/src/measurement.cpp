@@ -191,6 +191,34 @@ void ClearanceMeter::add(const std::vector<Pose>& poses) {
   }
 }
 
+int collisions_of(const std::vector<CollisionEvent>& collisions, const std::string& vehicle) {
+  return static_cast<int>(
+      std::count_if(collisions.begin(), collisions.end(),
+                    [&](const CollisionEvent& c) { return c.a == vehicle || c.b == vehicle; }));
+}
+
+VehicleOutcome vehicle_outcome(const VehicleSpec& vehicle, const TrackerParams& tracker,
+                               const Pose& final_pose, double final_speed, bool reached_goal,
+                               int collisions, bool run_completed) {
+  VehicleOutcome o;
+  o.goal_distance = (final_pose.position() - vehicle.goal.position()).norm();
+  o.heading_error = std::abs(wrap_angle(vehicle.goal.heading - final_pose.heading));
+  o.final_speed = std::abs(final_speed);
+  o.at_rest = o.final_speed < kRestingSpeed;
+  o.collisions = collisions;
+  if (!run_completed) o.failures.push_back(VehicleFailure::run_failed);
+  if (collisions > 0) o.failures.push_back(VehicleFailure::collision);
+  if (!reached_goal) {
+    o.failures.push_back(VehicleFailure::timeout);
+    return o;  // not at its goal: whether it rests or how it faces says nothing more
+  }
+  if (!(o.goal_distance <= tracker.goal_tolerance)) o.failures.push_back(VehicleFailure::off_goal);
+  if (!o.at_rest) o.failures.push_back(VehicleFailure::moving);
+  if (!(o.heading_error <= tracker.heading_tolerance))
+    o.failures.push_back(VehicleFailure::heading);
+  return o;
+}
+
 void plan_curvature_violations(const Trajectory& trajectory, const VehicleModel& model, int& count,
                                double& worst_ratio) {
   const PlanVehicleMetrics m = plan_curvature_metrics(trajectory, model);

@@ -130,6 +130,22 @@ class ClearanceMeter {
   double minimum_ = std::numeric_limits<double>::infinity();
 };
 
+/// A vehicle at the goal slower than this rests (m/s).
+inline constexpr double kRestingSpeed = 0.01;
+
+/// Collision events in `collisions` that `vehicle` (a name) took part in.
+int collisions_of(const std::vector<CollisionEvent>& collisions, const std::string& vehicle);
+
+/// How `vehicle` ended the run (docs/execution.md, "What is measured"): from its centre
+/// pose and |speed| at the end, whether it ever reached its goal (the tracker's latch), the
+/// collision events it took part in and whether the run completed. It succeeds when the
+/// run completed, it took part in no collision, it reached its goal and ends at rest within
+/// tracker.goal_tolerance of it and tracker.heading_tolerance of its heading; otherwise
+/// every reason that applies is listed.
+VehicleOutcome vehicle_outcome(const VehicleSpec& vehicle, const TrackerParams& tracker,
+                               const Pose& final_pose, double final_speed, bool reached_goal,
+                               int collisions, bool run_completed);
+
 /// Planned waypoints whose |curvature| exceeds the model's kappa_max, and the worst
 /// |kappa| * R_min.
 void plan_curvature_violations(const Trajectory& trajectory, const VehicleModel& model, int& count,

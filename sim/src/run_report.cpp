@@ -26,6 +26,12 @@ VehicleExecution vehicle_execution(const VehicleMetrics& m) {
   v.plan_curvature_ratio_max = m.plan_curvature_ratio_max;
   v.steer_saturation_s = m.steer_saturation_s;
   v.demanded_curvature_max = m.demanded_curvature_max;
+  v.goal_distance = m.outcome.goal_distance;
+  v.heading_error = m.outcome.heading_error;
+  v.at_rest = m.outcome.at_rest;
+  v.collisions = m.outcome.collisions;
+  v.succeeded = m.outcome.succeeded();
+  for (VehicleFailure f : m.outcome.failures) v.failures.emplace_back(enum_name(f));
   return v;
 }
 

@@ -18,8 +18,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kRestingSpeed = 0.01;  // m/s: slower than this a vehicle at its goal rests
-
 /// Splits a step's time into phases: each lap() adds the time since the previous lap (or
 /// the start) to a phase's sum (s). One clock read per phase boundary.
 class PhaseClock {
@@ -358,14 +356,18 @@ RunResult Simulation::finish() {
                               vm.plan_curvature_ratio_max);
     vm.steer_saturation_s = a.steer_saturation_s;
     vm.demanded_curvature_max = a.demanded_ratio_max;
+    vm.outcome = vehicle_outcome(
+        m.scenario.vehicles[i], m.scenario.tracker, s.sensed[i].pose, s.sensed[i].speed,
+        vm.reached_goal, collisions_of(r.collisions, vm.name), r.status == RunStatus::completed);
     r.vehicles.push_back(vm);
   }
   if (n >= 2 && std::isfinite(s.separation.minimum()))
     r.min_vehicle_separation = s.separation.minimum();
   if (std::isfinite(s.clearance.minimum())) r.min_obstacle_clearance = s.clearance.minimum();
-  bool all_arrived = true;
-  for (const VehicleMetrics& vm : r.vehicles) all_arrived = all_arrived && vm.reached_goal;
-  r.success = r.status == RunStatus::completed && all_arrived && r.collisions.empty();
+  // A run succeeds when every vehicle does (which needs the run completed).
+  r.success = r.status == RunStatus::completed;
+  for (const VehicleMetrics& vm : r.vehicles) r.success = r.success && vm.outcome.succeeded();
+  r.plan_check = check_plan(m.scenario, r.plan.trajectories);
   r.profile.total_s = std::chrono::duration<double>(Clock::now() - s.started).count();
   return std::move(r);
 }

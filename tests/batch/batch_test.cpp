@@ -94,8 +94,16 @@ TEST(BatchRows, FormatAndParseRoundTrip) {
   r.vehicle_vehicle = 1;
   r.vehicle_wall = 1;
   r.goals_reached = 3;
+  r.vehicles_succeeded = 1;
+  r.vehicles_collided = 2;
+  r.vehicles_timed_out = 0;
+  r.vehicles_heading_off = 1;
+  r.makespan = 12.3456789;
+  r.flowtime = 30.1 + 0.2;
   r.min_vehicle_separation = -0.0123456789012345;
+  r.plan_valid = false;
   r.plan_violations = 4;
+  r.plan_curvature_violations = 3;
   r.steer_saturation_s = 0.1 + 0.2;
   r.planner_status = "converged";
   r.planner_iterations = 345;
@@ -110,6 +118,15 @@ TEST(BatchRows, FormatAndParseRoundTrip) {
   EXPECT_FALSE(back.min_obstacle_clearance);
   EXPECT_EQ(*back.min_vehicle_separation, *r.min_vehicle_separation);  // bit-identical
   EXPECT_EQ(back.steer_saturation_s, r.steer_saturation_s);
+  EXPECT_EQ(*back.flowtime, *r.flowtime);
+  EXPECT_EQ(back.plan_valid, std::optional<bool>(false));
+  RunRow unchecked = r;  // nothing executed: no verdict, an empty cell
+  unchecked.plan_valid.reset();
+  unchecked.makespan.reset();
+  const std::string unchecked_line = format_row(unchecked);
+  ASSERT_FALSE(parse_row(unchecked_line.substr(0, unchecked_line.size() - 1), back));
+  EXPECT_FALSE(back.plan_valid);
+  EXPECT_FALSE(back.makespan);
   EXPECT_TRUE(parse_row("1,2,3", back));
   EXPECT_TRUE(parse_row(line.substr(0, line.size() / 2), back));
 }

@@ -70,6 +70,12 @@ void visit_vehicle(Vehicle& v, F&& f) {
   f("plan_curvature_ratio_max", v.plan_curvature_ratio_max);
   f("steer_saturation_s", v.steer_saturation_s);
   f("demanded_curvature_max", v.demanded_curvature_max);
+  f("goal_distance", v.goal_distance);
+  f("heading_error", v.heading_error);
+  f("at_rest", v.at_rest);
+  f("collisions", v.collisions);
+  f("succeeded", v.succeeded);
+  f("failures", v.failures);
 }
 
 template <class Timing, class F>
@@ -96,6 +102,7 @@ json to_json(int v) { return v; }
 json to_json(long v) { return v; }
 json to_json(double v) { return std::isfinite(v) ? json(v) : json(); }
 json to_json(const std::optional<double>& v) { return v ? to_json(*v) : json(); }
+json to_json(const std::vector<std::string>& v) { return v; }
 json to_json(CollisionKind v) { return collision_kind_name(v); }
 json to_json(PlannerStatus v) { return enum_name(v); }
 
@@ -134,6 +141,15 @@ bool from_json(const json& j, std::optional<double>& v) {
   double value = 0.0;
   if (!from_json(j, value)) return false;
   v = value;
+  return true;
+}
+bool from_json(const json& j, std::vector<std::string>& v) {
+  if (!j.is_array()) return false;
+  v.clear();
+  for (const json& item : j) {
+    if (!item.is_string()) return false;
+    v.push_back(item.get<std::string>());
+  }
   return true;
 }
 bool from_json(const json& j, CollisionKind& v) {

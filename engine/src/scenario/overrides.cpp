@@ -6,8 +6,8 @@
 
 namespace fleetbed {
 
-std::optional<std::string> apply_scenario_overrides(Scenario& scenario,
-                                                    const ScenarioOverrides& o) {
+std::optional<std::string> apply_scenario_overrides(Scenario& scenario, const ScenarioOverrides& o,
+                                                    PlacementCheck placement) {
   auto flag_error = [](const std::string& flag, const std::string& message) {
     return "command line: " + flag + ": " + message;
   };
@@ -31,7 +31,7 @@ std::optional<std::string> apply_scenario_overrides(Scenario& scenario,
   if (o.duration >= 0.0) s.sim.duration = o.duration;
   for (const std::string& assignment : o.sets)
     if (auto error = apply_override(s, assignment)) return error->to_string();
-  if (auto error = validate_scenario(s)) return error->to_string();
+  if (auto error = validate_scenario(s, placement)) return error->to_string();
   scenario = std::move(s);
   return std::nullopt;
 }

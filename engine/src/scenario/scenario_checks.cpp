@@ -180,6 +180,8 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
     c.non_negative("lookahead_gain", t.lookahead_gain);
     c.non_negative("speed_gain", t.speed_gain);
     c.positive("goal_tolerance", t.goal_tolerance);
+    c.positive("heading_tolerance", t.heading_tolerance);
+    c.at_most("heading_tolerance", t.heading_tolerance, kPi, " rad");
     if (!c.issue && t.lookahead_max < t.lookahead)
       c.issue =
           ScenarioIssue{"tracker.lookahead_max", "must not be smaller than tracker.lookahead"};
@@ -259,7 +261,7 @@ std::optional<ScenarioIssue> check_run_length(const Scenario& s) {
 }
 
 static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, const char* which,
-                                               const Pose& pose) {
+                                               const Pose& pose, PlacementCheck placement) {
   const VehicleSpec& v = s.vehicles[i];
   const std::string key = "vehicles[" + std::to_string(i) + "]." + which;
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.heading))
@@ -272,6 +274,7 @@ static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, cons
         return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which +
                                       " lies outside the world bounds"};
   }
+  if (placement == PlacementCheck::off) return std::nullopt;
   for (size_t k = 0; k < s.world.obstacles.size(); ++k) {
     if (polygon_obstacle_distance(footprint, s.world.obstacles[k]) <= 0.0)
       return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which +
@@ -281,7 +284,7 @@ static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, cons
   return std::nullopt;
 }
 
-std::optional<ScenarioIssue> check_geometry(const Scenario& s) {
+std::optional<ScenarioIssue> check_geometry(const Scenario& s, PlacementCheck placement) {
   if (s.world.bounds) {
     const Bounds& b = *s.world.bounds;
     if (!b.min.allFinite() || !b.max.allFinite())
@@ -311,9 +314,10 @@ std::optional<ScenarioIssue> check_geometry(const Scenario& s) {
       return ScenarioIssue{key + ".name", "must not contain commas, quotes or line breaks"};
     if (!v.model.point)
       if (auto issue = check_vehicle_model(v.model, key + ".model")) return issue;
-    if (auto issue = check_pose(s, i, "start", v.start)) return issue;
-    if (auto issue = check_pose(s, i, "goal", v.goal)) return issue;
+    if (auto issue = check_pose(s, i, "start", v.start, placement)) return issue;
+    if (auto issue = check_pose(s, i, "goal", v.goal, placement)) return issue;
   }
+  if (placement == PlacementCheck::off) return std::nullopt;
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     const auto fi = vehicle_footprint(s.vehicles[i].model, s.vehicles[i].start);
     for (size_t j = 0; j < i; ++j) {

@@ -3,6 +3,7 @@
 // path of a problem into a line and column) and validate_scenario().
 
 #include "fleetbed/scenario/scenario.h"
+#include "fleetbed/scenario/scenario_loader.h"
 
 #include <optional>
 #include <string>
@@ -38,8 +39,9 @@ std::optional<ScenarioIssue> check_vehicle_model(const VehicleModel& model, cons
 /// Range checks of one obstacle; `key` is its path in the file.
 std::optional<ScenarioIssue> check_obstacle(const Obstacle& obstacle, const std::string& key);
 
-/// Geometry: starts and goals inside the bounds and clear of obstacles, no two vehicles
-/// overlapping at the start, unique names.
-std::optional<ScenarioIssue> check_geometry(const Scenario& scenario);
+/// Geometry: starts and goals inside the bounds and, with `placement` on, clear of obstacles
+/// and no two vehicles overlapping at the start; unique names.
+std::optional<ScenarioIssue> check_geometry(const Scenario& scenario,
+                                            PlacementCheck placement = PlacementCheck::on);
 
 }  // namespace fleetbed::detail

@@ -122,7 +122,8 @@ void read_planner(Reader& r, const YAML::Node& node, const std::string& key,
 }
 
 /// Reads a whole scenario document.
-Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& file) {
+Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& file,
+                       PlacementCheck placement) {
   Scenario s;
   s.source = file;
   r.remember("", root.Mark());
@@ -183,14 +184,15 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
 
   if (auto issue = detail::check_settings(s))
     r.fail(r.mark_of(issue->key), issue->key, issue->message);
-  if (auto issue = detail::check_geometry(s))
+  if (auto issue = detail::check_geometry(s, placement))
     r.fail(r.mark_of(issue->key), issue->key, issue->message);
   if (auto issue = detail::check_run_length(s))
     r.fail(r.mark_of(issue->key), issue->key, issue->message);
   return s;
 }
 
-ScenarioLoad load_from(const std::string& text, const std::string& file) {
+ScenarioLoad load_from(const std::string& text, const std::string& file,
+                       PlacementCheck placement = PlacementCheck::on) {
   ScenarioLoad result;
   Reader reader(file);
   try {
@@ -207,7 +209,7 @@ ScenarioLoad load_from(const std::string& text, const std::string& file) {
       result.error = ScenarioError{file, 1, 1, "", "the file is empty"};
       return result;
     }
-    result.scenario = read_scenario(reader, root, file);
+    result.scenario = read_scenario(reader, root, file, placement);
   } catch (const LoadFailure& f) {
     result.error = f.error;
   } catch (const YAML::Exception& e) {
@@ -223,7 +225,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& file
   return load_from(text, file);
 }
 
-ScenarioLoad load_scenario_file(const std::string& path) {
+ScenarioLoad load_scenario_file(const std::string& path, PlacementCheck placement) {
   ScenarioLoad result;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -246,7 +248,7 @@ ScenarioLoad load_scenario_file(const std::string& path) {
                           " MiB, the most a scenario file may hold"};
     return result;
   }
-  return load_from(text, path);
+  return load_from(text, path, placement);
 }
 
 bool apply_planner_preset(Scenario& scenario, const std::string& preset) {
@@ -303,9 +305,9 @@ std::optional<ScenarioError> apply_override(Scenario& scenario, const std::strin
   return std::nullopt;
 }
 
-std::optional<ScenarioError> validate_scenario(const Scenario& scenario) {
+std::optional<ScenarioError> validate_scenario(const Scenario& scenario, PlacementCheck placement) {
   auto issue = detail::check_settings(scenario);
-  if (!issue) issue = detail::check_geometry(scenario);
+  if (!issue) issue = detail::check_geometry(scenario, placement);
   if (!issue) issue = detail::check_run_length(scenario);
   if (!issue) return std::nullopt;
   return ScenarioError{scenario.source.empty() ? "<scenario>" : scenario.source, 0, 0, issue->key,

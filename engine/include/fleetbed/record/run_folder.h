@@ -46,6 +46,15 @@ struct VehicleExecution {
   double plan_curvature_ratio_max = 0.0;  ///< largest planned |kappa| R_min
   double steer_saturation_s = 0.0;        ///< s the tracker demanded more than the lock
   double demanded_curvature_max = 0.0;    ///< largest demanded |kappa| R_min while tracking
+  // How it ended (docs/execution.md, "What is measured"):
+  double goal_distance = 0.0;  ///< m from its centre to the goal at the end of the run
+  double heading_error = 0.0;  ///< rad, |goal heading - heading| at the end, in [0, pi]
+  bool at_rest = false;        ///< |v| < 0.01 m/s at the end
+  int collisions = 0;          ///< collision events it took part in
+  bool succeeded = false;      ///< at rest at its goal within both tolerances, no contact
+  /// Why not, every reason that applies, in this order: "run_failed", "collision",
+  /// "timeout" (never reached its goal), "off_goal", "moving", "heading"; empty on success.
+  std::vector<std::string> failures;
 };
 
 /// The wall-clock profile of a run (report.json, "timing"), s. Varies from run to run.
@@ -69,7 +78,7 @@ struct ExecutionReport {
   std::string planner_choice = "chomp";          ///< "chomp" or "straight"
   std::string status;                            ///< the run's status name ("completed", ...)
   std::string message;                           ///< why, for every status but completed
-  bool success = false;                          ///< every vehicle at its goal and no collision
+  bool success = false;                          ///< completed and every vehicle succeeded
   double simulated_time = 0.0;                   ///< s
   std::vector<CollisionEvent> collisions;        ///< in time order
   std::optional<double> min_vehicle_separation;  ///< m; empty with fewer than two vehicles

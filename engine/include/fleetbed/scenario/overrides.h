@@ -6,6 +6,7 @@
 /// visit_fields). One applier for every command (`plan`, `run`, `batch`).
 
 #include "fleetbed/scenario/scenario.h"
+#include "fleetbed/scenario/scenario_loader.h"
 
 #include <optional>
 #include <string>
@@ -28,8 +29,10 @@ struct ScenarioOverrides {
 /// vehicle model may now overlap). Returns nullopt, or the message for the user:
 /// "command line: --preset: unknown preset 'x' (...)" for a flag,
 /// "--set KEY=VALUE:1:COLUMN: KEY: message" for an assignment, "file:line:column: key:
-/// message" when the result is invalid. On error `scenario` is left unchanged.
+/// message" when the result is invalid. On error `scenario` is left unchanged. `placement`
+/// as for the loader (scenario_loader.h).
 std::optional<std::string> apply_scenario_overrides(Scenario& scenario,
-                                                    const ScenarioOverrides& overrides);
+                                                    const ScenarioOverrides& overrides,
+                                                    PlacementCheck placement = PlacementCheck::on);
 
 }  // namespace fleetbed

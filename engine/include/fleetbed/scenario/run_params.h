@@ -14,6 +14,9 @@ struct TrackerParams {
   double lookahead_gain = 0.8;   ///< s, k_v: lookahead = clamp(k_v v, l_min, l_max)
   double speed_gain = 1.0;       ///< 1/s, k_s: v_cmd = v_plan + k_s (s_plan - s_vehicle)
   double goal_tolerance = 0.15;  ///< m, the vehicle stops within this distance of its goal
+  /// rad, a vehicle at rest at its goal succeeds only with its heading this close to the
+  /// goal heading (0.2 rad = 11.5 deg: docs/execution.md, "What is measured", says why).
+  double heading_tolerance = 0.2;
   double goal_decel_fraction =
       0.8;  ///< share of max_accel the tracker plans to brake with for the goal
   double projection_window =
@@ -61,6 +64,8 @@ void visit_fields(TrackerParams& p, V&& v) {
   v("lookahead_gain", p.lookahead_gain, "s, k_v: lookahead = clamp(k_v v, l_min, l_max)");
   v("speed_gain", p.speed_gain, "1/s, k_s: schedule-keeping gain");
   v("goal_tolerance", p.goal_tolerance, "m, stop within this distance of the goal");
+  v("heading_tolerance", p.heading_tolerance,
+    "rad, success needs the heading at rest this close to the goal's");
   v("goal_decel_fraction", p.goal_decel_fraction, "share of max_accel used to brake for the goal");
   v("projection_window", p.projection_window, "m of path searched ahead of the last projection");
 }

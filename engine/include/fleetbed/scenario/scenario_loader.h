@@ -26,6 +26,13 @@ inline constexpr std::size_t kMaxPolygonPoints = 1000;
 inline constexpr double kMaxVehicleSize = 100.0;
 }  // namespace limits
 
+/// Whether loading and validation check the vehicles' placement: starts and goals clear of
+/// the obstacles, no two starts overlapping (the conflicts footprint_conflicts() of
+/// import_clcbs.h lists, goals overlapping aside). `off` is for a batch over imported
+/// benchmark instances, which reports a conflicting instance as invalid instead of refusing
+/// the whole batch; every other check still applies.
+enum class PlacementCheck { on, off };
+
 /// A problem in a scenario file. `line` and `column` are 1-based (0 when unknown).
 struct ScenarioError {
   std::string file;
@@ -46,7 +53,8 @@ struct ScenarioLoad {
 };
 
 /// Loads and validates the scenario file at `path`.
-ScenarioLoad load_scenario_file(const std::string& path);
+ScenarioLoad load_scenario_file(const std::string& path,
+                                PlacementCheck placement = PlacementCheck::on);
 
 /// Loads and validates a scenario from YAML text; `file` names it in errors.
 ScenarioLoad load_scenario_text(const std::string& text, const std::string& file = "<string>");
@@ -64,7 +72,8 @@ bool apply_planner_preset(Scenario& scenario, const std::string& preset);
 /// Checks the geometric sanity of a scenario built in code (the loader does the same
 /// checks with line numbers): finite values, positive sizes, starts and goals inside the
 /// bounds and outside obstacles, no two vehicles overlapping at the start.
-std::optional<ScenarioError> validate_scenario(const Scenario& scenario);
+std::optional<ScenarioError> validate_scenario(const Scenario& scenario,
+                                               PlacementCheck placement = PlacementCheck::on);
 
 /// The scenario as YAML with every default filled in; loading it gives the same scenario.
 std::string scenario_to_yaml(const Scenario& scenario);

@@ -32,32 +32,49 @@ struct BatchInputError : std::runtime_error {
 // --- results.csv ---------------------------------------------------------------------
 
 /// One row of results.csv: what one run produced. Everything but the two wall times is
-/// deterministic. Distances in m, times in s.
+/// deterministic. Distances in m, times in s. An invalid instance (starts or goals that
+/// conflict with exact footprints) is neither planned nor executed and counts in no rate.
 struct RunRow {
   long index = 0;                     ///< run index in the batch, 0-based
   std::string scenario;               ///< scenario id: its name (generators) or file path
   std::optional<std::uint64_t> seed;  ///< generator seed; empty for scenario files
   int vehicles = 0;
-  bool success = false;  ///< every vehicle at its goal, no collision, run completed
-  std::string status;    ///< RunStatus name, or "generator_failed"
+  bool success = false;  ///< run completed and every vehicle succeeded (VehicleOutcome)
+  std::string status;    ///< RunStatus name, "generator_failed" or "invalid_instance"
   int collisions = 0;    ///< collision events of every kind
   int vehicle_vehicle = 0;
   int vehicle_obstacle = 0;
   int vehicle_wall = 0;
-  int goals_reached = 0;                         ///< vehicles that reached their goal
+  int goals_reached = 0;  ///< vehicles that reached their goal (the tracker stopped there)
+  int vehicles_succeeded =
+      0;                      ///< vehicles at rest at their goal within both tolerances, no contact
+  int vehicles_collided = 0;  ///< vehicles in at least one collision event
+  int vehicles_timed_out = 0;    ///< vehicles that never reached their goal
+  int vehicles_heading_off = 0;  ///< vehicles at their goal but beyond tracker.heading_tolerance
+  /// s, the latest time to goal; empty unless every vehicle reached its goal.
+  std::optional<double> makespan;
+  /// s, the sum of the times to goal; empty unless every vehicle reached its goal.
+  std::optional<double> flowtime;
   std::optional<double> min_vehicle_separation;  ///< m; empty with one vehicle or no execution
   std::optional<double> min_obstacle_clearance;  ///< m; empty without obstacles or no execution
-  int plan_violations = 0;          ///< planned waypoints over kappa_max, summed over vehicles
-  double steer_saturation_s = 0.0;  ///< s with the tracker demanding more than the lock, summed
-  std::string planner_status;       ///< PlannerStatus name ("" when nothing was planned)
+  /// The plan checker's verdict of the executed plan; empty when nothing was executed.
+  std::optional<bool> plan_valid;
+  int plan_violations = 0;            ///< the checker's violations, every kind
+  int plan_curvature_violations = 0;  ///< the checker's curvature violations (tighter than R_min)
+  double steer_saturation_s = 0.0;    ///< s with the tracker demanding more than the lock, summed
+  std::string planner_status;         ///< PlannerStatus name ("" when nothing was planned)
   int planner_iterations = 0;
   double plan_wall_s = 0.0;  ///< wall time of planning (varies)
   double sim_wall_s = 0.0;   ///< wall time of the execution (varies)
 
   /// True if the row has at least one collision event.
   bool collided() const { return collisions > 0; }
+  /// True if a vehicle never reached its goal in an executed run.
+  bool timed_out() const { return vehicles_timed_out > 0; }
   /// True if the run was executed in the world (status completed or numerical_failure).
   bool executed() const { return status == "completed" || status == "numerical_failure"; }
+  /// True if the instance was refused before planning (status "invalid_instance").
+  bool invalid_instance() const { return status == "invalid_instance"; }
   /// True if the planner gave no usable plan (diverged, invalid_input, or run plan_failed).
   bool planner_failed() const;
 };
@@ -81,6 +98,12 @@ RunRow make_row(long index, const std::string& scenario_id, std::optional<std::u
 RunRow generator_failed_row(long index, const std::string& scenario_id, std::uint64_t seed,
                             int vehicles);
 
+/// The row of a run whose starts or goals conflict with exact footprints
+/// (footprint_conflicts() of fleetbed/scenario/import_clcbs.h): status "invalid_instance",
+/// nothing planned or executed.
+RunRow invalid_instance_row(long index, const std::string& scenario_id,
+                            std::optional<std::uint64_t> seed, int vehicles);
+
 /// The row without its wall-time columns, for comparing runs.
 RunRow without_wall_times(RunRow row);
 
@@ -96,7 +119,8 @@ struct ResultsFile {
 
 /// Reads results.csv. A last line without its newline is dropped (reported in the
 /// result); any other malformed line, or a wrong header, throws BatchInputError naming
-/// the file and line. A missing file gives no rows.
+/// the file and line (a file of the columns before the run outcome and the plan checker's
+/// verdict is refused as such: rerun that batch). A missing file gives no rows.
 ResultsFile read_results_csv(const std::string& path);
 
 /// The whole results.csv text: header and the rows in the order given.

@@ -7,6 +7,7 @@
 
 #include "fleetbed/core/fields.h"
 #include "fleetbed/plan/chomp.h"
+#include "fleetbed/plan/plan_check.h"
 #include "fleetbed/record/trace.h"
 #include "fleetbed/scenario/scenario.h"
 
@@ -55,6 +56,30 @@ struct RunProfile {
   long steps = 0;           ///< physics steps taken
 };
 
+/// Why a vehicle did not succeed (VehicleOutcome::failures, report.json "failures").
+enum class VehicleFailure {
+  run_failed,  ///< the run did not complete (numerical_failure): nothing it did counts
+  collision,   ///< it took part in a collision event
+  timeout,     ///< it never reached its goal (the run ended first)
+  off_goal,    ///< it reached its goal but ended outside tracker.goal_tolerance of it
+  moving,      ///< it ended at its goal but not at rest (|v| >= 0.01 m/s)
+  heading,     ///< it rests at its goal, more than tracker.heading_tolerance off its heading
+};
+
+/// How a vehicle ended the run (docs/execution.md, "What is measured"). It succeeds when it
+/// rests at its goal within tracker.goal_tolerance and tracker.heading_tolerance, without
+/// any contact, in a run that completed.
+struct VehicleOutcome {
+  double goal_distance = 0.0;            ///< m from its centre to the goal at the end of the run
+  double heading_error = 0.0;            ///< rad, |goal heading - heading| at the end, in [0, pi]
+  double final_speed = 0.0;              ///< m/s, |v| at the end
+  bool at_rest = false;                  ///< |v| < 0.01 m/s at the end
+  int collisions = 0;                    ///< collision events it took part in
+  std::vector<VehicleFailure> failures;  ///< in the enum's order; empty: success
+
+  bool succeeded() const { return failures.empty(); }
+};
+
 /// What one vehicle did. Distances in metres, times in seconds of simulated time.
 struct VehicleMetrics {
   std::string name;
@@ -68,6 +93,7 @@ struct VehicleMetrics {
   double plan_curvature_ratio_max = 0.0;  ///< largest |kappa| * R_min over the planned waypoints
   double steer_saturation_s = 0.0;      ///< s during which the tracker demanded more than the lock
   double demanded_curvature_max = 0.0;  ///< largest demanded |kappa| * R_min while tracking
+  VehicleOutcome outcome;               ///< how it ended: at rest at its goal, or why not
 };
 
 /// Everything a run produced. Vehicles are in the scenario's order.
@@ -86,7 +112,10 @@ struct RunResult {
   /// Smallest distance between a footprint and an obstacle over the run (m, negative when
   /// overlapping; walls not included); empty without obstacles.
   std::optional<double> min_obstacle_clearance;
-  bool success = false;  ///< completed, every vehicle at its goal and no collision
+  bool success = false;  ///< completed and every vehicle's outcome a success
+  /// The plan checker's verdict (fleetbed/plan/plan_check.h) of the executed plan, as
+  /// report.json's "plan_check"; empty when nothing was executed.
+  std::optional<PlanVerdict> plan_check;
   RunWarnings warnings;
   RunProfile profile;
 
@@ -115,6 +144,17 @@ template <>
 struct EnumTable<sim::PlannerChoice> {
   static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 2> entries{
       {{sim::PlannerChoice::chomp, "chomp"}, {sim::PlannerChoice::straight, "straight"}}};
+};
+
+template <>
+struct EnumTable<sim::VehicleFailure> {
+  static constexpr std::array<std::pair<sim::VehicleFailure, const char*>, 6> entries{
+      {{sim::VehicleFailure::run_failed, "run_failed"},
+       {sim::VehicleFailure::collision, "collision"},
+       {sim::VehicleFailure::timeout, "timeout"},
+       {sim::VehicleFailure::off_goal, "off_goal"},
+       {sim::VehicleFailure::moving, "moving"},
+       {sim::VehicleFailure::heading, "heading"}}};
 };
 
 template <>
