@@ -11,3 +11,7 @@ fleetbed_add_test(batch_guard_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_guard_test.cpp LIBS fleetbed::sim)
 # batch_guard_test starts the real program under ulimits.
 add_dependencies(batch_guard_test fleetbed)
+# Outcome figures of a batch; its last test runs `fleetbed import` and `fleetbed batch`.
+fleetbed_add_test(batch_outcomes_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_outcomes_test.cpp LIBS fleetbed::sim)
+add_dependencies(batch_outcomes_test fleetbed)

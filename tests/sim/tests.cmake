@@ -15,3 +15,7 @@ target_include_directories(separation_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src
 # One steering-lock rule through the loader, the checks, the planner and the runner.
 fleetbed_add_test(steering_lock_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/steering_lock_test.cpp
   LIBS fleetbed::sim)
+# Honest success: the outcome rule (private to fleetbed::sim, in sim/src) and executed runs.
+fleetbed_add_test(success_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/success_test.cpp LIBS
+  fleetbed::sim)
+target_include_directories(success_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

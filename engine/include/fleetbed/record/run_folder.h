@@ -112,9 +112,10 @@ extern const char* const kIncompleteMarker;
 /// {...}, "plan_check": {...} (plan_verdict_json() of check_plan() on the plan), "vehicles":
 /// [...]} and, with an execution, "planner_choice", the execution keys
 /// at top level ("status", "success", "collision_count", "collisions", ...), each vehicle's
-/// execution metrics in its object, and "timing". Keys sorted, two-space indent, final
-/// newline. Everything but "timing" and "planner.wall_time_s" is the same for two runs of
-/// the same scenario.
+/// execution metrics and outcome ("goal_distance", "heading_error", "at_rest",
+/// "collisions", "succeeded", "failures") in its object, and "timing". Keys sorted, two-space
+/// indent, final newline. Everything but "timing" and "planner.wall_time_s" is the same for two
+/// runs of the same scenario.
 std::string report_json(const RunRecord& record);
 
 /// The plan checker's verdict as JSON text (report.json's "plan_check", `fleetbed check
