@@ -43,14 +43,19 @@ TEST(VehicleOutcome, AtRestAtItsGoalWithinBothTolerancesSucceeds) {
   EXPECT_TRUE(o.at_rest);
 }
 
+/// rad: how far off its goal heading pure pursuit ends after a goal arc of radius r. Once
+/// the lookahead point reaches the path's end the tracker steers at the goal point and no
+/// longer turns with the arc: the car keeps about the heading it had l_min before the end,
+/// the arc's turn over that length, l_min / r.
+double goal_arc_lag(double r) { return TrackerParams{}.lookahead / r; }
+
 TEST(VehicleOutcome, TheDefaultHeadingToleranceHoldsAFullLockGoalArc) {
-  // Pure pursuit aims at the path's end once the lookahead reaches it: on an arc of radius
-  // R_min it drives the chord of the last l_min, which leaves the end tangent by
-  // l_min / (2 R_min). The default tolerance must pass that car and fail one 40 deg off.
+  // The tightest goal arc a named model drives is the agv's at R_min = 0.8 / tan 35 deg; the
+  // default tolerance must pass a car that ends that far off, and fail one 40 deg off.
   const TrackerParams t;
-  const double chord_lag = t.lookahead / (2.0 * kCar.model.min_turning_radius());
-  EXPECT_NEAR(rad_to_deg(chord_lag), 15.03, 0.01);  // 0.6 / (2 * 0.8 / tan 35 deg)
-  EXPECT_GT(t.heading_tolerance, chord_lag);
+  const double lag = goal_arc_lag(kCar.model.min_turning_radius());
+  EXPECT_NEAR(rad_to_deg(lag), 30.09, 0.01);  // 0.6 tan 35 deg / 0.8
+  EXPECT_GT(t.heading_tolerance, lag);
   EXPECT_LT(t.heading_tolerance, deg_to_rad(40.0));
 }
 
@@ -167,10 +172,11 @@ TEST(Success, AFullLockGoalArcEndsWithinTheDefaultTolerance) {
   const sim::RunResult run = sim::execute_plan(sc, plan_of({plan}));
   test::expect_clean(run);
   const sim::VehicleOutcome& o = run.vehicles[0].outcome;
-  const double chord_lag = TrackerParams{}.lookahead / (2.0 * r);
-  std::printf("full-lock goal arc: ends %.2f deg off (chord lag l_min / 2 R_min %.2f deg)\n",
-              rad_to_deg(o.heading_error), rad_to_deg(chord_lag));
-  EXPECT_LE(o.heading_error, chord_lag + deg_to_rad(1.0));
+  std::printf("full-lock goal arc: ends %.2f deg off (l_min / R_min %.2f deg)\n",
+              rad_to_deg(o.heading_error), rad_to_deg(goal_arc_lag(r)));
+  // Measured at 1, 1.11, 1.25, 1.5, 2 and 3 R_min: 31.9, 28.3, 24.7, 20.0, 14.3, 9.4 deg
+  // against l_min / r = 30.1, 27.1, 24.1, 20.1, 15.0, 10.0 deg.
+  EXPECT_NEAR(o.heading_error, goal_arc_lag(r), deg_to_rad(3.0));
   EXPECT_TRUE(o.succeeded());
   EXPECT_TRUE(run.success);
 }

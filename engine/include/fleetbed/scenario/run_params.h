@@ -15,10 +15,10 @@ struct TrackerParams {
   double speed_gain = 1.0;       ///< 1/s, k_s: v_cmd = v_plan + k_s (s_plan - s_vehicle)
   double goal_tolerance = 0.15;  ///< m, the vehicle stops within this distance of its goal
   /// rad, a vehicle at rest at its goal succeeds only with its heading this close to the
-  /// goal heading. 0.3 rad = 17.2 deg: pure pursuit cuts the last lookahead of a goal arc,
-  /// ending l_min / (2 R_min) off it, 15.0 deg for the agv at full lock (docs/execution.md,
-  /// "What is measured").
-  double heading_tolerance = 0.3;
+  /// goal heading. 0.6 rad = 34.4 deg: pure pursuit cuts the last lookahead of a goal arc
+  /// and ends about l_min / R off it, 30.1 deg for the agv at full lock (docs/execution.md,
+  /// "What is measured", says why).
+  double heading_tolerance = 0.6;
   double goal_decel_fraction =
       0.8;  ///< share of max_accel the tracker plans to brake with for the goal
   double projection_window =
