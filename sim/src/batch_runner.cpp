@@ -6,6 +6,7 @@
 #include "batch_files.h"
 
 #include "fleetbed/record/files.h"
+#include "fleetbed/scenario/import_clcbs.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -255,6 +256,10 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
           const RunInput input = spec.make_run(index);
           if (!input.scenario) {
             row = generator_failed_row(index, input.scenario_id, input.seed.value_or(0), 0);
+          } else if (!footprint_conflicts(*input.scenario).empty()) {
+            // Starts or goals on an obstacle or on each other: no plan can be executed.
+            row = invalid_instance_row(index, input.scenario_id, input.seed,
+                                       static_cast<int>(input.scenario->vehicles.size()));
           } else if (input.plan_missing) {
             row = plan_missing_row(index, input, *input.scenario);
           } else if (!input.plan_file.empty()) {

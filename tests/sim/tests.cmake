@@ -21,3 +21,7 @@ fleetbed_add_test(reverse_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/reverse_t
 # An external plan runs and measures as the same trajectories given in code.
 fleetbed_add_test(external_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/external_run_test.cpp
   LIBS fleetbed::sim)
+# Honest success: the outcome rule (private to fleetbed::sim, in sim/src) and executed runs.
+fleetbed_add_test(success_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/success_test.cpp LIBS
+  fleetbed::sim)
+target_include_directories(success_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
