@@ -239,9 +239,12 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
       ->check(whole_number_between(0, 4096));
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
   const std::map<std::string, sim::PlannerChoice> planners{
-      {"chomp", sim::PlannerChoice::chomp}, {"straight", sim::PlannerChoice::straight}};
+      {"chomp", sim::PlannerChoice::chomp},
+      {"search", sim::PlannerChoice::search},
+      {"straight", sim::PlannerChoice::straight}};
   sub->add_option("--planner", opt->planner,
-                  "chomp, or straight: the baseline without optimisation")
+                  "chomp, search (hybrid A* only), or straight: the baseline without "
+                  "optimisation")
       ->transform(CLI::CheckedTransformer(planners, CLI::ignore_case))
       ->default_str("chomp");
   add_planner_override_options(sub, opt->overrides);

@@ -120,8 +120,9 @@ void add_run_command(CLI::App& app, CommandFn& selected) {
                   "scenario file (YAML); omitted: the built-in port-terminal scenario");
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
   sub->add_option("--planner", opt->planner,
-                  "chomp, or straight: the baseline without optimisation")
-      ->check(CLI::IsMember({"chomp", "straight"}))
+                  "chomp, search (hybrid A* only), or straight: the baseline without "
+                  "optimisation")
+      ->check(CLI::IsMember({"chomp", "search", "straight"}))
       ->capture_default_str();
   sub->add_option("--vehicle-model", opt->overrides.vehicle_model,
                   "replace every vehicle's model by a named one (e.g. agv: drive the point-robot "

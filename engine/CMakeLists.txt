@@ -27,7 +27,7 @@ target_sources(fleetbed_engine PRIVATE
   src/scenario/scenario_writer.cpp
 )
 # plan/: plans: multi-vehicle CHOMP (problem, iteration, one file per objective term, banded solver,
-# route), straight baseline, plan metrics
+# route), the search planner (space-time hybrid A*), straight baseline, plan metrics
 target_sources(fleetbed_engine PRIVATE
   src/plan/banded_solver.cpp
   src/plan/chomp.cpp
@@ -42,6 +42,8 @@ target_sources(fleetbed_engine PRIVATE
   src/plan/chomp_speed.cpp
   src/plan/plan_metrics.cpp
   src/plan/plan_check.cpp
+  src/plan/search_planner.cpp
+  src/plan/search_space.cpp
   src/plan/straight_planner.cpp
 )
 # track/: pure pursuit and its projection onto the plan
@@ -65,4 +67,11 @@ target_include_directories(fleetbed_engine
 # report.json is written and read with nlohmann_json (record/report_json.cpp); it stays private.
 target_link_libraries(fleetbed_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp
   nlohmann_json::nlohmann_json)
+# OMPL gives the search planner its Reeds-Shepp and Dubins curves (plan/search_space.cpp);
+# private, like yaml-cpp: no public header names it. OMPL 1.5 exports variables, no target,
+# and OMPL_LIBRARIES goes on to name Boost's development libraries, which its curves do not
+# need: link libompl alone (the first entry); it brings its own Boost runtime with it.
+list(GET OMPL_LIBRARIES 0 FLEETBED_OMPL_LIBRARY)
+target_include_directories(fleetbed_engine SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(fleetbed_engine PRIVATE ${FLEETBED_OMPL_LIBRARY})
 fleetbed_warnings(fleetbed_engine)

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libbox2d-dev libeigen3-dev libosmesa6-dev libstb-dev
   libgtest-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libompl-dev
   ffmpeg clang-format
 )
 

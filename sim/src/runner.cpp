@@ -75,8 +75,9 @@ RunResult execute_plan(const Scenario& scenario, const PlanResult& plan) {
 
 RunResult run_scenario(const Scenario& scenario, PlannerChoice planner) {
   const auto t0 = std::chrono::steady_clock::now();
-  const PlanResult plan =
-      planner == PlannerChoice::chomp ? plan_chomp(scenario) : plan_straight(scenario);
+  const PlanResult plan = planner == PlannerChoice::chomp    ? plan_chomp(scenario)
+                          : planner == PlannerChoice::search ? plan_search(scenario)
+                                                             : plan_straight(scenario);
   const double plan_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RunResult run = execute_plan(scenario, plan);

@@ -36,3 +36,5 @@ fleetbed_add_test(chomp_footprint_test SOURCES
 target_include_directories(chomp_footprint_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 fleetbed_add_test(plan_check_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/plan_check_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(search_planner_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_planner_test.cpp LIBS fleetbed::engine)

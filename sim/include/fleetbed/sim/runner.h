@@ -7,6 +7,7 @@
 
 #include "fleetbed/core/fields.h"
 #include "fleetbed/plan/chomp.h"
+#include "fleetbed/plan/search_planner.h"
 #include "fleetbed/record/trace.h"
 #include "fleetbed/scenario/scenario.h"
 
@@ -20,6 +21,7 @@ namespace fleetbed::sim {
 enum class PlannerChoice {
   chomp,     ///< plan_chomp(): multi-vehicle CHOMP with scenario.planner
   straight,  ///< plan_straight(): the baseline, straight lines at constant speed
+  search,    ///< plan_search(): space-time hybrid A* per vehicle, prioritised (no CHOMP)
 };
 
 /// How a run ended. Collisions and missed goals are outcomes, not statuses.
@@ -113,8 +115,10 @@ namespace fleetbed {
 
 template <>
 struct EnumTable<sim::PlannerChoice> {
-  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 2> entries{
-      {{sim::PlannerChoice::chomp, "chomp"}, {sim::PlannerChoice::straight, "straight"}}};
+  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 3> entries{
+      {{sim::PlannerChoice::chomp, "chomp"},
+       {sim::PlannerChoice::straight, "straight"},
+       {sim::PlannerChoice::search, "search"}}};
 };
 
 template <>

@@ -1,0 +1,45 @@
+#pragma once
+/// \file search_planner.h
+/// The search planner: a space-time hybrid A* per vehicle over the car's motion (arcs of
+/// the body centre's full-lock radius left and right and straight, forward and reverse,
+/// and waiting), prioritised across the fleet. Each vehicle is planned against the static
+/// world and against the vehicles planned before it at the same time; a vehicle that has
+/// arrived stays at its goal, and vehicles not yet planned stand at their starts for
+/// SearchParams::start_hold.
+/// docs/planner.md, "The search planner".
+
+#include "fleetbed/plan/plan_result.h"
+#include "fleetbed/scenario/scenario.h"
+
+namespace fleetbed {
+
+/// Settings of the search planner. Lengths in metres, times in seconds. The defaults are
+/// the planner's; `fleetbed run --planner search` uses them as they are.
+struct SearchParams {
+  double cruise_speed_fraction = 0.8;  ///< of max_speed, the speed of every driven sample
+  double sample_motion = 0.05;         ///< m, largest motion of any footprint point per sample
+  double vehicle_clearance = 0.15;     ///< m, smallest footprint gap to another vehicle
+  double obstacle_clearance = 0.1;     ///< m, smallest footprint gap to an obstacle or wall
+  double reverse_cost_factor = 1.5;    ///< cost per metre reversed, against 1 forward
+  double cusp_cost = 3.0;              ///< m of cost added at every change of gear
+  double cusp_dwell = 1.0;             ///< s standing still at a cusp to change gear
+  double wait_duration = 0.5;          ///< s, the wait primitive
+  /// s a vehicle not planned yet is taken to stand at its start: those planned before it
+  /// keep off its start until then, and its own search must leave before they come.
+  double start_hold = 5.0;
+  int heading_bins = 48;       ///< heading cells of the closed set per turn
+  int max_expansions = 20000;  ///< per vehicle and attempt: the search budget
+  int max_order_attempts = 4;  ///< priority orders tried before giving up
+  int shot_interval = 5;       ///< try the analytic Reeds-Shepp shot every this many expansions
+  bool allow_reverse = true;   ///< false: forward motion only, Dubins heuristic and shot
+};
+
+/// Plans every car-like vehicle of the scenario (see the file comment). Status converged
+/// with one trajectory per vehicle at one uniform dt (speeds within cruise_speed_fraction
+/// of max_speed, curvature within kappa_max between cusps, ending exactly at the goal
+/// pose, `gears` and `end_headings` set); invalid_input with a message that names the
+/// vehicles and why (budget exhausted, start or goal blocked) when no plan is found, and
+/// for point models or bad settings. Deterministic: the same input gives the same plan.
+PlanResult plan_search(const Scenario& scenario, const SearchParams& params = {});
+
+}  // namespace fleetbed

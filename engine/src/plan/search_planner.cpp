@@ -1,0 +1,429 @@
+#include "fleetbed/plan/search_planner.h"
+
+#include "plan/search_space.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <optional>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace fleetbed {
+
+namespace {
+
+using search::CarCurves;
+using search::CollisionWorld;
+using search::GridDistance;
+using search::Reservation;
+
+// Static collisions are tested at every this many driven samples (and at a motion's last):
+// between two tested samples no footprint point moves more than this times sample_motion,
+// which the obstacle clearance covers with the checker's own spacing to spare.
+constexpr int kStaticStride = 2;
+
+/// The samples of one vehicle's plan: a pose per sample and the gear of the segment into it.
+struct Samples {
+  std::vector<Pose> poses;
+  std::vector<Gear> gears;
+};
+
+/// One edge of the search: stand still for `dwell` samples, then drive `moves` samples of
+/// `step` m each on curvature `kappa` in `gear` (moves 0: a wait).
+struct Motion {
+  double kappa = 0.0;
+  Gear gear = Gear::forward;
+  int dwell = 0;
+  int moves = 0;
+};
+
+struct Node {
+  Pose pose;
+  Gear gear = Gear::forward;
+  long k = 0;  // sample index of the pose
+  double g = 0.0;
+  double f = 0.0;
+  int parent = -1;
+  Motion motion;
+};
+
+/// Everything one vehicle's search reads: constant during the search.
+struct VehicleProblem {
+  const VehicleSpec* spec = nullptr;
+  const SearchParams* params = nullptr;
+  double dt = 0.0;      // s per sample
+  double step = 0.0;    // m driven per sample
+  double radius = 0.0;  // m, the centre's turning radius
+  double cell = 0.0;    // m, closed-set cell
+  Vec2 origin = Vec2::Zero();
+  int moves = 0;          // samples per driven primitive
+  int wait_samples = 0;   // samples per wait
+  int dwell_samples = 0;  // samples standing at a cusp
+};
+
+/// Appends the poses of `motion` from `from` to `out` (the gear of each segment too).
+void append_motion(const VehicleProblem& p, const Pose& from, Gear previous, const Motion& m,
+                   Samples& out) {
+  for (int j = 0; j < m.dwell; ++j) {
+    out.poses.push_back(from);
+    out.gears.push_back(previous);
+  }
+  const double sign = m.gear == Gear::forward ? 1.0 : -1.0;
+  for (int j = 1; j <= m.moves; ++j) {
+    out.poses.push_back(search::drive(from, m.kappa, sign * p.step * j));
+    out.gears.push_back(m.gear);
+  }
+}
+
+std::uint64_t state_key(const VehicleProblem& p, const Node& n) {
+  const auto ix =
+      static_cast<std::uint64_t>(std::floor((n.pose.x - p.origin.x()) / p.cell) + 32768);
+  const auto iy =
+      static_cast<std::uint64_t>(std::floor((n.pose.y - p.origin.y()) / p.cell) + 32768);
+  const int bins = p.params->heading_bins;
+  const auto ih = static_cast<std::uint64_t>(
+      static_cast<int>(std::floor((wrap_angle(n.pose.heading) + kPi) / (2.0 * kPi) * bins)) % bins);
+  const auto gear = static_cast<std::uint64_t>(n.gear == Gear::forward ? 0 : 1);
+  const auto time_bin = static_cast<std::uint64_t>(n.k / std::max(1, p.wait_samples));
+  return ((((ix & 0xffff) << 16 | (iy & 0xffff)) << 10 | (ih & 0x3ff)) << 1 | gear) << 21 |
+         (time_bin & 0x1fffff);
+}
+
+/// The outcome of one vehicle's search.
+struct VehicleOutcome {
+  std::optional<Samples> samples;
+  std::string reason;  // why not, when no samples
+  int expansions = 0;
+};
+
+class VehicleSearch {
+ public:
+  VehicleSearch(const VehicleProblem& problem, const CollisionWorld& world,
+                const GridDistance& grid, const std::vector<Reservation>& reserved)
+      : p_(problem),
+        world_(world),
+        grid_(grid),
+        reserved_(reserved),
+        curves_(problem.radius, problem.params->allow_reverse) {}
+
+  VehicleOutcome run() {
+    VehicleOutcome out;
+    const Pose start = p_.spec->start;
+    if (!world_.static_free(start)) return fail("its start touches an obstacle or wall");
+    if (!world_.dynamic_free({start}, 0, reserved_))
+      return fail("its start is within vehicle_clearance of another vehicle");
+    if (!world_.static_free(p_.spec->goal)) return fail("its goal touches an obstacle or wall");
+    Node root;
+    root.pose = start;
+    root.f = heuristic(start);
+    nodes_.push_back(root);
+    open_.push({root.f, 0});
+    best_g_[state_key(p_, root)] = 0.0;
+    const SearchParams& sp = *p_.params;
+    while (!open_.empty()) {
+      const int id = open_.top().second;
+      open_.pop();
+      const Node node = nodes_[static_cast<std::size_t>(id)];
+      if (node.g > best_g_[state_key(p_, node)]) continue;  // a better copy was expanded
+      if (out.expansions % std::max(1, sp.shot_interval) == 0)
+        if (auto shot = try_shot(id)) {
+          out.samples = std::move(shot);
+          return out;
+        }
+      if (++out.expansions > sp.max_expansions)
+        return fail("no path within " + std::to_string(sp.max_expansions) + " expansions");
+      expand(id);
+    }
+    return fail("no path: every reachable state was searched");
+  }
+
+ private:
+  VehicleOutcome fail(const std::string& why) {
+    VehicleOutcome out;
+    out.reason = why;
+    return out;
+  }
+
+  double heuristic(const Pose& pose) const {
+    return std::max(curves_.distance(pose, p_.spec->goal), grid_.lower_bound(pose.position()));
+  }
+
+  // True if the static test passes at every kStaticStride-th driven sample and the last.
+  bool static_free(const Samples& s, std::size_t first) const {
+    for (std::size_t i = first; i < s.poses.size(); ++i)
+      if (((i - first + 1) % kStaticStride == 0 || i + 1 == s.poses.size()) &&
+          !world_.static_free(s.poses[i]))
+        return false;
+    return true;
+  }
+
+  void expand(int id) {
+    const Node node = nodes_[static_cast<std::size_t>(id)];
+    const SearchParams& sp = *p_.params;
+    const double speed = p_.step / p_.dt;
+    std::vector<Motion> motions;
+    for (Gear gear : {Gear::forward, Gear::reverse}) {
+      if (gear == Gear::reverse && !sp.allow_reverse) continue;
+      const bool cusp = node.parent >= 0 && gear != node.gear;
+      for (double kappa : {1.0 / p_.radius, 0.0, -1.0 / p_.radius})
+        motions.push_back({kappa, gear, cusp ? p_.dwell_samples : 0, p_.moves});
+    }
+    motions.push_back({0.0, node.gear, p_.wait_samples, 0});
+    for (const Motion& m : motions) {
+      Samples s;
+      append_motion(p_, node.pose, node.gear, m, s);
+      if (m.moves > 0 && !static_free(s, static_cast<std::size_t>(m.dwell))) continue;
+      if (!world_.dynamic_free(s.poses, node.k + 1, reserved_)) continue;
+      Node next;
+      next.pose = s.poses.back();
+      next.gear = m.moves > 0 ? m.gear : node.gear;
+      next.k = node.k + static_cast<long>(s.poses.size());
+      const double driven = p_.step * m.moves;
+      next.g = node.g + driven * (m.gear == Gear::reverse ? sp.reverse_cost_factor : 1.0) +
+               speed * p_.dt * m.dwell + (m.dwell > 0 && m.moves > 0 ? sp.cusp_cost : 0.0);
+      const std::uint64_t key = state_key(p_, next);
+      const auto found = best_g_.find(key);
+      if (found != best_g_.end() && found->second <= next.g) continue;
+      best_g_[key] = next.g;
+      next.f = next.g + heuristic(next.pose);
+      next.parent = id;
+      next.motion = m;
+      nodes_.push_back(next);
+      open_.push({next.f, static_cast<int>(nodes_.size()) - 1});
+    }
+  }
+
+  // The samples from the root to node `id`.
+  Samples path_to(int id) const {
+    std::vector<int> chain;
+    for (int i = id; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) chain.push_back(i);
+    std::reverse(chain.begin(), chain.end());
+    Samples s;
+    s.poses.push_back(nodes_.front().pose);
+    s.gears.push_back(Gear::forward);
+    for (std::size_t c = 1; c < chain.size(); ++c) {
+      const Node& parent = nodes_[static_cast<std::size_t>(chain[c - 1])];
+      append_motion(p_, parent.pose, parent.gear, nodes_[std::size_t(chain[c])].motion, s);
+    }
+    return s;
+  }
+
+  // The shortest car curve from node `id` to the goal, sampled, when it is free and the
+  // goal stays free from the arrival on.
+  std::optional<Samples> try_shot(int id) const {
+    const Node& node = nodes_[static_cast<std::size_t>(id)];
+    const Pose& goal = p_.spec->goal;
+    Samples s;
+    Gear gear = node.gear;
+    Pose at = node.pose;
+    for (const search::CurvePiece& piece : curves_.shortest(node.pose, goal)) {
+      const Gear piece_gear = piece.length >= 0.0 ? Gear::forward : Gear::reverse;
+      if (piece_gear != gear && (node.parent >= 0 || !s.poses.empty()))
+        for (int j = 0; j < p_.dwell_samples; ++j) {
+          s.poses.push_back(at);
+          s.gears.push_back(gear);
+        }
+      gear = piece_gear;
+      // Equal sub-steps no longer than step, so that the piece ends on a sample.
+      const int n = std::max(1, static_cast<int>(std::ceil(std::abs(piece.length) / p_.step)));
+      for (int j = 1; j <= n; ++j) {
+        s.poses.push_back(search::drive(at, piece.kappa, piece.length * j / n));
+        s.gears.push_back(gear);
+      }
+      at = s.poses.back();
+    }
+    if (!s.poses.empty()) {
+      if ((s.poses.back().position() - goal.position()).norm() > 1e-6) return std::nullopt;
+      s.poses.back() = goal;
+    }
+    if (!static_free(s, 0) || !world_.dynamic_free(s.poses, node.k + 1, reserved_))
+      return std::nullopt;
+    if (!world_.hold_free(goal, node.k + static_cast<long>(s.poses.size()), reserved_))
+      return std::nullopt;
+    Samples path = path_to(id);
+    path.poses.insert(path.poses.end(), s.poses.begin(), s.poses.end());
+    path.gears.insert(path.gears.end(), s.gears.begin(), s.gears.end());
+    return path;
+  }
+
+  const VehicleProblem& p_;
+  const CollisionWorld& world_;
+  const GridDistance& grid_;
+  const std::vector<Reservation>& reserved_;
+  CarCurves curves_;
+  std::vector<Node> nodes_;
+  using Entry = std::pair<double, int>;  // f, then node id: a deterministic order
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  std::unordered_map<std::uint64_t, double> best_g_;
+};
+
+/// The box the heuristic grid covers: the walls, or everything with room around it.
+Bounds search_area(const Scenario& scenario) {
+  if (scenario.world.bounds) return *scenario.world.bounds;
+  Bounds box{scenario.vehicles.front().start.position(),
+             scenario.vehicles.front().start.position()};
+  auto add = [&](const Vec2& p) {
+    box.min = box.min.cwiseMin(p);
+    box.max = box.max.cwiseMax(p);
+  };
+  double pad = 0.0;
+  for (const VehicleSpec& v : scenario.vehicles) {
+    add(v.start.position());
+    add(v.goal.position());
+    pad = std::max(pad, 4.0 * search::centre_turning_radius(v.model) + v.model.length);
+  }
+  for (const Obstacle& o : scenario.world.obstacles) add(o.center);
+  return {box.min - Vec2(pad, pad), box.max + Vec2(pad, pad)};
+}
+
+std::optional<std::string> settings_problem(const Scenario& scenario, const SearchParams& sp) {
+  if (scenario.vehicles.empty()) return "the scenario has no vehicles";
+  for (const VehicleSpec& v : scenario.vehicles)
+    if (v.model.point || !valid_steering_lock(v.model.max_steer) || !(v.model.max_speed > 0.0))
+      return "vehicle " + v.name +
+             ": the search planner plans car-like vehicles with a "
+             "steering lock and a positive max_speed";
+  if (!(sp.cruise_speed_fraction > 0.0 && sp.cruise_speed_fraction <= 1.0) ||
+      !(sp.sample_motion > 0.0) || !(sp.vehicle_clearance >= 0.0) ||
+      !(sp.obstacle_clearance >= 0.0) || !(sp.reverse_cost_factor >= 1.0) ||
+      !(sp.cusp_cost >= 0.0) || !(sp.start_hold >= 0.0) || !(sp.cusp_dwell >= 0.0) ||
+      !(sp.wait_duration > 0.0) || sp.heading_bins < 4 || sp.heading_bins > 1000 ||
+      sp.max_expansions < 1 || sp.max_order_attempts < 1)
+    return "search planner settings out of range";
+  return std::nullopt;
+}
+
+}  // namespace
+
+PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result;
+  if (auto problem = settings_problem(scenario, sp)) {
+    result.status = PlannerStatus::invalid_input;
+    result.message = *problem;
+    return result;
+  }
+  const std::size_t count = scenario.vehicles.size();
+  // One dt for the fleet: no footprint point of any vehicle moves more than sample_motion
+  // per sample (a point at distance r from the centre turns at v (1 + r / radius)).
+  double fastest_point = 0.0;
+  for (const VehicleSpec& v : scenario.vehicles) {
+    const double speed = sp.cruise_speed_fraction * v.model.max_speed;
+    fastest_point = std::max(
+        fastest_point,
+        speed * (1.0 + v.model.bounding_radius() / search::centre_turning_radius(v.model)));
+  }
+  const double dt = sp.sample_motion / fastest_point;
+  const Bounds area = search_area(scenario);
+  const auto hold_samples = static_cast<std::size_t>(std::max(1.0, std::ceil(sp.start_hold / dt)));
+  std::vector<VehicleProblem> problems(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const VehicleModel& m = scenario.vehicles[i].model;
+    VehicleProblem& p = problems[i];
+    p.spec = &scenario.vehicles[i];
+    p.params = &sp;
+    p.dt = dt;
+    p.step = sp.cruise_speed_fraction * m.max_speed * dt;
+    p.radius = search::centre_turning_radius(m);
+    // Cells of a quarter of the car's width (or radius); a primitive leaves its cell.
+    p.cell = 0.25 * std::min(m.width, p.radius);
+    p.origin = area.min;
+    p.moves = std::max(1, static_cast<int>(std::ceil(1.5 * std::sqrt(2.0) * p.cell / p.step)));
+    p.wait_samples = std::max(1, static_cast<int>(std::ceil(sp.wait_duration / dt)));
+    p.dwell_samples = static_cast<int>(std::ceil(sp.cusp_dwell / dt));
+  }
+  // Longest trips first (their shortest car curve), ties in the scenario's order.
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<double> trip(count);
+  for (std::size_t i = 0; i < count; ++i)
+    trip[i] = CarCurves(problems[i].radius, sp.allow_reverse)
+                  .distance(scenario.vehicles[i].start, scenario.vehicles[i].goal);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return trip[a] > trip[b]; });
+
+  std::vector<std::optional<Samples>> planned(count);
+  std::vector<std::pair<std::size_t, std::string>> failures;
+  int expansions = 0;
+  for (int attempt = 0; attempt < sp.max_order_attempts; ++attempt) {
+    const bool last = attempt + 1 == sp.max_order_attempts;
+    std::vector<Reservation> reserved;
+    failures.clear();
+    planned.assign(count, std::nullopt);
+    for (std::size_t n = 0; n < count; ++n) {
+      const std::size_t i = order[n];
+      const VehicleSpec& v = scenario.vehicles[i];
+      // Vehicles not planned yet stand at their starts for start_hold (their own search
+      // then gets them away in time, or fails); those that failed stand there for ever.
+      std::vector<Reservation> others = reserved;
+      for (std::size_t j = 0; j < count; ++j) {
+        if (j == i || planned[j]) continue;
+        const bool failed = std::any_of(failures.begin(), failures.end(),
+                                        [&](const auto& f) { return f.first == j; });
+        Reservation r;
+        r.model = scenario.vehicles[j].model;
+        r.poses.assign(failed ? 1 : hold_samples, scenario.vehicles[j].start);
+        r.holds_at_end = failed;
+        r.index();
+        others.push_back(std::move(r));
+      }
+      const CollisionWorld world(scenario.world, area, v.model, {}, sp.obstacle_clearance,
+                                 sp.vehicle_clearance);
+      const GridDistance grid(world, v.model, v.goal.position(), problems[i].cell);
+      VehicleOutcome outcome = VehicleSearch(problems[i], world, grid, others).run();
+      expansions += outcome.expansions;
+      if (!outcome.samples) {
+        failures.emplace_back(i, outcome.reason);
+        if (!last) break;
+        continue;
+      }
+      Reservation r;
+      r.model = v.model;
+      r.poses = outcome.samples->poses;
+      r.index();
+      reserved.push_back(std::move(r));
+      planned[i] = std::move(outcome.samples);
+    }
+    if (failures.empty() || last) break;
+    // Retry with the vehicle that failed first in the order.
+    const auto at = std::find(order.begin(), order.end(), failures.front().first);
+    std::rotate(order.begin(), at, at + 1);
+  }
+  result.iterations = expansions;
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!failures.empty()) {
+    result.status = PlannerStatus::invalid_input;
+    result.message = "search planner found no plan for";
+    for (std::size_t f = 0; f < failures.size(); ++f)
+      result.message += (f ? "; " : " ") + scenario.vehicles[failures[f].first].name + " (" +
+                        failures[f].second + ")";
+    return result;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    Trajectory tr;
+    tr.vehicle = scenario.vehicles[i].name;
+    tr.dt = dt;
+    const Samples& s = *planned[i];
+    for (const Pose& pose : s.poses) tr.points.push_back(pose.position());
+    tr.gears.assign(s.gears.begin() + 1, s.gears.end());
+    if (tr.points.size() < 2) {  // already at the goal: one segment standing still
+      tr.points.push_back(tr.points.back());
+      tr.gears.push_back(Gear::forward);
+    }
+    if (!tr.has_reverse()) tr.gears.clear();
+    tr.end_headings =
+        EndHeadings{scenario.vehicles[i].start.heading, scenario.vehicles[i].goal.heading};
+    result.trajectories.push_back(std::move(tr));
+  }
+  result.status = PlannerStatus::converged;
+  result.message = "search planner: " + std::to_string(expansions) + " expansions";
+  return result;
+}
+
+}  // namespace fleetbed

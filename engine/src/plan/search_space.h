@@ -1,0 +1,129 @@
+#pragma once
+// The search planner's space (private): the car's motion sampled in time, the collision
+// tests of sampled poses against the static world and against vehicles already planned,
+// the shortest Reeds-Shepp or Dubins curves (OMPL) and a holonomic grid distance, both
+// lower bounds of the remaining path length.
+
+#include "fleetbed/core/geometry.h"
+#include "fleetbed/core/trajectory.h"
+#include "fleetbed/core/uniform_grid.h"
+#include "fleetbed/core/vehicle_model.h"
+#include "fleetbed/scenario/scenario.h"
+
+#include <algorithm>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace fleetbed::search {
+
+/// Radius of the circle the body centre drives at full lock: the rear axle on R_min and
+/// the centre wheelbase / 2 ahead of it, hypot(R_min, wheelbase / 2) (m).
+double centre_turning_radius(const VehicleModel& model);
+
+/// The pose after driving `length` (m, negative in reverse) from `from` on curvature
+/// `kappa` (1/m, positive left): a circular arc of the body centre, or a straight line.
+Pose drive(const Pose& from, double kappa, double length);
+
+/// One piece of a shortest car curve: a curvature and a signed length (negative reverse).
+struct CurvePiece {
+  double kappa = 0.0;
+  double length = 0.0;
+};
+
+/// Shortest curves of bounded curvature between poses: Reeds-Shepp with reverse, Dubins
+/// without (OMPL's state spaces), for a turning radius `radius` (m).
+class CarCurves {
+ public:
+  CarCurves(double radius, bool allow_reverse);
+  ~CarCurves();
+  CarCurves(const CarCurves&) = delete;
+  CarCurves& operator=(const CarCurves&) = delete;
+  /// Length of the shortest curve from `a` to `b` (m): a lower bound of any car path.
+  double distance(const Pose& a, const Pose& b) const;
+  /// The shortest curve as pieces, zero-length pieces left out.
+  std::vector<CurvePiece> shortest(const Pose& a, const Pose& b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A vehicle as the vehicle being planned sees it: its pose at every sample k * dt, the last
+/// one held for ever after (a planned vehicle at its goal) or gone (a vehicle not planned
+/// yet, standing at its start for a while), and bounding circles per block of samples.
+struct Reservation {
+  VehicleModel model;
+  double bound = 0.0;  ///< bounding_radius() of the model (m)
+  std::vector<Pose> poses;
+  bool holds_at_end = true;          ///< false: no longer there after the last sample
+  std::vector<Vec2> block_centre;    ///< centre of the circle holding block b's footprints
+  std::vector<double> block_radius;  ///< its radius (m)
+
+  /// Fills the blocks from `poses`.
+  void index();
+  /// True if it is there at sample k.
+  bool present(long k) const { return holds_at_end || k < static_cast<long>(poses.size()); }
+  /// Pose at sample k (the last one after the end).
+  const Pose& at(long k) const {
+    return poses[static_cast<std::size_t>(std::min<long>(k, static_cast<long>(poses.size()) - 1))];
+  }
+};
+
+/// Samples per block of a Reservation.
+constexpr long kReservationBlock = 32;
+
+/// Collision tests of one vehicle: its footprint grown by the clearances against the
+/// world's obstacles and walls, against `extra` obstacles (the starts of vehicles not yet
+/// planned) and against reservations at equal samples.
+class CollisionWorld {
+ public:
+  /// `area` bounds the heuristic grid (the walls, or a box around everything).
+  CollisionWorld(const World& world, const Bounds& area, const VehicleModel& model,
+                 std::vector<Obstacle> extra, double obstacle_clearance, double vehicle_clearance);
+  /// True if the footprint at `pose` keeps obstacle_clearance from every obstacle and wall.
+  bool static_free(const Pose& pose) const;
+  /// True if the footprints at `samples` (samples[i] at sample k_first + i) keep
+  /// vehicle_clearance from every reservation at the same samples.
+  bool dynamic_free(const std::vector<Pose>& samples, long k_first,
+                    const std::vector<Reservation>& reserved) const;
+  /// True if the footprint standing at `pose` from sample k_first to the last sample of
+  /// every reservation keeps vehicle_clearance from them all.
+  bool hold_free(const Pose& pose, long k_first, const std::vector<Reservation>& reserved) const;
+  /// The area the tests know (obstacles, walls), for the heuristic grid.
+  const Bounds& area() const { return area_; }
+  /// Signed distance (m) from a point to the nearest obstacle within `reach` of it
+  /// (reach when none is nearer), walls included.
+  double point_clearance(const Vec2& p, double reach) const;
+
+ private:
+  bool pair_free(const std::vector<Vec2>& mine, const Pose& pose, const Reservation& r,
+                 long k) const;
+  VehicleModel model_;
+  double bound_ = 0.0;
+  double obstacle_clearance_ = 0.0;
+  double vehicle_clearance_ = 0.0;
+  std::vector<Obstacle> obstacles_;
+  std::vector<double> obstacle_reach_;  // farthest point of each obstacle from its centre
+  std::optional<Bounds> walls_;
+  Bounds area_;
+  UniformGrid grid_;
+  GridLists lists_;  // obstacles within reach of each cell
+};
+
+/// Shortest 8-connected grid distance (m) to the goal for the body centre, whose footprint
+/// holds the disc of radius width / 2: cells where that disc must touch an obstacle are
+/// closed. Scaled down so that it never exceeds the true remaining path length.
+class GridDistance {
+ public:
+  GridDistance(const CollisionWorld& world, const VehicleModel& model, const Vec2& goal,
+               double cell);
+  /// Lower bound of the path length from `p` to the goal (m); 0 outside the grid.
+  double lower_bound(const Vec2& p) const;
+
+ private:
+  UniformGrid grid_;
+  std::vector<double> distance_;
+};
+
+}  // namespace fleetbed::search

@@ -1,0 +1,205 @@
+// The search planner on hand-computed cases: a straight trip, a U-turn, a car that must
+// back away from a wall, two cars swapping ends of a corridor, goals it cannot reach, and
+// the same plan twice.
+#include "fleetbed/plan/search_planner.h"
+
+#include "fleetbed/plan/plan_check.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace fleetbed {
+namespace {
+
+// The agv: 1.2 m x 0.7 m, wheelbase 0.8 m, lock 35 deg, 1.5 m/s.
+VehicleSpec car(const std::string& name, Pose start, Pose goal) {
+  VehicleSpec v;
+  v.name = name;
+  v.start = start;
+  v.goal = goal;
+  v.model = *named_vehicle_model("agv");
+  return v;
+}
+
+Scenario open_yard(std::vector<VehicleSpec> vehicles) {
+  Scenario s;
+  s.world.bounds = Bounds{{-10, -10}, {20, 10}};
+  s.vehicles = std::move(vehicles);
+  return s;
+}
+
+// The heading of the body at each waypoint: the chord's direction, turned round on reverse
+// segments; a standing segment keeps the previous heading.
+std::vector<double> body_headings(const Trajectory& t, double start_heading) {
+  std::vector<double> h(t.points.size(), start_heading);
+  for (std::size_t k = 0; k + 1 < t.points.size(); ++k) {
+    const Vec2 d = t.points[k + 1] - t.points[k];
+    double chord = d.norm() > 1e-9 ? std::atan2(d.y(), d.x()) : h[k];
+    if (d.norm() > 1e-9 && t.gear(k) == Gear::reverse) chord = wrap_angle(chord + kPi);
+    h[k + 1] = chord;
+    if (k == 0) h[0] = chord;
+  }
+  return h;
+}
+
+// Largest Menger curvature over the waypoints whose two neighbours are distinct and lie on
+// the same gear (no cusp or stop among the three).
+double max_stretch_curvature(const Trajectory& t) {
+  double worst = 0.0;
+  for (std::size_t k = 1; k + 1 < t.points.size(); ++k) {
+    const Vec2 &a = t.points[k - 1], &b = t.points[k], &c = t.points[k + 1];
+    if ((b - a).norm() < 1e-9 || (c - b).norm() < 1e-9 || t.gear(k - 1) != t.gear(k)) continue;
+    worst = std::max(worst, std::abs(menger_curvature(a, b, c)));
+  }
+  return worst;
+}
+
+double max_speed(const Trajectory& t) {
+  double v = 0.0;
+  for (std::size_t k = 0; k + 1 < t.points.size(); ++k)
+    v = std::max(v, (t.points[k + 1] - t.points[k]).norm() / t.dt);
+  return v;
+}
+
+TEST(SearchPlanner, AGoalStraightAheadGetsAStraightPlanOfThatLength) {
+  const Scenario s = open_yard({car("a", {0, 0, 0}, {10, 0, 0})});
+  const PlanResult plan = plan_search(s);
+  ASSERT_EQ(plan.status, PlannerStatus::converged) << plan.message;
+  const Trajectory& t = plan.trajectories.at(0);
+  EXPECT_NEAR(path_length(t), 10.0, 1e-9);
+  for (const Vec2& p : t.points) EXPECT_NEAR(p.y(), 0.0, 1e-9);
+  EXPECT_EQ(t.points.back(), Vec2(10, 0));
+  EXPECT_FALSE(t.has_reverse());
+  // At 0.8 of 1.5 m/s: 10 / 1.2 s, to within the one sample the last step may lose.
+  EXPECT_NEAR(t.duration(), 10.0 / 1.2, t.dt);
+  EXPECT_LE(max_speed(t), 1.2 * (1 + 1e-9));
+  ASSERT_TRUE(t.end_headings);
+  EXPECT_EQ(t.end_headings->goal, 0.0);
+  EXPECT_TRUE(check_plan(s, plan.trajectories).valid());
+}
+
+TEST(SearchPlanner, AUTurnTwoMetresWideKeepsEveryStretchWithinTheLock) {
+  // Two metres between opposite headings: tighter than the 2.42 m a forward half circle of
+  // the body centre's full-lock radius needs, so the plan reverses or swings out.
+  const Scenario s = open_yard({car("a", {0, 0, 0}, {0, 2, kPi})});
+  const PlanResult plan = plan_search(s);
+  ASSERT_EQ(plan.status, PlannerStatus::converged) << plan.message;
+  const Trajectory& t = plan.trajectories.at(0);
+  const double kappa_max = s.vehicles[0].model.max_curvature();
+  EXPECT_LE(max_stretch_curvature(t), kappa_max * (1 + 1e-9));
+  EXPECT_LT((t.points.back() - Vec2(0, 2)).norm(), 1e-12);
+  EXPECT_LE(max_speed(t), 1.2 * (1 + 1e-9));
+  const std::vector<double> h = body_headings(t, 0.0);
+  EXPECT_NEAR(std::abs(wrap_angle(h.back() - kPi)), 0.0, 0.05);
+  if (!t.has_reverse()) {
+    EXPECT_TRUE(check_plan(s, plan.trajectories).valid());
+  }
+}
+
+TEST(SearchPlanner, ACarFacingAWallHalfAMetreAwayReachesAGoalBehindItByReversing) {
+  Scenario s = open_yard({car("a", {0, 0, 0}, {-4, 0, 0})});
+  // The front bumper is at x = 0.6; the wall's face at 1.1 across the whole yard.
+  s.world.obstacles.push_back(Obstacle::box({2.1, 0}, {2.0, 19.0}, 0.0));
+  const PlanResult plan = plan_search(s);
+  ASSERT_EQ(plan.status, PlannerStatus::converged) << plan.message;
+  const Trajectory& t = plan.trajectories.at(0);
+  EXPECT_TRUE(t.has_reverse());
+  EXPECT_NEAR(path_length(t), 4.0, 1e-9);  // straight back, the Reeds-Shepp shot
+  for (const Vec2& p : t.points) EXPECT_LE(p.x(), 1e-9);
+  const PlanVerdict verdict = check_plan(s, plan.trajectories);
+  for (const PlanViolation& v : verdict.violations)
+    EXPECT_NE(v.kind, PlanViolationKind::obstacle_overlap);
+}
+
+Scenario corridor_swap() {
+  Scenario s;
+  s.world.bounds = Bounds{{0, 0}, {20, 3}};
+  s.vehicles = {car("east", {3, 1.5, 0}, {17, 1.5, 0}), car("west", {17, 1.5, kPi}, {3, 1.5, kPi})};
+  return s;
+}
+
+TEST(SearchPlanner, TwoCarsSwappingEndsOfACorridorNeverOverlap) {
+  const Scenario s = corridor_swap();
+  const PlanResult plan = plan_search(s);
+  ASSERT_EQ(plan.status, PlannerStatus::converged) << plan.message;
+  const Trajectory &a = plan.trajectories.at(0), &b = plan.trajectories.at(1);
+  EXPECT_LT((a.points.back() - Vec2(17, 1.5)).norm(), 1e-12);
+  EXPECT_LT((b.points.back() - Vec2(3, 1.5)).norm(), 1e-12);
+  const std::vector<double> ha = body_headings(a, 0.0), hb = body_headings(b, kPi);
+  const VehicleModel& m = s.vehicles[0].model;
+  // Every sample (each point moves at most 5 cm per sample) and the halfway point of each
+  // segment, the ended vehicle standing at its goal.
+  const std::size_t n = std::max(a.points.size(), b.points.size());
+  double closest = 1e9;
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    for (double f : {0.0, 0.5}) {
+      auto pose = [&](const Trajectory& t, const std::vector<double>& h) {
+        const std::size_t i = std::min(k, t.points.size() - 1);
+        const std::size_t j = std::min(k + 1, t.points.size() - 1);
+        const Vec2 p = (1 - f) * t.points[i] + f * t.points[j];
+        return Pose{p.x(), p.y(), f < 0.5 ? h[i] : h[j]};
+      };
+      closest = std::min(closest, convex_polygon_distance(vehicle_footprint(m, pose(a, ha)),
+                                                          vehicle_footprint(m, pose(b, hb))));
+    }
+  EXPECT_GT(closest, 0.0);
+  for (const PlanViolation& v : check_plan(s, plan.trajectories).violations)
+    EXPECT_NE(v.kind, PlanViolationKind::vehicle_overlap);
+}
+
+TEST(SearchPlanner, TheSameInputGivesTheSamePlan) {
+  const Scenario s = corridor_swap();
+  const PlanResult one = plan_search(s), two = plan_search(s);
+  ASSERT_EQ(one.status, PlannerStatus::converged);
+  ASSERT_EQ(one.trajectories.size(), two.trajectories.size());
+  for (std::size_t i = 0; i < one.trajectories.size(); ++i) {
+    EXPECT_EQ(one.trajectories[i].points, two.trajectories[i].points);
+    EXPECT_EQ(one.trajectories[i].gears, two.trajectories[i].gears);
+    EXPECT_EQ(one.trajectories[i].dt, two.trajectories[i].dt);
+  }
+}
+
+TEST(SearchPlanner, AGoalOnAnObstacleFailsNamingTheVehicle) {
+  Scenario s = open_yard({car("ok", {0, 4, 0}, {10, 4, 0}), car("doomed", {0, 0, 0}, {10, 0, 0})});
+  s.world.obstacles.push_back(Obstacle::circle({10.5, 0}, 0.3));  // under the goal's body
+  const PlanResult plan = plan_search(s);
+  EXPECT_EQ(plan.status, PlannerStatus::invalid_input);
+  EXPECT_NE(plan.message.find("doomed (its goal touches"), std::string::npos) << plan.message;
+  EXPECT_EQ(plan.message.find("ok ("), std::string::npos) << plan.message;
+  EXPECT_TRUE(plan.trajectories.empty());
+}
+
+TEST(SearchPlanner, AGoalInAClosedPenExhaustsTheBudgetAndFails) {
+  // A pen of four walls 0.2 m thick round a 3 m x 3 m floor: the goal inside is clear,
+  // and unreachable.
+  Scenario s = open_yard({car("outside", {0, 0, 0}, {10, 0, 0})});
+  for (const auto& [centre, size] : std::vector<std::pair<Vec2, Vec2>>{{{10, 1.6}, {3.4, 0.2}},
+                                                                       {{10, -1.6}, {3.4, 0.2}},
+                                                                       {{8.4, 0}, {0.2, 3.4}},
+                                                                       {{11.6, 0}, {0.2, 3.4}}})
+    s.world.obstacles.push_back(Obstacle::box(centre, size, 0.0));
+  SearchParams params;
+  params.max_expansions = 3000;
+  params.max_order_attempts = 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanResult plan = plan_search(s, params);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(plan.status, PlannerStatus::invalid_input);
+  EXPECT_NE(plan.message.find("outside (no path"), std::string::npos) << plan.message;
+  EXPECT_LE(plan.iterations, params.max_expansions + 1);
+  EXPECT_LT(seconds, 60.0);  // a budget, not a hang (about a second here)
+}
+
+TEST(SearchPlanner, PointModelsAreRefused) {
+  Scenario s = open_yard({car("p", {0, 0, 0}, {5, 0, 0})});
+  s.vehicles[0].model = *named_vehicle_model("point");
+  const PlanResult plan = plan_search(s);
+  EXPECT_EQ(plan.status, PlannerStatus::invalid_input);
+  EXPECT_NE(plan.message.find("car-like"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fleetbed
