@@ -319,11 +319,15 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
       ->check(whole_number_between(0, 4096));
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
   const std::map<std::string, sim::PlannerChoice> planners{
-      {"chomp", sim::PlannerChoice::chomp}, {"straight", sim::PlannerChoice::straight}};
-  CLI::Option* planner = sub->add_option("--planner", opt->planner,
-                                         "chomp, or straight: the baseline without optimisation")
-                             ->transform(CLI::CheckedTransformer(planners, CLI::ignore_case))
-                             ->default_str("chomp");
+      {"chomp", sim::PlannerChoice::chomp},
+      {"search", sim::PlannerChoice::search},
+      {"straight", sim::PlannerChoice::straight}};
+  CLI::Option* planner =
+      sub->add_option("--planner", opt->planner,
+                      "chomp, search (hybrid A* only), or straight: the baseline "
+                      "without optimisation")
+          ->transform(CLI::CheckedTransformer(planners, CLI::ignore_case))
+          ->default_str("chomp");
   CLI::Option* plans =
       sub->add_option("--plans", opt->plans,
                       "folder of external plans: scenario NAME.yaml runs DIR/NAME.yaml (a CL-CBS "

@@ -139,10 +139,12 @@ void add_run_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("scenario", opt->scenario,
                   "scenario file (YAML); omitted: the built-in port-terminal scenario");
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
-  CLI::Option* planner = sub->add_option("--planner", opt->planner,
-                                         "chomp, or straight: the baseline without optimisation")
-                             ->check(CLI::IsMember({"chomp", "straight"}))
-                             ->capture_default_str();
+  CLI::Option* planner =
+      sub->add_option("--planner", opt->planner,
+                      "chomp, search (hybrid A* only), or straight: the baseline without "
+                      "optimisation")
+          ->check(CLI::IsMember({"chomp", "search", "straight"}))
+          ->capture_default_str();
   CLI::Option* plan =
       sub->add_option("--plan", opt->plan,
                       "execute this plan instead of planning: fleetbed's plan.csv (FILE.csv) or "

@@ -7,8 +7,9 @@
 
 #include "fleetbed/core/fields.h"
 #include "fleetbed/plan/chomp.h"
-#include "fleetbed/record/external_plan.h"
 #include "fleetbed/plan/plan_check.h"
+#include "fleetbed/plan/search_planner.h"
+#include "fleetbed/record/external_plan.h"
 #include "fleetbed/record/trace.h"
 #include "fleetbed/scenario/scenario.h"
 
@@ -23,6 +24,7 @@ enum class PlannerChoice {
   chomp,     ///< plan_chomp(): multi-vehicle CHOMP with scenario.planner
   straight,  ///< plan_straight(): the baseline, straight lines at constant speed
   external,  ///< a plan made elsewhere, read from a file (run_plan_file()); nothing planned
+  search,    ///< plan_search(): space-time hybrid A* per vehicle, prioritised (no CHOMP)
 };
 
 /// How a run ended. Collisions and missed goals are outcomes, not statuses.
@@ -156,10 +158,11 @@ namespace fleetbed {
 
 template <>
 struct EnumTable<sim::PlannerChoice> {
-  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 3> entries{
+  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 4> entries{
       {{sim::PlannerChoice::chomp, "chomp"},
        {sim::PlannerChoice::straight, "straight"},
-       {sim::PlannerChoice::external, "external"}}};
+       {sim::PlannerChoice::external, "external"},
+       {sim::PlannerChoice::search, "search"}}};
 };
 
 template <>
