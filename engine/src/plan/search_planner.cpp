@@ -41,6 +41,7 @@ struct Motion {
   Gear gear = Gear::forward;
   int dwell = 0;
   int moves = 0;
+  double step = 0.0;
 };
 
 struct Node {
@@ -57,12 +58,14 @@ struct Node {
 struct VehicleProblem {
   const VehicleSpec* spec = nullptr;
   const SearchParams* params = nullptr;
-  double dt = 0.0;      // s per sample
-  double step = 0.0;    // m driven per sample
-  double radius = 0.0;  // m, the centre's turning radius
-  double cell = 0.0;    // m, closed-set cell
+  double dt = 0.0;            // s per sample
+  double step = 0.0;          // m driven per sample forward
+  double reverse_step = 0.0;  // m driven per sample in reverse (at max_reverse_speed); 0: never
+  double radius = 0.0;        // m, the centre's turning radius
+  double cell = 0.0;          // m, closed-set cell
   Vec2 origin = Vec2::Zero();
-  int moves = 0;          // samples per driven primitive
+  int moves = 0;          // samples per driven primitive forward
+  int reverse_moves = 0;  // samples of a reverse primitive, as long as a forward one
   int wait_samples = 0;   // samples per wait
   int dwell_samples = 0;  // samples standing at a cusp
 };
@@ -76,7 +79,7 @@ void append_motion(const VehicleProblem& p, const Pose& from, Gear previous, con
   }
   const double sign = m.gear == Gear::forward ? 1.0 : -1.0;
   for (int j = 1; j <= m.moves; ++j) {
-    out.poses.push_back(search::drive(from, m.kappa, sign * p.step * j));
+    out.poses.push_back(search::drive(from, m.kappa, sign * m.step * j));
     out.gears.push_back(m.gear);
   }
 }
@@ -110,7 +113,7 @@ class VehicleSearch {
         world_(world),
         grid_(grid),
         reserved_(reserved),
-        curves_(problem.radius, problem.params->allow_reverse) {}
+        curves_(problem.radius, problem.params->allow_reverse && problem.reverse_step > 0.0) {}
 
   VehicleOutcome run() {
     VehicleOutcome out;
@@ -169,12 +172,15 @@ class VehicleSearch {
     const double speed = p_.step / p_.dt;
     std::vector<Motion> motions;
     for (Gear gear : {Gear::forward, Gear::reverse}) {
-      if (gear == Gear::reverse && !sp.allow_reverse) continue;
+      const bool reverse = gear == Gear::reverse;
+      if (reverse && !(sp.allow_reverse && p_.reverse_step > 0.0)) continue;
       const bool cusp = node.parent >= 0 && gear != node.gear;
       for (double kappa : {1.0 / p_.radius, 0.0, -1.0 / p_.radius})
-        motions.push_back({kappa, gear, cusp ? p_.dwell_samples : 0, p_.moves});
+        motions.push_back({kappa, gear, cusp ? p_.dwell_samples : 0,
+                           reverse ? p_.reverse_moves : p_.moves,
+                           reverse ? p_.reverse_step : p_.step});
     }
-    motions.push_back({0.0, node.gear, p_.wait_samples, 0});
+    motions.push_back({0.0, node.gear, p_.wait_samples, 0, 0.0});
     for (const Motion& m : motions) {
       Samples s;
       append_motion(p_, node.pose, node.gear, m, s);
@@ -184,7 +190,7 @@ class VehicleSearch {
       next.pose = s.poses.back();
       next.gear = m.moves > 0 ? m.gear : node.gear;
       next.k = node.k + static_cast<long>(s.poses.size());
-      const double driven = p_.step * m.moves;
+      const double driven = m.step * m.moves;
       next.g = node.g + driven * (m.gear == Gear::reverse ? sp.reverse_cost_factor : 1.0) +
                speed * p_.dt * m.dwell + (m.dwell > 0 && m.moves > 0 ? sp.cusp_cost : 0.0);
       const std::uint64_t key = state_key(p_, next);
@@ -230,8 +236,9 @@ class VehicleSearch {
           s.gears.push_back(gear);
         }
       gear = piece_gear;
-      // Equal sub-steps no longer than step, so that the piece ends on a sample.
-      const int n = std::max(1, static_cast<int>(std::ceil(std::abs(piece.length) / p_.step)));
+      // Equal sub-steps no longer than the gear's step, so that the piece ends on a sample.
+      const double step = gear == Gear::reverse ? p_.reverse_step : p_.step;
+      const int n = std::max(1, static_cast<int>(std::ceil(std::abs(piece.length) / step)));
       for (int j = 1; j <= n; ++j) {
         s.poses.push_back(search::drive(at, piece.kappa, piece.length * j / n));
         s.gears.push_back(gear);
@@ -335,6 +342,13 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
     p.cell = 0.25 * std::min(m.width, p.radius);
     p.origin = area.min;
     p.moves = std::max(1, static_cast<int>(std::ceil(1.5 * std::sqrt(2.0) * p.cell / p.step)));
+    // Reverse at the same fraction of max_reverse_speed: the same primitive length in
+    // equal, shorter samples.
+    const double reverse_speed = sp.cruise_speed_fraction * m.max_reverse_speed;
+    if (reverse_speed > 0.0) {
+      p.reverse_moves = static_cast<int>(std::ceil(p.moves * p.step / (reverse_speed * dt)));
+      p.reverse_step = p.moves * p.step / p.reverse_moves;
+    }
     p.wait_samples = std::max(1, static_cast<int>(std::ceil(sp.wait_duration / dt)));
     p.dwell_samples = static_cast<int>(std::ceil(sp.cusp_dwell / dt));
   }
@@ -343,7 +357,7 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::vector<double> trip(count);
   for (std::size_t i = 0; i < count; ++i)
-    trip[i] = CarCurves(problems[i].radius, sp.allow_reverse)
+    trip[i] = CarCurves(problems[i].radius, sp.allow_reverse && problems[i].reverse_step > 0.0)
                   .distance(scenario.vehicles[i].start, scenario.vehicles[i].goal);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return trip[a] > trip[b]; });

@@ -16,7 +16,7 @@ namespace fleetbed {
 /// Settings of the search planner. Lengths in metres, times in seconds. The defaults are
 /// the planner's; `fleetbed run --planner search` uses them as they are.
 struct SearchParams {
-  double cruise_speed_fraction = 0.8;  ///< of max_speed, the speed of every driven sample
+  double cruise_speed_fraction = 0.8;  ///< of max_speed forward, max_reverse_speed in reverse
   double sample_motion = 0.05;         ///< m, largest motion of any footprint point per sample
   double vehicle_clearance = 0.15;     ///< m, smallest footprint gap to another vehicle
   double obstacle_clearance = 0.1;     ///< m, smallest footprint gap to an obstacle or wall
@@ -36,10 +36,11 @@ struct SearchParams {
 
 /// Plans every car-like vehicle of the scenario (see the file comment). Status converged
 /// with one trajectory per vehicle at one uniform dt (speeds within cruise_speed_fraction
-/// of max_speed, curvature within kappa_max between cusps, ending exactly at the goal
-/// pose, `gears` and `end_headings` set); invalid_input with a message that names the
-/// vehicles and why (budget exhausted, start or goal blocked) when no plan is found, and
-/// for point models or bad settings. Deterministic: the same input gives the same plan.
+/// of max_speed forward and of max_reverse_speed in reverse, curvature within kappa_max between
+/// cusps, ending exactly at the goal pose, `gears` and `end_headings` set); invalid_input with a
+/// message that names the vehicles and why (budget exhausted, start or goal blocked) when no plan
+/// is found, and for point models or bad settings. Deterministic: the same input gives the same
+/// plan.
 PlanResult plan_search(const Scenario& scenario, const SearchParams& params = {});
 
 }  // namespace fleetbed
