@@ -23,8 +23,8 @@ Scenario two_vehicle_scenario(const char* model) {
 TEST(PlanMetrics, SeparationAndClearanceOfStraightPlans) {
   Scenario s = two_vehicle_scenario("point");
   PlanResult plan;
-  Trajectory a{"a", 1.0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}}, std::nullopt};
-  Trajectory b{"b", 1.0, {{3, 2}, {2, 2}, {1, 2}, {0, 2}}, std::nullopt};
+  Trajectory a{"a", 1.0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}}, std::nullopt, {}};
+  Trajectory b{"b", 1.0, {{3, 2}, {2, 2}, {1, 2}, {0, 2}}, std::nullopt, {}};
   plan.trajectories = {a, b};
   const PlanMetrics m = measure_plan(s, plan);
   // Same time index pairs: (0,0)-(3,2), (1,0)-(2,2): sqrt(1+4), ...
@@ -39,7 +39,7 @@ TEST(PlanMetrics, CountsTurnsTighterThanTheLock) {
   Scenario s = two_vehicle_scenario("agv");  // R_min = 0.8 / tan 35 deg = 1.1425 m
   const double r_min = s.vehicles[0].model.min_turning_radius();
   auto arc = [](double radius, int count) {
-    Trajectory t{"x", 1.0, {}, std::nullopt};
+    Trajectory t{"x", 1.0, {}, std::nullopt, {}};
     for (int k = 0; k < count; ++k) {
       const double a = 0.2 * k;
       t.points.emplace_back(20 + radius * std::cos(a), radius * std::sin(a));
@@ -60,7 +60,7 @@ TEST(PlanMetrics, CountsTurnsTighterThanTheLock) {
 // A straight trip along +x; the car starts facing +y (90 deg off its first step) and
 // arrives facing +x.
 Trajectory straight_east(bool planned_headings) {
-  Trajectory t{"a", 1.0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}, std::nullopt};
+  Trajectory t{"a", 1.0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}, std::nullopt, {}};
   if (planned_headings) t.end_headings = EndHeadings{0.5 * kPi, 0.0};
   return t;
 }
@@ -92,13 +92,13 @@ TEST(PlanMetrics, EndTurnsAgainstTheLock) {
   const VehicleModel agv = *named_vehicle_model("agv");
   const double r_min = agv.min_turning_radius();
   // Start heading +x, next waypoint (1, 1): alpha 45 deg, d sqrt 2, kappa 1 > 1/1.1425.
-  Trajectory tight{"a", 1.0, {{0, 0}, {1, 1}, {2, 2}, {3, 3}}, EndHeadings{0.0, 0.25 * kPi}};
+  Trajectory tight{"a", 1.0, {{0, 0}, {1, 1}, {2, 2}, {3, 3}}, EndHeadings{0.0, 0.25 * kPi}, {}};
   PlanVehicleMetrics m = plan_curvature_metrics(tight, agv);
   EXPECT_EQ(m.violations, 1);
   EXPECT_NEAR(m.worst_violation, r_min, 1e-12);
   // Next waypoint (2, 1): alpha = atan(1/2), d = sqrt 5, kappa = 2 (1/sqrt 5) / sqrt 5 = 0.4.
   Trajectory gentle{
-      "a", 1.0, {{0, 0}, {2, 1}, {4, 2}, {6, 3}}, EndHeadings{0.0, std::atan2(1.0, 2.0)}};
+      "a", 1.0, {{0, 0}, {2, 1}, {4, 2}, {6, 3}}, EndHeadings{0.0, std::atan2(1.0, 2.0)}, {}};
   m = plan_curvature_metrics(gentle, agv);
   EXPECT_EQ(m.violations, 0);
   EXPECT_NEAR(m.worst_violation, 0.4 * r_min, 1e-12);

@@ -71,8 +71,7 @@ struct VehicleProblem {
 };
 
 /// Appends the poses of `motion` from `from` to `out` (the gear of each segment too).
-void append_motion(const VehicleProblem& p, const Pose& from, Gear previous, const Motion& m,
-                   Samples& out) {
+void append_motion(const Pose& from, Gear previous, const Motion& m, Samples& out) {
   for (int j = 0; j < m.dwell; ++j) {
     out.poses.push_back(from);
     out.gears.push_back(previous);
@@ -183,7 +182,7 @@ class VehicleSearch {
     motions.push_back({0.0, node.gear, p_.wait_samples, 0, 0.0});
     for (const Motion& m : motions) {
       Samples s;
-      append_motion(p_, node.pose, node.gear, m, s);
+      append_motion(node.pose, node.gear, m, s);
       if (m.moves > 0 && !static_free(s, static_cast<std::size_t>(m.dwell))) continue;
       if (!world_.dynamic_free(s.poses, node.k + 1, reserved_)) continue;
       Node next;
@@ -215,7 +214,7 @@ class VehicleSearch {
     s.gears.push_back(Gear::forward);
     for (std::size_t c = 1; c < chain.size(); ++c) {
       const Node& parent = nodes_[static_cast<std::size_t>(chain[c - 1])];
-      append_motion(p_, parent.pose, parent.gear, nodes_[std::size_t(chain[c])].motion, s);
+      append_motion(parent.pose, parent.gear, nodes_[std::size_t(chain[c])].motion, s);
     }
     return s;
   }
