@@ -6,6 +6,7 @@ option(FLEETBED_WERROR "Treat compiler warnings as errors" OFF)
 option(FLEETBED_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(FLEETBED_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(FLEETBED_BUILD_RENDERS "Build the OSMesa renderer" ON)
+option(FLEETBED_BUILD_PYTHON "Build the fleetbed Python module (skipped without pybind11)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -52,4 +53,10 @@ endif()
 if(FLEETBED_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+# The Python module (python/CMakeLists.txt), after the tests: its pytest suite registers with
+# CTest. Skipped with a message when Python, its headers, numpy or pybind11 are missing, so
+# the C++ build never depends on them.
+if(FLEETBED_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

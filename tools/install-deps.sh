@@ -8,6 +8,7 @@ packages=(
   libbox2d-dev libeigen3-dev libosmesa6-dev libstb-dev
   libgtest-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libompl-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
   ffmpeg clang-format
 )
 

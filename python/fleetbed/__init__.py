@@ -1,0 +1,290 @@
+"""fleetbed: a testbed for fleets of car-like vehicles, from Python.
+
+A thin layer over fleetbed's C++ core (the extension ``fleetbed._core``): the same loader,
+planners, Box2D execution, plan checker, run folders and batches as the ``fleetbed``
+command line, with numpy arrays for plans and traces. docs/python.md describes it.
+
+    import fleetbed
+    scenario = fleetbed.generate("antipodal", seed=7, vehicles=4)
+    plan = fleetbed.plan(scenario)
+    run = fleetbed.run(scenario, plan)
+    print(run.report["success"], run.report["collision_count"])
+
+Planning, simulation and batches release the GIL.
+"""
+
+import csv
+import io
+import json
+import os
+import warnings
+
+import numpy as np
+
+from . import _core
+from ._core import Plan, Run, Scenario, ScenarioError, generator_names
+
+__all__ = [
+    "Plan",
+    "Run",
+    "Scenario",
+    "ScenarioError",
+    "batch",
+    "check",
+    "generate",
+    "generator_names",
+    "plan",
+    "run",
+]
+
+# The command line's overrides, as keyword arguments of plan(), run() and batch().
+_OVERRIDES = ("interference", "max_iterations", "vehicle_model", "duration", "set")
+
+
+def _setting_text(value):
+    """A Python value as the text of a YAML value (--set key=value, generator keys)."""
+    if isinstance(value, str):
+        return value
+    if isinstance(value, (bool, np.bool_)):
+        return "true" if value else "false"
+    return json.dumps(value, default=_json_default)
+
+
+def _json_default(value):
+    if isinstance(value, (np.generic, np.ndarray)):
+        return value.tolist()
+    raise TypeError(f"{type(value).__name__} is not a scenario value")
+
+
+def _assignments(sets):
+    """`set` as a list of "key=value": from a dict {key: value} or a list of such strings."""
+    if sets is None:
+        return []
+    if isinstance(sets, dict):
+        return [f"{key}={_setting_text(value)}" for key, value in sets.items()]
+    if isinstance(sets, str):
+        return [sets]
+    return [str(s) for s in sets]
+
+
+def _overridden(scenario, preset, overrides):
+    """`scenario` with the command line's overrides applied (a copy), or itself without any."""
+    unknown = sorted(set(overrides) - set(_OVERRIDES))
+    if unknown:
+        raise TypeError(
+            f"unknown override {', '.join(unknown)} (expected {', '.join(_OVERRIDES)}; "
+            'any scenario key through set={"planner.eta": 50})'
+        )
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"expected a fleetbed.Scenario, got {type(scenario).__name__}")
+    if preset is None and not any(v is not None for v in overrides.values()):
+        return scenario
+    max_iterations = overrides.get("max_iterations")
+    duration = overrides.get("duration")
+    return scenario.with_overrides(
+        preset=preset or "",
+        interference=overrides.get("interference") or "",
+        max_iterations=-1 if max_iterations is None else int(max_iterations),
+        vehicle_model=overrides.get("vehicle_model") or "",
+        duration=-1.0 if duration is None else float(duration),
+        sets=_assignments(overrides.get("set")),
+    )
+
+
+def _scenario_from_dict(d):
+    """Loads a scenario from a dict of the YAML schema (scenarios/README.md).
+
+    The dict is written as JSON text (json.dumps, two-space indent), which the YAML loader
+    reads: the checks and messages are the loader's. Raises ScenarioError naming the key;
+    its line and column are those of that JSON text, its file "<dict>".
+    """
+    if not isinstance(d, dict):
+        raise TypeError(f"Scenario.from_dict: expected a dict, got {type(d).__name__}")
+    text = json.dumps(d, indent=2, ensure_ascii=False, default=_json_default)
+    return Scenario.from_yaml(text, "<dict>")
+
+
+Scenario.from_dict = staticmethod(_scenario_from_dict)
+
+
+def generate(kind, seed=0, vehicles=None, **params):
+    """A seeded scenario of generator `kind` (generator_names()), as `fleetbed generate`.
+
+    `vehicles` None is the generator's default; `params` are its keys (docs/batch.md),
+    e.g. generate("antipodal", seed=1, radius=8). The same arguments give the same scenario.
+    Raises ScenarioError for an unknown kind or key, or a bad value.
+    """
+    settings = [(key, _setting_text(value)) for key, value in params.items()]
+    return _core._generate(kind, int(seed), -1 if vehicles is None else int(vehicles), settings)
+
+
+def plan(scenario, preset=None, planner="chomp", **overrides):
+    """Plans every vehicle of `scenario` (as `fleetbed plan`) and returns a Plan.
+
+    planner: "chomp" (multi-vehicle CHOMP with the scenario's planner settings), "search"
+    (hybrid A*) or "straight" (the baseline). preset, interference, max_iterations,
+    vehicle_model, duration and set={key: value} are the command line's overrides. A plan
+    that failed comes back with its status (plan.status, plan.message), not as an error.
+    """
+    return _core._plan(_overridden(scenario, preset, overrides), planner)
+
+
+def _plan_from_arrays(scenario, arrays):
+    """A plan made in Python: {vehicle name: array}, every vehicle of `scenario`.
+
+    Each array has one row per waypoint k = 0 ... n + 1, start and goal included, in the
+    units of plan.csv: t, x, y, heading and optionally direction (1 forward, -1 reverse, the
+    gear of the segment leaving the waypoint), or the six columns of Plan.arrays(). t must
+    be k * dt; x, y is the body centre. heading (and curvature) are accepted and not read:
+    fleetbed derives both from the positions, as it does reading plan.csv. The plan is read
+    by the reader of `fleetbed run --plan` and is checked and executed like any other
+    (status "external"). Raises ValueError naming the vehicle.
+    """
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["vehicle", "k", "t", "x", "y", "heading", "curvature", "direction"])
+    for name, rows in arrays.items():
+        a = np.asarray(rows, dtype=float)
+        if a.ndim != 2 or a.shape[1] not in (4, 5, 6) or a.shape[0] < 1:
+            raise ValueError(
+                f"Plan.from_arrays: {name}: expected rows t, x, y, heading[, direction] "
+                f"(or the six columns of Plan.arrays()), got shape {a.shape}"
+            )
+        bad = np.argwhere(~np.isfinite(a))
+        if bad.size:
+            k, column = bad[0]
+            raise ValueError(f"Plan.from_arrays: {name}: row {k}, column {column} is not finite")
+        direction = a[:, -1] if a.shape[1] in (5, 6) else np.ones(a.shape[0])
+        for k, row in enumerate(a):
+            if direction[k] not in (1.0, -1.0):
+                raise ValueError(
+                    f"Plan.from_arrays: {name}: row {k}: direction {direction[k]!r} "
+                    "(expected 1 or -1)"
+                )
+            writer.writerow(
+                [name, k, repr(row[0]), repr(row[1]), repr(row[2]), repr(row[3]), "0",
+                 int(direction[k])]
+            )
+    return Plan._from_csv(scenario, out.getvalue(), "<arrays>.csv")
+
+
+Plan.from_arrays = staticmethod(_plan_from_arrays)
+
+
+def check(scenario, plan):
+    """The plan checker's verdict on `plan` for `scenario` as a dict, as `fleetbed check
+    --json` prints it: valid, vehicles_checked, violation_counts, violations."""
+    return json.loads(_core._check(scenario, plan))
+
+
+def run(scenario, plan=None, planner="chomp", preset=None, **overrides):
+    """Executes a plan in Box2D and measures it, as `fleetbed run`; returns a Run.
+
+    Without `plan` the scenario is planned first with `planner`. A Plan made by plan(),
+    read, or built with Plan.from_arrays() is executed as given (an external one as
+    `fleetbed run --plan`). Overrides as for plan(). A run that cannot execute (a failed
+    plan, a point-vehicle scenario) raises ValueError; collisions are results.
+    """
+    scenario = _overridden(scenario, preset, overrides)
+    if plan is None:
+        return _core._run(scenario, planner)
+    return _core._run_plan(scenario, plan)
+
+
+def _run_report(self):
+    """report.json of the run as a dict (computed once)."""
+    cached = self.__dict__.get("_report")
+    if cached is None:
+        cached = self.__dict__["_report"] = json.loads(self._report_json())
+    return cached
+
+
+def _run_render(self, dir, video=True, frames=False, figures=True, fps=None, size=None):
+    """Renders the run into folder `dir` (created if missing), as `fleetbed render`:
+    video.mp4, frames/frame_00000.png ..., plan.png, convergence.png, curvature.png.
+    fps and size (width, height) default to the scenario's render settings. Returns
+    {"status", "message", "frames", "files"}; without ffmpeg the video's frames are
+    written as PNG, with a warning (status "no_ffmpeg"). Raises RuntimeError on failure."""
+    outcome = self._render(
+        os.fspath(dir), bool(video), bool(frames), bool(figures), float(fps or 0.0),
+        None if size is None else (int(size[0]), int(size[1])),
+    )
+    if outcome["status"] == "no_ffmpeg":
+        warnings.warn(outcome["message"], RuntimeWarning, stacklevel=2)
+    return outcome
+
+
+Run.report = property(_run_report)
+Run.success = property(lambda self: self.report["success"], doc="Every vehicle succeeded.")
+Run.render = _run_render
+
+
+# Columns of results.csv that hold a yes/no as 1/0.
+_BOOLEAN_COLUMNS = ("success", "plan_valid")
+
+
+def _cell(column, text):
+    if text == "":
+        return None
+    if column in _BOOLEAN_COLUMNS:
+        return text == "1"
+    for convert in (int, float):
+        try:
+            return convert(text)
+        except ValueError:
+            pass
+    return text
+
+
+def _plan_file(plans, scenario_path):
+    """PLANS/NAME.yaml or PLANS/NAME.csv for NAME.yaml, as `fleetbed batch --plans`."""
+    stem = os.path.splitext(os.path.basename(scenario_path))[0]
+    found = [p for p in (os.path.join(plans, stem + ext) for ext in (".yaml", ".csv"))
+             if os.path.isfile(p)]
+    if len(found) == 2:
+        raise ValueError(f"{scenario_path}: two plans, {found[0]} and {found[1]}; keep one")
+    return found[0] if found else ""
+
+
+def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_time=0.0,
+          jobs=0, out="batch", planner="chomp", preset=None, interference=None,
+          max_iterations=None, set=None, shard="1/1", resume=False, progress=False):
+    """Plans and executes many scenarios in parallel, as `fleetbed batch` (docs/batch.md).
+
+    Either generator="KIND[:key=value,...]" with count and seed (run i uses seed + i), or
+    scenarios: scenario files (loaded without the placement check, as the command does) or
+    Scenario objects. plans: a folder of external plans for scenario files (NAME.yaml runs
+    PLANS/NAME.yaml or PLANS/NAME.csv). Writes batch.json, results.csv and summary.json
+    into `out`; jobs 0 uses every core; shard "K/N"; resume skips the runs already there.
+    Returns (summary, results): summary.json as a dict and one dict per results.csv row
+    (None for an empty cell).
+    """
+    if (generator is None) == (scenarios is None):
+        raise ValueError("batch: give either generator= and count=, or scenarios= (not both)")
+    loaded, ids, plan_files = [], [], []
+    if scenarios is not None:
+        for item in scenarios:
+            if isinstance(item, Scenario):
+                loaded.append(item)
+                ids.append(item.name)
+            else:
+                path = os.fspath(item)
+                loaded.append(Scenario.from_file(path, check_placement=False))
+                ids.append(path)
+        if plans is not None:
+            if not os.path.isdir(plans):
+                raise ValueError(f"batch: plans {plans}: no such folder")
+            if any(isinstance(item, Scenario) for item in scenarios):
+                raise ValueError("batch: plans need scenario files (NAME.yaml runs PLANS/NAME.*)")
+            plan_files = [_plan_file(plans, path) for path in ids]
+    elif plans is not None:
+        raise ValueError("batch: plans need scenario files")
+    summary_text, results_text = _core._batch(
+        generator or "", int(count or 0), int(seed), loaded, ids, plan_files, plans or "",
+        float(step_time), int(jobs), os.fspath(out), planner, preset or "", interference or "",
+        -1 if max_iterations is None else int(max_iterations), _assignments(set), shard,
+        bool(resume), bool(progress),
+    )
+    reader = csv.DictReader(io.StringIO(results_text))
+    results = [{column: _cell(column, text) for column, text in row.items()} for row in reader]
+    return json.loads(summary_text), results

@@ -1,0 +1,57 @@
+#pragma once
+// The pieces of the `fleetbed._core` extension (docs/python.md), one file per concept:
+// scenarios and their errors, plans, runs, batches. The objects Python holds are plain C++
+// values; every call goes through the same public functions as the command line (app/).
+
+#include "fleetbed/plan/plan_result.h"
+#include "fleetbed/record/run_folder.h"
+#include "fleetbed/scenario/overrides.h"
+#include "fleetbed/scenario/scenario.h"
+#include "fleetbed/scenario/scenario_loader.h"
+#include "fleetbed/sim/runner.h"
+
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <string>
+
+namespace fleetbed::python {
+
+namespace py = pybind11;
+
+/// A plan and the scenario it was made for (headings and curvature need the start and goal
+/// poses). `planner` is the planner that made it, or external for a plan read or built
+/// from arrays.
+struct Plan {
+  std::shared_ptr<const Scenario> scenario;
+  PlanResult result;
+  sim::PlannerChoice planner = sim::PlannerChoice::chomp;
+};
+
+/// A run as a run folder holds it (scenario, plan, trace, execution report), plus the
+/// checker's verdict the runner measured.
+struct Run {
+  RunRecord record;
+  sim::PlannerChoice planner = sim::PlannerChoice::chomp;
+};
+
+/// Raises fleetbed.ScenarioError from a loader error: message `e.to_string()`, attributes
+/// file, line, column, key (None where the error has none) and message.
+[[noreturn]] void raise_scenario_error(const ScenarioError& e);
+
+/// Raises fleetbed.ScenarioError for an error that is text only (an override, a generator
+/// request): file, line, column and key None.
+[[noreturn]] void raise_scenario_error(const std::string& message);
+
+/// `scenario` with `overrides` applied (apply_scenario_overrides()); raises ScenarioError.
+Scenario with_overrides(const Scenario& scenario, const ScenarioOverrides& overrides);
+
+/// The planner named "chomp", "search", "straight" (or "external"); raises ValueError.
+sim::PlannerChoice planner_from_name(const std::string& name);
+
+void bind_scenario(py::module_& m);
+void bind_plan(py::module_& m);
+void bind_run(py::module_& m);
+void bind_batch(py::module_& m);
+
+}  // namespace fleetbed::python

@@ -1,0 +1,156 @@
+// fleetbed.Plan, planning and the plan checker: plan_chomp(), plan_search(), plan_straight()
+// (chomp.h, search_planner.h), plans read as plan.csv text (external_plan.h), check_plan().
+#include "bindings.h"
+
+#include "fleetbed/plan/chomp.h"
+#include "fleetbed/plan/plan_check.h"
+#include "fleetbed/plan/search_planner.h"
+#include "fleetbed/record/external_plan.h"
+#include "fleetbed/record/output.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <stdexcept>
+#include <vector>
+
+namespace fleetbed::python {
+namespace {
+
+/// Rows t, x, y, heading, curvature, direction of one trajectory: the numbers of its rows of
+/// plan.csv, computed by the functions plan_csv() calls.
+py::array_t<double> trajectory_rows(const Trajectory& tr, const VehicleSpec& vehicle) {
+  const auto headings = waypoint_headings(tr, vehicle.start.heading, vehicle.goal.heading);
+  const auto curvatures = waypoint_curvatures(tr);
+  const py::ssize_t n = static_cast<py::ssize_t>(tr.points.size());
+  py::array_t<double> rows({n, py::ssize_t{6}});
+  auto r = rows.mutable_unchecked<2>();
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    // The gear of the segment that leaves waypoint k; the last row repeats the last one's.
+    const std::size_t segment = i + 1 < tr.points.size() ? i : (i > 0 ? i - 1 : 0);
+    r(k, 0) = tr.dt * static_cast<double>(k);
+    r(k, 1) = tr.points[i].x();
+    r(k, 2) = tr.points[i].y();
+    r(k, 3) = headings[i];
+    r(k, 4) = curvatures[i];
+    r(k, 5) = tr.points.size() >= 2 ? static_cast<double>(tr.gear(segment)) : 1.0;
+  }
+  return rows;
+}
+
+py::dict plan_arrays(const Plan& plan) {
+  py::dict arrays;
+  const auto& trajectories = plan.result.trajectories;
+  for (std::size_t r = 0; r < trajectories.size() && r < plan.scenario->vehicles.size(); ++r)
+    arrays[py::str(trajectories[r].vehicle)] =
+        trajectory_rows(trajectories[r], plan.scenario->vehicles[r]);
+  return arrays;
+}
+
+/// The convergence history as one array per column of convergence.csv.
+py::dict convergence_arrays(const PlanResult& plan) {
+  const auto n = static_cast<py::ssize_t>(plan.history.size());
+  py::array_t<long long> iteration(n);
+  auto it = iteration.mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < n; ++i) it(i) = plan.history[static_cast<std::size_t>(i)].iteration;
+  py::dict columns;
+  columns["iteration"] = iteration;
+  const auto column = [&](const char* name, double IterationRecord::*field) {
+    py::array_t<double> values(n);
+    auto v = values.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < n; ++i) v(i) = plan.history[static_cast<std::size_t>(i)].*field;
+    columns[name] = values;
+  };
+  column("grad_norm", &IterationRecord::grad_norm);
+  column("cost_total", &IterationRecord::cost_total);
+  column("cost_smooth", &IterationRecord::cost_smooth);
+  column("cost_obstacle", &IterationRecord::cost_obstacle);
+  column("cost_interference", &IterationRecord::cost_interference);
+  column("cost_curvature", &IterationRecord::cost_curvature);
+  column("cost_speed", &IterationRecord::cost_speed);
+  return columns;
+}
+
+Plan plan_scenario(const Scenario& scenario, const std::string& planner_name) {
+  const sim::PlannerChoice planner = planner_from_name(planner_name);
+  if (planner == sim::PlannerChoice::external)
+    throw py::value_error("plan: 'external' is not a planner (use Plan.from_arrays)");
+  Plan plan{std::make_shared<const Scenario>(scenario), {}, planner};
+  {
+    py::gil_scoped_release release;
+    plan.result = planner == sim::PlannerChoice::chomp    ? plan_chomp(scenario)
+                  : planner == sim::PlannerChoice::search ? plan_search(scenario)
+                                                          : plan_straight(scenario);
+  }
+  return plan;
+}
+
+/// A plan made elsewhere, as plan.csv text: read by the reader of `fleetbed run --plan`.
+Plan plan_from_csv(const Scenario& scenario, const std::string& text, const std::string& source) {
+  const ExternalPlanRead read = read_external_plan_text(scenario, text, source);
+  if (!read.ok()) throw py::value_error(read.error);
+  return Plan{std::make_shared<const Scenario>(scenario), *read.plan,
+              sim::PlannerChoice::external};
+}
+
+std::string check(const Scenario& scenario, const Plan& plan) {
+  PlanVerdict verdict;
+  {
+    py::gil_scoped_release release;
+    verdict = check_plan(scenario, plan.result.trajectories);
+  }
+  return plan_verdict_json(verdict);
+}
+
+}  // namespace
+
+sim::PlannerChoice planner_from_name(const std::string& name) {
+  sim::PlannerChoice planner = sim::PlannerChoice::chomp;
+  if (!parse_enum(name, planner))
+    throw py::value_error("unknown planner '" + name + "' (expected chomp, search or straight)");
+  return planner;
+}
+
+void bind_plan(py::module_& m) {
+  py::class_<Plan>(m, "Plan",
+                   "One trajectory per vehicle, in the scenario's order, with the planner's "
+                   "status and convergence history (plan.csv, convergence.csv).")
+      .def_property_readonly("status", [](const Plan& p) { return enum_name(p.result.status); },
+                             "converged, max_iterations, diverged, invalid_input or external.")
+      .def_property_readonly("message", [](const Plan& p) { return p.result.message; })
+      .def_property_readonly("planner", [](const Plan& p) { return enum_name(p.planner); })
+      .def_property_readonly("iterations", [](const Plan& p) { return p.result.iterations; })
+      .def_property_readonly("final_grad_norm",
+                             [](const Plan& p) { return p.result.final_grad_norm; })
+      .def_property_readonly("wall_time_s", [](const Plan& p) { return p.result.wall_time_s; })
+      .def_property_readonly(
+          "vehicles",
+          [](const Plan& p) {
+            std::vector<std::string> names;
+            for (const Trajectory& t : p.result.trajectories) names.push_back(t.vehicle);
+            return names;
+          },
+          "The planned vehicles' names, in the scenario's order.")
+      .def_property_readonly("scenario", [](const Plan& p) { return *p.scenario; },
+                             "The scenario it was planned for (a copy).")
+      .def("arrays", &plan_arrays,
+           "{vehicle: array of rows t, x, y, heading, curvature, direction}: the numbers of "
+           "plan.csv (s, m, rad, 1/m; direction 1 forward, -1 reverse).")
+      .def_property_readonly(
+          "convergence", [](const Plan& p) { return convergence_arrays(p.result); },
+          "{column of convergence.csv: array}, one entry per iteration.")
+      .def(
+          "to_csv", [](const Plan& p) { return plan_csv(*p.scenario, p.result); },
+          "The plan as plan.csv text.")
+      .def_static("_from_csv", &plan_from_csv, py::arg("scenario"), py::arg("text"),
+                  py::arg("source"))
+      .def("__repr__", [](const Plan& p) {
+        return "<fleetbed.Plan " + std::string(enum_name(p.result.status)) + ", " +
+               std::to_string(p.result.trajectories.size()) + " vehicles>";
+      });
+  m.def("_plan", &plan_scenario, py::arg("scenario"), py::arg("planner"));
+  m.def("_check", &check, py::arg("scenario"), py::arg("plan"));
+}
+
+}  // namespace fleetbed::python
