@@ -104,7 +104,15 @@ def _scenario_from_dict(d):
     return Scenario.from_yaml(text, "<dict>")
 
 
+def _scenario_from_file(path, check_placement=True):
+    """Loads and validates a scenario file (YAML, scenarios/README.md); raises ScenarioError
+    with the file, line, column and key. check_placement=False skips the checks of the
+    starts' and goals' placement, as a batch over imported benchmark instances does."""
+    return Scenario._from_file(os.fspath(path), bool(check_placement))
+
+
 Scenario.from_dict = staticmethod(_scenario_from_dict)
+Scenario.from_file = staticmethod(_scenario_from_file)
 
 
 def generate(kind, seed=0, vehicles=None, **params):
@@ -214,7 +222,14 @@ def _run_render(self, dir, video=True, frames=False, figures=True, fps=None, siz
     return outcome
 
 
+def _run_save(self, dir):
+    """Writes the run folder `dir` (scenario.yaml, plan.csv, convergence.csv, trace.csv,
+    report.json) as `fleetbed run --out dir` does, each file atomically."""
+    self._save(os.fspath(dir))
+
+
 Run.report = property(_run_report)
+Run.save = _run_save
 Run.success = property(lambda self: self.report["success"], doc="Every vehicle succeeded.")
 Run.render = _run_render
 

@@ -154,14 +154,12 @@ void bind_run(py::module_& m) {
                              "speed_cmd (s, m, rad, m/s; body centre).")
       .def("_report_json", [](const Run& r) { return report_json(r.record); })
       .def(
-          "save",
+          "_save",
           [](const Run& r, const std::string& dir) {
             py::gil_scoped_release release;
             write_run_folder(dir, r.record);
           },
-          py::arg("dir"),
-          "Writes the run folder (scenario.yaml, plan.csv, convergence.csv, trace.csv, "
-          "report.json) as `fleetbed run` does.")
+          py::arg("dir"))
       .def("_render", &render, py::arg("dir"), py::arg("video"), py::arg("frames"),
            py::arg("figures"), py::arg("fps"), py::arg("size"));
   m.def("_run", &run_planned, py::arg("scenario"), py::arg("planner"));

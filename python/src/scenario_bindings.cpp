@@ -110,15 +110,12 @@ void bind_scenario(py::module_& m) {
                        "A validated scenario: world, vehicles and every setting "
                        "(scenarios/README.md). Immutable from Python.")
       .def_static(
-          "from_file",
+          "_from_file",
           [](const std::string& path, bool check_placement) {
             return loaded(load_scenario_file(
                 path, check_placement ? PlacementCheck::on : PlacementCheck::off));
           },
-          py::arg("path"), py::arg("check_placement") = true,
-          "Loads and validates a scenario file (YAML); raises ScenarioError. "
-          "check_placement=False skips the starts' and goals' placement checks, as a batch over "
-          "imported instances does.")
+          py::arg("path"), py::arg("check_placement"))
       .def_static(
           "from_yaml",
           [](const std::string& text, const std::string& file) {
