@@ -73,8 +73,7 @@ void scenarios_spec(sim::BatchSpec& spec, const std::vector<Scenario>& scenarios
     Scenario s = scenario;
     if (auto error = apply_scenario_overrides(s, overrides, PlacementCheck::off))
       raise_scenario_error(*error);
-    if (auto problem = sim::execution_problem(s))
-      throw py::value_error(s.source + ": " + *problem);
+    if (auto problem = sim::execution_problem(s)) throw py::value_error(s.source + ": " + *problem);
     prepared->push_back(std::move(s));
   }
   spec.count = static_cast<long>(prepared->size());
@@ -119,7 +118,8 @@ std::pair<std::string, std::string> batch(
     generator_spec(spec, generator, count, seed, overrides);
   } else {
     scenarios_spec(spec, scenarios, ids, plan_files, overrides);
-    if (!plan_files.empty()) spec.manifest["plans"] = {{"folder", plans_dir}, {"step_time", step_time}};
+    if (!plan_files.empty())
+      spec.manifest["plans"] = {{"folder", plans_dir}, {"step_time", step_time}};
   }
   sim::BatchOptions options;
   options.jobs = jobs;

@@ -90,8 +90,7 @@ Plan plan_scenario(const Scenario& scenario, const std::string& planner_name) {
 Plan plan_from_csv(const Scenario& scenario, const std::string& text, const std::string& source) {
   const ExternalPlanRead read = read_external_plan_text(scenario, text, source);
   if (!read.ok()) throw py::value_error(read.error);
-  return Plan{std::make_shared<const Scenario>(scenario), *read.plan,
-              sim::PlannerChoice::external};
+  return Plan{std::make_shared<const Scenario>(scenario), *read.plan, sim::PlannerChoice::external};
 }
 
 std::string check(const Scenario& scenario, const Plan& plan) {
@@ -116,8 +115,9 @@ void bind_plan(py::module_& m) {
   py::class_<Plan>(m, "Plan",
                    "One trajectory per vehicle, in the scenario's order, with the planner's "
                    "status and convergence history (plan.csv, convergence.csv).")
-      .def_property_readonly("status", [](const Plan& p) { return enum_name(p.result.status); },
-                             "converged, max_iterations, diverged, invalid_input or external.")
+      .def_property_readonly(
+          "status", [](const Plan& p) { return enum_name(p.result.status); },
+          "converged, max_iterations, diverged, invalid_input or external.")
       .def_property_readonly("message", [](const Plan& p) { return p.result.message; })
       .def_property_readonly("planner", [](const Plan& p) { return enum_name(p.planner); })
       .def_property_readonly("iterations", [](const Plan& p) { return p.result.iterations; })
@@ -132,8 +132,9 @@ void bind_plan(py::module_& m) {
             return names;
           },
           "The planned vehicles' names, in the scenario's order.")
-      .def_property_readonly("scenario", [](const Plan& p) { return *p.scenario; },
-                             "The scenario it was planned for (a copy).")
+      .def_property_readonly(
+          "scenario", [](const Plan& p) { return *p.scenario; },
+          "The scenario it was planned for (a copy).")
       .def("arrays", &plan_arrays,
            "{vehicle: array of rows t, x, y, heading, curvature, direction}: the numbers of "
            "plan.csv (s, m, rad, 1/m; direction 1 forward, -1 reverse).")

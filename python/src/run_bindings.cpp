@@ -115,7 +115,7 @@ py::dict render(const Run& run, const std::string& dir, bool video, bool frames,
 }
 
 /// Seconds of `repeats` calls of sim::run_scenario() timed in C++ with the GIL released:
-/// the baseline of the Python call overhead (python/bench_overhead.py).
+/// the baseline of the Python call overhead (python/bench/overhead.py).
 std::vector<double> time_cpp_run(const Scenario& scenario, const std::string& planner_name,
                                  int repeats) {
   const sim::PlannerChoice planner = planner_from_name(planner_name);
@@ -125,8 +125,7 @@ std::vector<double> time_cpp_run(const Scenario& scenario, const std::string& pl
     const auto t0 = std::chrono::steady_clock::now();
     sim::RunResult run = sim::run_scenario(scenario, planner);
     const RunRecord record = sim::run_record(scenario, std::move(run));
-    seconds.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   return seconds;
 }

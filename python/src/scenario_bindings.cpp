@@ -126,7 +126,8 @@ void bind_scenario(py::module_& m) {
       .def("to_yaml", &scenario_to_yaml,
            "The resolved scenario as YAML, every default written out (scenario.yaml).")
       .def(
-          "to_dict", [](const Scenario& s) { return yaml_to_python(YAML::Load(scenario_to_yaml(s))); },
+          "to_dict",
+          [](const Scenario& s) { return yaml_to_python(YAML::Load(scenario_to_yaml(s))); },
           "The resolved scenario as a dict of the YAML schema; from_dict() of it gives it back.")
       .def(
           "with_overrides",
@@ -149,8 +150,9 @@ void bind_scenario(py::module_& m) {
           "--max-iterations, --vehicle-model, --duration, --set key=value); raises "
           "ScenarioError.")
       .def_property_readonly("name", [](const Scenario& s) { return s.name; })
-      .def_property_readonly("source", [](const Scenario& s) { return s.source; },
-                             "The file it was loaded from (or '<dict>', '<generated>').")
+      .def_property_readonly(
+          "source", [](const Scenario& s) { return s.source; },
+          "The file it was loaded from (or '<dict>', '<generated>').")
       .def_property_readonly("vehicles", &vehicle_names, "The vehicles' names, in order.")
       .def("__repr__", [](const Scenario& s) {
         return "<fleetbed.Scenario '" + s.name + "', " + std::to_string(s.vehicles.size()) +
