@@ -4,6 +4,12 @@
 # interpreter python3-numpy and python3-pytest install into) unless Python3_EXECUTABLE says
 # otherwise. Anything missing skips the module with a message; the C++ build goes on.
 
+# An extension built with -fsanitize cannot be imported by an uninstrumented interpreter
+# (the sanitizer runtime must come first): the sanitizer builds of CI leave the module out.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "fleetbed Python module: skipped (sanitizer flags in CMAKE_CXX_FLAGS)")
+  return()
+endif()
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module")
 endif()
