@@ -28,8 +28,8 @@ struct Plan {
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
 };
 
-/// A run as a run folder holds it (scenario, plan, trace, execution report), plus the
-/// checker's verdict the runner measured.
+/// A run as a run folder holds it (scenario, plan, trace, execution report; report_json()
+/// adds the checker's verdict) and the planner that made its plan.
 struct Run {
   RunRecord record;
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
