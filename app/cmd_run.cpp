@@ -7,6 +7,7 @@
 #include "common.h"
 #include "render_options.h"
 
+#include "fleetbed/record/files.h"
 #include "fleetbed/record/run_folder.h"
 #include "fleetbed/sim/run_report.h"
 #include "fleetbed/sim/runner.h"
@@ -127,7 +128,9 @@ int run_run(const RunOptions& opt) {
   write_run_folder(opt.out, record);
   print_summary(record, opt.out);
   // A collision or a missed goal is a result, not an error: exit 0 unless rendering failed.
-  return render_run_outputs(opt.render, record, opt.out);
+  RenderOptions render = opt.render;
+  render.report_json = join_path(opt.out, "report.json");  // gains the GL context used
+  return render_run_outputs(render, record, opt.out);
 }
 
 }  // namespace

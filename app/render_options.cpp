@@ -11,11 +11,37 @@
 #define FLEETBED_HAVE_RENDERS 1
 #endif
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
 namespace fleetbed::app {
+namespace {
+
+#ifdef FLEETBED_HAVE_RENDERS
+// Adds {"render": {"gl", "context", "font"}} to a run's report.json (sorted keys, as its
+// writer leaves them; the reader ignores the object). Returns the exit status.
+int record_render_in_report(const std::string& path, renders::GlBackend gl,
+                            const renders::RenderOutcome& outcome) {
+  if (path.empty()) return kExitOk;
+  try {
+    const std::optional<std::string> text = read_file_if_exists(path);
+    if (!text) return kExitOk;  // not a run folder's report: nothing to add to
+    nlohmann::json report = nlohmann::json::parse(*text);
+    report["render"] = {
+        {"gl", renders::gl_backend_name(gl)}, {"context", outcome.context}, {"font", outcome.font}};
+    write_file_atomic(path, report.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "fleetbed: cannot add the render section to " << path << ": " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+#endif
+
+}  // namespace
 
 bool parse_frame_size(const std::string& text, int& width, int& height) {
   const size_t x = text.find('x');
@@ -48,11 +74,46 @@ void add_render_flags(CLI::App* sub, RenderOptions& o) {
                        : "expected WIDTHxHEIGHT with even sizes, e.g. 1280x720";
           },
           "WxH"));
+  add_gl_flag(sub, o.gl);
+}
+
+void add_gl_flag(CLI::App* sub, std::string& gl) {
+  sub->add_option("--gl", gl,
+                  "GL context: osmesa or egl (default: $FLEETBED_GL, else osmesa; "
+                  "docs/rendering.md)")
+      ->check(CLI::IsMember({"osmesa", "egl"}));
+}
+
+std::optional<std::string> gl_backend_problem(const std::string& option, std::string& name) {
+  const char* env = std::getenv("FLEETBED_GL");
+  const bool from_option = !option.empty();
+  const std::string where = from_option ? "--gl" : "FLEETBED_GL";
+  name = from_option ? option : (env != nullptr ? env : "");
+#ifdef FLEETBED_HAVE_RENDERS
+  renders::GlBackend backend = renders::default_gl_backend();
+  if (name.empty()) {
+    name = renders::gl_backend_name(backend);
+    return std::nullopt;
+  }
+  if (!renders::parse_gl_backend(name, backend))
+    return where + ": expected osmesa or egl, got '" + name + "'";
+  if (!renders::gl_backend_available(backend))
+    return where + " " + name + ": this build has no " + name +
+           " GL context (its development package was not found when fleetbed was configured; "
+           "docs/rendering.md); it has " +
+           renders::gl_backend_name(renders::default_gl_backend());
+#else
+  if (!name.empty() && name != "osmesa" && name != "egl")
+    return where + ": expected osmesa or egl, got '" + name + "'";
+#endif
+  return std::nullopt;
 }
 
 std::optional<std::string> render_request_problem(const RenderOptions& options,
                                                   const Scenario& scenario) {
   if (!options.any()) return std::nullopt;
+  std::string gl;
+  if (auto problem = gl_backend_problem(options.gl, gl)) return problem;
   int width = scenario.render.width, height = scenario.render.height;
   if (!options.size.empty() && !parse_frame_size(options.size, width, height))
     return "--size: expected WIDTHxHEIGHT with even sizes, got '" + options.size + "'";
@@ -87,6 +148,9 @@ int render_run_outputs(const RenderOptions& options, const RunRecord& run,
   }
   if (!options.size.empty())
     parse_frame_size(options.size, request.params.width, request.params.height);
+  std::string gl;
+  gl_backend_problem(options.gl, gl);  // checked by render_request_problem()
+  renders::parse_gl_backend(gl, request.gl);
   create_folders(out_dir);
   remove_stale_run_temporaries(out_dir);
   static const std::vector<CollisionEvent> no_collisions;
@@ -94,14 +158,18 @@ int render_run_outputs(const RenderOptions& options, const RunRecord& run,
       run.execution ? run.execution->collisions : no_collisions;
   const renders::RenderOutcome outcome = renders::render_run(
       request, {scenario, run.plan.trajectories, run.plan.history, run.trace, collisions});
+  if (!outcome.context.empty())
+    std::printf("render: GL context %s (--gl %s); text: %s\n", outcome.context.c_str(),
+                renders::gl_backend_name(request.gl), outcome.font.c_str());
   for (const std::string& file : outcome.files) std::printf("wrote %s\n", file.c_str());
   if (outcome.frames > 0)
     std::printf("rendered %d frames at %g fps\n", outcome.frames, request.params.fps);
   switch (outcome.status) {
     case renders::RenderStatus::ok:
-      return kExitOk;
+      return record_render_in_report(options.report_json, request.gl, outcome);
     case renders::RenderStatus::no_ffmpeg:
       std::cerr << "fleetbed: " << outcome.message << '\n';
+      record_render_in_report(options.report_json, request.gl, outcome);
       return kExitNoVideo;
     case renders::RenderStatus::failed:
       break;

@@ -1,6 +1,6 @@
 #pragma once
 // The rendering flags shared by `fleetbed run` and `fleetbed render` (--video, --frames,
-// --figures, --fps, --size), and the one call that renders a run's outputs with them.
+// --figures, --fps, --size, --gl), and the one call that renders a run's outputs with them.
 
 #include "fleetbed/record/run_folder.h"
 #include "fleetbed/scenario/scenario.h"
@@ -20,22 +20,36 @@ struct RenderOptions {
   bool figures = false;           ///< --figures: plan.png, convergence.png, curvature.png
   double fps = 0.0;               ///< --fps; 0 = the scenario's render.fps
   std::string size;               ///< --size WxH; empty = the scenario's render.width x height
+  std::string gl;                 ///< --gl egl|osmesa; empty = $FLEETBED_GL, else osmesa
   std::string ffmpeg = "ffmpeg";  ///< encoder program (not a flag; tests inject a missing one)
+  /// Not a flag: a run folder's report.json that gains a "render" object (the GL backend,
+  /// the context's description, the font) after a successful render; empty = none.
+  std::string report_json;
 
   /// True if any output was asked for.
   bool any() const { return video || frames || figures; }
 };
 
-/// Adds --video, --frames, --figures, --fps (a finite number in the range of render.fps)
-/// and --size to a subcommand.
+/// Adds --video, --frames, --figures, --fps (a finite number in the range of render.fps),
+/// --size and --gl to a subcommand.
 void add_render_flags(CLI::App* sub, RenderOptions& options);
+
+/// Adds only --gl egl|osmesa (for a command that renders without the other flags).
+void add_gl_flag(CLI::App* sub, std::string& gl);
+
+/// The GL backend to render with: `option` (--gl) if given, else $FLEETBED_GL if set and
+/// not empty, else the default (OSMesa when built in). Returns why it cannot be used, or
+/// nullopt: a value other than egl/osmesa, or a backend this build does not have (the
+/// message names the option or the variable). `name` receives "egl" or "osmesa".
+std::optional<std::string> gl_backend_problem(const std::string& option, std::string& name);
 
 /// Parses "WIDTHxHEIGHT" (positive, even, at most 8192). Returns false on bad text.
 bool parse_frame_size(const std::string& text, int& width, int& height);
 
 /// Why the outputs asked for cannot be made with `scenario`'s render settings, or nullopt:
-/// an unreadable --size, or a video of odd frame size. A command calls it before it writes
-/// anything (a bad input must be caught before the CSVs and report.json are written).
+/// an unreadable --size, a video of odd frame size, or gl_backend_problem(). A command calls it
+/// before it writes anything (a bad input must be caught before the CSVs and report.json are
+/// written).
 std::optional<std::string> render_request_problem(const RenderOptions& options,
                                                   const Scenario& scenario);
 

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  libbox2d-dev libeigen3-dev libosmesa6-dev libstb-dev
+  libbox2d-dev libeigen3-dev libosmesa6-dev libegl-dev libgl-dev libstb-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libompl-dev
   ffmpeg clang-format

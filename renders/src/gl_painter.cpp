@@ -2,10 +2,13 @@
 // gl_context.h (framebuffer read-back, error checks) that every context shares.
 #include "fleetbed/renders/gl_painter.h"
 
+#include "text.h"
+
 #include <GL/gl.h>
 #include <stb_easy_font.h>
 
 #include <cstring>
+#include <map>
 #include <vector>
 
 namespace fleetbed::renders {
@@ -20,10 +23,56 @@ void emit_points(GLenum mode, const std::vector<Point2>& points) {
   glEnd();
 }
 
-// Text through stb_easy_font: it returns quads in its own pixel units (y down), which
-// the modelview matrix places and scales.
-void draw_text(const Shape& shape, std::vector<char>& scratch) {
-  if (shape.points.empty() || shape.text.empty()) return;
+// The glyph atlases' textures of one paint_picture() call (deleted at its end: a texture
+// belongs to one context, the atlases to the process).
+using AtlasTextures = std::map<const detail::GlyphAtlas*, GLuint>;
+
+GLuint atlas_texture(const detail::GlyphAtlas& atlas, AtlasTextures& textures) {
+  auto found = textures.find(&atlas);
+  if (found != textures.end()) return found->second;
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, atlas.width, atlas.height, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
+               atlas.alpha.data());
+  textures.emplace(&atlas, texture);
+  return texture;
+}
+
+// TrueType text: coverage from the atlas (GL_ALPHA, modulated by the colour) blended over
+// the picture, one textured quad per glyph.
+void draw_truetype_text(const Shape& shape, AtlasTextures& textures) {
+  const detail::TextQuads text =
+      detail::layout_truetype(shape.text, shape.points[0].x, shape.points[0].y, shape.text_scale);
+  if (!text.atlas || text.quads.empty()) return;
+  glEnable(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, atlas_texture(*text.atlas, textures));
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  set_color(shape.color);
+  glBegin(GL_QUADS);
+  for (size_t i = 0; i + 8 <= text.quads.size(); i += 8) {
+    const float* q = text.quads.data() + i;  // x0 y0 x1 y1 s0 t0 s1 t1
+    glTexCoord2f(q[4], q[5]);
+    glVertex2f(q[0], q[1]);
+    glTexCoord2f(q[6], q[5]);
+    glVertex2f(q[2], q[1]);
+    glTexCoord2f(q[6], q[7]);
+    glVertex2f(q[2], q[3]);
+    glTexCoord2f(q[4], q[7]);
+    glVertex2f(q[0], q[3]);
+  }
+  glEnd();
+  glDisable(GL_TEXTURE_2D);
+}
+
+// Bitmap text through stb_easy_font (no TrueType font found): it returns quads in its own
+// pixel units (y down), which the modelview matrix places and scales.
+void draw_bitmap_text(const Shape& shape, std::vector<char>& scratch) {
   std::vector<char> text(shape.text.begin(), shape.text.end());
   text.push_back('\0');
   scratch.resize(shape.text.size() * 1200 + 64);
@@ -41,7 +90,21 @@ void draw_text(const Shape& shape, std::vector<char>& scratch) {
   glPopMatrix();
 }
 
-void draw_shapes(const std::vector<Shape>& shapes, std::vector<char>& scratch) {
+// Per-call state of the painter: scratch memory and the atlas textures.
+struct PaintScratch {
+  std::vector<char> bitmap_quads;
+  AtlasTextures textures;
+};
+
+void draw_text(const Shape& shape, PaintScratch& scratch) {
+  if (shape.points.empty() || shape.text.empty()) return;
+  if (detail::text_font().truetype)
+    draw_truetype_text(shape, scratch.textures);
+  else
+    draw_bitmap_text(shape, scratch.bitmap_quads);
+}
+
+void draw_shapes(const std::vector<Shape>& shapes, PaintScratch& scratch) {
   for (const Shape& shape : shapes) {
     set_color(shape.color);
     switch (shape.type) {
@@ -72,13 +135,6 @@ void draw_shapes(const std::vector<Shape>& shapes, std::vector<char>& scratch) {
 
 }  // namespace
 
-Point2 text_size_px(const std::string& text, float scale) {
-  std::vector<char> buffer(text.begin(), text.end());
-  buffer.push_back('\0');
-  return {scale * static_cast<float>(stb_easy_font_width(buffer.data())),
-          scale * static_cast<float>(stb_easy_font_height(buffer.data()))};
-}
-
 bool paint_picture(GlContext& context, const Picture& picture, std::string& error) {
   if (picture.width != context.width() || picture.height != context.height()) {
     error = "picture of " + std::to_string(picture.width) + "x" + std::to_string(picture.height) +
@@ -87,13 +143,14 @@ bool paint_picture(GlContext& context, const Picture& picture, std::string& erro
     return false;
   }
   if (!context.make_current(error)) return false;
-  static thread_local std::vector<char> scratch;
+  static thread_local PaintScratch scratch;
 
   // State: no depth, alpha blending, anti-aliased lines; polygons stay crisp so that
   // filled areas keep their exact colour.
   glViewport(0, 0, picture.width, picture.height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
+  glDisable(GL_DITHER);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_LINE_SMOOTH);
@@ -118,6 +175,8 @@ bool paint_picture(GlContext& context, const Picture& picture, std::string& erro
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   draw_shapes(picture.overlay, scratch);
+  for (const auto& entry : scratch.textures) glDeleteTextures(1, &entry.second);
+  scratch.textures.clear();
 
   error = take_gl_errors("paint_picture");
   return error.empty();

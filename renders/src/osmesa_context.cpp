@@ -1,6 +1,6 @@
 // The OSMesa implementation of GlContext: Mesa's software rasteriser (llvmpipe) drawing
 // into a buffer in our memory. No display, no GPU.
-#include "fleetbed/renders/gl_context.h"
+#include "gl_backends.h"
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -21,6 +21,7 @@ class OsmesaContext final : public GlContext {
 
   int width() const override { return width_; }
   int height() const override { return height_; }
+  GlBackend backend() const override { return GlBackend::osmesa; }
 
   bool make_current(std::string& error) override {
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
@@ -67,11 +68,8 @@ class OsmesaContext final : public GlContext {
 
 }  // namespace
 
-std::unique_ptr<GlContext> create_offscreen_context(int width, int height, std::string& error) {
-  if (width <= 0 || height <= 0 || width > 16384 || height > 16384) {
-    error = "invalid frame size " + std::to_string(width) + "x" + std::to_string(height);
-    return nullptr;
-  }
+std::unique_ptr<GlContext> detail::create_osmesa_context(int width, int height,
+                                                         std::string& error) {
   // Compatibility profile: the painter uses client-side arrays and the fixed pipeline.
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,

@@ -85,8 +85,11 @@ RenderOutcome render_run(const RenderRequest& request, const RunData& run) {
                                 " s, longer than any run can (" +
                                 std::to_string(limits::kMaxSimDuration) + " s): nothing drawn");
   std::string error;
-  std::unique_ptr<GlContext> context = create_offscreen_context(p.width, p.height, error);
+  std::unique_ptr<GlContext> context =
+      create_offscreen_context(request.gl, p.width, p.height, error);
   if (!context) return failure(outcome, "cannot render: " + error);
+  outcome.context = context->description();
+  outcome.font = text_font_description();
   std::vector<std::uint8_t> rgb;
 
   try {

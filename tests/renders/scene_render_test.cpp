@@ -83,7 +83,10 @@ TEST(OffscreenContext, RendersWithoutDisplay) {
   std::string error;
   auto context = create_offscreen_context(64, 48, error);
   ASSERT_NE(context, nullptr) << error;
-  EXPECT_NE(context->description().find("OSMesa"), std::string::npos) << context->description();
+  EXPECT_NE(
+      context->description().find(default_gl_backend() == GlBackend::osmesa ? "OSMesa" : "EGL"),
+      std::string::npos)
+      << context->description();
   Picture picture;
   picture.width = 64;
   picture.height = 48;

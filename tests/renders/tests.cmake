@@ -4,6 +4,10 @@ if(TARGET fleetbed::renders)
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/scene_render_test.cpp
     LIBS fleetbed::renders)
   target_include_directories(renders_scene_test SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+  # OSMesa against EGL; either may be missing from the build.
+  fleetbed_add_test(renders_gl_backends_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/gl_backends_test.cpp
+    LIBS fleetbed::renders)
   fleetbed_add_test(renders_run_render_test
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/run_render_test.cpp
     LIBS fleetbed::renders)

@@ -2,7 +2,8 @@
 /// \file gl_painter.h
 /// Draws a Picture into the current GL context with the fixed-function pipeline
 /// (compatibility profile): orthographic projection of the world window, then the
-/// overlay in pixel coordinates. Text through stb_easy_font.
+/// overlay in pixel coordinates. Text in the TrueType font of text_font_description()
+/// (textured quads from a glyph atlas), or stb_easy_font's bitmap font without one.
 
 #include "fleetbed/renders/gl_context.h"
 #include "fleetbed/renders/picture.h"

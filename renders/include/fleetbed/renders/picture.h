@@ -35,7 +35,7 @@ enum class ShapeType {
   line_strip,  ///< open polyline of `line_width` pixels
   line_loop,   ///< closed polyline of `line_width` pixels
   lines,       ///< independent segments, 2 points each
-  text,        ///< `text` with its top-left corner at points[0], `text_scale` x the 7 px font
+  text,        ///< `text` with its top-left corner at points[0]: capitals 7 px x `text_scale` high
 };
 
 /// One coloured shape.
@@ -66,8 +66,13 @@ struct Picture {
   std::vector<Shape> overlay;  ///< pixels, y down from the top-left corner
 };
 
-/// Width and height in pixels of `text` drawn at `scale` (stb_easy_font metrics; lines
-/// separated by '\n').
+/// Width and height in pixels of `text` drawn at `scale` in the font text_font_description()
+/// names (lines separated by '\n', 12 px x `scale` each).
 Point2 text_size_px(const std::string& text, float scale);
+
+/// The font that draws text, found once per process: "TrueType PATH" (anti-aliased,
+/// stb_truetype; $FLEETBED_FONT, else DejaVu Sans of fonts-dejavu-core), or "bitmap font
+/// (stb_easy_font): WHY" when no TrueType font could be read.
+std::string text_font_description();
 
 }  // namespace fleetbed::renders

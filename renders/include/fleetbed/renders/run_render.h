@@ -7,6 +7,7 @@
 #include "fleetbed/core/trajectory.h"
 #include "fleetbed/plan/plan_result.h"
 #include "fleetbed/record/trace.h"
+#include "fleetbed/renders/gl_context.h"
 #include "fleetbed/scenario/run_params.h"
 #include "fleetbed/scenario/scenario.h"
 
@@ -17,12 +18,13 @@ namespace fleetbed::renders {
 
 /// What to render and where.
 struct RenderRequest {
-  bool video = false;             ///< out_dir/video.mp4
-  bool frames = false;            ///< out_dir/frames/frame_00000.png ...
-  bool figures = false;           ///< out_dir/plan.png, convergence.png, curvature.png
-  RenderParams params;            ///< size (px), fps, margin
-  std::string out_dir = ".";      ///< must exist
-  std::string ffmpeg = "ffmpeg";  ///< video encoder program, looked up on PATH
+  bool video = false;                   ///< out_dir/video.mp4
+  bool frames = false;                  ///< out_dir/frames/frame_00000.png ...
+  bool figures = false;                 ///< out_dir/plan.png, convergence.png, curvature.png
+  RenderParams params;                  ///< size (px), fps, margin
+  std::string out_dir = ".";            ///< must exist
+  std::string ffmpeg = "ffmpeg";        ///< video encoder program, looked up on PATH
+  GlBackend gl = default_gl_backend();  ///< the GL context's library
 };
 
 /// The plain data of a run. References: the caller keeps them alive during the call.
@@ -47,6 +49,8 @@ struct RenderOutcome {
   std::string message;
   int frames = 0;                  ///< frames drawn
   std::vector<std::string> files;  ///< paths written (frames counted, not listed)
+  std::string context;  ///< GlContext::description() of the context used; "" if none was made
+  std::string font;     ///< text_font_description(): the font of every text
 };
 
 /// Renders the requested outputs of `run`. Frame i shows t = i / fps over the trace's

@@ -1,0 +1,1 @@
+// Batch figures (summary.png).
