@@ -179,12 +179,29 @@ Picture empty_picture(const View& view) {
 
 }  // namespace
 
+Bounds scene_extent(const SceneData& scene) {
+  Bounds extent = scenario_extent(*scene.scenario);
+  auto include = [&extent](const Vec2& p, double radius) {
+    if (!p.allFinite() || !std::isfinite(radius)) return;
+    extent.min = extent.min.cwiseMin((p.array() - radius).matrix());
+    extent.max = extent.max.cwiseMax((p.array() + radius).matrix());
+  };
+  for (const VehicleScene& v : scene.vehicles) {
+    const double radius = v.spec->model.bounding_radius();
+    if (v.plan)
+      for (const Vec2& p : v.plan->points) include(p, radius);
+    for (const TraceSample& s : v.track) include(Vec2(s.x, s.y), radius);
+  }
+  for (const CollisionEvent& c : scene.collisions) include(Vec2(c.x, c.y), 0.0);
+  return extent;
+}
+
 View scene_view(const SceneData& scene, int width, int height, double margin, bool figure) {
   const float ui = std::max(1.0f, std::round(static_cast<float>(height) / 360.0f));
   double column = detail::legend_column_width(scene, figure, ui);
   // A legend column only when it leaves most of the frame to the world.
   if (column > kMaxLegendShare * width) column = 0.0;
-  return fit_view(scenario_extent(*scene.scenario), width, height, margin, column);
+  return fit_view(scene_extent(scene), width, height, margin, column);
 }
 
 float ui_scale(const View& view) {

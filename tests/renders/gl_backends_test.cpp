@@ -67,6 +67,9 @@ std::vector<std::vector<std::uint8_t>> draw_all(GlBackend backend, int width, in
     std::vector<std::uint8_t> rgb;
     EXPECT_TRUE(paint_picture(*context, picture, error)) << error;
     EXPECT_TRUE(context->read_rgb(rgb, error)) << error;
+    std::vector<std::uint8_t> generic;  // the context's own read-back is glReadPixels'
+    EXPECT_TRUE(read_framebuffer_rgb(*context, generic, error)) << error;
+    EXPECT_EQ(rgb, generic) << gl_backend_name(backend);
     images.push_back(rgb);
   }
   return images;

@@ -9,6 +9,7 @@
 #include "record/test_scene.h"
 
 #include "fleetbed/scenario/run_params.h"
+#include "fleetbed/scenario/scenario_loader.h"
 
 #include <gtest/gtest.h>
 
@@ -67,6 +68,17 @@ class SceneRenderTest : public ::testing::Test {
     std::vector<std::uint8_t> rgb;
     EXPECT_TRUE(read_framebuffer_rgb(*context_, rgb, error)) << error;
     const std::string path = dir_.file("frame.png");
+    write_png(path, kWidth, kHeight, rgb);
+    return read_png(path);
+  }
+
+  // Draws the plan figure and returns the PNG read back from disk.
+  Image render_plan_png(const SceneData& scene, const View& view) {
+    std::string error;
+    EXPECT_TRUE(paint_picture(*context_, build_plan_figure(scene, view), error)) << error;
+    std::vector<std::uint8_t> rgb;
+    EXPECT_TRUE(context_->read_rgb(rgb, error)) << error;
+    const std::string path = dir_.file("plan.png");
     write_png(path, kWidth, kHeight, rgb);
     return read_png(path);
   }
@@ -169,6 +181,51 @@ TEST_F(SceneRenderTest, DirectReadMatchesGlReadPixels) {
   ASSERT_TRUE(context_->read_rgb(direct, error)) << error;
   ASSERT_TRUE(read_framebuffer_rgb(*context_, generic, error)) << error;
   EXPECT_EQ(direct, generic);
+}
+
+// Thesis cases 5 and 6 have no walls: their extent is the obstacle and the footprints at
+// start and goal. Plans that detour 5 m round the obstacle leave that extent; the plan
+// figure must still show every waypoint (it used to fit the scenario's extent only).
+TEST_F(SceneRenderTest, PlanFigureFitsDetoursOfUnwalledThesisCases) {
+  for (const char* name : {"thesis-case-5", "thesis-case-6"}) {
+    const std::string path = std::string(FLEETBED_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+    const ScenarioLoad load = load_scenario_file(path);
+    ASSERT_TRUE(load.ok()) << path;
+    const Scenario& scenario = *load.scenario;
+    ASSERT_FALSE(scenario.world.bounds.has_value()) << name;
+    std::vector<Trajectory> plans;
+    for (size_t i = 0; i < scenario.vehicles.size(); ++i) {
+      const VehicleSpec& v = scenario.vehicles[i];
+      Trajectory tr;
+      tr.vehicle = v.name;
+      tr.dt = 0.5;
+      const double side = i % 2 == 0 ? 5.0 : -5.0;  // one above, one below the obstacle
+      for (int k = 0; k <= 20; ++k) {
+        const double f = k / 20.0;
+        const Vec2 on_line = v.start.position() + f * (v.goal.position() - v.start.position());
+        tr.points.push_back(on_line + Vec2(0.0, side * std::sin(3.14159265358979 * f)));
+      }
+      plans.push_back(tr);
+    }
+    const SceneData scene = make_scene_data(scenario, plans, Trace{}, {});
+    const View view = scene_view(scene, kWidth, kHeight, 0.05, true);
+    const View old_view =
+        fit_view(scenario_extent(scenario), kWidth, kHeight, 0.05, view.reserved_right);
+    const Image img = render_plan_png(scene, view);
+    bool any_clipped_before = false;
+    for (const Trajectory& tr : plans)
+      for (const Vec2& p : tr.points) {
+        const Vec2 px = view.to_pixel(p), old_px = old_view.to_pixel(p);
+        any_clipped_before = any_clipped_before || old_px.y() < 0.0 || old_px.y() >= kHeight;
+        ASSERT_GE(px.x(), 0.0) << name;
+        ASSERT_LT(px.x(), kWidth - view.reserved_right) << name;
+        ASSERT_GE(px.y(), 0.0) << name;
+        ASSERT_LT(px.y(), kHeight) << name;
+        // A waypoint dot is drawn there: not the background.
+        EXPECT_FALSE(same_color(img.at(px), palette::background)) << name << " at " << px.y();
+      }
+    EXPECT_TRUE(any_clipped_before) << name << ": the detours do not test the extent";
+  }
 }
 
 TEST(SceneData, ViolationsAndFrameTiming) {

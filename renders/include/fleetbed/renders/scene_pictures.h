@@ -20,8 +20,15 @@ Picture build_frame_picture(const SceneData& scene, const View& view, double t);
 /// coloured by time, violation rings, executed paths, every collision, scale bar, legend.
 Picture build_plan_figure(const SceneData& scene, const View& view);
 
+/// What a scene's pictures show: scenario_extent() (the bounds of a walled world, else the
+/// obstacles and the footprints at start and goal) grown to hold every plan waypoint and
+/// every trace sample with the vehicle's bounding radius, and every collision point. A plan
+/// that leaves the scenario's extent (a detour round an obstacle of an unwalled world) is
+/// therefore never clipped.
+Bounds scene_extent(const SceneData& scene);
+
 /// The view of a scene for frames (or, with `figure`, the plan figure) of `width` x
-/// `height` px: the scenario's extent with `margin`, fitted beside a legend column at the
+/// `height` px: scene_extent() with `margin`, fitted beside a legend column at the
 /// right edge when the column takes at most a third of the width, else the whole frame
 /// with only a time stamp and a scale bar in the corners.
 View scene_view(const SceneData& scene, int width, int height, double margin, bool figure = false);
