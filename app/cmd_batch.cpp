@@ -37,6 +37,7 @@ struct BatchCommandOptions {
   std::string shard = "1/1";
   bool resume = false;
   int render_failures = 0;
+  std::string gl;  ///< --gl: the GL context of summary.png and the failures' videos
   bool quiet = false;
 };
 
@@ -119,7 +120,7 @@ std::string find_plan_file(const std::string& plans, const std::string& scenario
 /// Reruns the first `k` failed runs (index order) and writes their outputs, rendered as a
 /// video, into OUT/failures/run-INDEX/. Runs are deterministic, so the rerun is the run.
 int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& rows, int k,
-                    const std::string& out) {
+                    const std::string& out, const std::string& gl) {
   int status = kExitOk, rendered = 0;
   for (const sim::RunRow& row : rows) {
     if (rendered >= k) break;
@@ -138,6 +139,8 @@ int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& 
     write_run_folder(dir, record);
     RenderOptions video;
     video.video = true;
+    video.gl = gl;
+    video.report_json = join_path(dir, "report.json");
     const int rc = render_run_outputs(video, record, dir);
     if (rc != kExitOk && status == kExitOk) status = rc;
   }
@@ -159,6 +162,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
   const auto shard = sim::parse_shard(opt.shard, shard_error);
   if (!shard) return fail(shard_error);
 
+  std::string gl;  // summary.png is always drawn: its GL context is checked before any run
+  if (auto problem = gl_backend_problem(opt.gl, gl)) return fail(*problem);
   RenderOptions failure_video;  // what --render-failures renders: checked before any run
   failure_video.video = opt.render_failures > 0;
   sim::BatchSpec spec;
@@ -271,9 +276,12 @@ int run_batch_command(const BatchCommandOptions& opt) {
     std::printf("plans missing:    %ld (row status plan_missing)\n",
                 outcome.summary["run_status"].value("plan_missing", 0L));
   std::printf("wrote %s/{batch.json,results.csv,summary.json}\n", opt.out.c_str());
-  if (opt.render_failures > 0)
-    return render_failures(spec, outcome.rows, opt.render_failures, opt.out);
-  return kExitOk;
+  const int figure = write_batch_summary_figure(outcome.rows, outcome.summary, opt.out, opt.gl);
+  if (opt.render_failures > 0) {
+    const int rc = render_failures(spec, outcome.rows, opt.render_failures, opt.out, opt.gl);
+    if (rc != kExitOk) return rc;
+  }
+  return figure;
 }
 
 struct MergeCommandOptions {
@@ -297,7 +305,7 @@ int run_merge_command(const MergeCommandOptions& opt) {
                  "complete: false)\n",
                  outcome.missing, outcome.expected_runs);
   print_summary(outcome.summary);
-  return kExitOk;
+  return write_batch_summary_figure(outcome.rows, outcome.summary, opt.out, "");
 }
 
 }  // namespace
@@ -347,6 +355,7 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("--render-failures", opt->render_failures,
                   "render the first K failed runs as videos into OUT/failures/")
       ->check(whole_number_between(0, 1000000000));
+  add_gl_flag(sub, opt->gl);
   sub->add_flag("--quiet,-q", opt->quiet, "no progress on stderr");
   sub->callback([opt, &selected] { selected = [opt] { return run_batch_command(*opt); }; });
 }

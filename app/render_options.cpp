@@ -7,6 +7,7 @@
 // The renderer is optional (FLEETBED_BUILD_RENDERS): without it the flags still parse
 // and asking for output is an error.
 #if __has_include("fleetbed/renders/run_render.h")
+#include "fleetbed/renders/batch_figures.h"
 #include "fleetbed/renders/run_render.h"
 #define FLEETBED_HAVE_RENDERS 1
 #endif
@@ -15,7 +16,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <map>
 
 namespace fleetbed::app {
 namespace {
@@ -176,6 +179,64 @@ int render_run_outputs(const RenderOptions& options, const RunRecord& run,
   }
   std::cerr << "fleetbed: render failed: " << outcome.message << '\n';
   return kExitFailure;
+#endif
+}
+
+std::vector<BatchGroup> batch_groups(const std::vector<sim::RunRow>& rows,
+                                     const nlohmann::json& summary) {
+  const nlohmann::json* source = nullptr;
+  if (summary.contains("batch") && summary["batch"].contains("source"))
+    source = &summary["batch"]["source"];
+  if (source != nullptr && source->contains("generator") && (*source)["generator"].is_string())
+    return {{(*source)["generator"].get<std::string>(), rows}};
+  std::map<std::string, std::vector<sim::RunRow>> by_folder;
+  for (const sim::RunRow& row : rows) {
+    std::string folder = std::filesystem::path(row.scenario).parent_path().filename().string();
+    by_folder[folder.empty() ? "." : folder].push_back(row);
+  }
+  std::vector<BatchGroup> groups;
+  if (by_folder.size() != 1) groups.push_back({"all runs", rows});
+  for (auto& [folder, members] : by_folder) groups.push_back({folder, std::move(members)});
+  return groups;
+}
+
+int write_batch_summary_figure(const std::vector<sim::RunRow>& rows, const nlohmann::json& summary,
+                               const std::string& out_dir, const std::string& gl) {
+  const std::string path = join_path(out_dir, "summary.png");
+#ifndef FLEETBED_HAVE_RENDERS
+  (void)rows, (void)summary, (void)gl;
+  std::printf("no renderer in this build (FLEETBED_BUILD_RENDERS=OFF): %s not drawn\n",
+              path.c_str());
+  return kExitOk;
+#else
+  renders::BatchFigureData data;
+  data.title = out_dir + ": " + std::to_string(rows.size()) + " runs";
+  auto bar = [](const nlohmann::json& p) {
+    return renders::RateBar{p["count"].get<long>(), p["runs"].get<long>(), p["rate"].get<double>(),
+                            p["wilson95"][0].get<double>(), p["wilson95"][1].get<double>()};
+  };
+  for (const BatchGroup& group : batch_groups(rows, summary)) {
+    const nlohmann::json s = sim::batch_summary(group.rows, nlohmann::json::object(),
+                                                static_cast<long>(group.rows.size()));
+    data.groups.push_back({group.label, bar(s["success"]), bar(s["collision"])});
+  }
+  // The runs summary.json's timing.planning_s counts: all but failed generations and
+  // invalid instances.
+  for (const sim::RunRow& r : rows)
+    if (r.status != "generator_failed" && !r.invalid_instance())
+      data.planning_s.push_back(r.plan_wall_s);
+  std::string name, context;
+  renders::GlBackend backend = renders::default_gl_backend();
+  gl_backend_problem(gl, name);
+  renders::parse_gl_backend(name, backend);
+  const std::string error =
+      renders::write_batch_summary_png(data, path, 1280, 720, backend, context);
+  if (!error.empty()) {
+    std::cerr << "fleetbed: " << error << " (the batch's other files are written)\n";
+    return kExitFailure;
+  }
+  std::printf("wrote %s (GL context %s)\n", path.c_str(), context.c_str());
+  return kExitOk;
 #endif
 }
 

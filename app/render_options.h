@@ -4,11 +4,14 @@
 
 #include "fleetbed/record/run_folder.h"
 #include "fleetbed/scenario/scenario.h"
+#include "fleetbed/sim/batch.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fleetbed::app {
 
@@ -63,5 +66,27 @@ std::optional<std::string> render_request_problem(const RenderOptions& options,
 /// check that itself.
 int render_run_outputs(const RenderOptions& options, const RunRecord& run,
                        const std::string& out_dir);
+
+/// The runs of one bar group of summary.png.
+struct BatchGroup {
+  std::string label;
+  std::vector<sim::RunRow> rows;
+};
+
+/// The bar groups of a batch's summary.png: a generator batch is one group named after its
+/// generator (summary["batch"]["source"]["generator"]); a batch of scenario files has one
+/// group per folder holding them (an instance set, named by the folder's last component),
+/// preceded by "all runs" when there are several.
+std::vector<BatchGroup> batch_groups(const std::vector<sim::RunRow>& rows,
+                                     const nlohmann::json& summary);
+
+/// Writes OUT/summary.png (1280x720): per batch_groups() group the success and collision
+/// rates of sim::batch_summary() with their Wilson intervals, and a histogram of the
+/// planning times summary.json's timing.planning_s is computed from. `gl` is the --gl
+/// value (checked before with gl_backend_problem()). Prints what was written. Returns the
+/// exit status: kExitOk, or kExitFailure when it could not be drawn or written (the
+/// batch's other files stay); kExitOk with a note when this build has no renderer.
+int write_batch_summary_figure(const std::vector<sim::RunRow>& rows, const nlohmann::json& summary,
+                               const std::string& out_dir, const std::string& gl);
 
 }  // namespace fleetbed::app

@@ -25,5 +25,11 @@ if(TARGET fleetbed::renders)
       SOURCES ${CMAKE_CURRENT_LIST_DIR}/render_command_test.cpp
       LIBS fleetbed_cli fleetbed::renders)
     add_dependencies(renders_render_command_test fleetbed)
+    # summary.png of `fleetbed batch`: bars read back from the pixels.
+    fleetbed_add_test(renders_batch_figures_test
+      SOURCES ${CMAKE_CURRENT_LIST_DIR}/batch_figures_test.cpp
+      LIBS fleetbed_cli fleetbed::renders)
+    target_include_directories(renders_batch_figures_test SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+    add_dependencies(renders_batch_figures_test fleetbed)
   endif()
 endif()
