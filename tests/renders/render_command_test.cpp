@@ -9,6 +9,7 @@
 #include "render_options.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
@@ -148,6 +149,104 @@ TEST(RenderCommand, IncompleteRunFolderIsBadInput) {
             2);
   EXPECT_NE(read_all(dir.path / "err.txt").find("incomplete"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir.path / "frames"));
+}
+
+// --gl and FLEETBED_GL choose the context, the option over the variable; the render log
+// names the context and the font.
+TEST(RenderCommand, GlOptionAndEnvironmentChooseTheContext) {
+  test::TempDir dir("render_cmd_gl");
+  write_test_run_folder(test::make_test_run(10, 0.1), dir.path.string());
+  const struct {
+    const char* env;
+    const char* option;
+    renders::GlBackend want;
+  } cases[] = {{"", "", renders::default_gl_backend()},
+               {"FLEETBED_GL=egl ", "", renders::GlBackend::egl},
+               {"FLEETBED_GL=osmesa ", "", renders::GlBackend::osmesa},
+               {"FLEETBED_GL=osmesa ", "--gl egl", renders::GlBackend::egl},
+               {"FLEETBED_GL=egl ", "--gl osmesa", renders::GlBackend::osmesa}};
+  for (const auto& c : cases) {
+    if (!renders::gl_backend_available(c.want)) continue;
+    const std::string command = std::string(c.env) + kProgram + " render " + dir.path.string() +
+                                " --figures --size 160x120 " + c.option + " > " +
+                                dir.file("log.txt");
+    ASSERT_EQ(exit_status(command), 0) << command;
+    const std::string log = read_all(dir.path / "log.txt");
+    EXPECT_NE(log.find(std::string("(--gl ") + renders::gl_backend_name(c.want) + ")"),
+              std::string::npos)
+        << command << "\n"
+        << log;
+    EXPECT_NE(log.find(c.want == renders::GlBackend::egl ? "GL context EGL surfaceless"
+                                                         : "GL context OSMesa"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("text: "), std::string::npos) << log;
+  }
+}
+
+TEST(RenderCommand, UnknownOrMissingGlBackendIsBadInputAndWritesNothing) {
+  test::TempDir dir("render_cmd_bad_gl");
+  write_test_run_folder(test::make_test_run(10, 0.1), dir.path.string());
+  const std::string render = kProgram + " render " + dir.path.string() + " --figures ";
+  EXPECT_EQ(exit_status("FLEETBED_GL=vulkan " + render + "2> " + dir.file("err.txt")), 2);
+  EXPECT_NE(read_all(dir.path / "err.txt")
+                .find("FLEETBED_GL: expected osmesa or egl, got "
+                      "'vulkan'"),
+            std::string::npos)
+      << read_all(dir.path / "err.txt");
+  EXPECT_EQ(exit_status(render + "--gl vulkan 2> /dev/null"), 2);
+  for (renders::GlBackend b : {renders::GlBackend::osmesa, renders::GlBackend::egl}) {
+    if (renders::gl_backend_available(b)) continue;
+    const std::string name = renders::gl_backend_name(b);
+    EXPECT_EQ(exit_status(render + "--gl " + name + " 2> " + dir.file("err.txt")), 2);
+    EXPECT_NE(read_all(dir.path / "err.txt").find("this build has no " + name), std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(dir.path / "plan.png"));
+}
+
+// Without a readable TrueType font the text falls back to the bitmap font, and the log
+// says so; the figures are still written, with different text pixels.
+TEST(RenderCommand, WithoutTrueTypeFontTextFallsBackToTheBitmapFont) {
+  test::TempDir dir("render_cmd_font");
+  write_test_run_folder(test::make_test_run(10, 0.1), dir.path.string());
+  const std::string render =
+      kProgram + " render " + dir.path.string() + " --figures --size " + "320x240 --out ";
+  ASSERT_EQ(exit_status("FLEETBED_FONT=/nonexistent/font.ttf " + render + dir.file("bitmap") +
+                        " > " + dir.file("log.txt")),
+            0);
+  const std::string log = read_all(dir.path / "log.txt");
+  EXPECT_NE(log.find("text: bitmap font (stb_easy_font): FLEETBED_FONT=/nonexistent/font.ttf "
+                     "cannot be read"),
+            std::string::npos)
+      << log;
+  ASSERT_EQ(exit_status(render + dir.file("truetype") + " > " + dir.file("log.txt")), 0);
+  EXPECT_NE(read_all(dir.path / "log.txt").find("text: TrueType "), std::string::npos)
+      << "fonts-dejavu-core is a dependency (tools/install-deps.sh)";
+  const std::string bitmap = read_all(dir.path / "bitmap" / "convergence.png");
+  EXPECT_FALSE(bitmap.empty());
+  EXPECT_NE(bitmap, read_all(dir.path / "truetype" / "convergence.png"));
+}
+
+// report.json of a run that renders names the context; one that does not render has no
+// "render" object (the golden report.json files are unchanged).
+TEST(RunCommand, ReportNamesTheGlContextOnlyWhenTheRunRenders) {
+  test::TempDir dir("run_cmd_gl");
+  const std::string run = kProgram + " run " + std::string(FLEETBED_SOURCE_DIR) +
+                          "/scenarios/thesis-case-1.yaml --vehicle-model agv --duration 2 ";
+  ASSERT_EQ(exit_status(run + "--out " + dir.file("plain") + " > /dev/null"), 0);
+  const auto plain = nlohmann::json::parse(read_all(dir.path / "plain" / "report.json"));
+  EXPECT_FALSE(plain.contains("render"));
+  ASSERT_EQ(
+      exit_status(run + "--figures --size 160x120 --out " + dir.file("drawn") + " > /dev/null"), 0);
+  auto drawn = nlohmann::json::parse(read_all(dir.path / "drawn" / "report.json"));
+  ASSERT_TRUE(drawn.contains("render")) << drawn.dump(2);
+  EXPECT_EQ(drawn["render"]["gl"], renders::gl_backend_name(renders::default_gl_backend()));
+  EXPECT_NE(drawn["render"]["context"].get<std::string>().find("llvmpipe"), std::string::npos);
+  EXPECT_FALSE(drawn["render"]["font"].get<std::string>().empty());
+  drawn.erase("render");  // the rest has the keys of the same run's report (times vary)
+  for (const auto& [key, value] : plain.items()) EXPECT_TRUE(drawn.contains(key)) << key;
+  EXPECT_EQ(drawn.size(), plain.size());
+  EXPECT_EQ(drawn["collisions"], plain["collisions"]);
 }
 
 TEST(RenderRunOutputs, EmptyPathGivesStatusThreeAndPngs) {
