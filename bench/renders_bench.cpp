@@ -1,6 +1,7 @@
 // Rendering throughput for a 10-vehicle scene: frames drawn per second (build the
-// picture, paint it with llvmpipe, read it back) at 720p and 1080p, PNG encoding time per
-// frame, and end-to-end video frames per second including ffmpeg (libx264).
+// picture, paint it with llvmpipe, read it back) at 720p and 1080p with each GL context
+// (OSMesa, EGL), PNG encoding time per frame, and end-to-end video frames per second
+// including ffmpeg (libx264), again with each context.
 #include "fleetbed/renders/gl_context.h"
 #include "fleetbed/renders/gl_painter.h"
 #include "fleetbed/renders/image_io.h"
@@ -80,13 +81,20 @@ const BenchRun& bench_run() {
   return run;
 }
 
+// The GL backend of a benchmark's third argument (0 OSMesa, 1 EGL), named in its label.
+GlBackend backend_of(benchmark::State& state) {
+  const GlBackend backend = state.range(2) == 1 ? GlBackend::egl : GlBackend::osmesa;
+  state.SetLabel(gl_backend_name(backend));
+  return backend;
+}
+
 // Build + paint + read back one frame per iteration, walking through the run's time.
 void BM_DrawFrame(benchmark::State& state) {
   const int width = static_cast<int>(state.range(0)), height = static_cast<int>(state.range(1));
   const BenchRun& run = bench_run();
   const SceneData scene = make_scene_data(run.scenario, run.plan, run.trace, run.collisions);
   std::string error;
-  auto context = create_offscreen_context(width, height, error);
+  auto context = create_offscreen_context(backend_of(state), width, height, error);
   if (!context) {
     state.SkipWithError(error.c_str());
     return;
@@ -106,8 +114,10 @@ void BM_DrawFrame(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DrawFrame)
-    ->Args({1280, 720})
-    ->Args({1920, 1080})
+    ->Args({1280, 720, 0})
+    ->Args({1280, 720, 1})
+    ->Args({1920, 1080, 0})
+    ->Args({1920, 1080, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -162,6 +172,7 @@ void BM_VideoEndToEnd(benchmark::State& state) {
   request.params.width = static_cast<int>(state.range(0));
   request.params.height = static_cast<int>(state.range(1));
   request.out_dir = dir.string();
+  request.gl = backend_of(state);
   int frames = 0;
   for (auto _ : state) {
     const RenderOutcome outcome = render_run(
@@ -176,8 +187,10 @@ void BM_VideoEndToEnd(benchmark::State& state) {
   state.counters["video_frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_VideoEndToEnd)
-    ->Args({1280, 720})
-    ->Args({1920, 1080})
+    ->Args({1280, 720, 0})
+    ->Args({1280, 720, 1})
+    ->Args({1920, 1080, 0})
+    ->Args({1920, 1080, 1})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(2);
