@@ -204,7 +204,7 @@ void add_vehicle_labels(const SceneData& scene, const View& view, double t, floa
     const double x = p.x() + 0.7 * r + 2.0 * ui, y = p.y() - 0.7 * r - size.y - 2.0 * ui;
     picture.overlay.push_back(
         make_shape(ShapeType::fill, with_alpha(palette::background, 170),
-                   rect_points(x - ui, y - ui, x + size.x + ui, y + 8.0 * ui)));
+                   rect_points(x - ui, y - ui, x + size.x + ui, y + 10.0 * ui)));  // descenders
     picture.overlay.push_back(make_text(v.spec->name, x, y, ui, darken(v.color, 0.45)));
   }
 }
