@@ -56,6 +56,7 @@ target_sources(fleetbed_engine PRIVATE
 target_sources(fleetbed_engine PRIVATE
   src/record/csv.cpp
   src/record/files.cpp
+  src/record/huge_pages.cpp
   src/record/external_plan.cpp
   src/record/output.cpp
   src/record/report_json.cpp

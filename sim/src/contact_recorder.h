@@ -27,6 +27,9 @@ class ContactRecorder : public b2ContactListener {
   /// The contacts begun since the last take(), in callback order; clears the buffer.
   std::vector<BegunContact> take();
 
+  /// True when no contact began since the last take().
+  bool empty() const { return buffer_.empty(); }
+
  private:
   std::vector<BegunContact> buffer_;
 };

@@ -281,7 +281,7 @@ Simulation::Simulation(const Scenario& scenario, const PlanResult& plan) {
   // Room for the whole trace up front (up to 64 MB): growing it copies every sample.
   const double samples = std::ceil(m.steps_limit * m.dt / scenario.sim.trace_dt) + 2.0;
   const double capacity = std::min(samples * static_cast<double>(n), 64e6 / sizeof(TraceSample));
-  s.result.trace.reserve(static_cast<size_t>(capacity));
+  reserve_trace(s.result.trace, static_cast<size_t>(capacity));
   s.result.status = RunStatus::completed;
   s.result.profile.setup_s = std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -311,12 +311,13 @@ void Simulation::step() {
   // track: every car's pure-pursuit command from its state at t
   s.track(m, t);
   clock.lap(profile.track_s);
-  // record: a trace sample of every car every sim.trace_dt
+  // record: a trace sample of every car every sim.trace_dt (a step without one has no
+  // record phase to time: one clock read fewer)
   if (s.sample_due(m, t)) {
     s.record(t);
     s.next_sample = static_cast<long>(std::floor(t / m.scenario.sim.trace_dt + 1e-9)) + 1;
+    clock.lap(profile.record_s);
   }
-  clock.lap(profile.record_s);
   // measure: tracking errors, path lengths, separations and clearances at t
   s.measure(m, t);
   clock.lap(profile.measure_s);
@@ -327,9 +328,12 @@ void Simulation::step() {
   s.world->Step(static_cast<float>(m.dt), m.scenario.sim.velocity_iterations,
                 m.scenario.sim.position_iterations);
   clock.lap(profile.step_s);
-  // contacts: the buffer filled in BeginContact becomes collision events
-  s.record_collisions(m, t);
-  clock.lap(profile.contacts_s);
+  // contacts: the buffer filled in BeginContact becomes collision events (timed only when
+  // a contact began)
+  if (!s.contacts.empty()) {
+    s.record_collisions(m, t);
+    clock.lap(profile.contacts_s);
+  }
   ++s.step_index;
   ++profile.steps;
   // finiteness (timed with measure): a non-finite body stops the run with a status

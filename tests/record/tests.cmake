@@ -15,3 +15,7 @@ fleetbed_add_test(csv_test
 fleetbed_add_test(external_plan_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/external_plan_test.cpp
   LIBS fleetbed::engine)
+fleetbed_add_test(huge_pages_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record/huge_pages_test.cpp
+  LIBS fleetbed::engine)
+target_include_directories(huge_pages_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)

@@ -2,6 +2,7 @@
 
 #include "fleetbed/record/csv.h"
 #include "fleetbed/record/output.h"
+#include "record/huge_pages.h"
 
 #include <string>
 
@@ -19,9 +20,15 @@ const char* collision_kind_name(CollisionKind kind) {
   return "?";
 }
 
+void reserve_trace(Trace& trace, std::size_t samples) {
+  trace.reserve(samples);
+  advise_huge_pages(trace.data(), trace.capacity() * sizeof(TraceSample));
+}
+
 std::string trace_csv(const Trace& trace, const std::vector<std::string>& names) {
   std::string out = "t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n";
-  out.reserve(out.size() + trace.size() * 180);  // about 9 numbers of up to 24 characters a row
+  out.reserve(out.size() + trace.size() * 180);   // about 9 numbers of up to 24 characters a row
+  advise_huge_pages(out.data(), out.capacity());  // written once, front to back
   std::vector<std::string> cells;
   for (const std::string& name : names) cells.push_back(csv_cell(name));
   for (const TraceSample& s : trace) {

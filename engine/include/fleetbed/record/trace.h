@@ -3,6 +3,7 @@
 /// What an execution produced, as plain data shared by the simulator (which writes it)
 /// and the renderer (which draws it): sampled vehicle states and collision events.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,12 @@ struct CollisionEvent {
 
 /// Samples in time order, all vehicles of one time together.
 using Trace = std::vector<TraceSample>;
+
+/// Reserves room for `samples` samples in `trace`, as std::vector::reserve does, and asks the
+/// kernel to back that room with transparent huge pages where it has them: a trace recorded
+/// into fresh memory then faults once per 2 MiB instead of once per 4 kB (bench/README.md,
+/// "Simulation"). Samples already in `trace` are kept.
+void reserve_trace(Trace& trace, std::size_t samples);
 
 /// trace.csv text: `t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd`, with the
 /// vehicle's name in the second column.
