@@ -43,6 +43,7 @@ target_sources(fleetbed_engine PRIVATE
   src/plan/chomp_speed.cpp
   src/plan/plan_metrics.cpp
   src/plan/plan_check.cpp
+  src/plan/search_motion.cpp
   src/plan/search_planner.cpp
   src/plan/search_space.cpp
   src/plan/straight_planner.cpp

@@ -104,7 +104,7 @@ bool parse_double(const std::string& text, double& out) {
 
 bool RunRow::planner_failed() const {
   return status == "plan_failed" || planner_status == "diverged" ||
-         planner_status == "invalid_input";
+         planner_status == "invalid_input" || planner_status == "failed";
 }
 
 std::string results_csv_header() {

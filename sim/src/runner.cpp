@@ -52,9 +52,10 @@ std::optional<std::string> execution_problem(const Scenario& scenario) {
 RunResult execute_plan(const Scenario& scenario, const PlanResult& plan) {
   RunResult failed;
   failed.plan = plan;
-  if (plan.status == PlannerStatus::invalid_input) {
+  if (plan.status == PlannerStatus::invalid_input || plan.status == PlannerStatus::failed) {
     failed.status = RunStatus::plan_failed;
-    failed.message = "the planner gave no plan: " + plan.message;
+    failed.message =
+        std::string("the planner gave no plan (") + enum_name(plan.status) + "): " + plan.message;
     return failed;
   }
   if (const auto problem = execution_problem(scenario)) {

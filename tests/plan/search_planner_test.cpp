@@ -72,8 +72,9 @@ TEST(SearchPlanner, AGoalStraightAheadGetsAStraightPlanOfThatLength) {
   for (const Vec2& p : t.points) EXPECT_NEAR(p.y(), 0.0, 1e-9);
   EXPECT_EQ(t.points.back(), Vec2(10, 0));
   EXPECT_FALSE(t.has_reverse());
-  // At 0.8 of 1.5 m/s: 10 / 1.2 s, to within the one sample the last step may lose.
-  EXPECT_NEAR(t.duration(), 10.0 / 1.2, t.dt);
+  // A trapezoid at 0.8 of 1.5 m/s and half of 1 m/s^2: 2.4 s up over 1.44 m, 7.12 m at
+  // 1.2 m/s, 2.4 s down, 10 / 1.2 + 2.4 s, to within the one sample the stop may lose.
+  EXPECT_NEAR(t.duration(), 10.0 / 1.2 + 2.4, t.dt);
   EXPECT_LE(max_speed(t), 1.2 * (1 + 1e-9));
   ASSERT_TRUE(t.end_headings);
   EXPECT_EQ(t.end_headings->goal, 0.0);
@@ -165,7 +166,7 @@ TEST(SearchPlanner, AGoalOnAnObstacleFailsNamingTheVehicle) {
   Scenario s = open_yard({car("ok", {0, 4, 0}, {10, 4, 0}), car("doomed", {0, 0, 0}, {10, 0, 0})});
   s.world.obstacles.push_back(Obstacle::circle({10.5, 0}, 0.3));  // under the goal's body
   const PlanResult plan = plan_search(s);
-  EXPECT_EQ(plan.status, PlannerStatus::invalid_input);
+  EXPECT_EQ(plan.status, PlannerStatus::failed);
   EXPECT_NE(plan.message.find("doomed (its goal touches"), std::string::npos) << plan.message;
   EXPECT_EQ(plan.message.find("ok ("), std::string::npos) << plan.message;
   EXPECT_TRUE(plan.trajectories.empty());
@@ -187,7 +188,7 @@ TEST(SearchPlanner, AGoalInAClosedPenExhaustsTheBudgetAndFails) {
   const PlanResult plan = plan_search(s, params);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(plan.status, PlannerStatus::invalid_input);
+  EXPECT_EQ(plan.status, PlannerStatus::failed);
   EXPECT_NE(plan.message.find("outside (no path"), std::string::npos) << plan.message;
   EXPECT_LE(plan.iterations, params.max_expansions + 1);
   EXPECT_LT(seconds, 60.0);  // a budget, not a hang (about a second here)

@@ -21,67 +21,51 @@ namespace {
 using search::CarCurves;
 using search::CollisionWorld;
 using search::GridDistance;
+using search::Motion;
 using search::Reservation;
+using search::Samples;
 
 // Static collisions are tested at every this many driven samples (and at a motion's last):
 // between two tested samples no footprint point moves more than this times sample_motion,
 // which the obstacle clearance covers with the checker's own spacing to spare.
 constexpr int kStaticStride = 2;
 
-/// The samples of one vehicle's plan: a pose per sample and the gear of the segment into it.
-struct Samples {
-  std::vector<Pose> poses;
-  std::vector<Gear> gears;
-};
-
-/// One edge of the search: stand still for `dwell` samples, then drive `moves` samples of
-/// `step` m each on curvature `kappa` in `gear` (moves 0: a wait).
-struct Motion {
-  double kappa = 0.0;
-  Gear gear = Gear::forward;
-  int dwell = 0;
-  int moves = 0;
-  double step = 0.0;
-};
-
 struct Node {
   Pose pose;
   Gear gear = Gear::forward;
-  long k = 0;  // sample index of the pose
+  bool moving = false;  // at the gear's cruise speed; false: at rest
+  long k = 0;           // sample index of the pose
   double g = 0.0;
   double f = 0.0;
   int parent = -1;
   Motion motion;
 };
 
+/// How one gear drives: its cruise speed and the sample counts of its primitives.
+struct GearMotion {
+  double speed = 0.0;     // m/s at cruise; 0: the gear is not used
+  int cruise_moves = 0;   // samples of a cruise primitive
+  int ramp_moves = 0;     // samples from rest to cruise at no more than the planned accel
+  int creep_moves = 0;    // samples of each half of a creep (from rest to rest)
+  double creep_peak = 0.0;  // m/s, a creep's top speed
+};
+
 /// Everything one vehicle's search reads: constant during the search.
 struct VehicleProblem {
   const VehicleSpec* spec = nullptr;
   const SearchParams* params = nullptr;
-  double dt = 0.0;            // s per sample
-  double step = 0.0;          // m driven per sample forward
-  double reverse_step = 0.0;  // m driven per sample in reverse (at max_reverse_speed); 0: never
-  double radius = 0.0;        // m, the centre's turning radius
-  double cell = 0.0;          // m, closed-set cell
+  double dt = 0.0;      // s per sample
+  double accel = 0.0;   // m/s^2, the planned acceleration (accel_fraction of max_accel)
+  double radius = 0.0;  // m, the centre's turning radius
+  double cell = 0.0;    // m, closed-set cell
   Vec2 origin = Vec2::Zero();
-  int moves = 0;          // samples per driven primitive forward
-  int reverse_moves = 0;  // samples of a reverse primitive, as long as a forward one
+  GearMotion forward, reverse;
   int wait_samples = 0;   // samples per wait
   int dwell_samples = 0;  // samples standing at a cusp
-};
 
-/// Appends the poses of `motion` from `from` to `out` (the gear of each segment too).
-void append_motion(const Pose& from, Gear previous, const Motion& m, Samples& out) {
-  for (int j = 0; j < m.dwell; ++j) {
-    out.poses.push_back(from);
-    out.gears.push_back(previous);
-  }
-  const double sign = m.gear == Gear::forward ? 1.0 : -1.0;
-  for (int j = 1; j <= m.moves; ++j) {
-    out.poses.push_back(search::drive(from, m.kappa, sign * m.step * j));
-    out.gears.push_back(m.gear);
-  }
-}
+  const GearMotion& in(Gear g) const { return g == Gear::forward ? forward : reverse; }
+  bool can_reverse() const { return params->allow_reverse && reverse.speed > 0.0; }
+};
 
 std::uint64_t state_key(const VehicleProblem& p, const Node& n) {
   const auto ix =
@@ -92,9 +76,12 @@ std::uint64_t state_key(const VehicleProblem& p, const Node& n) {
   const auto ih = static_cast<std::uint64_t>(
       static_cast<int>(std::floor((wrap_angle(n.pose.heading) + kPi) / (2.0 * kPi) * bins)) % bins);
   const auto gear = static_cast<std::uint64_t>(n.gear == Gear::forward ? 0 : 1);
+  const auto moving = static_cast<std::uint64_t>(n.moving ? 1 : 0);
   const auto time_bin = static_cast<std::uint64_t>(n.k / std::max(1, p.wait_samples));
-  return ((((ix & 0xffff) << 16 | (iy & 0xffff)) << 10 | (ih & 0x3ff)) << 1 | gear) << 21 |
-         (time_bin & 0x1fffff);
+  return (((((ix & 0xffff) << 16 | (iy & 0xffff)) << 10 | (ih & 0x3ff)) << 1 | gear) << 1 |
+          moving)
+             << 20 |
+         (time_bin & 0xfffff);
 }
 
 /// The outcome of one vehicle's search.
@@ -112,7 +99,7 @@ class VehicleSearch {
         world_(world),
         grid_(grid),
         reserved_(reserved),
-        curves_(problem.radius, problem.params->allow_reverse && problem.reverse_step > 0.0) {}
+        curves_(problem.radius, problem.can_reverse()) {}
 
   VehicleOutcome run() {
     VehicleOutcome out;
@@ -165,33 +152,56 @@ class VehicleSearch {
     return true;
   }
 
+  // The motions out of `node`: at cruise, cruising on or braking to rest in its gear; at
+  // rest, accelerating to cruise or creeping (from rest to rest) in either gear (a change of
+  // gear stands cusp_dwell first), or waiting.
+  std::vector<Motion> motions(const Node& node) const {
+    const double kappas[] = {1.0 / p_.radius, 0.0, -1.0 / p_.radius};
+    std::vector<Motion> out;
+    if (node.moving) {
+      const GearMotion& g = p_.in(node.gear);
+      for (double kappa : kappas) {
+        out.push_back({kappa, node.gear, 0, g.cruise_moves, g.speed, g.speed, false});
+        out.push_back({kappa, node.gear, 0, g.ramp_moves, g.speed, 0.0, false});
+      }
+      return out;
+    }
+    for (Gear gear : {Gear::forward, Gear::reverse}) {
+      if (gear == Gear::reverse && !p_.can_reverse()) continue;
+      const GearMotion& g = p_.in(gear);
+      const int dwell = node.parent >= 0 && gear != node.gear ? p_.dwell_samples : 0;
+      for (double kappa : kappas) {
+        out.push_back({kappa, gear, dwell, g.ramp_moves, 0.0, g.speed, false});
+        out.push_back({kappa, gear, dwell, g.creep_moves, 0.0, g.creep_peak, true});
+      }
+    }
+    out.push_back({0.0, node.gear, p_.wait_samples, 0, 0.0, 0.0, false});
+    return out;
+  }
+
   void expand(int id) {
     const Node node = nodes_[static_cast<std::size_t>(id)];
     const SearchParams& sp = *p_.params;
-    const double speed = p_.step / p_.dt;
-    std::vector<Motion> motions;
-    for (Gear gear : {Gear::forward, Gear::reverse}) {
-      const bool reverse = gear == Gear::reverse;
-      if (reverse && !(sp.allow_reverse && p_.reverse_step > 0.0)) continue;
-      const bool cusp = node.parent >= 0 && gear != node.gear;
-      for (double kappa : {1.0 / p_.radius, 0.0, -1.0 / p_.radius})
-        motions.push_back({kappa, gear, cusp ? p_.dwell_samples : 0,
-                           reverse ? p_.reverse_moves : p_.moves,
-                           reverse ? p_.reverse_step : p_.step});
-    }
-    motions.push_back({0.0, node.gear, p_.wait_samples, 0, 0.0});
-    for (const Motion& m : motions) {
+    const double speed = p_.forward.speed;
+    for (const Motion& m : motions(node)) {
       Samples s;
-      append_motion(node.pose, node.gear, m, s);
+      search::append_motion(node.pose, node.gear, m, p_.dt, s);
       if (m.moves > 0 && !static_free(s, static_cast<std::size_t>(m.dwell))) continue;
       if (!world_.dynamic_free(s.poses, node.k + 1, reserved_)) continue;
       Node next;
       next.pose = s.poses.back();
       next.gear = m.moves > 0 ? m.gear : node.gear;
+      next.moving = search::ends_moving(m);
       next.k = node.k + static_cast<long>(s.poses.size());
-      const double driven = m.step * m.moves;
+      // Length (reverse dearer), and every second lost against cruising it at the distance
+      // it would have driven: standing, a cusp's dwell, a ramp's lower speed.
+      const int driving = search::motion_samples(m);
+      const double driven = search::motion_distance(m, driving, p_.dt);
+      const double lost =
+          m.moves > 0 ? std::max(0.0, driving * p_.dt - driven / p_.in(m.gear).speed) : 0.0;
       next.g = node.g + driven * (m.gear == Gear::reverse ? sp.reverse_cost_factor : 1.0) +
-               speed * p_.dt * m.dwell + (m.dwell > 0 && m.moves > 0 ? sp.cusp_cost : 0.0);
+               speed * (p_.dt * m.dwell + lost) +
+               (m.dwell > 0 && m.moves > 0 ? sp.cusp_cost : 0.0);
       const std::uint64_t key = state_key(p_, next);
       const auto found = best_g_.find(key);
       if (found != best_g_.end() && found->second <= next.g) continue;
@@ -214,36 +224,29 @@ class VehicleSearch {
     s.gears.push_back(Gear::forward);
     for (std::size_t c = 1; c < chain.size(); ++c) {
       const Node& parent = nodes_[static_cast<std::size_t>(chain[c - 1])];
-      append_motion(parent.pose, parent.gear, nodes_[std::size_t(chain[c])].motion, s);
+      search::append_motion(parent.pose, parent.gear, nodes_[std::size_t(chain[c])].motion, p_.dt,
+                            s);
     }
     return s;
   }
 
-  // The shortest car curve from node `id` to the goal, sampled, when it is free and the
-  // goal stays free from the arrival on.
+  // The shortest car curve from node `id` to the goal, driven at a trapezoidal speed per
+  // stretch between cusps and sampled, when it is free and the goal stays free from the
+  // arrival on.
   std::optional<Samples> try_shot(int id) const {
     const Node& node = nodes_[static_cast<std::size_t>(id)];
     const Pose& goal = p_.spec->goal;
-    Samples s;
-    Gear gear = node.gear;
-    Pose at = node.pose;
-    for (const search::CurvePiece& piece : curves_.shortest(node.pose, goal)) {
-      const Gear piece_gear = piece.length >= 0.0 ? Gear::forward : Gear::reverse;
-      if (piece_gear != gear && (node.parent >= 0 || !s.poses.empty()))
-        for (int j = 0; j < p_.dwell_samples; ++j) {
-          s.poses.push_back(at);
-          s.gears.push_back(gear);
-        }
-      gear = piece_gear;
-      // Equal sub-steps no longer than the gear's step, so that the piece ends on a sample.
-      const double step = gear == Gear::reverse ? p_.reverse_step : p_.step;
-      const int n = std::max(1, static_cast<int>(std::ceil(std::abs(piece.length) / step)));
-      for (int j = 1; j <= n; ++j) {
-        s.poses.push_back(search::drive(at, piece.kappa, piece.length * j / n));
-        s.gears.push_back(gear);
-      }
-      at = s.poses.back();
-    }
+    search::ShotProfile profile;
+    profile.forward_speed = p_.forward.speed;
+    profile.reverse_speed = p_.reverse.speed;
+    profile.accel = p_.accel;
+    profile.v0 = node.moving ? p_.in(node.gear).speed : 0.0;
+    profile.dwell = p_.dwell_samples;
+    profile.dwell_first = node.parent >= 0;
+    const std::optional<Samples> curve =
+        search::sample_curve(node.pose, node.gear, curves_.shortest(node.pose, goal), profile, p_.dt);
+    if (!curve) return std::nullopt;
+    Samples s = *curve;
     if (!s.poses.empty()) {
       if ((s.poses.back().position() - goal.position()).norm() > 1e-6) return std::nullopt;
       s.poses.back() = goal;
@@ -291,15 +294,17 @@ Bounds search_area(const Scenario& scenario) {
 std::optional<std::string> settings_problem(const Scenario& scenario, const SearchParams& sp) {
   if (scenario.vehicles.empty()) return "the scenario has no vehicles";
   for (const VehicleSpec& v : scenario.vehicles)
-    if (v.model.point || !valid_steering_lock(v.model.max_steer) || !(v.model.max_speed > 0.0))
+    if (v.model.point || !valid_steering_lock(v.model.max_steer) ||
+        !(v.model.max_speed > 0.0) || !(v.model.max_accel > 0.0))
       return "vehicle " + v.name +
              ": the search planner plans car-like vehicles with a "
-             "steering lock and a positive max_speed";
+             "steering lock, a positive max_speed and a positive max_accel";
   if (!(sp.cruise_speed_fraction > 0.0 && sp.cruise_speed_fraction <= 1.0) ||
       !(sp.sample_motion > 0.0) || !(sp.vehicle_clearance >= 0.0) ||
       !(sp.obstacle_clearance >= 0.0) || !(sp.reverse_cost_factor >= 1.0) ||
       !(sp.cusp_cost >= 0.0) || !(sp.start_hold >= 0.0) || !(sp.cusp_dwell >= 0.0) ||
-      !(sp.wait_duration > 0.0) || sp.heading_bins < 4 || sp.heading_bins > 1000 ||
+      !(sp.wait_duration > 0.0) || !(sp.accel_fraction > 0.0 && sp.accel_fraction <= 1.0) ||
+      !(sp.turn_radius_factor >= 1.0 && sp.turn_radius_factor <= 10.0) || sp.heading_bins < 4 || sp.heading_bins > 1000 ||
       sp.max_expansions < 1 || sp.max_order_attempts < 1)
     return "search planner settings out of range";
   return std::nullopt;
@@ -321,9 +326,8 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
   double fastest_point = 0.0;
   for (const VehicleSpec& v : scenario.vehicles) {
     const double speed = sp.cruise_speed_fraction * v.model.max_speed;
-    fastest_point = std::max(
-        fastest_point,
-        speed * (1.0 + v.model.bounding_radius() / search::centre_turning_radius(v.model)));
+    const double radius = search::centre_turning_radius(v.model, sp.turn_radius_factor);
+    fastest_point = std::max(fastest_point, speed * (1.0 + v.model.bounding_radius() / radius));
   }
   const double dt = sp.sample_motion / fastest_point;
   const Bounds area = search_area(scenario);
@@ -335,18 +339,24 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
     p.spec = &scenario.vehicles[i];
     p.params = &sp;
     p.dt = dt;
-    p.step = sp.cruise_speed_fraction * m.max_speed * dt;
-    p.radius = search::centre_turning_radius(m);
+    p.accel = sp.accel_fraction * m.max_accel;
+    p.radius = search::centre_turning_radius(m, sp.turn_radius_factor);
     // Cells of a quarter of the car's width (or radius); a primitive leaves its cell.
     p.cell = 0.25 * std::min(m.width, p.radius);
     p.origin = area.min;
-    p.moves = std::max(1, static_cast<int>(std::ceil(1.5 * std::sqrt(2.0) * p.cell / p.step)));
-    // Reverse at the same fraction of max_reverse_speed: the same primitive length in
-    // equal, shorter samples.
-    const double reverse_speed = sp.cruise_speed_fraction * m.max_reverse_speed;
-    if (reverse_speed > 0.0) {
-      p.reverse_moves = static_cast<int>(std::ceil(p.moves * p.step / (reverse_speed * dt)));
-      p.reverse_step = p.moves * p.step / p.reverse_moves;
+    // A cruise primitive 1.5 sqrt(2) cells long forward; reverse at the same fraction of
+    // max_reverse_speed, as long in more samples. A creep is about as long.
+    const double length = 1.5 * std::sqrt(2.0) * p.cell;
+    for (Gear g : {Gear::forward, Gear::reverse}) {
+      GearMotion& gm = g == Gear::forward ? p.forward : p.reverse;
+      gm.speed = sp.cruise_speed_fraction * (g == Gear::forward ? m.max_speed : m.max_reverse_speed);
+      if (!(gm.speed > 0.0)) continue;
+      gm.cruise_moves = std::max(1, static_cast<int>(std::ceil(length / (gm.speed * dt))));
+      gm.ramp_moves = std::max(1, static_cast<int>(std::ceil(gm.speed / (p.accel * dt))));
+      // Up at accel for m samples and down again: accel (m dt)^2 long.
+      gm.creep_moves = std::min(
+          gm.ramp_moves, std::max(1, static_cast<int>(std::ceil(std::sqrt(length / p.accel) / dt))));
+      gm.creep_peak = p.accel * gm.creep_moves * dt;
     }
     p.wait_samples = std::max(1, static_cast<int>(std::ceil(sp.wait_duration / dt)));
     p.dwell_samples = static_cast<int>(std::ceil(sp.cusp_dwell / dt));
@@ -356,7 +366,7 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::vector<double> trip(count);
   for (std::size_t i = 0; i < count; ++i)
-    trip[i] = CarCurves(problems[i].radius, sp.allow_reverse && problems[i].reverse_step > 0.0)
+    trip[i] = CarCurves(problems[i].radius, problems[i].can_reverse())
                   .distance(scenario.vehicles[i].start, scenario.vehicles[i].goal);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return trip[a] > trip[b]; });
@@ -411,7 +421,7 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
   result.iterations = expansions;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!failures.empty()) {
-    result.status = PlannerStatus::invalid_input;
+    result.status = PlannerStatus::failed;
     result.message = "search planner found no plan for";
     for (std::size_t f = 0; f < failures.size(); ++f)
       result.message += (f ? "; " : " ") + scenario.vehicles[failures[f].first].name + " (" +

@@ -13,18 +13,8 @@ namespace fleetbed::search {
 
 namespace ob = ompl::base;
 
-double centre_turning_radius(const VehicleModel& model) {
-  return std::hypot(model.min_turning_radius(), 0.5 * model.wheelbase);
-}
-
-Pose drive(const Pose& from, double kappa, double length) {
-  if (kappa == 0.0)
-    return {from.x + length * std::cos(from.heading), from.y + length * std::sin(from.heading),
-            from.heading};
-  // A circular arc of radius 1 / kappa about the centre of turning beside the pose.
-  const double heading = from.heading + kappa * length;
-  return {from.x + (std::sin(heading) - std::sin(from.heading)) / kappa,
-          from.y - (std::cos(heading) - std::cos(from.heading)) / kappa, wrap_angle(heading)};
+double centre_turning_radius(const VehicleModel& model, double rear_factor) {
+  return std::hypot(rear_factor * model.min_turning_radius(), 0.5 * model.wheelbase);
 }
 
 // CarCurves --------------------------------------------------------------------------------

@@ -9,6 +9,7 @@
 #include "fleetbed/core/uniform_grid.h"
 #include "fleetbed/core/vehicle_model.h"
 #include "fleetbed/scenario/scenario.h"
+#include "plan/search_motion.h"
 
 #include <algorithm>
 #include <memory>
@@ -17,19 +18,10 @@
 
 namespace fleetbed::search {
 
-/// Radius of the circle the body centre drives at full lock: the rear axle on R_min and
-/// the centre wheelbase / 2 ahead of it, hypot(R_min, wheelbase / 2) (m).
-double centre_turning_radius(const VehicleModel& model);
-
-/// The pose after driving `length` (m, negative in reverse) from `from` on curvature
-/// `kappa` (1/m, positive left): a circular arc of the body centre, or a straight line.
-Pose drive(const Pose& from, double kappa, double length);
-
-/// One piece of a shortest car curve: a curvature and a signed length (negative reverse).
-struct CurvePiece {
-  double kappa = 0.0;
-  double length = 0.0;
-};
+/// Radius of the circle the body centre drives when the rear axle drives one of
+/// `rear_factor` * R_min: the centre lies wheelbase / 2 ahead of the rear axle, so
+/// hypot(rear_factor * R_min, wheelbase / 2) (m); rear_factor 1 is full lock.
+double centre_turning_radius(const VehicleModel& model, double rear_factor = 1.0);
 
 /// Shortest curves of bounded curvature between poses: Reeds-Shepp with reverse, Dubins
 /// without (OMPL's state spaces), for a turning radius `radius` (m).

@@ -21,16 +21,18 @@ enum class PlannerStatus {
   diverged,        ///< a non-finite value appeared; the last finite trajectory is returned
   invalid_input,   ///< the scenario or the settings cannot be planned (see message)
   external,        ///< not planned here: read from a file (PlanResult::source, external_plan.h)
+  failed,          ///< the input is fine, but the planner found no plan (see message)
 };
 
 template <>
 struct EnumTable<PlannerStatus> {
-  static constexpr std::array<std::pair<PlannerStatus, const char*>, 5> entries{
+  static constexpr std::array<std::pair<PlannerStatus, const char*>, 6> entries{
       {{PlannerStatus::converged, "converged"},
        {PlannerStatus::max_iterations, "max_iterations"},
        {PlannerStatus::diverged, "diverged"},
        {PlannerStatus::invalid_input, "invalid_input"},
-       {PlannerStatus::external, "external"}}};
+       {PlannerStatus::external, "external"},
+       {PlannerStatus::failed, "failed"}}};
 };
 
 /// The objective's terms and gradient norm at one iteration (before its update).
@@ -59,7 +61,7 @@ struct PlannerProfile {
 /// The result of planning: one trajectory per vehicle, in the scenario's order.
 struct PlanResult {
   PlannerStatus status = PlannerStatus::invalid_input;
-  std::string message;  ///< why, for diverged and invalid_input; what was read, for external
+  std::string message;  ///< why, for diverged, invalid_input and failed; what was read, for external
   std::string source;   ///< the file an external plan was read from; empty when planned here
   int iterations = 0;
   double final_grad_norm = 0.0;

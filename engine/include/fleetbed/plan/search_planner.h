@@ -17,6 +17,12 @@ namespace fleetbed {
 /// the planner's; `fleetbed run --planner search` uses them as they are.
 struct SearchParams {
   double cruise_speed_fraction = 0.8;  ///< of max_speed forward, max_reverse_speed in reverse
+  /// Share of max_accel the plan's speed changes at, at most: every stretch between rests
+  /// (start, wait, cusp, goal) starts and ends at rest.
+  double accel_fraction = 0.5;
+  /// Arcs are planned with the rear axle on this many times R_min (>= 1), so that the
+  /// tracker keeps steering in hand; the body centre's radius follows.
+  double turn_radius_factor = 1.15;
   double sample_motion = 0.05;         ///< m, largest motion of any footprint point per sample
   double vehicle_clearance = 0.15;     ///< m, smallest footprint gap to another vehicle
   double obstacle_clearance = 0.1;     ///< m, smallest footprint gap to an obstacle or wall

@@ -75,7 +75,8 @@ struct RunRow {
   bool executed() const { return status == "completed" || status == "numerical_failure"; }
   /// True if the instance was refused before planning (status "invalid_instance").
   bool invalid_instance() const { return status == "invalid_instance"; }
-  /// True if the planner gave no usable plan (diverged, invalid_input, or run plan_failed).
+  /// True if the planner gave no usable plan (diverged, invalid_input, failed, or run
+  /// plan_failed).
   bool planner_failed() const;
 };
 

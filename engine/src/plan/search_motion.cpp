@@ -1,0 +1,142 @@
+#include "plan/search_motion.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fleetbed::search {
+
+Pose drive(const Pose& from, double kappa, double length) {
+  if (kappa == 0.0)
+    return {from.x + length * std::cos(from.heading), from.y + length * std::sin(from.heading),
+            from.heading};
+  // A circular arc of radius 1 / kappa about the centre of turning beside the pose.
+  const double heading = from.heading + kappa * length;
+  return {from.x + (std::sin(heading) - std::sin(from.heading)) / kappa,
+          from.y - (std::cos(heading) - std::cos(from.heading)) / kappa, wrap_angle(heading)};
+}
+
+// Motions ----------------------------------------------------------------------------------
+
+double motion_distance(const Motion& m, int j, double dt) {
+  if (m.moves <= 0 || j <= 0) return 0.0;
+  const double ramp_time = m.moves * dt;
+  if (m.creep) {
+    // Up to v1 at v1 / ramp_time, then down again at the same rate: s = a t^2 / 2 per half.
+    const double a = m.v1 / ramp_time;
+    const int up = std::min(j, m.moves);
+    const double t_up = up * dt;
+    const double t_down = std::min(j - up, m.moves) * dt;
+    return 0.5 * a * t_up * t_up + m.v1 * t_down - 0.5 * a * t_down * t_down;
+  }
+  const double t = std::min(j, m.moves) * dt;
+  const double a = (m.v1 - m.v0) / ramp_time;
+  return m.v0 * t + 0.5 * a * t * t;
+}
+
+int motion_samples(const Motion& m) { return m.creep ? 2 * m.moves : m.moves; }
+
+void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, Samples& out) {
+  for (int j = 0; j < m.dwell; ++j) {
+    out.poses.push_back(from);
+    out.gears.push_back(previous);
+  }
+  const double sign = gear_sign(m.gear);
+  const int n = motion_samples(m);
+  for (int j = 1; j <= n; ++j) {
+    out.poses.push_back(drive(from, m.kappa, sign * motion_distance(m, j, dt)));
+    out.gears.push_back(m.gear);
+  }
+}
+
+// The shot's profile ------------------------------------------------------------------------
+
+namespace {
+
+/// A trapezoidal speed profile over `length` m: from v_start up to the peak at `accel`,
+/// the peak held, down to rest at `accel` (a triangle when the stretch is too short).
+struct Trapezoid {
+  double v_start = 0.0, peak = 0.0, accel = 0.0;
+  double t_up = 0.0, t_hold = 0.0, t_down = 0.0;
+  double d_up = 0.0, d_hold = 0.0, length = 0.0;
+
+  double duration() const { return t_up + t_hold + t_down; }
+  // Distance driven by time t (m), the length from the stop on.
+  double distance(double t) const {
+    if (t <= t_up) return v_start * t + 0.5 * accel * t * t;
+    if (t <= t_up + t_hold) return d_up + peak * (t - t_up);
+    const double u = std::min(t - t_up - t_hold, t_down);
+    return std::min(length, d_up + d_hold + peak * u - 0.5 * accel * u * u);
+  }
+};
+
+// nullopt when the stretch cannot brake from v_start to rest within its length.
+std::optional<Trapezoid> trapezoid(double length, double v_start, double speed, double accel) {
+  Trapezoid p;
+  p.v_start = v_start;
+  p.accel = accel;
+  p.length = length;
+  // Up from v_start to the peak and down to rest: (peak^2 - v0^2 + peak^2) / (2 a) = length.
+  p.peak = std::min(speed, std::sqrt(accel * length + 0.5 * v_start * v_start));
+  if (p.peak < v_start * (1.0 - 1e-12)) return std::nullopt;
+  p.peak = std::max(p.peak, v_start);
+  p.t_up = (p.peak - v_start) / accel;
+  p.d_up = (p.peak * p.peak - v_start * v_start) / (2.0 * accel);
+  p.t_down = p.peak / accel;
+  p.d_hold = std::max(0.0, length - p.d_up - p.peak * p.peak / (2.0 * accel));
+  p.t_hold = p.peak > 0.0 ? p.d_hold / p.peak : 0.0;
+  return p;
+}
+
+}  // namespace
+
+std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vector<CurvePiece>& pieces,
+                                    const ShotProfile& profile, double dt) {
+  Samples s;
+  if (pieces.empty() && profile.v0 > 0.0) return std::nullopt;  // at the goal, but moving
+  Pose at = from;
+  for (std::size_t first = 0; first < pieces.size();) {
+    // The stretch: pieces first ... last - 1 of one gear.
+    const Gear stretch_gear = pieces[first].length >= 0.0 ? Gear::forward : Gear::reverse;
+    std::size_t last = first;
+    double length = 0.0;
+    while (last < pieces.size() &&
+           (pieces[last].length >= 0.0 ? Gear::forward : Gear::reverse) == stretch_gear)
+      length += std::abs(pieces[last++].length);
+    const bool opening = first == 0;
+    if (opening && profile.v0 > 0.0 && stretch_gear != gear) return std::nullopt;
+    if (stretch_gear != gear && (!opening || profile.dwell_first))
+      for (int j = 0; j < profile.dwell; ++j) {
+        s.poses.push_back(at);
+        s.gears.push_back(gear);
+      }
+    gear = stretch_gear;
+    const double speed =
+        gear == Gear::forward ? profile.forward_speed : profile.reverse_speed;
+    const auto p = trapezoid(length, opening ? profile.v0 : 0.0, speed, profile.accel);
+    if (!p) return std::nullopt;
+    // The start pose of every piece, and the stretch's end exactly at its last piece's end.
+    std::vector<Pose> starts{at};
+    std::vector<double> arc{0.0};
+    for (std::size_t i = first; i < last; ++i) {
+      starts.push_back(drive(starts.back(), pieces[i].kappa, pieces[i].length));
+      arc.push_back(arc.back() + std::abs(pieces[i].length));
+    }
+    const int n = std::max(1, static_cast<int>(std::ceil(p->duration() / dt - 1e-9)));
+    const double sign = gear_sign(gear);
+    std::size_t piece = 0;
+    for (int j = 1; j <= n; ++j) {
+      const double d = j == n ? length : p->distance(j * dt);
+      while (piece + 1 < last - first && d > arc[piece + 1]) ++piece;
+      const Pose pose = j == n ? starts.back()
+                               : drive(starts[piece], pieces[first + piece].kappa,
+                                       sign * (d - arc[piece]));
+      s.poses.push_back(pose);
+      s.gears.push_back(gear);
+    }
+    at = starts.back();
+    first = last;
+  }
+  return s;
+}
+
+}  // namespace fleetbed::search

@@ -1,0 +1,76 @@
+#pragma once
+// The search planner's motions (private): the speed profile of every primitive and of the
+// analytic shot, sampled at the fleet's uniform dt. Every profile is a continuous speed with
+// |dv/dt| <= the planned acceleration that starts and ends each stretch between rests at
+// zero, so the mean speeds of consecutive samples differ by at most accel * dt and the first
+// and last sample of a stretch move at most accel * dt / 2 (docs/planner.md, "Time").
+
+#include "fleetbed/core/geometry.h"
+#include "fleetbed/core/trajectory.h"
+
+#include <optional>
+#include <vector>
+
+namespace fleetbed::search {
+
+/// The samples of one vehicle's plan: a pose per sample and the gear of the segment into it.
+struct Samples {
+  std::vector<Pose> poses;
+  std::vector<Gear> gears;
+};
+
+/// One edge of the search: stand still for `dwell` samples, then drive on curvature
+/// `kappa` in `gear` for `moves` samples at constant acceleration from `v0` to `v1` (m/s);
+/// a creep instead accelerates from rest to v1 over `moves` samples and brakes back to rest
+/// over as many. moves 0: a wait.
+struct Motion {
+  double kappa = 0.0;
+  Gear gear = Gear::forward;
+  int dwell = 0;
+  int moves = 0;
+  double v0 = 0.0;
+  double v1 = 0.0;
+  bool creep = false;
+};
+
+/// Distance (m, >= 0) driven by `m` after j of its driving samples of `dt` s.
+double motion_distance(const Motion& m, int j, double dt);
+
+/// Samples driven by `m` (its dwell excluded).
+int motion_samples(const Motion& m);
+
+/// True if `m` ends moving (at v1 > 0), false if it ends at rest.
+inline bool ends_moving(const Motion& m) { return m.moves > 0 && !m.creep && m.v1 > 0.0; }
+
+/// Appends the poses of `m` from `from` to `out` (the gear of each segment too).
+void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, Samples& out);
+
+/// One piece of a car curve: a curvature (1/m) and a signed length (m, negative reverse).
+struct CurvePiece {
+  double kappa = 0.0;
+  double length = 0.0;
+};
+
+/// The pose after driving `length` (m, negative in reverse) from `from` on curvature
+/// `kappa` (1/m, positive left): a circular arc of the body centre, or a straight line.
+Pose drive(const Pose& from, double kappa, double length);
+
+/// Speeds and acceleration of the shot's profile, per gear (m/s, m/s^2).
+struct ShotProfile {
+  double forward_speed = 0.0;
+  double reverse_speed = 0.0;
+  double accel = 0.0;
+  double v0 = 0.0;      ///< m/s, the speed at the shot's start (in its first piece's gear)
+  int dwell = 0;        ///< samples standing at every change of gear
+  bool dwell_first = false;  ///< stand `dwell` samples before the first piece too
+};
+
+/// Samples of `pieces` driven from `from`: the pieces of one gear form a stretch that is
+/// driven at a trapezoidal speed (from v0 on the first, from rest on the others, to rest at
+/// its end, at most the gear's speed, at `accel`), sampled every dt with the stretch's end on
+/// the first sample at or after its stop; pieces shorter than a sample fall between samples.
+/// nullopt when the first stretch is too short to brake from v0 to rest.
+std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vector<CurvePiece>& pieces,
+                                    const ShotProfile& profile, double dt);
+
+}  // namespace fleetbed::search
