@@ -4,6 +4,7 @@
 #include "fleetbed/plan/search_planner.h"
 
 #include "fleetbed/plan/plan_check.h"
+#include "fleetbed/scenario/generators.h"
 
 #include <gtest/gtest.h>
 
@@ -63,6 +64,35 @@ double max_speed(const Trajectory& t) {
   return v;
 }
 
+// Largest acceleration of a plan by the checker's convention: segment speed v_k = signed
+// length / dt, a_k = (v_(k+1) - v_k) / ((dt_k + dt_(k+1)) / 2), the vehicle at rest before
+// its first and after its last segment (taken as segments of no duration: the stricter
+// reading, (v_0 - 0) / (dt / 2)).
+double max_plan_accel(const Trajectory& t) {
+  std::vector<double> v{0.0}, dts{0.0};
+  for (std::size_t k = 0; k + 1 < t.points.size(); ++k) {
+    v.push_back(gear_sign(t.gear(k)) * (t.points[k + 1] - t.points[k]).norm() / t.dt);
+    dts.push_back(t.dt);
+  }
+  v.push_back(0.0);
+  dts.push_back(0.0);
+  double worst = 0.0;
+  for (std::size_t k = 0; k + 1 < v.size(); ++k)
+    worst = std::max(worst, std::abs(v[k + 1] - v[k]) / (0.5 * (dts[k] + dts[k + 1])));
+  return worst;
+}
+
+// Every trajectory of a converged plan changes speed at no more than accel_fraction of its
+// vehicle's max_accel, from rest at the start to rest at the goal.
+void expect_acceleration_limited(const Scenario& s, const PlanResult& plan,
+                                 const SearchParams& params = {}) {
+  ASSERT_EQ(plan.trajectories.size(), s.vehicles.size());
+  for (std::size_t i = 0; i < s.vehicles.size(); ++i)
+    EXPECT_LE(max_plan_accel(plan.trajectories[i]),
+              params.accel_fraction * s.vehicles[i].model.max_accel * (1 + 1e-9))
+        << s.vehicles[i].name;
+}
+
 TEST(SearchPlanner, AGoalStraightAheadGetsAStraightPlanOfThatLength) {
   const Scenario s = open_yard({car("a", {0, 0, 0}, {10, 0, 0})});
   const PlanResult plan = plan_search(s);
@@ -73,12 +103,19 @@ TEST(SearchPlanner, AGoalStraightAheadGetsAStraightPlanOfThatLength) {
   EXPECT_EQ(t.points.back(), Vec2(10, 0));
   EXPECT_FALSE(t.has_reverse());
   // A trapezoid at 0.8 of 1.5 m/s and half of 1 m/s^2: 2.4 s up over 1.44 m, 7.12 m at
-  // 1.2 m/s, 2.4 s down, 10 / 1.2 + 2.4 s, to within the one sample the stop may lose.
-  EXPECT_NEAR(t.duration(), 10.0 / 1.2 + 2.4, t.dt);
+  // 1.2 m/s, 2.4 s down, 10 / 1.2 + 2.4 s; at most 1 % of the acceleration is kept back
+  // (chords against arcs), and the stop may lose one sample.
+  EXPECT_GE(t.duration(), 10.0 / 1.2 + 2.4 - 1e-9);
+  EXPECT_LE(t.duration(), 10.0 / 1.2 + 1.2 / 0.495 + t.dt);
   EXPECT_LE(max_speed(t), 1.2 * (1 + 1e-9));
   ASSERT_TRUE(t.end_headings);
   EXPECT_EQ(t.end_headings->goal, 0.0);
   EXPECT_TRUE(check_plan(s, plan.trajectories).valid());
+  expect_acceleration_limited(s, plan);
+  // The ramps are there: the first and last segments move at most a dt^2 / 2.
+  EXPECT_LE((t.points[1] - t.points[0]).norm(), 0.5 * 0.5 * t.dt * t.dt * (1 + 1e-9));
+  EXPECT_LE((t.points.back() - t.points[t.points.size() - 2]).norm(),
+            0.5 * 0.5 * t.dt * t.dt * (1 + 1e-9));
 }
 
 TEST(SearchPlanner, AUTurnTwoMetresWideKeepsEveryStretchWithinTheLock) {
@@ -94,9 +131,8 @@ TEST(SearchPlanner, AUTurnTwoMetresWideKeepsEveryStretchWithinTheLock) {
   EXPECT_LE(max_speed(t), 1.2 * (1 + 1e-9));
   const std::vector<double> h = body_headings(t, 0.0);
   EXPECT_NEAR(std::abs(wrap_angle(h.back() - kPi)), 0.0, 0.05);
-  if (!t.has_reverse()) {
-    EXPECT_TRUE(check_plan(s, plan.trajectories).valid());
-  }
+  EXPECT_TRUE(check_plan(s, plan.trajectories).valid());
+  expect_acceleration_limited(s, plan);
 }
 
 TEST(SearchPlanner, ACarFacingAWallHalfAMetreAwayReachesAGoalBehindItByReversing) {
@@ -112,6 +148,7 @@ TEST(SearchPlanner, ACarFacingAWallHalfAMetreAwayReachesAGoalBehindItByReversing
   const PlanVerdict verdict = check_plan(s, plan.trajectories);
   for (const PlanViolation& v : verdict.violations)
     EXPECT_NE(v.kind, PlanViolationKind::obstacle_overlap);
+  expect_acceleration_limited(s, plan);
 }
 
 Scenario corridor_swap() {
@@ -148,6 +185,7 @@ TEST(SearchPlanner, TwoCarsSwappingEndsOfACorridorNeverOverlap) {
   EXPECT_GT(closest, 0.0);
   for (const PlanViolation& v : check_plan(s, plan.trajectories).violations)
     EXPECT_NE(v.kind, PlanViolationKind::vehicle_overlap);
+  expect_acceleration_limited(s, plan);
 }
 
 TEST(SearchPlanner, TheSameInputGivesTheSamePlan) {

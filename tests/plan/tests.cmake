@@ -38,3 +38,6 @@ fleetbed_add_test(plan_check_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/plan_check_test.cpp LIBS fleetbed::engine)
 fleetbed_add_test(search_planner_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_planner_test.cpp LIBS fleetbed::engine)
+fleetbed_add_test(search_motion_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_motion_test.cpp LIBS fleetbed::engine)
+target_include_directories(search_motion_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)

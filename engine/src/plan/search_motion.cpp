@@ -52,38 +52,57 @@ void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, 
 
 namespace {
 
-/// A trapezoidal speed profile over `length` m: from v_start up to the peak at `accel`,
-/// the peak held, down to rest at `accel` (a triangle when the stretch is too short).
+/// A speed profile over `length` m that lasts a whole number of samples: from v_start to
+/// the peak at `accel` (up from rest, or down from cruise), the peak held, and down to rest
+/// at `accel`, so that the stop falls on a sample and the last sample moves accel dt^2 / 2.
 struct Trapezoid {
   double v_start = 0.0, peak = 0.0, accel = 0.0;
-  double t_up = 0.0, t_hold = 0.0, t_down = 0.0;
-  double d_up = 0.0, d_hold = 0.0, length = 0.0;
+  double t_change = 0.0, t_hold = 0.0, t_down = 0.0;
+  double d_change = 0.0, d_hold = 0.0, length = 0.0;
+  int samples = 0;
 
-  double duration() const { return t_up + t_hold + t_down; }
   // Distance driven by time t (m), the length from the stop on.
   double distance(double t) const {
-    if (t <= t_up) return v_start * t + 0.5 * accel * t * t;
-    if (t <= t_up + t_hold) return d_up + peak * (t - t_up);
-    const double u = std::min(t - t_up - t_hold, t_down);
-    return std::min(length, d_up + d_hold + peak * u - 0.5 * accel * u * u);
+    const double a = peak >= v_start ? accel : -accel;
+    if (t <= t_change) return v_start * t + 0.5 * a * t * t;
+    if (t <= t_change + t_hold) return d_change + peak * (t - t_change);
+    const double u = std::min(t - t_change - t_hold, t_down);
+    return std::min(length, d_change + d_hold + peak * u - 0.5 * accel * u * u);
   }
 };
 
 // nullopt when the stretch cannot brake from v_start to rest within its length.
-std::optional<Trapezoid> trapezoid(double length, double v_start, double speed, double accel) {
+std::optional<Trapezoid> trapezoid(double length, double v_start, double speed, double accel,
+                                   double dt) {
   Trapezoid p;
   p.v_start = v_start;
   p.accel = accel;
   p.length = length;
-  // Up from v_start to the peak and down to rest: (peak^2 - v0^2 + peak^2) / (2 a) = length.
-  p.peak = std::min(speed, std::sqrt(accel * length + 0.5 * v_start * v_start));
-  if (p.peak < v_start * (1.0 - 1e-12)) return std::nullopt;
-  p.peak = std::max(p.peak, v_start);
-  p.t_up = (p.peak - v_start) / accel;
-  p.d_up = (p.peak * p.peak - v_start * v_start) / (2.0 * accel);
+  const double braking = v_start * v_start / (2.0 * accel);
+  if (v_start > 0.0 && length < braking * (1.0 - 1e-12)) return std::nullopt;
+  // The quickest profile, then its duration rounded up to whole samples.
+  const double quickest =
+      v_start > 0.0 ? length / v_start + v_start / (2.0 * accel)
+                    : (length >= speed * speed / accel ? length / speed + speed / accel
+                                                       : 2.0 * std::sqrt(length / accel));
+  p.samples = std::max(1, static_cast<int>(std::ceil(quickest / dt - 1e-9)));
+  const double duration = p.samples * dt;
+  if (v_start > 0.0) {
+    // Down from cruise to the peak, held, down to rest: length = braking + peak * hold.
+    p.t_hold = std::max(0.0, duration - v_start / accel);
+    p.peak = p.t_hold > 0.0 ? std::clamp((length - braking) / p.t_hold, 0.0, v_start) : 0.0;
+    p.t_change = (v_start - p.peak) / accel;
+    p.d_change = (v_start * v_start - p.peak * p.peak) / (2.0 * accel);
+  } else {
+    // Up to the peak, held, down: length = peak * duration - peak^2 / accel, the lower root.
+    const double disc = std::max(0.0, accel * accel * duration * duration - 4.0 * accel * length);
+    p.peak = std::min(speed, 0.5 * (accel * duration - std::sqrt(disc)));
+    p.t_change = p.peak / accel;
+    p.d_change = p.peak * p.peak / (2.0 * accel);
+    p.t_hold = std::max(0.0, duration - 2.0 * p.t_change);
+  }
   p.t_down = p.peak / accel;
-  p.d_hold = std::max(0.0, length - p.d_up - p.peak * p.peak / (2.0 * accel));
-  p.t_hold = p.peak > 0.0 ? p.d_hold / p.peak : 0.0;
+  p.d_hold = p.peak * p.t_hold;
   return p;
 }
 
@@ -112,7 +131,8 @@ std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vect
     gear = stretch_gear;
     const double speed =
         gear == Gear::forward ? profile.forward_speed : profile.reverse_speed;
-    const auto p = trapezoid(length, opening ? profile.v0 : 0.0, speed, profile.accel);
+    if (length < profile.min_stretch) return std::nullopt;
+    const auto p = trapezoid(length, opening ? profile.v0 : 0.0, speed, profile.accel, dt);
     if (!p) return std::nullopt;
     // The start pose of every piece, and the stretch's end exactly at its last piece's end.
     std::vector<Pose> starts{at};
@@ -121,7 +141,7 @@ std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vect
       starts.push_back(drive(starts.back(), pieces[i].kappa, pieces[i].length));
       arc.push_back(arc.back() + std::abs(pieces[i].length));
     }
-    const int n = std::max(1, static_cast<int>(std::ceil(p->duration() / dt - 1e-9)));
+    const int n = p->samples;
     const double sign = gear_sign(gear);
     std::size_t piece = 0;
     for (int j = 1; j <= n; ++j) {
@@ -137,6 +157,27 @@ std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vect
     first = last;
   }
   return s;
+}
+
+bool end_exactly_at(Samples& samples, const Pose& from, const Pose& goal, double tolerance) {
+  if (samples.poses.empty()) return (from.position() - goal.position()).norm() <= tolerance;
+  const Vec2 gap = goal.position() - samples.poses.back().position();
+  if (gap.norm() > tolerance) return false;
+  std::vector<double> driven(samples.poses.size());
+  Vec2 previous = from.position();
+  double total = 0.0;
+  for (std::size_t i = 0; i < samples.poses.size(); ++i) {
+    total += (samples.poses[i].position() - previous).norm();
+    previous = samples.poses[i].position();
+    driven[i] = total;
+  }
+  if (total > 0.0)
+    for (std::size_t i = 0; i < samples.poses.size(); ++i) {
+      samples.poses[i].x += gap.x() * driven[i] / total;
+      samples.poses[i].y += gap.y() * driven[i] / total;
+    }
+  samples.poses.back() = goal;
+  return true;
 }
 
 }  // namespace fleetbed::search

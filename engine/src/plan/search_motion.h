@@ -63,14 +63,25 @@ struct ShotProfile {
   double v0 = 0.0;      ///< m/s, the speed at the shot's start (in its first piece's gear)
   int dwell = 0;        ///< samples standing at every change of gear
   bool dwell_first = false;  ///< stand `dwell` samples before the first piece too
+  double min_stretch = 0.0;  ///< m, a stretch between cusps shorter than this is refused
 };
 
 /// Samples of `pieces` driven from `from`: the pieces of one gear form a stretch that is
 /// driven at a trapezoidal speed (from v0 on the first, from rest on the others, to rest at
-/// its end, at most the gear's speed, at `accel`), sampled every dt with the stretch's end on
-/// the first sample at or after its stop; pieces shorter than a sample fall between samples.
-/// nullopt when the first stretch is too short to brake from v0 to rest.
+/// its end, at most the gear's speed, at `accel`), its duration the quickest one rounded up
+/// to whole samples (the peak lowered to fit, so the stop falls on a sample and the last
+/// sample moves accel dt^2 / 2); pieces shorter than a sample fall between samples.
+/// nullopt when the first stretch is too short to brake from v0 to rest, starts moving in
+/// the other gear, or a stretch is shorter than min_stretch.
 std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vector<CurvePiece>& pieces,
                                     const ShotProfile& profile, double dt);
+
+/// Moves the samples of a curve driven from `from` so that the last one is `goal` exactly:
+/// the gap between the curve's end and the goal, at most `tolerance` (m), is spread over
+/// the samples in proportion to the distance driven to each, so that no chord turns by
+/// more than gap / length (a gap put on the last sample alone would turn the last chord,
+/// a fraction of a millimetre where the car brakes to rest, by gap / chord). The last
+/// heading becomes the goal's. False, samples untouched, when the gap exceeds the tolerance.
+bool end_exactly_at(Samples& samples, const Pose& from, const Pose& goal, double tolerance);
 
 }  // namespace fleetbed::search

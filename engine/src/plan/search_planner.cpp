@@ -243,14 +243,12 @@ class VehicleSearch {
     profile.v0 = node.moving ? p_.in(node.gear).speed : 0.0;
     profile.dwell = p_.dwell_samples;
     profile.dwell_first = node.parent >= 0;
+    profile.min_stretch = p_.params->sample_motion;
     const std::optional<Samples> curve =
         search::sample_curve(node.pose, node.gear, curves_.shortest(node.pose, goal), profile, p_.dt);
     if (!curve) return std::nullopt;
     Samples s = *curve;
-    if (!s.poses.empty()) {
-      if ((s.poses.back().position() - goal.position()).norm() > 1e-6) return std::nullopt;
-      s.poses.back() = goal;
-    }
+    if (!search::end_exactly_at(s, node.pose, goal, 1e-6)) return std::nullopt;
     if (!static_free(s, 0) || !world_.dynamic_free(s.poses, node.k + 1, reserved_))
       return std::nullopt;
     if (!world_.hold_free(goal, node.k + static_cast<long>(s.poses.size()), reserved_))
@@ -339,8 +337,14 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
     p.spec = &scenario.vehicles[i];
     p.params = &sp;
     p.dt = dt;
-    p.accel = sp.accel_fraction * m.max_accel;
     p.radius = search::centre_turning_radius(m, sp.turn_radius_factor);
+    // The checker's speeds are chords over dt: a chord of an arc is shorter than the arc by
+    // a share (v dt)^2 / (24 R^2), so where arc and straight meet the chord speed jumps by
+    // up to v^3 dt / (24 R^2) in one dt. Twice that, at the faster gear, is kept back.
+    const double fastest = sp.cruise_speed_fraction * std::max(m.max_speed, m.max_reverse_speed);
+    p.accel = std::max(0.5 * sp.accel_fraction * m.max_accel,
+                       sp.accel_fraction * m.max_accel -
+                           fastest * fastest * fastest * dt / (12.0 * p.radius * p.radius));
     // Cells of a quarter of the car's width (or radius); a primitive leaves its cell.
     p.cell = 0.25 * std::min(m.width, p.radius);
     p.origin = area.min;
