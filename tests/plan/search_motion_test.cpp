@@ -98,8 +98,7 @@ TEST(SearchMotion, AStretchTooShortToBrakeFromCruiseIsRefused) {
 }
 
 TEST(SearchMotion, ACuspStandsItsDwellBetweenTwoStretchesEachFromRestToRest) {
-  const auto s =
-      sample_curve({0, 0, 0}, Gear::forward, {{0.0, 2.0}, {0.0, -1.0}}, profile(), kDt);
+  const auto s = sample_curve({0, 0, 0}, Gear::forward, {{0.0, 2.0}, {0.0, -1.0}}, profile(), kDt);
   ASSERT_TRUE(s);
   std::size_t cusp = 0;
   while (s->gears[cusp] == Gear::forward) ++cusp;
@@ -113,8 +112,8 @@ TEST(SearchMotion, ACuspStandsItsDwellBetweenTwoStretchesEachFromRestToRest) {
 TEST(SearchMotion, APieceShorterThanASampleFallsBetweenSamples) {
   // An arc of 2 m and one of 3e-5 m on the same circle: sampled as one 2.00003 m stretch.
   const double kappa = 0.5;
-  const auto two = sample_curve({0, 0, 0}, Gear::forward, {{kappa, 2.0}, {kappa, 3e-5}},
-                                profile(), kDt);
+  const auto two =
+      sample_curve({0, 0, 0}, Gear::forward, {{kappa, 2.0}, {kappa, 3e-5}}, profile(), kDt);
   const auto one = sample_curve({0, 0, 0}, Gear::forward, {{kappa, 2.0 + 3e-5}}, profile(), kDt);
   ASSERT_TRUE(two && one);
   ASSERT_EQ(two->poses.size(), one->poses.size());

@@ -81,10 +81,10 @@ std::optional<Trapezoid> trapezoid(double length, double v_start, double speed, 
   const double braking = v_start * v_start / (2.0 * accel);
   if (v_start > 0.0 && length < braking * (1.0 - 1e-12)) return std::nullopt;
   // The quickest profile, then its duration rounded up to whole samples.
-  const double quickest =
-      v_start > 0.0 ? length / v_start + v_start / (2.0 * accel)
-                    : (length >= speed * speed / accel ? length / speed + speed / accel
-                                                       : 2.0 * std::sqrt(length / accel));
+  const double quickest = v_start > 0.0
+                              ? length / v_start + v_start / (2.0 * accel)
+                              : (length >= speed * speed / accel ? length / speed + speed / accel
+                                                                 : 2.0 * std::sqrt(length / accel));
   p.samples = std::max(1, static_cast<int>(std::ceil(quickest / dt - 1e-9)));
   const double duration = p.samples * dt;
   if (v_start > 0.0) {
@@ -108,7 +108,8 @@ std::optional<Trapezoid> trapezoid(double length, double v_start, double speed, 
 
 }  // namespace
 
-std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vector<CurvePiece>& pieces,
+std::optional<Samples> sample_curve(const Pose& from, Gear gear,
+                                    const std::vector<CurvePiece>& pieces,
                                     const ShotProfile& profile, double dt) {
   Samples s;
   if (pieces.empty() && profile.v0 > 0.0) return std::nullopt;  // at the goal, but moving
@@ -129,8 +130,7 @@ std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vect
         s.gears.push_back(gear);
       }
     gear = stretch_gear;
-    const double speed =
-        gear == Gear::forward ? profile.forward_speed : profile.reverse_speed;
+    const double speed = gear == Gear::forward ? profile.forward_speed : profile.reverse_speed;
     if (length < profile.min_stretch) return std::nullopt;
     const auto p = trapezoid(length, opening ? profile.v0 : 0.0, speed, profile.accel, dt);
     if (!p) return std::nullopt;
@@ -147,9 +147,9 @@ std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vect
     for (int j = 1; j <= n; ++j) {
       const double d = j == n ? length : p->distance(j * dt);
       while (piece + 1 < last - first && d > arc[piece + 1]) ++piece;
-      const Pose pose = j == n ? starts.back()
-                               : drive(starts[piece], pieces[first + piece].kappa,
-                                       sign * (d - arc[piece]));
+      const Pose pose =
+          j == n ? starts.back()
+                 : drive(starts[piece], pieces[first + piece].kappa, sign * (d - arc[piece]));
       s.poses.push_back(pose);
       s.gears.push_back(gear);
     }

@@ -60,8 +60,8 @@ struct ShotProfile {
   double forward_speed = 0.0;
   double reverse_speed = 0.0;
   double accel = 0.0;
-  double v0 = 0.0;      ///< m/s, the speed at the shot's start (in its first piece's gear)
-  int dwell = 0;        ///< samples standing at every change of gear
+  double v0 = 0.0;           ///< m/s, the speed at the shot's start (in its first piece's gear)
+  int dwell = 0;             ///< samples standing at every change of gear
   bool dwell_first = false;  ///< stand `dwell` samples before the first piece too
   double min_stretch = 0.0;  ///< m, a stretch between cusps shorter than this is refused
 };
@@ -73,7 +73,8 @@ struct ShotProfile {
 /// sample moves accel dt^2 / 2); pieces shorter than a sample fall between samples.
 /// nullopt when the first stretch is too short to brake from v0 to rest, starts moving in
 /// the other gear, or a stretch is shorter than min_stretch.
-std::optional<Samples> sample_curve(const Pose& from, Gear gear, const std::vector<CurvePiece>& pieces,
+std::optional<Samples> sample_curve(const Pose& from, Gear gear,
+                                    const std::vector<CurvePiece>& pieces,
                                     const ShotProfile& profile, double dt);
 
 /// Moves the samples of a curve driven from `from` so that the last one is `goal` exactly:

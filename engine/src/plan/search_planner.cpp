@@ -43,10 +43,10 @@ struct Node {
 
 /// How one gear drives: its cruise speed and the sample counts of its primitives.
 struct GearMotion {
-  double speed = 0.0;     // m/s at cruise; 0: the gear is not used
-  int cruise_moves = 0;   // samples of a cruise primitive
-  int ramp_moves = 0;     // samples from rest to cruise at no more than the planned accel
-  int creep_moves = 0;    // samples of each half of a creep (from rest to rest)
+  double speed = 0.0;       // m/s at cruise; 0: the gear is not used
+  int cruise_moves = 0;     // samples of a cruise primitive
+  int ramp_moves = 0;       // samples from rest to cruise at no more than the planned accel
+  int creep_moves = 0;      // samples of each half of a creep (from rest to rest)
   double creep_peak = 0.0;  // m/s, a creep's top speed
 };
 
@@ -60,8 +60,9 @@ struct VehicleProblem {
   double cell = 0.0;    // m, closed-set cell
   Vec2 origin = Vec2::Zero();
   GearMotion forward, reverse;
-  int wait_samples = 0;   // samples per wait
-  int dwell_samples = 0;  // samples standing at a cusp
+  int wait_samples = 0;        // samples per wait
+  int dwell_samples = 0;       // samples standing at a cusp
+  double goal_straight = 0.0;  // m of straight the shot ends in
 
   const GearMotion& in(Gear g) const { return g == Gear::forward ? forward : reverse; }
   bool can_reverse() const { return params->allow_reverse && reverse.speed > 0.0; }
@@ -78,8 +79,7 @@ std::uint64_t state_key(const VehicleProblem& p, const Node& n) {
   const auto gear = static_cast<std::uint64_t>(n.gear == Gear::forward ? 0 : 1);
   const auto moving = static_cast<std::uint64_t>(n.moving ? 1 : 0);
   const auto time_bin = static_cast<std::uint64_t>(n.k / std::max(1, p.wait_samples));
-  return (((((ix & 0xffff) << 16 | (iy & 0xffff)) << 10 | (ih & 0x3ff)) << 1 | gear) << 1 |
-          moving)
+  return (((((ix & 0xffff) << 16 | (iy & 0xffff)) << 10 | (ih & 0x3ff)) << 1 | gear) << 1 | moving)
              << 20 |
          (time_bin & 0xfffff);
 }
@@ -200,8 +200,7 @@ class VehicleSearch {
       const double lost =
           m.moves > 0 ? std::max(0.0, driving * p_.dt - driven / p_.in(m.gear).speed) : 0.0;
       next.g = node.g + driven * (m.gear == Gear::reverse ? sp.reverse_cost_factor : 1.0) +
-               speed * (p_.dt * m.dwell + lost) +
-               (m.dwell > 0 && m.moves > 0 ? sp.cusp_cost : 0.0);
+               speed * (p_.dt * m.dwell + lost) + (m.dwell > 0 && m.moves > 0 ? sp.cusp_cost : 0.0);
       const std::uint64_t key = state_key(p_, next);
       const auto found = best_g_.find(key);
       if (found != best_g_.end() && found->second <= next.g) continue;
@@ -244,15 +243,46 @@ class VehicleSearch {
     profile.dwell = p_.dwell_samples;
     profile.dwell_first = node.parent >= 0;
     profile.min_stretch = p_.params->sample_motion;
-    const std::optional<Samples> curve =
-        search::sample_curve(node.pose, node.gear, curves_.shortest(node.pose, goal), profile, p_.dt);
-    if (!curve) return std::nullopt;
-    Samples s = *curve;
-    if (!search::end_exactly_at(s, node.pose, goal, 1e-6)) return std::nullopt;
-    if (!static_free(s, 0) || !world_.dynamic_free(s.poses, node.k + 1, reserved_))
-      return std::nullopt;
-    if (!world_.hold_free(goal, node.k + static_cast<long>(s.poses.size()), reserved_))
-      return std::nullopt;
+    for (const std::vector<search::CurvePiece>& pieces : shot_curves(node.pose)) {
+      std::optional<Samples> s = search::sample_curve(node.pose, node.gear, pieces, profile, p_.dt);
+      if (!s || !search::end_exactly_at(*s, node.pose, goal, 1e-6)) continue;
+      if (!static_free(*s, 0) || !world_.dynamic_free(s->poses, node.k + 1, reserved_)) continue;
+      if (!world_.hold_free(goal, node.k + static_cast<long>(s->poses.size()), reserved_)) continue;
+      return joined(id, *s);
+    }
+    return std::nullopt;
+  }
+
+  // The curves a shot from `from` tries, cheapest first: the shortest car curve to a pose
+  // goal_straight short of the goal, then that straight into it, forward and (when it may)
+  // in reverse, so that the tracker's lookahead lies on a straight as the car stops.
+  std::vector<std::vector<search::CurvePiece>> shot_curves(const Pose& from) const {
+    const Pose& goal = p_.spec->goal;
+    const double straight = p_.goal_straight;
+    if (!(straight > 0.0) || (from.position() - goal.position()).norm() < 1e-9)
+      return {curves_.shortest(from, goal)};
+    std::vector<std::pair<double, std::vector<search::CurvePiece>>> options;
+    for (Gear g : {Gear::forward, Gear::reverse}) {
+      if (g == Gear::reverse && !p_.can_reverse()) continue;
+      const double sign = gear_sign(g);
+      const Pose before = search::drive(goal, 0.0, -sign * straight);
+      std::vector<search::CurvePiece> pieces = curves_.shortest(from, before);
+      pieces.push_back({0.0, sign * straight});
+      double cost = 0.0;
+      for (const search::CurvePiece& piece : pieces)
+        cost +=
+            std::abs(piece.length) * (piece.length < 0.0 ? p_.params->reverse_cost_factor : 1.0);
+      options.emplace_back(cost, std::move(pieces));
+    }
+    std::stable_sort(options.begin(), options.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::vector<search::CurvePiece>> out;
+    for (auto& option : options) out.push_back(std::move(option.second));
+    return out;
+  }
+
+  // The path to node `id`, then the shot's samples `s`.
+  Samples joined(int id, const Samples& s) const {
     Samples path = path_to(id);
     path.poses.insert(path.poses.end(), s.poses.begin(), s.poses.end());
     path.gears.insert(path.gears.end(), s.gears.begin(), s.gears.end());
@@ -292,8 +322,8 @@ Bounds search_area(const Scenario& scenario) {
 std::optional<std::string> settings_problem(const Scenario& scenario, const SearchParams& sp) {
   if (scenario.vehicles.empty()) return "the scenario has no vehicles";
   for (const VehicleSpec& v : scenario.vehicles)
-    if (v.model.point || !valid_steering_lock(v.model.max_steer) ||
-        !(v.model.max_speed > 0.0) || !(v.model.max_accel > 0.0))
+    if (v.model.point || !valid_steering_lock(v.model.max_steer) || !(v.model.max_speed > 0.0) ||
+        !(v.model.max_accel > 0.0))
       return "vehicle " + v.name +
              ": the search planner plans car-like vehicles with a "
              "steering lock, a positive max_speed and a positive max_accel";
@@ -301,9 +331,10 @@ std::optional<std::string> settings_problem(const Scenario& scenario, const Sear
       !(sp.sample_motion > 0.0) || !(sp.vehicle_clearance >= 0.0) ||
       !(sp.obstacle_clearance >= 0.0) || !(sp.reverse_cost_factor >= 1.0) ||
       !(sp.cusp_cost >= 0.0) || !(sp.start_hold >= 0.0) || !(sp.cusp_dwell >= 0.0) ||
-      !(sp.wait_duration > 0.0) || !(sp.accel_fraction > 0.0 && sp.accel_fraction <= 1.0) ||
-      !(sp.turn_radius_factor >= 1.0 && sp.turn_radius_factor <= 10.0) || sp.heading_bins < 4 || sp.heading_bins > 1000 ||
-      sp.max_expansions < 1 || sp.max_order_attempts < 1)
+      !(sp.wait_duration > 0.0) || !(sp.goal_straight_lookaheads >= 0.0) ||
+      !(sp.accel_fraction > 0.0 && sp.accel_fraction <= 1.0) ||
+      !(sp.turn_radius_factor >= 1.0 && sp.turn_radius_factor <= 10.0) || sp.heading_bins < 4 ||
+      sp.heading_bins > 1000 || sp.max_expansions < 1 || sp.max_order_attempts < 1)
     return "search planner settings out of range";
   return std::nullopt;
 }
@@ -353,15 +384,18 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
     const double length = 1.5 * std::sqrt(2.0) * p.cell;
     for (Gear g : {Gear::forward, Gear::reverse}) {
       GearMotion& gm = g == Gear::forward ? p.forward : p.reverse;
-      gm.speed = sp.cruise_speed_fraction * (g == Gear::forward ? m.max_speed : m.max_reverse_speed);
+      gm.speed =
+          sp.cruise_speed_fraction * (g == Gear::forward ? m.max_speed : m.max_reverse_speed);
       if (!(gm.speed > 0.0)) continue;
       gm.cruise_moves = std::max(1, static_cast<int>(std::ceil(length / (gm.speed * dt))));
       gm.ramp_moves = std::max(1, static_cast<int>(std::ceil(gm.speed / (p.accel * dt))));
       // Up at accel for m samples and down again: accel (m dt)^2 long.
-      gm.creep_moves = std::min(
-          gm.ramp_moves, std::max(1, static_cast<int>(std::ceil(std::sqrt(length / p.accel) / dt))));
+      gm.creep_moves =
+          std::min(gm.ramp_moves,
+                   std::max(1, static_cast<int>(std::ceil(std::sqrt(length / p.accel) / dt))));
       gm.creep_peak = p.accel * gm.creep_moves * dt;
     }
+    p.goal_straight = sp.goal_straight_lookaheads * scenario.tracker.lookahead;
     p.wait_samples = std::max(1, static_cast<int>(std::ceil(sp.wait_duration / dt)));
     p.dwell_samples = static_cast<int>(std::ceil(sp.cusp_dwell / dt));
   }

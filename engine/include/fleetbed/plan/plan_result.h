@@ -61,8 +61,9 @@ struct PlannerProfile {
 /// The result of planning: one trajectory per vehicle, in the scenario's order.
 struct PlanResult {
   PlannerStatus status = PlannerStatus::invalid_input;
-  std::string message;  ///< why, for diverged, invalid_input and failed; what was read, for external
-  std::string source;   ///< the file an external plan was read from; empty when planned here
+  std::string
+      message;         ///< why, for diverged, invalid_input and failed; what was read, for external
+  std::string source;  ///< the file an external plan was read from; empty when planned here
   int iterations = 0;
   double final_grad_norm = 0.0;
   double wall_time_s = 0.0;

@@ -23,13 +23,17 @@ struct SearchParams {
   /// Arcs are planned with the rear axle on this many times R_min (>= 1), so that the
   /// tracker keeps steering in hand; the body centre's radius follows.
   double turn_radius_factor = 1.15;
-  double sample_motion = 0.05;         ///< m, largest motion of any footprint point per sample
-  double vehicle_clearance = 0.15;     ///< m, smallest footprint gap to another vehicle
-  double obstacle_clearance = 0.1;     ///< m, smallest footprint gap to an obstacle or wall
-  double reverse_cost_factor = 1.5;    ///< cost per metre reversed, against 1 forward
-  double cusp_cost = 3.0;              ///< m of cost added at every change of gear
-  double cusp_dwell = 1.0;             ///< s standing still at a cusp to change gear
-  double wait_duration = 0.5;          ///< s, the wait primitive
+  /// Every plan ends in a straight this many times the scenario's tracker.lookahead (l_min)
+  /// long: pure pursuit, its lookahead on that straight as the car brakes, stops on the line
+  /// instead of cutting the last arc beside the goal. 0: the shot ends as it may.
+  double goal_straight_lookaheads = 1.5;
+  double sample_motion = 0.05;       ///< m, largest motion of any footprint point per sample
+  double vehicle_clearance = 0.15;   ///< m, smallest footprint gap to another vehicle
+  double obstacle_clearance = 0.1;   ///< m, smallest footprint gap to an obstacle or wall
+  double reverse_cost_factor = 1.5;  ///< cost per metre reversed, against 1 forward
+  double cusp_cost = 3.0;            ///< m of cost added at every change of gear
+  double cusp_dwell = 1.0;           ///< s standing still at a cusp to change gear
+  double wait_duration = 0.5;        ///< s, the wait primitive
   /// s a vehicle not planned yet is taken to stand at its start: those planned before it
   /// keep off its start until then, and its own search must leave before they come.
   double start_hold = 5.0;

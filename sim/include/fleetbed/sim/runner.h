@@ -31,8 +31,8 @@ enum class PlannerChoice {
 enum class RunStatus {
   completed,          ///< simulated to sim.duration, or until every vehicle rested at its goal
   numerical_failure,  ///< a non-finite body state appeared; the run stopped then (see message)
-  plan_failed,  ///< the planner returned no usable plan (invalid_input, failed); nothing executed
-  invalid_input,      ///< the scenario or plan cannot be executed (see message); nothing executed
+  plan_failed,    ///< the planner returned no usable plan (invalid_input, failed); nothing executed
+  invalid_input,  ///< the scenario or plan cannot be executed (see message); nothing executed
 };
 
 /// Counters of numerical trouble seen during a run (STYLE.md 9). All zero in a clean run.
