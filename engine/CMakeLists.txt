@@ -45,6 +45,7 @@ target_sources(fleetbed_engine PRIVATE
   src/plan/plan_check.cpp
   src/plan/search_motion.cpp
   src/plan/search_planner.cpp
+  src/plan/search_problem.cpp
   src/plan/search_space.cpp
   src/plan/straight_planner.cpp
 )

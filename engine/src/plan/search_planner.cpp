@@ -1,5 +1,6 @@
 #include "fleetbed/plan/search_planner.h"
 
+#include "plan/search_problem.h"
 #include "plan/search_space.h"
 
 #include <algorithm>
@@ -20,10 +21,12 @@ namespace {
 
 using search::CarCurves;
 using search::CollisionWorld;
+using search::GearMotion;
 using search::GridDistance;
 using search::Motion;
 using search::Reservation;
 using search::Samples;
+using search::VehicleProblem;
 
 // Static collisions are tested at every this many driven samples (and at a motion's last):
 // between two tested samples no footprint point moves more than this times sample_motion,
@@ -39,33 +42,6 @@ struct Node {
   double f = 0.0;
   int parent = -1;
   Motion motion;
-};
-
-/// How one gear drives: its cruise speed and the sample counts of its primitives.
-struct GearMotion {
-  double speed = 0.0;       // m/s at cruise; 0: the gear is not used
-  int cruise_moves = 0;     // samples of a cruise primitive
-  int ramp_moves = 0;       // samples from rest to cruise at no more than the planned accel
-  int creep_moves = 0;      // samples of each half of a creep (from rest to rest)
-  double creep_peak = 0.0;  // m/s, a creep's top speed
-};
-
-/// Everything one vehicle's search reads: constant during the search.
-struct VehicleProblem {
-  const VehicleSpec* spec = nullptr;
-  const SearchParams* params = nullptr;
-  double dt = 0.0;      // s per sample
-  double accel = 0.0;   // m/s^2, the planned acceleration (accel_fraction of max_accel)
-  double radius = 0.0;  // m, the centre's turning radius
-  double cell = 0.0;    // m, closed-set cell
-  Vec2 origin = Vec2::Zero();
-  GearMotion forward, reverse;
-  int wait_samples = 0;        // samples per wait
-  int dwell_samples = 0;       // samples standing at a cusp
-  double goal_straight = 0.0;  // m of straight the shot ends in
-
-  const GearMotion& in(Gear g) const { return g == Gear::forward ? forward : reverse; }
-  bool can_reverse() const { return params->allow_reverse && reverse.speed > 0.0; }
 };
 
 std::uint64_t state_key(const VehicleProblem& p, const Node& n) {
@@ -300,105 +276,23 @@ class VehicleSearch {
   std::unordered_map<std::uint64_t, double> best_g_;
 };
 
-/// The box the heuristic grid covers: the walls, or everything with room around it.
-Bounds search_area(const Scenario& scenario) {
-  if (scenario.world.bounds) return *scenario.world.bounds;
-  Bounds box{scenario.vehicles.front().start.position(),
-             scenario.vehicles.front().start.position()};
-  auto add = [&](const Vec2& p) {
-    box.min = box.min.cwiseMin(p);
-    box.max = box.max.cwiseMax(p);
-  };
-  double pad = 0.0;
-  for (const VehicleSpec& v : scenario.vehicles) {
-    add(v.start.position());
-    add(v.goal.position());
-    pad = std::max(pad, 4.0 * search::centre_turning_radius(v.model) + v.model.length);
-  }
-  for (const Obstacle& o : scenario.world.obstacles) add(o.center);
-  return {box.min - Vec2(pad, pad), box.max + Vec2(pad, pad)};
-}
-
-std::optional<std::string> settings_problem(const Scenario& scenario, const SearchParams& sp) {
-  if (scenario.vehicles.empty()) return "the scenario has no vehicles";
-  for (const VehicleSpec& v : scenario.vehicles)
-    if (v.model.point || !valid_steering_lock(v.model.max_steer) || !(v.model.max_speed > 0.0) ||
-        !(v.model.max_accel > 0.0))
-      return "vehicle " + v.name +
-             ": the search planner plans car-like vehicles with a "
-             "steering lock, a positive max_speed and a positive max_accel";
-  if (!(sp.cruise_speed_fraction > 0.0 && sp.cruise_speed_fraction <= 1.0) ||
-      !(sp.sample_motion > 0.0) || !(sp.vehicle_clearance >= 0.0) ||
-      !(sp.obstacle_clearance >= 0.0) || !(sp.reverse_cost_factor >= 1.0) ||
-      !(sp.cusp_cost >= 0.0) || !(sp.start_hold >= 0.0) || !(sp.cusp_dwell >= 0.0) ||
-      !(sp.wait_duration > 0.0) || !(sp.goal_straight_lookaheads >= 0.0) ||
-      !(sp.accel_fraction > 0.0 && sp.accel_fraction <= 1.0) ||
-      !(sp.turn_radius_factor >= 1.0 && sp.turn_radius_factor <= 10.0) || sp.heading_bins < 4 ||
-      sp.heading_bins > 1000 || sp.max_expansions < 1 || sp.max_order_attempts < 1)
-    return "search planner settings out of range";
-  return std::nullopt;
-}
-
 }  // namespace
 
 PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
-  if (auto problem = settings_problem(scenario, sp)) {
+  if (auto problem = search::settings_problem(scenario, sp)) {
     result.status = PlannerStatus::invalid_input;
     result.message = *problem;
     return result;
   }
   const std::size_t count = scenario.vehicles.size();
-  // One dt for the fleet: no footprint point of any vehicle moves more than sample_motion
-  // per sample (a point at distance r from the centre turns at v (1 + r / radius)).
-  double fastest_point = 0.0;
-  for (const VehicleSpec& v : scenario.vehicles) {
-    const double speed = sp.cruise_speed_fraction * v.model.max_speed;
-    const double radius = search::centre_turning_radius(v.model, sp.turn_radius_factor);
-    fastest_point = std::max(fastest_point, speed * (1.0 + v.model.bounding_radius() / radius));
-  }
-  const double dt = sp.sample_motion / fastest_point;
-  const Bounds area = search_area(scenario);
+  const double dt = search::fleet_dt(scenario, sp);
+  const Bounds area = search::search_area(scenario);
   const auto hold_samples = static_cast<std::size_t>(std::max(1.0, std::ceil(sp.start_hold / dt)));
-  std::vector<VehicleProblem> problems(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    const VehicleModel& m = scenario.vehicles[i].model;
-    VehicleProblem& p = problems[i];
-    p.spec = &scenario.vehicles[i];
-    p.params = &sp;
-    p.dt = dt;
-    p.radius = search::centre_turning_radius(m, sp.turn_radius_factor);
-    // The checker's speeds are chords over dt: a chord of an arc is shorter than the arc by
-    // a share (v dt)^2 / (24 R^2), so where arc and straight meet the chord speed jumps by
-    // up to v^3 dt / (24 R^2) in one dt. Twice that, at the faster gear, is kept back.
-    const double fastest = sp.cruise_speed_fraction * std::max(m.max_speed, m.max_reverse_speed);
-    p.accel = std::max(0.5 * sp.accel_fraction * m.max_accel,
-                       sp.accel_fraction * m.max_accel -
-                           fastest * fastest * fastest * dt / (12.0 * p.radius * p.radius));
-    // Cells of a quarter of the car's width (or radius); a primitive leaves its cell.
-    p.cell = 0.25 * std::min(m.width, p.radius);
-    p.origin = area.min;
-    // A cruise primitive 1.5 sqrt(2) cells long forward; reverse at the same fraction of
-    // max_reverse_speed, as long in more samples. A creep is about as long.
-    const double length = 1.5 * std::sqrt(2.0) * p.cell;
-    for (Gear g : {Gear::forward, Gear::reverse}) {
-      GearMotion& gm = g == Gear::forward ? p.forward : p.reverse;
-      gm.speed =
-          sp.cruise_speed_fraction * (g == Gear::forward ? m.max_speed : m.max_reverse_speed);
-      if (!(gm.speed > 0.0)) continue;
-      gm.cruise_moves = std::max(1, static_cast<int>(std::ceil(length / (gm.speed * dt))));
-      gm.ramp_moves = std::max(1, static_cast<int>(std::ceil(gm.speed / (p.accel * dt))));
-      // Up at accel for m samples and down again: accel (m dt)^2 long.
-      gm.creep_moves =
-          std::min(gm.ramp_moves,
-                   std::max(1, static_cast<int>(std::ceil(std::sqrt(length / p.accel) / dt))));
-      gm.creep_peak = p.accel * gm.creep_moves * dt;
-    }
-    p.goal_straight = sp.goal_straight_lookaheads * scenario.tracker.lookahead;
-    p.wait_samples = std::max(1, static_cast<int>(std::ceil(sp.wait_duration / dt)));
-    p.dwell_samples = static_cast<int>(std::ceil(sp.cusp_dwell / dt));
-  }
+  std::vector<VehicleProblem> problems;
+  for (const VehicleSpec& v : scenario.vehicles)
+    problems.push_back(search::vehicle_problem(scenario, v, sp, dt, area));
   // Longest trips first (their shortest car curve), ties in the scenario's order.
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t{0});
