@@ -132,6 +132,10 @@ std::optional<Samples> sample_curve(const Pose& from, Gear gear,
     gear = stretch_gear;
     const double speed = gear == Gear::forward ? profile.forward_speed : profile.reverse_speed;
     if (length < profile.min_stretch) return std::nullopt;
+    if (last < pieces.size() &&
+        !(pieces[last - 1].kappa == 0.0 &&
+          std::abs(pieces[last - 1].length) >= profile.cusp_straight * (1.0 - 1e-9)))
+      return std::nullopt;
     const auto p = trapezoid(length, opening ? profile.v0 : 0.0, speed, profile.accel, dt);
     if (!p) return std::nullopt;
     // The start pose of every piece, and the stretch's end exactly at its last piece's end.

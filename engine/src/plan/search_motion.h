@@ -64,6 +64,8 @@ struct ShotProfile {
   int dwell = 0;             ///< samples standing at every change of gear
   bool dwell_first = false;  ///< stand `dwell` samples before the first piece too
   double min_stretch = 0.0;  ///< m, a stretch between cusps shorter than this is refused
+  /// m, a stretch that ends in a cusp must end in a straight at least this long
+  double cusp_straight = 0.0;
 };
 
 /// Samples of `pieces` driven from `from`: the pieces of one gear form a stretch that is
@@ -72,7 +74,8 @@ struct ShotProfile {
 /// to whole samples (the peak lowered to fit, so the stop falls on a sample and the last
 /// sample moves accel dt^2 / 2); pieces shorter than a sample fall between samples.
 /// nullopt when the first stretch is too short to brake from v0 to rest, starts moving in
-/// the other gear, or a stretch is shorter than min_stretch.
+/// the other gear, a stretch is shorter than min_stretch, or one ends in a cusp after less
+/// than cusp_straight of straight.
 std::optional<Samples> sample_curve(const Pose& from, Gear gear,
                                     const std::vector<CurvePiece>& pieces,
                                     const ShotProfile& profile, double dt);
