@@ -232,6 +232,37 @@ TEST(SearchPlanner, AGoalInAClosedPenExhaustsTheBudgetAndFails) {
   EXPECT_LT(seconds, 60.0);  // a budget, not a hang (about a second here)
 }
 
+// Generated yards: antipodal rings (whose shots once ended in a Reeds-Shepp piece of a few
+// hundredths of a millimetre, 3e-6 above kappa_max by the checker) and random yards. Every
+// plan found passes the checker and keeps to the acceleration limit.
+TEST(SearchPlanner, GeneratedYardsGetValidAccelerationLimitedPlans) {
+  int converged = 0;
+  for (const auto& [kind, seeds] :
+       std::vector<std::pair<std::string, int>>{{"antipodal", 10}, {"random", 3}})
+    for (int n = 0; n < seeds; ++n) {
+      GeneratorRequest request;
+      request.kind = kind;
+      request.seed = 1000000 + static_cast<std::uint64_t>(n);
+      request.vehicles = 4;
+      const GeneratorResult generated = generate_scenario(request);
+      ASSERT_TRUE(generated.ok()) << generated.error;
+      const Scenario& s = *generated.scenario;
+      const PlanResult plan = plan_search(s);
+      if (plan.status != PlannerStatus::converged) {
+        EXPECT_EQ(plan.status, PlannerStatus::failed) << plan.message;
+        continue;
+      }
+      ++converged;
+      const PlanVerdict verdict = check_plan(s, plan.trajectories);
+      EXPECT_TRUE(verdict.valid())
+          << kind << " " << request.seed << ": "
+          << (verdict.violations.empty() ? ""
+                                         : plan_violation_name(verdict.violations.front().kind));
+      expect_acceleration_limited(s, plan);
+    }
+  EXPECT_GE(converged, 10);
+}
+
 TEST(SearchPlanner, PointModelsAreRefused) {
   Scenario s = open_yard({car("p", {0, 0, 0}, {5, 0, 0})});
   s.vehicles[0].model = *named_vehicle_model("point");

@@ -136,19 +136,20 @@ class VehicleSearch {
     std::vector<Motion> out;
     if (node.moving) {
       const GearMotion& g = p_.in(node.gear);
-      for (double kappa : kappas)
+      for (double kappa : kappas) {
         out.push_back({kappa, node.gear, 0, g.cruise_moves, g.speed, g.speed, false});
-      // Braking to rest on a straight: the tracker stops there on the line and heading.
-      out.push_back({0.0, node.gear, 0, g.ramp_moves, g.speed, 0.0, false});
+        out.push_back({kappa, node.gear, 0, g.ramp_moves, g.speed, 0.0, false});
+      }
       return out;
     }
     for (Gear gear : {Gear::forward, Gear::reverse}) {
       if (gear == Gear::reverse && !p_.can_reverse()) continue;
       const GearMotion& g = p_.in(gear);
       const int dwell = node.parent >= 0 && gear != node.gear ? p_.dwell_samples : 0;
-      for (double kappa : kappas)
+      for (double kappa : kappas) {
         out.push_back({kappa, gear, dwell, g.ramp_moves, 0.0, g.speed, false});
-      out.push_back({0.0, gear, dwell, g.creep_moves, 0.0, g.creep_peak, true});
+        out.push_back({kappa, gear, dwell, g.creep_moves, 0.0, g.creep_peak, true});
+      }
     }
     out.push_back({0.0, node.gear, p_.wait_samples, 0, 0.0, 0.0, false});
     return out;
@@ -218,7 +219,6 @@ class VehicleSearch {
     profile.dwell = p_.dwell_samples;
     profile.dwell_first = node.parent >= 0;
     profile.min_stretch = p_.params->sample_motion;
-    profile.cusp_straight = p_.goal_straight;
     for (const std::vector<search::CurvePiece>& pieces : shot_curves(node.pose)) {
       std::optional<Samples> s = search::sample_curve(node.pose, node.gear, pieces, profile, p_.dt);
       if (!s || !search::end_exactly_at(*s, node.pose, goal, 1e-6)) continue;

@@ -26,7 +26,7 @@ struct SearchParams {
   /// Every plan ends in a straight this many times the scenario's tracker.lookahead (l_min)
   /// long: pure pursuit, its lookahead on that straight as the car brakes, stops on the line
   /// instead of cutting the last arc beside the goal. 0: the shot ends as it may.
-  double goal_straight_lookaheads = 1.5;
+  double goal_straight_lookaheads = 0.0;
   double sample_motion = 0.05;       ///< m, largest motion of any footprint point per sample
   double vehicle_clearance = 0.15;   ///< m, smallest footprint gap to another vehicle
   double obstacle_clearance = 0.1;   ///< m, smallest footprint gap to an obstacle or wall
