@@ -1,8 +1,9 @@
 #pragma once
 /// \file search_planner.h
 /// The search planner: a space-time hybrid A* per vehicle over the car's motion (arcs of
-/// the body centre's full-lock radius left and right and straight, forward and reverse,
-/// and waiting), prioritised across the fleet. Each vehicle is planned against the static
+/// turn_radius_factor x R_min left and right and straight, forward and reverse, each from
+/// rest or cruise, accelerating and braking at accel_fraction of max_accel, and waiting),
+/// prioritised across the fleet. Each vehicle is planned against the static
 /// world and against the vehicles planned before it at the same time; a vehicle that has
 /// arrived stays at its goal, and vehicles not yet planned stand at their starts for
 /// SearchParams::start_hold.
@@ -47,10 +48,11 @@ struct SearchParams {
 /// Plans every car-like vehicle of the scenario (see the file comment). Status converged
 /// with one trajectory per vehicle at one uniform dt (speeds within cruise_speed_fraction
 /// of max_speed forward and of max_reverse_speed in reverse, curvature within kappa_max between
-/// cusps, ending exactly at the goal pose, `gears` and `end_headings` set); invalid_input with a
-/// message that names the vehicles and why (budget exhausted, start or goal blocked) when no plan
-/// is found, and for point models or bad settings. Deterministic: the same input gives the same
-/// plan.
+/// cusps, speed changing at most accel_fraction x max_accel from rest to rest, ending exactly
+/// at the goal pose, `gears` and `end_headings` set); failed with a message that names the
+/// vehicles and why (budget exhausted, start or goal blocked) when no plan is found;
+/// invalid_input for point models or bad settings. Deterministic: the same input gives the
+/// same plan.
 PlanResult plan_search(const Scenario& scenario, const SearchParams& params = {});
 
 }  // namespace fleetbed
