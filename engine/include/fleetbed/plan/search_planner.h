@@ -1,8 +1,9 @@
 #pragma once
 /// \file search_planner.h
 /// The search planner: a space-time hybrid A* per vehicle over the car's motion (arcs of
-/// the body centre's full-lock radius left and right and straight, forward and reverse,
-/// and waiting), prioritised across the fleet. Each vehicle is planned against the static
+/// turn_radius_factor x R_min left and right and straight, forward and reverse, each from
+/// rest or cruise, accelerating and braking at accel_fraction of max_accel, and waiting),
+/// prioritised across the fleet. Each vehicle is planned against the static
 /// world and against the vehicles planned before it at the same time; a vehicle that has
 /// arrived stays at its goal, and vehicles not yet planned stand at their starts for
 /// SearchParams::start_hold.
@@ -17,13 +18,23 @@ namespace fleetbed {
 /// the planner's; `fleetbed run --planner search` uses them as they are.
 struct SearchParams {
   double cruise_speed_fraction = 0.8;  ///< of max_speed forward, max_reverse_speed in reverse
-  double sample_motion = 0.05;         ///< m, largest motion of any footprint point per sample
-  double vehicle_clearance = 0.15;     ///< m, smallest footprint gap to another vehicle
-  double obstacle_clearance = 0.1;     ///< m, smallest footprint gap to an obstacle or wall
-  double reverse_cost_factor = 1.5;    ///< cost per metre reversed, against 1 forward
-  double cusp_cost = 3.0;              ///< m of cost added at every change of gear
-  double cusp_dwell = 1.0;             ///< s standing still at a cusp to change gear
-  double wait_duration = 0.5;          ///< s, the wait primitive
+  /// Share of max_accel the plan's speed changes at, at most: every stretch between rests
+  /// (start, wait, cusp, goal) starts and ends at rest.
+  double accel_fraction = 0.5;
+  /// Arcs are planned with the rear axle on this many times R_min (>= 1), so that the
+  /// tracker keeps steering in hand; the body centre's radius follows.
+  double turn_radius_factor = 1.15;
+  /// Every plan ends in a straight this many times the scenario's tracker.lookahead (l_min)
+  /// long: pure pursuit, its lookahead on that straight as the car brakes, stops on the line
+  /// instead of cutting the last arc beside the goal. 0: the shot ends as it may.
+  double goal_straight_lookaheads = 0.0;
+  double sample_motion = 0.05;       ///< m, largest motion of any footprint point per sample
+  double vehicle_clearance = 0.15;   ///< m, smallest footprint gap to another vehicle
+  double obstacle_clearance = 0.1;   ///< m, smallest footprint gap to an obstacle or wall
+  double reverse_cost_factor = 1.5;  ///< cost per metre reversed, against 1 forward
+  double cusp_cost = 3.0;            ///< m of cost added at every change of gear
+  double cusp_dwell = 1.0;           ///< s standing still at a cusp to change gear
+  double wait_duration = 0.5;        ///< s, the wait primitive
   /// s a vehicle not planned yet is taken to stand at its start: those planned before it
   /// keep off its start until then, and its own search must leave before they come.
   double start_hold = 5.0;
@@ -37,10 +48,11 @@ struct SearchParams {
 /// Plans every car-like vehicle of the scenario (see the file comment). Status converged
 /// with one trajectory per vehicle at one uniform dt (speeds within cruise_speed_fraction
 /// of max_speed forward and of max_reverse_speed in reverse, curvature within kappa_max between
-/// cusps, ending exactly at the goal pose, `gears` and `end_headings` set); invalid_input with a
-/// message that names the vehicles and why (budget exhausted, start or goal blocked) when no plan
-/// is found, and for point models or bad settings. Deterministic: the same input gives the same
-/// plan.
+/// cusps, speed changing at most accel_fraction x max_accel from rest to rest, ending exactly
+/// at the goal pose, `gears` and `end_headings` set); failed with a message that names the
+/// vehicles and why (budget exhausted, start or goal blocked) when no plan is found;
+/// invalid_input for point models or bad settings. Deterministic: the same input gives the
+/// same plan.
 PlanResult plan_search(const Scenario& scenario, const SearchParams& params = {});
 
 }  // namespace fleetbed
