@@ -30,6 +30,7 @@ struct BatchCommandOptions {
   std::vector<std::string> scenarios;  ///< scenario files instead of a generator
   std::string plans;                   ///< folder of external plans, one per scenario file
   double step_time = 0.0;              ///< s per CL-CBS step; 0 = the smallest within max_speed
+  bool retime = false;                 ///< retime CL-CBS solutions (ExternalPlanOptions::retime)
   int jobs = 0;
   std::string out = "batch";
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
@@ -132,9 +133,11 @@ int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& 
     std::snprintf(name, sizeof name, "run-%05ld", row.index);
     const std::string dir = join_path(join_path(out, "failures"), name);
     const RunRecord record = sim::run_record(
-        scenario, input.plan_file.empty()
-                      ? sim::run_scenario(scenario, spec.planner)
-                      : sim::run_plan_file(scenario, input.plan_file, spec.plan_options));
+        input.plan_file.empty()
+            ? scenario
+            : with_plan_file_resolution(scenario, input.plan_file, spec.plan_options),
+        input.plan_file.empty() ? sim::run_scenario(scenario, spec.planner)
+                                : sim::run_plan_file(scenario, input.plan_file, spec.plan_options));
     write_run_folder(dir, record);
     RenderOptions video;
     video.video = true;
@@ -212,6 +215,7 @@ int run_batch_command(const BatchCommandOptions& opt) {
     auto scenarios = std::make_shared<std::vector<Scenario>>();
     auto plan_files = std::make_shared<std::vector<std::string>>();
     spec.plan_options.step_time = opt.step_time;
+    if (opt.retime) spec.plan_options.retime = RetimeOptions{};
     for (const std::string& path : opt.scenarios) {
       // Placement unchecked: an instance whose starts or goals conflict becomes a row
       // "invalid_instance" (run_batch(), footprint_conflicts()), not a refused batch.
@@ -246,7 +250,9 @@ int run_batch_command(const BatchCommandOptions& opt) {
       return input;
     };
     spec.manifest["source"] = {{"files", opt.scenarios}};
-    if (external) spec.manifest["plans"] = {{"folder", opt.plans}, {"step_time", opt.step_time}};
+    if (external)
+      spec.manifest["plans"] = {
+          {"folder", opt.plans}, {"step_time", opt.step_time}, {"retime", opt.retime}};
   }
 
   sim::BatchOptions options;
@@ -333,6 +339,9 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
                       "folder of external plans: scenario NAME.yaml runs DIR/NAME.yaml (a CL-CBS "
                       "solution) or DIR/NAME.csv (plan.csv); none: row status plan_missing")
           ->excludes(planner);
+  sub->add_flag("--retime", opt->retime,
+                "retime CL-CBS solutions: rest to rest per stretch between cusps and waits, at "
+                "0.9 max_accel (docs/interop.md)");
   sub->add_option("--step-time", opt->step_time,
                   "s per step of the CL-CBS solutions (default: the smallest at which no step "
                   "needs more than the vehicle's max_speed)")

@@ -22,6 +22,7 @@ struct CheckOptions {
   std::string plan;
   double step_time = 0.0;  ///< s per CL-CBS step; 0 = the smallest within max_speed
   bool json = false;
+  bool retime = false;  ///< retime a CL-CBS solution (ExternalPlanOptions::retime)
   ScenarioOverrides overrides;
 };
 
@@ -30,6 +31,7 @@ int run_check(const CheckOptions& opt) {
   if (!scenario) return kExitBadInput;
   ExternalPlanOptions options;
   options.step_time = opt.step_time;
+  if (opt.retime) options.retime = RetimeOptions{};
   options.require_every_vehicle = false;  // a vehicle without a plan is the checker's verdict
   const ExternalPlanRead plan = read_external_plan_file(*scenario, opt.plan, options);
   if (!plan.ok()) {
@@ -38,7 +40,7 @@ int run_check(const CheckOptions& opt) {
   }
   const std::vector<Trajectory>& ordered = plan.plan->trajectories;
 
-  const PlanVerdict verdict = check_plan(*scenario, ordered);
+  const PlanVerdict verdict = check_plan(with_plan_resolution(*scenario, plan), ordered);
   if (opt.json) {
     std::cout << plan_verdict_json(verdict);
   } else {
@@ -61,6 +63,9 @@ void add_check_command(CLI::App& app, CommandFn& selected) {
                   "s per step of a CL-CBS solution (default: the smallest at which no step "
                   "needs more than the vehicle's max_speed)")
       ->check(number_between(0.0, 3600.0, true));
+  sub->add_flag("--retime", opt->retime,
+                "retime a CL-CBS solution: rest to rest per stretch between cusps and waits, at "
+                "0.9 max_accel (docs/interop.md)");
   sub->add_flag("--json", opt->json, "print the verdict and every violation as JSON");
   add_planner_override_options(sub, opt->overrides);
   sub->callback([opt, &selected] { selected = [opt] { return run_check(*opt); }; });

@@ -88,6 +88,8 @@ std::string scenario_keys_markdown() {
   table<SimParams>(out, {{"default", SimParams{}}});
   out << "\n### `render:`\n\n";
   table<RenderParams>(out, {{"default", RenderParams{}}});
+  out << "\n### `check:`\n\n";
+  table<PlanCheckParams>(out, {{"default", PlanCheckParams{}}});
   out << "\n### Vehicle models (`model:`)\n\n";
   out << "An inline model starts from `base` (default `agv`) and overrides the keys it gives; it "
          "may also set "

@@ -27,6 +27,7 @@ struct RunOptions {
   std::string planner = "chomp";
   std::string plan;        ///< an external plan file (plan.csv or a CL-CBS solution)
   double step_time = 0.0;  ///< s per CL-CBS step; 0 = the smallest within max_speed
+  bool retime = false;     ///< retime a CL-CBS solution (ExternalPlanOptions::retime)
   ScenarioOverrides overrides;
   RenderOptions render;  ///< --video, --frames, --figures, --fps, --size
 };
@@ -114,6 +115,7 @@ int run_run(const RunOptions& opt) {
   parse_enum(opt.planner, planner);  // checked by the option
   ExternalPlanOptions plan_options;
   plan_options.step_time = opt.step_time;
+  if (opt.retime) plan_options.retime = RetimeOptions{};
   sim::RunResult run = opt.plan.empty() ? sim::run_scenario(*scenario, planner)
                                         : sim::run_plan_file(*scenario, opt.plan, plan_options);
   if (run.status == sim::RunStatus::plan_failed || run.status == sim::RunStatus::invalid_input) {
@@ -123,7 +125,9 @@ int run_run(const RunOptions& opt) {
     return kExitBadInput;
   }
 
-  const RunRecord record = sim::run_record(*scenario, std::move(run));
+  const RunRecord record = sim::run_record(
+      opt.plan.empty() ? *scenario : with_plan_file_resolution(*scenario, opt.plan, plan_options),
+      std::move(run));
   write_run_folder(opt.out, record);
   print_summary(record, opt.out);
   // A collision or a missed goal is a result, not an error: exit 0 unless rendering failed.
@@ -150,6 +154,9 @@ void add_run_command(CLI::App& app, CommandFn& selected) {
                       "execute this plan instead of planning: fleetbed's plan.csv (FILE.csv) or "
                       "a CL-CBS solution (YAML); docs/interop.md")
           ->excludes(planner);
+  sub->add_flag("--retime", opt->retime,
+                "retime a CL-CBS solution: rest to rest per stretch between cusps and waits, at "
+                "0.9 max_accel (docs/interop.md)");
   sub->add_option("--step-time", opt->step_time,
                   "s per step of a CL-CBS solution (default: the smallest at which no step "
                   "needs more than the vehicle's max_speed)")

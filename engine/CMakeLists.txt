@@ -57,6 +57,7 @@ target_sources(fleetbed_engine PRIVATE
   src/record/csv.cpp
   src/record/files.cpp
   src/record/external_plan.cpp
+  src/record/external_plan_retime.cpp
   src/record/output.cpp
   src/record/report_json.cpp
   src/record/run_folder.cpp

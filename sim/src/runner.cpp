@@ -108,7 +108,7 @@ RunResult run_plan_file(const Scenario& scenario, const std::string& path,
   RunResult run;
   if (read.ok()) {
     read.plan->wall_time_s = read_s;
-    run = run_external_plan(scenario, *read.plan);
+    run = run_external_plan(with_plan_resolution(scenario, read), *read.plan);
   } else {
     run.planner = PlannerChoice::external;
     run.status = RunStatus::plan_failed;

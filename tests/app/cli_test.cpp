@@ -61,7 +61,7 @@ TEST(Cli, PlanWritesItsFiles) {
   for (const char* key :
        {"\"preset\": \"thesis2015\"", "\"status\"", "\"iterations\"", "\"final_grad_norm\"",
         "\"wall_time_s\"", "\"min_separation\"", "\"min_obstacle_clearance\"",
-        "\"plan_curvature_max\"", "\"plan_violations\"", "\"plan_start_curvature_ratio\"",
+        "\"plan_curvature_max\"", "\"plan_curvature_waypoints\"", "\"plan_start_curvature_ratio\"",
         "\"plan_end_headings\": false"})  // thesis2015 fixes positions only
     EXPECT_NE(report.find(key), std::string::npos) << key;
   const std::string conv = read(out / "convergence.csv");

@@ -15,6 +15,9 @@ VehicleSpec car(const std::string& name, Pose start, Pose goal) {
   v.start = start;
   v.goal = goal;
   v.model = *named_vehicle_model("agv");  // 1.2 m x 0.7 m, R_min = 0.8 / tan 35 deg, 1.5 m/s
+  // These plans start and stop at full speed; accelerations have tests of their own
+  // (PlanCheck.Acceleration...), with the agv's own max_accel.
+  v.model.max_accel = 1e6;
   return v;
 }
 
@@ -150,6 +153,7 @@ TEST(PlanCheck, CurvatureIsTheRearAxlesAtFullLockAndAtBothEnds) {
     Scenario s;
     s.vehicles = {car("a", a.start, a.goal)};
     s.vehicles[0].model = model;
+    s.vehicles[0].model.max_accel = 1e6;  // the plan starts at speed
     return check_plan(s, {a.plan});
   };
   const PlanVerdict full_lock = check(r_min);
@@ -225,6 +229,112 @@ TEST(PlanCheck, ObstaclesAndWalls) {
   ASSERT_EQ(v.violations.size(), 1u);
   EXPECT_EQ(v.violations[0].kind, PlanViolationKind::wall_overlap);
   EXPECT_NEAR(v.violations[0].amount, 0.6 + 0.025 - 0.2, 1e-6);  // the nose 0.4 m past the wall
+}
+
+// A trapezoid speed profile sampled at dt: the waypoints are s(k dt) of a profile that
+// accelerates at `accel` from rest to `peak`, cruises, and brakes at `accel` to rest. Segment
+// speeds are then the profile's means over each dt, whose differences are accel * dt inside a
+// ramp (a_k = accel exactly) and less where a ramp begins or ends.
+Trajectory trapezoid(double accel, double peak, double cruise_s, double dt) {
+  const double ramp = peak / accel, total = 2.0 * ramp + cruise_s;
+  const auto s = [&](double t) {
+    if (t < ramp) return 0.5 * accel * t * t;
+    if (t < ramp + cruise_s) return 0.5 * peak * ramp + peak * (t - ramp);
+    const double left = total - t;
+    return peak * (ramp + cruise_s) - 0.5 * accel * left * left;
+  };
+  Trajectory tr;
+  tr.vehicle = "a";
+  tr.dt = dt;
+  const int n = static_cast<int>(std::lround(total / dt));
+  for (int k = 0; k <= n; ++k) tr.points.push_back({s(k * dt), 0.0});
+  return tr;
+}
+
+Scenario one_agv(double goal_x) {
+  Scenario s;
+  s.vehicles = {car("a", {0, 0, 0}, {goal_x, 0, 0})};
+  s.vehicles[0].model = *named_vehicle_model("agv");  // max_accel 1 m/s^2, max_speed 1.5 m/s
+  return s;
+}
+
+TEST(PlanCheck, AccelerationTrapezoidAtMaxAccelIsValidAndTwoPercentMoreIsNot) {
+  const double a_max = named_vehicle_model("agv")->max_accel;
+  ASSERT_EQ(a_max, 1.0);
+  // 1 s up to 1 m/s, 2 s at it, 1 s down: 3 m. Waypoints 0.1 s apart, exact in binary to
+  // within rounding, so every a_k is a_max to ~1e-14.
+  const Trajectory at_limit = trapezoid(a_max, 1.0, 2.0, 0.1);
+  const PlanVerdict valid = check_plan(one_agv(at_limit.points.back().x()), {at_limit});
+  EXPECT_TRUE(valid.valid()) << plan_violation_name(valid.violations[0].kind) << " at "
+                             << valid.violations[0].time << ": " << valid.violations[0].amount;
+
+  const Trajectory over = trapezoid(1.02 * a_max, 1.02, 2.0, 0.1);
+  const PlanVerdict invalid = check_plan(one_agv(over.points.back().x()), {over});
+  ASSERT_FALSE(invalid.valid());
+  // The ramps' inner waypoints (a_k = 1.02 a_max), not waypoint 0 (the first segment's mean
+  // speed is half a step's worth, a_0 = 0.51 a_max) nor the ramps' ends.
+  for (const PlanViolation& v : invalid.violations) {
+    EXPECT_EQ(v.kind, PlanViolationKind::acceleration);
+    EXPECT_NEAR(v.amount, 1.02, 1e-9);
+    EXPECT_GT(v.time, 0.05);
+  }
+  EXPECT_NEAR(invalid.violations.front().time, 0.1, 1e-12);
+}
+
+TEST(PlanCheck, APlanThatStartsAtCruiseSpeedAsksForTheImpossibleAtZero) {
+  // 1 m/s from the first segment: the car at rest before it must reach 1 m/s within one dt
+  // (0.5 s): 2 m/s^2, and stop as fast at the end.
+  Scenario s = one_agv(5.0);
+  const PlanVerdict v = check_plan(s, {line("a", {0, 0}, {5, 0}, 10, 0.5)});
+  ASSERT_EQ(v.violations.size(), 2u);
+  EXPECT_EQ(v.violations[0].kind, PlanViolationKind::acceleration);
+  EXPECT_EQ(v.violations[0].time, 0.0);
+  EXPECT_NEAR(v.violations[0].amount, 2.0, 1e-12);
+  EXPECT_NEAR(v.violations[1].time, 5.0, 1e-12);
+  // A key of the scenario: a tolerance of 100 % passes it.
+  s.check.accel_tolerance = 1.0;
+  EXPECT_TRUE(check_plan(s, {line("a", {0, 0}, {5, 0}, 10, 0.5)}).valid());
+}
+
+TEST(PlanCheck, EndHeadingsThePlanCarriesAreJudgedAgainstTheScenario) {
+  Scenario s;
+  s.vehicles = {car("a", {0, 0, 0}, {15, 0, 0})};
+  Trajectory tr = line("a", {0, 0}, {15, 0}, 10, 1.0);
+  tr.end_headings = EndHeadings{0.0, 0.02};  // ends 0.02 rad off the goal heading
+  const PlanVerdict v = check_plan(s, {tr});
+  ASSERT_EQ(kinds(v), std::vector<PlanViolationKind>{PlanViolationKind::goal_pose});
+  EXPECT_NEAR(v.violations[0].amount, 0.02, 1e-15);
+  EXPECT_NEAR(v.violations[0].time, 10.0, 1e-15);
+  s.check.heading_tolerance = 0.03;
+  EXPECT_TRUE(check_plan(s, {tr}).valid());
+  tr.end_headings = EndHeadings{-0.05, 0.0};  // the start, the short way round
+  EXPECT_EQ(kinds(check_plan(s, {tr})),
+            std::vector<PlanViolationKind>{PlanViolationKind::start_pose});
+}
+
+// Waypoints rounded to 2 decimals (a file's precision) move a full-lock arc's Menger
+// curvature above kappa_max; judged within the rounding (coordinate_resolution, the
+// rounding's half-unit in both coordinates) the plan is what it was made as, valid.
+TEST(PlanCheck, RoundedWaypointsAreJudgedWithinTheirRounding) {
+  const VehicleModel model = *named_vehicle_model("clcbs");
+  AxleArc a = axle_arc(model.min_turning_radius(), model.wheelbase, 12, 2.0);
+  for (Vec2& p : a.plan.points)
+    p = {std::round(p.x() * 100.0) / 100.0, std::round(p.y() * 100.0) / 100.0};
+  Scenario s;
+  s.vehicles = {car("a", a.start, a.goal)};
+  s.vehicles[0].model = model;
+  s.vehicles[0].model.max_accel = 1e6;
+  const PlanVerdict exact = check_plan(s, {a.plan});
+  ASSERT_FALSE(exact.valid());
+  for (const PlanViolation& v : exact.violations) {
+    EXPECT_EQ(v.kind, PlanViolationKind::curvature);
+    // A rounding's worth: at most 4 * 0.0071 m / (2 m)^2 = 0.0071 /m, 2 % of kappa_max.
+    EXPECT_LT(v.amount, 1.03);
+  }
+  s.check.coordinate_resolution = 0.005 * std::sqrt(2.0);
+  const PlanVerdict within = check_plan(s, {a.plan});
+  EXPECT_TRUE(within.valid()) << plan_violation_name(within.violations[0].kind) << " at "
+                              << within.violations[0].time;
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 // and every error with its place.
 #include "fleetbed/record/external_plan.h"
 
+#include "fleetbed/plan/plan_check.h"
+
 #include "fleetbed/scenario/import_clcbs.h"
 
 #include <gtest/gtest.h>
@@ -82,6 +84,57 @@ TEST(ExternalPlan, ClcbsSolutionInScenarioOrderWithBodyCentresGearsAndStepTime) 
   EXPECT_DOUBLE_EQ(a0.dt, 2.0);
   EXPECT_DOUBLE_EQ(a1.dt, 2.0);
   EXPECT_PRED2(contains, plan.message, "smallest step time");
+}
+
+// The file's precision: CL-CBS writes six significant digits, so 62.9464 is known to
+// 5e-5 m and 4.63171 rad to 5e-6 rad; the resolution adds both coordinates' rounding and
+// the centre's share of the yaw's (0.5 m from the axle).
+TEST(ExternalPlan, CoordinateResolutionFromTheFilesDigits) {
+  Scenario s = two_cars();
+  const char* six = R"(schedule:
+  agent0:
+    - {x: 62.9464, y: 5, yaw: 4.63171, t: 0}
+  agent1:
+    - {x: 20, y: 10.5, yaw: 0, t: 0}
+)";
+  const ExternalPlanRead r = read_external_plan_text(s, six, "sol.yaml");
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_NEAR(r.coordinate_resolution, std::sqrt(2.0) * 5e-5 + 0.5 * 5e-6, 1e-15);
+  EXPECT_EQ(with_plan_resolution(s, r).check.coordinate_resolution, r.coordinate_resolution);
+  s.check.coordinate_resolution = 1.0;  // a larger key stays
+  EXPECT_EQ(with_plan_resolution(s, r).check.coordinate_resolution, 1.0);
+  EXPECT_EQ(read(kSolution).coordinate_resolution > 0.0, true);  // "0.644": 3 digits
+}
+
+// Retimed, a CL-CBS plan keeps its poses at the stretch ends and its gears, starts and ends
+// every stretch at rest, and asks the checker for no acceleration above max_accel.
+TEST(ExternalPlan, RetimedPlanStartsAndStopsWithinMaxAccel) {
+  ExternalPlanOptions options;
+  options.retime = RetimeOptions{};
+  const ExternalPlanRead r = read(kSolution, "sol.yaml", options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  const Trajectory& a0 = r.plan->trajectories[0];
+  EXPECT_EQ(a0.dt, 0.1);
+  EXPECT_NEAR(a0.points.front().x(), 10.5, 1e-12);
+  EXPECT_NEAR(a0.points.back().x(), 11.5, 1e-12);
+  ASSERT_TRUE(a0.has_reverse());
+  // 2 m forward at 0.9 m/s^2 up to agent0's 1 m/s: a trapezoid of 2 / 1 + 1 / 0.9 s, in
+  // whole 0.1 s; a wait of one step time (2 s); 1 m back, a triangle of 2 sqrt(1 / 0.9) s.
+  const double forward = std::ceil((2.0 + 1.0 / 0.9) / 0.1 - 1e-9) * 0.1;
+  const double back = std::ceil(2.0 * std::sqrt(1.0 / 0.9) / 0.1 - 1e-9) * 0.1;
+  EXPECT_NEAR(a0.duration(), forward + 2.0 + back, 1e-9);
+  Scenario s = two_cars();
+  s.vehicles[0].start = {10.5, 5, 0};
+  s.vehicles[0].goal = {11.5, 5, 0};
+  s.vehicles[1].start = {20.0 + 0.5 * std::cos(0.644), 10.0 - 0.5 * std::sin(0.644), -0.644};
+  s.vehicles[1].goal = {18.4 + 0.5 * std::cos(0.644), 11.2 - 0.5 * std::sin(0.644), -0.644};
+  for (const PlanViolation& v : check_plan(s, r.plan->trajectories).violations)
+    EXPECT_NE(v.kind, PlanViolationKind::acceleration) << v.vehicles[0] << " at " << v.time;
+  // Without retiming the same plan starts at speed.
+  bool starts_at_speed = false;
+  for (const PlanViolation& v : check_plan(s, read(kSolution).plan->trajectories).violations)
+    starts_at_speed |= v.kind == PlanViolationKind::acceleration && v.time == 0.0;
+  EXPECT_TRUE(starts_at_speed);
 }
 
 TEST(ExternalPlan, StepTimeOverrideAndTheRuleAlone) {

@@ -208,6 +208,15 @@ const Malformed kMalformed[] = {
     {"render size too small",
      "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nrender: {width: 4}\n", 3,
      "render.width", "between"},
+    {"check tolerance negative",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\ncheck: {accel_tolerance: -1}\n",
+     3, "check.accel_tolerance", "must not be negative"},
+    {"check unknown key",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\ncheck:\n  headings: 1\n", 4,
+     "check.headings", ""},
+    {"check heading tolerance above half a turn",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\ncheck: {heading_tolerance: 4}\n",
+     3, "check.heading_tolerance", "at most"},
 };
 
 void PrintTo(const Malformed& m, std::ostream* os) { *os << m.label; }
@@ -246,6 +255,30 @@ TEST(ScenarioOverride, SetsAPlannerKey) {
   EXPECT_EQ(s.planner.interference, InterferenceMethod::unit);
   EXPECT_FALSE(apply_override(s, "sim.duration=12.5").has_value());
   EXPECT_DOUBLE_EQ(s.sim.duration, 12.5);
+}
+
+// The checker's tolerances are scenario keys like any other: loaded, overridden, defaulted.
+TEST(ScenarioLoader, CheckSectionSetsThePlanCheckersTolerances) {
+  const ScenarioLoad load = load_scenario_text(
+      "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\n"
+      "check: {position_tolerance: 0.05, heading_tolerance: 0.1, accel_tolerance: 0.5,\n"
+      "        sample_spacing: 0.02, coordinate_resolution: 1e-4}\n",
+      "check.yaml");
+  ASSERT_TRUE(load.ok()) << load.error->to_string();
+  const PlanCheckParams& c = load.scenario->check;
+  EXPECT_EQ(c.position_tolerance, 0.05);
+  EXPECT_EQ(c.heading_tolerance, 0.1);
+  EXPECT_EQ(c.accel_tolerance, 0.5);
+  EXPECT_EQ(c.sample_spacing, 0.02);
+  EXPECT_EQ(c.coordinate_resolution, 1e-4);
+  EXPECT_EQ(c.curvature_tolerance, PlanCheckParams{}.curvature_tolerance);  // not given
+  Scenario s = *load.scenario;
+  EXPECT_FALSE(apply_override(s, "check.speed_tolerance=0.1").has_value());
+  EXPECT_EQ(s.check.speed_tolerance, 0.1);
+  const auto bad = apply_override(s, "check.sample_spacing=0");
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_EQ(bad->key, "check.sample_spacing");
+  EXPECT_EQ(s.check.sample_spacing, 0.02);
 }
 
 TEST(ScenarioOverride, RejectsBadOverridesAndLeavesTheScenarioAlone) {

@@ -68,9 +68,9 @@ TEST(RunCommand, WritesEveryFileAndIsDeterministic) {
                           "min_obstacle_clearance", "planner", "vehicles"})
     EXPECT_TRUE(report.contains(key)) << key;
   for (const auto& v : report["vehicles"])
-    for (const char* key :
-         {"reached_goal", "time_to_goal", "path_length", "cross_track_rms", "cross_track_max",
-          "schedule_error_max", "plan_violations", "steer_saturation_s", "demanded_curvature_max"})
+    for (const char* key : {"reached_goal", "time_to_goal", "path_length", "cross_track_rms",
+                            "cross_track_max", "schedule_error_max", "plan_curvature_waypoints",
+                            "steer_saturation_s", "demanded_curvature_max"})
       EXPECT_TRUE(v.contains(key)) << key;
   EXPECT_EQ(
       read(a / "trace.csv").rfind("t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n", 0),

@@ -91,8 +91,56 @@ double read_number(const std::string& file, const YAML::Node& map, const char* n
 
 // ---- CL-CBS solution: schedule: {agentN: [{x, y, yaw, t}, ...]}
 
+/// Significant digits of a number as written ("62.9464": 6, "0.5": 1, "21": 2).
+int significant_digits(const std::string& text) {
+  int digits = 0, zeros = 0;
+  bool leading = true, point = false;
+  for (const char c : text) {
+    if (c == 'e' || c == 'E') break;
+    if (c == '.') point = true;
+    if (c < '0' || c > '9') continue;
+    if (leading && c == '0') continue;
+    leading = false;
+    if (c == '0' && !point) {
+      ++zeros;  // trailing zeros of a whole number say nothing of its precision
+    } else {
+      digits += zeros + 1;
+      zeros = 0;
+    }
+  }
+  return digits;
+}
+
+/// The rounding of a file that writes `digits` significant digits: half a unit in the last
+/// digit of the largest magnitude among `values`.
+double rounding_of(const std::vector<double>& values, int digits) {
+  double largest = 0.0;
+  for (const double v : values) largest = std::max(largest, std::abs(v));
+  if (largest == 0.0 || digits <= 0) return 0.0;
+  return 0.5 * std::pow(10.0, std::floor(std::log10(largest)) + 1.0 - digits);
+}
+
+/// Significant digits the file writes: the most any of its numbers has. Numbers printed by
+/// a C++ stream (CL-CBS) have at most its precision, 6 by default, and fewer only where
+/// trailing zeros were dropped.
+struct Precision {
+  int digits = 0;
+  std::vector<double> positions, yaws;
+  void note(const YAML::Node& node, double value, bool yaw) {
+    digits = std::max(digits, significant_digits(node.Scalar()));
+    (yaw ? yaws : positions).push_back(value);
+  }
+  /// m: both coordinates' rounding, and the centre's share of the yaw's (0.5 m from the
+  /// rear axle, clcbs_pose_to_fleetbed()).
+  double resolution() const {
+    return std::sqrt(2.0) * rounding_of(positions, digits) +
+           0.5 * clcbs_vehicle_model().wheelbase * rounding_of(yaws, digits);
+  }
+};
+
 PlanResult read_clcbs_solution(const Scenario& scenario, const std::string& text,
-                               const std::string& file, const ExternalPlanOptions& options) {
+                               const std::string& file, const ExternalPlanOptions& options,
+                               double& resolution) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -109,6 +157,8 @@ PlanResult read_clcbs_solution(const Scenario& scenario, const std::string& text
     fail_at(file, schedule, "schedule", "expected a map from agent names to lists of states");
 
   std::map<int, Trajectory> by_index;
+  std::map<int, std::vector<Pose>> poses_of;
+  Precision precision;
   for (const auto& entry : schedule) {
     const std::string name = entry.first.as<std::string>();
     const std::string key = "schedule." + name;
@@ -129,6 +179,9 @@ PlanResult read_clcbs_solution(const Scenario& scenario, const std::string& text
       const double y = read_number(file, state, "y", at);
       const double yaw = read_number(file, state, "yaw", at);
       const double t = read_number(file, state, "t", at);
+      precision.note(state["x"], x, false);
+      precision.note(state["y"], y, false);
+      precision.note(state["yaw"], yaw, true);
       if (t != static_cast<double>(k))
         fail_at(file, state["t"], at + ".t",
                 "expected step index " + std::to_string(k) + " (the states' t count 0, 1, 2, ...)");
@@ -142,7 +195,9 @@ PlanResult read_clcbs_solution(const Scenario& scenario, const std::string& text
     tr.gears = gears_from_motion(poses);
     if (!tr.has_reverse()) tr.gears.clear();
     by_index.emplace(index, std::move(tr));
+    poses_of.emplace(index, std::move(poses));
   }
+  resolution = precision.resolution();
   const YAML::Mark mark = schedule.Mark();
   PlanResult plan;
   plan.trajectories = in_scenario_order(scenario, std::move(by_index), options, file, mark.line + 1,
@@ -152,11 +207,28 @@ PlanResult read_clcbs_solution(const Scenario& scenario, const std::string& text
   const bool chosen = options.step_time == 0.0;
   const double dt = chosen ? clcbs_step_time(scenario, plan.trajectories) : options.step_time;
   std::size_t steps = 0;
-  for (Trajectory& tr : plan.trajectories) {
+  for (std::size_t i = 0; i < plan.trajectories.size(); ++i) {
+    Trajectory& tr = plan.trajectories[i];
     tr.dt = dt;
     steps = std::max(steps, tr.points.size() > 0 ? tr.points.size() - 1 : 0);
+    const auto poses = poses_of.find(static_cast<int>(i));
+    if (options.retime && poses != poses_of.end()) {
+      const std::vector<Gear> gears = gears_from_motion(poses->second);
+      Trajectory retimed =
+          retime_poses(poses->second, gears, scenario.vehicles[i].model, dt, *options.retime);
+      retimed.vehicle = tr.vehicle;
+      tr = std::move(retimed);
+    }
   }
   char message[200];
+  if (options.retime) {
+    std::snprintf(message, sizeof message,
+                  "CL-CBS solution: %zu steps, retimed at %.6g s (%.3g of max_accel; a wait "
+                  "%.6g s)",
+                  steps, options.retime->dt, options.retime->accel_fraction, dt);
+    plan.message = message;
+    return plan;
+  }
   std::snprintf(message, sizeof message, "CL-CBS solution: %zu steps of %.6g s (%s)", steps, dt,
                 chosen ? "the smallest step time within every vehicle's max_speed" : "--step-time");
   plan.message = message;
@@ -213,6 +285,8 @@ PlanResult read_plan_csv(const Scenario& scenario, const std::string& text, cons
                          const ExternalPlanOptions& options) {
   if (options.step_time != 0.0)
     fail(file, 0, 0, "", "a step time applies to CL-CBS solutions; plan.csv has its own times");
+  if (options.retime)
+    fail(file, 0, 0, "", "retiming applies to CL-CBS solutions; plan.csv has its own times");
   RunFileRead<std::vector<Trajectory>> read = parse_plan_csv(text, file);
   if (!read.ok()) throw ReadFailure{read.error};
   const CsvRows rows = check_plan_csv_times(text, file, read.value);
@@ -248,9 +322,10 @@ ExternalPlanRead read_external_plan_text(const Scenario& scenario, const std::st
   ExternalPlanRead result;
   result.format = external_plan_format(source);
   try {
-    PlanResult plan = result.format == ExternalPlanFormat::plan_csv
-                          ? read_plan_csv(scenario, text, source, options)
-                          : read_clcbs_solution(scenario, text, source, options);
+    PlanResult plan =
+        result.format == ExternalPlanFormat::plan_csv
+            ? read_plan_csv(scenario, text, source, options)
+            : read_clcbs_solution(scenario, text, source, options, result.coordinate_resolution);
     plan.status = PlannerStatus::external;
     plan.source = source;
     result.plan = std::move(plan);
@@ -272,6 +347,17 @@ ExternalPlanRead read_external_plan_file(const Scenario& scenario, const std::st
     return result;
   }
   return read_external_plan_text(scenario, *text, path, options);
+}
+
+Scenario with_plan_resolution(Scenario scenario, const ExternalPlanRead& read) {
+  scenario.check.coordinate_resolution =
+      std::max(scenario.check.coordinate_resolution, read.coordinate_resolution);
+  return scenario;
+}
+
+Scenario with_plan_file_resolution(const Scenario& scenario, const std::string& path,
+                                   const ExternalPlanOptions& options) {
+  return with_plan_resolution(scenario, read_external_plan_file(scenario, path, options));
 }
 
 std::vector<Gear> gears_from_motion(const std::vector<Pose>& poses) {

@@ -66,7 +66,7 @@ void visit_vehicle(Vehicle& v, F&& f) {
   f("cross_track_rms", v.cross_track_rms);
   f("cross_track_max", v.cross_track_max);
   f("schedule_error_max", v.schedule_error_max);
-  f("plan_violations", v.plan_violations);
+  f("plan_curvature_waypoints", v.plan_violations);
   f("plan_curvature_ratio_max", v.plan_curvature_ratio_max);
   f("steer_saturation_s", v.steer_saturation_s);
   f("demanded_curvature_max", v.demanded_curvature_max);
@@ -234,7 +234,7 @@ json plan_section(const PlanResult& plan, const PlanMetrics& m) {
 }
 
 /// Per planned vehicle: "name", "model", "max_curvature", "plan_curvature_max" (1/m),
-/// "plan_curvature_ratio_max" (largest |kappa| R_min), "plan_violations",
+/// "plan_curvature_ratio_max" (largest |kappa| R_min), "plan_curvature_waypoints",
 /// "plan_end_headings" (the start and goal are among the counted waypoints),
 /// "plan_start_curvature_ratio" and "plan_goal_curvature_ratio" (|kappa| R_min of the arcs
 /// joining the end headings to the path, counted or not; 0 for a point), "plan_length".
@@ -247,7 +247,7 @@ json plan_vehicle_entries(const Scenario& scenario, const PlanMetrics& m) {
     list.push_back({{"name", v.name},
                     {"model", v.model.name},
                     {"plan_curvature_max", p.curvature_max},
-                    {"plan_violations", p.violations},
+                    {"plan_curvature_waypoints", p.violations},
                     {"plan_curvature_ratio_max", p.worst_violation},
                     {"plan_end_headings", p.ends_counted},
                     {"plan_start_curvature_ratio", p.start_curvature * r_min},
@@ -356,8 +356,9 @@ json plan_check_section(const PlanVerdict& verdict) {
   json counts = json::object();
   for (const PlanViolationKind kind :
        {PlanViolationKind::start_pose, PlanViolationKind::goal_pose, PlanViolationKind::curvature,
-        PlanViolationKind::speed, PlanViolationKind::vehicle_overlap,
-        PlanViolationKind::obstacle_overlap, PlanViolationKind::wall_overlap})
+        PlanViolationKind::speed, PlanViolationKind::acceleration,
+        PlanViolationKind::vehicle_overlap, PlanViolationKind::obstacle_overlap,
+        PlanViolationKind::wall_overlap})
     counts[plan_violation_name(kind)] = 0;
   json list = json::array();
   for (const PlanViolation& v : verdict.violations) {

@@ -214,6 +214,19 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
     c.non_negative("margin", r.margin);
     if (c.issue) return c.issue;
   }
+  {
+    const PlanCheckParams& k = s.check;
+    RangeChecker c{"check", std::nullopt};
+    c.positive("position_tolerance", k.position_tolerance);
+    c.positive("heading_tolerance", k.heading_tolerance);
+    c.at_most("heading_tolerance", k.heading_tolerance, kPi, " rad");
+    c.non_negative("curvature_tolerance", k.curvature_tolerance);
+    c.non_negative("speed_tolerance", k.speed_tolerance);
+    c.non_negative("accel_tolerance", k.accel_tolerance);
+    c.positive("sample_spacing", k.sample_spacing);
+    c.non_negative("coordinate_resolution", k.coordinate_resolution);
+    if (c.issue) return c.issue;
+  }
   return std::nullopt;
 }
 

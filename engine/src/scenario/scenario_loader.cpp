@@ -129,7 +129,8 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
   r.remember("", root.Mark());
   if (!root.IsMap())
     r.fail(root, "", "a scenario file is a map with keys name, world, vehicles, ...");
-  r.check_map(root, "", {"name", "world", "vehicles", "planner", "tracker", "sim", "render"});
+  r.check_map(root, "",
+              {"name", "world", "vehicles", "planner", "tracker", "sim", "render", "check"});
   if (const YAML::Node name = root["name"]) s.name = r.string(name, "name");
 
   if (const YAML::Node world = root["world"]) {
@@ -181,6 +182,7 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& fil
   if (const YAML::Node tracker = root["tracker"]) r.fields(tracker, "tracker", s.tracker);
   if (const YAML::Node sim = root["sim"]) r.fields(sim, "sim", s.sim);
   if (const YAML::Node render = root["render"]) r.fields(render, "render", s.render);
+  if (const YAML::Node check = root["check"]) r.fields(check, "check", s.check);
 
   if (auto issue = detail::check_settings(s))
     r.fail(r.mark_of(issue->key), issue->key, issue->message);
@@ -277,10 +279,11 @@ std::optional<ScenarioError> apply_override(Scenario& scenario, const std::strin
       updated.name = r.string(node, "name");
     } else if (field.empty() || field.find('.') != std::string::npos ||
                (section != "planner" && section != "tracker" && section != "sim" &&
-                section != "render")) {
+                section != "render" && section != "check")) {
       return ScenarioError{
           file, 1, 1, key,
-          "unknown key (expected name or planner.KEY, tracker.KEY, sim.KEY, render.KEY)"};
+          "unknown key (expected name or planner.KEY, tracker.KEY, sim.KEY, render.KEY, "
+          "check.KEY)"};
     } else {
       YAML::Node map;
       map[field] = node;
@@ -288,6 +291,7 @@ std::optional<ScenarioError> apply_override(Scenario& scenario, const std::strin
       if (section == "tracker") r.fields(map, "tracker", updated.tracker);
       if (section == "sim") r.fields(map, "sim", updated.sim);
       if (section == "render") r.fields(map, "render", updated.render);
+      if (section == "check") r.fields(map, "check", updated.check);
     }
     if (auto issue = detail::check_settings(updated))
       return ScenarioError{file, 1, value_column, issue->key, issue->message};

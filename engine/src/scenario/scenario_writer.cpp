@@ -119,6 +119,8 @@ std::string scenario_to_yaml(const Scenario& scenario) {
   visit_fields(s.sim, FieldWriter{out, "  "});
   out << "render:\n";
   visit_fields(s.render, FieldWriter{out, "  "});
+  out << "check:\n";
+  visit_fields(s.check, FieldWriter{out, "  "});
   return out.str();
 }
 

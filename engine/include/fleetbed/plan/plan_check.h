@@ -6,8 +6,10 @@
 ///
 /// A plan is valid when every vehicle
 ///   - starts at its start pose and ends at its goal pose (position within
-///     `position_tolerance`; the heading is the scenario's at both ends, so the turn out of
-///     the start heading and into the goal heading is part of the plan's curvature);
+///     `position_tolerance`; a plan that says which heading it leaves and reaches with,
+///     Trajectory::end_headings, within `heading_tolerance` of the scenario's; the curvature
+///     is judged with the scenario's headings at both ends, so the turn out of the start
+///     heading and into the goal heading is part of what the plan asks);
 ///   - never asks for a curvature above its model's kappa_max, measured per stretch
 ///     between cusps (a plan's segments carry their gear, Trajectory::gears): at every
 ///     interior waypoint of a stretch (Menger curvature of it and its neighbours), at every
@@ -19,9 +21,17 @@
 ///     kappa_c / sqrt(1 - (kappa_c L / 2)^2); at the ends, the tangent arc of the axle itself
 ///     (its position at the end is exact, at the neighbouring waypoint found with the
 ///     heading the arc gives there), or, where the neighbour is closer than about L and that
-///     does not settle, the centre's tangent arc (end_curvatures()) converted;
+///     does not settle, the centre's tangent arc (end_curvatures()) converted. Waypoints known
+///     only to `coordinate_resolution` (a file's rounding) are judged by the gentlest
+///     curvature they allow: 4 resolution / (a b) less, for sides a and b (the three points'
+///     Menger curvature 2 h / (a b), h the middle point's offset from the outer chord, which
+///     rounding moves by at most twice the resolution);
 ///   - never asks for a speed above its model's max_speed on a forward segment, nor above
 ///     its max_reverse_speed on a reverse one;
+///   - never asks for an acceleration above its model's max_accel: with segment speeds
+///     v_k = gear sign * length / dt and the car at rest before its first and after its last
+///     segment (one dt each), a_k = (v_k - v_{k-1}) / dt at every waypoint k, within
+///     `accel_tolerance`;
 /// and no two footprints overlap, and no footprint touches an obstacle or leaves the world's
 /// bounds, at any time (a footprint faces the car's heading: against its motion in reverse,
 /// waypoint_headings()). That last check is continuous: the footprints are sampled so that no
@@ -31,6 +41,7 @@
 /// `sample_spacing` count as touching.
 
 #include "fleetbed/core/trajectory.h"
+#include "fleetbed/scenario/run_params.h"
 #include "fleetbed/scenario/scenario.h"
 
 #include <string>
@@ -38,20 +49,13 @@
 
 namespace fleetbed {
 
-/// Tolerances of the plan checker.
-struct PlanCheckParams {
-  double position_tolerance = 0.01;   ///< m, plan start and end against start and goal
-  double curvature_tolerance = 1e-6;  ///< relative: kappa <= kappa_max (1 + this) passes
-  double speed_tolerance = 1e-6;      ///< relative: v <= max_speed (1 + this) passes
-  double sample_spacing = 0.05;       ///< m, largest motion of a footprint point per sample
-};
-
 /// What a violation is about.
 enum class PlanViolationKind {
   start_pose,        ///< the plan does not begin at the start
   goal_pose,         ///< the plan does not end at the goal
   curvature,         ///< tighter than the model's R_min
   speed,             ///< faster than max_speed (forward) or max_reverse_speed (reverse)
+  acceleration,      ///< a speed change faster than max_accel
   vehicle_overlap,   ///< two footprints overlap (or come closer than sample_spacing)
   obstacle_overlap,  ///< a footprint touches an obstacle
   wall_overlap,      ///< a footprint leaves the world's bounds
@@ -68,7 +72,8 @@ struct PlanViolation {
   int obstacle = -1;                  ///< index of the obstacle for obstacle_overlap
   double time = 0.0;                  ///< s into the plan
   Vec2 place = Vec2::Zero();          ///< m, where (the vehicle's reference point)
-  /// By how much: m off for poses, kappa R_min for curvature (> 1), v / limit for speed
+  /// By how much: m off for poses (rad for an end heading), kappa R_min for curvature (> 1),
+  /// |a| / max_accel for acceleration (> 1), v / limit for speed
   /// (> 1; v itself in m/s against a limit of 0, a model that cannot reverse); for overlaps the
   /// deepest overlap of the grown footprints over the contact (m): sample_spacing minus the gap
   /// between two vehicles (half of it against an obstacle or wall), so a real overlap is deeper
@@ -90,6 +95,10 @@ struct PlanVerdict {
 /// Point vehicles have no footprint and no turning limit: only their poses and speed are
 /// checked.
 PlanVerdict check_plan(const Scenario& scenario, const std::vector<Trajectory>& plan,
-                       const PlanCheckParams& params = {});
+                       const PlanCheckParams& params);
+
+/// check_plan() with the scenario's own tolerances (Scenario::check, the `check:` section):
+/// what `fleetbed check`, every run's `plan_check` and batches use.
+PlanVerdict check_plan(const Scenario& scenario, const std::vector<Trajectory>& plan);
 
 }  // namespace fleetbed

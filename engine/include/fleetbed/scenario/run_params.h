@@ -18,7 +18,7 @@ struct TrackerParams {
   /// goal heading. 0.6 rad = 34.4 deg: pure pursuit cuts the last lookahead of a goal arc
   /// and ends about l_min / R off it, 30.1 deg for the agv at full lock (docs/execution.md,
   /// "What is measured", says why).
-  double heading_tolerance = 0.6;
+  double heading_tolerance = 0.01;
   double goal_decel_fraction =
       0.8;  ///< share of max_accel the tracker plans to brake with for the goal
   double projection_window =
@@ -41,6 +41,23 @@ struct RenderParams {
   int height = 720;      ///< px
   double fps = 30.0;     ///< frames per simulated second
   double margin = 0.05;  ///< share of the world added around it in the view
+};
+
+/// Tolerances of the plan checker (`check:`; fleetbed::check_plan(), docs/interop.md, "Judging
+/// a plan"). Used by `fleetbed check`, by every run's `plan_check` and by batches.
+struct PlanCheckParams {
+  double position_tolerance = 0.01;  ///< m, plan start and end against start and goal
+  /// rad, the car's heading at the plan's ends (the direction of its first and last motion,
+  /// + pi in reverse) against the start and goal headings
+  double heading_tolerance = 0.01;
+  double curvature_tolerance = 1e-6;  ///< relative: kappa <= kappa_max (1 + this) passes
+  double speed_tolerance = 1e-6;      ///< relative: v <= max_speed (1 + this) passes
+  double accel_tolerance = 1e-6;      ///< relative: |a| <= max_accel (1 + this) passes
+  double sample_spacing = 0.05;       ///< m, largest motion of a footprint point per sample
+  /// m, how far each waypoint may lie from where its planner put it (rounding in the file
+  /// it came from): curvature is judged on the gentlest path within this of the waypoints.
+  /// A plan file's reader raises it to the file's own precision (docs/interop.md).
+  double coordinate_resolution = 0.0;
 };
 
 /// Ranges the loader enforces on the sim and render sections, far beyond any sensible run
@@ -81,6 +98,20 @@ void visit_fields(SimParams& p, V&& v) {
   v("position_iterations", p.position_iterations, "Box2D position iterations");
   v("trace_dt", p.trace_dt, "s between rows of trace.csv");
   v("stop_when_arrived", p.stop_when_arrived, "end the run once every vehicle rests at its goal");
+}
+
+/// Visits every scenario key of the check section (see fields.h).
+template <class V>
+void visit_fields(PlanCheckParams& p, V&& v) {
+  v("position_tolerance", p.position_tolerance, "m, plan ends against the start and goal");
+  v("heading_tolerance", p.heading_tolerance,
+    "rad, the car's heading at the plan's ends against the start and goal headings");
+  v("curvature_tolerance", p.curvature_tolerance, "relative: kappa <= kappa_max (1 + this)");
+  v("speed_tolerance", p.speed_tolerance, "relative: v <= the gear's speed limit (1 + this)");
+  v("accel_tolerance", p.accel_tolerance, "relative: |a| <= max_accel (1 + this)");
+  v("sample_spacing", p.sample_spacing, "m, largest motion of a footprint point per sample");
+  v("coordinate_resolution", p.coordinate_resolution,
+    "m, rounding of the plan's waypoints (raised to a plan file's precision)");
 }
 
 /// Visits every scenario key of the render section (see fields.h).

@@ -1,7 +1,7 @@
 #pragma once
 /// \file scenario.h
 /// A scenario: the world, the vehicles with their start and goal poses and models, and
-/// every setting of the planner, tracker, simulation and renderer. Constant during a run.
+/// every setting of the planner, tracker, simulation, renderer and plan checker. Constant during a run.
 
 #include "fleetbed/core/geometry.h"
 #include "fleetbed/core/vehicle_model.h"
@@ -38,6 +38,7 @@ struct Scenario {
   TrackerParams tracker;
   SimParams sim;
   RenderParams render;
+  PlanCheckParams check;  ///< the plan checker's tolerances
 };
 
 /// Visits every key of an inline vehicle model (see fields.h).
