@@ -224,6 +224,8 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
     c.non_negative("speed_tolerance", k.speed_tolerance);
     c.non_negative("accel_tolerance", k.accel_tolerance);
     c.positive("sample_spacing", k.sample_spacing);
+    c.between("sample_spacing", k.sample_spacing, limits::kMinSampleSpacing,
+              limits::kMaxSampleSpacing, " m");
     c.non_negative("coordinate_resolution", k.coordinate_resolution);
     if (c.issue) return c.issue;
   }

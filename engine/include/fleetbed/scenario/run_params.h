@@ -73,6 +73,8 @@ inline constexpr double kMinRenderFps = 0.1;       ///< frames per simulated sec
 inline constexpr double kMaxRenderFps = 1000.0;    ///< frames per simulated second
 inline constexpr int kMinFrameSize = 16;           ///< px, render.width and render.height
 inline constexpr int kMaxFrameSize = 8192;         ///< px, render.width and render.height
+inline constexpr double kMinSampleSpacing = 1e-3;  ///< m, check.sample_spacing
+inline constexpr double kMaxSampleSpacing = 10.0;  ///< m, check.sample_spacing
 }  // namespace limits
 
 /// Visits every scenario key of the tracker section (see fields.h).
@@ -105,10 +107,10 @@ template <class V>
 void visit_fields(PlanCheckParams& p, V&& v) {
   v("position_tolerance", p.position_tolerance, "m, plan ends against the start and goal");
   v("heading_tolerance", p.heading_tolerance,
-    "rad, the car's heading at the plan's ends against the start and goal headings");
-  v("curvature_tolerance", p.curvature_tolerance, "relative: kappa <= kappa_max (1 + this)");
-  v("speed_tolerance", p.speed_tolerance, "relative: v <= the gear's speed limit (1 + this)");
-  v("accel_tolerance", p.accel_tolerance, "relative: |a| <= max_accel (1 + this)");
+    "rad, the headings a plan says it starts and ends with against the scenario's");
+  v("curvature_tolerance", p.curvature_tolerance, "relative: kappa within kappa_max (1 + this)");
+  v("speed_tolerance", p.speed_tolerance, "relative: speed within the gear's limit (1 + this)");
+  v("accel_tolerance", p.accel_tolerance, "relative: acceleration within max_accel (1 + this)");
   v("sample_spacing", p.sample_spacing, "m, largest motion of a footprint point per sample");
   v("coordinate_resolution", p.coordinate_resolution,
     "m, rounding of the plan's waypoints (raised to a plan file's precision)");
