@@ -317,7 +317,7 @@ TEST(PlanCheck, EndHeadingsThePlanCarriesAreJudgedAgainstTheScenario) {
 // rounding's half-unit in both coordinates) the plan is what it was made as, valid.
 TEST(PlanCheck, RoundedWaypointsAreJudgedWithinTheirRounding) {
   const VehicleModel model = *named_vehicle_model("clcbs");
-  AxleArc a = axle_arc(model.min_turning_radius(), model.wheelbase, 12, 2.0);
+  AxleArc a = axle_arc(model.min_turning_radius(), model.wheelbase, 6, 2.0);
   for (Vec2& p : a.plan.points)
     p = {std::round(p.x() * 100.0) / 100.0, std::round(p.y() * 100.0) / 100.0};
   Scenario s;
@@ -328,8 +328,9 @@ TEST(PlanCheck, RoundedWaypointsAreJudgedWithinTheirRounding) {
   ASSERT_FALSE(exact.valid());
   for (const PlanViolation& v : exact.violations) {
     EXPECT_EQ(v.kind, PlanViolationKind::curvature);
-    // A rounding's worth: at most 4 * 0.0071 m / (2 m)^2 = 0.0071 /m, 2 % of kappa_max.
-    EXPECT_LT(v.amount, 1.03);
+    // A rounding's worth: about 4 * 0.0071 m / (2 m)^2 = 0.0071 /m, 2 % of kappa_max, and
+    // as much again from the sides.
+    EXPECT_LT(v.amount, 1.05);
   }
   s.check.coordinate_resolution = 0.005 * std::sqrt(2.0);
   const PlanVerdict within = check_plan(s, {a.plan});

@@ -130,9 +130,12 @@ TEST(ExternalPlan, RetimedPlanStartsAndStopsWithinMaxAccel) {
   s.vehicles[1].goal = {18.4 + 0.5 * std::cos(0.644), 11.2 - 0.5 * std::sin(0.644), -0.644};
   for (const PlanViolation& v : check_plan(s, r.plan->trajectories).violations)
     EXPECT_NE(v.kind, PlanViolationKind::acceleration) << v.vehicles[0] << " at " << v.time;
-  // Without retiming the same plan starts at speed.
+  // Without retiming, at 0.5 s a step, it starts at 4 m/s in one step: 8 m/s^2.
+  ExternalPlanOptions stepped;
+  stepped.step_time = 0.5;
   bool starts_at_speed = false;
-  for (const PlanViolation& v : check_plan(s, read(kSolution).plan->trajectories).violations)
+  for (const PlanViolation& v :
+       check_plan(s, read(kSolution, "sol.yaml", stepped).plan->trajectories).violations)
     starts_at_speed |= v.kind == PlanViolationKind::acceleration && v.time == 0.0;
   EXPECT_TRUE(starts_at_speed);
 }

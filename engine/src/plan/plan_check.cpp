@@ -230,12 +230,14 @@ EndCurvatures rear_axle_end_curvatures(const Trajectory& tr, double start_headin
   return c;
 }
 
-// What rounding of the waypoints by `resolution` (m) can add to the Menger curvature
-// 2 h / (a b) of sides a and b (h, the middle point's offset from the outer chord, moves by at
-// most twice it); an end arc through a neighbour at distance d is a = b = d.
-double rounding_slack(double resolution, double a, double b) {
-  if (!(resolution > 0.0) || !(a > 0.0) || !(b > 0.0)) return 0.0;
-  return 4.0 * resolution / (a * b);
+// The gentlest curvature three waypoints allow when each may lie `resolution` (m) from where
+// it was meant: their Menger curvature is 2 h / (a b), h the middle point's offset from the
+// outer chord and a, b the sides, and rounding moves h and each side by at most twice the
+// resolution. An end arc through a neighbour at distance d is a = b = d.
+double gentlest(double kappa, double resolution, double a, double b) {
+  if (!(resolution > 0.0) || !(a > 0.0) || !(b > 0.0)) return std::abs(kappa);
+  const double e = 2.0 * resolution;
+  return std::max(0.0, (std::abs(kappa) * a * b - 2.0 * e) / ((a + e) * (b + e)));
 }
 
 // The distance from an end to the waypoint its arc is measured through.
@@ -321,21 +323,18 @@ void check_poses_curvature_speed(const SampledPlan& p, const PlanCheckParams& pa
     if (std::abs(kappa) > kappa_max * (1.0 + params.curvature_tolerance))
       add(PlanViolationKind::curvature, k, std::abs(kappa) * r_min);
   };
-  const auto gentlest = [](double kappa, double slack) {
-    return std::max(0.0, std::abs(kappa) - slack);
-  };
   const double wheelbase = v.model.wheelbase;
   const EndCurvatures ends =
       rear_axle_end_curvatures(tr, v.start.heading, v.goal.heading, wheelbase);
   const double start_chord = end_chord(tr, false), goal_chord = end_chord(tr, true);
-  curvature(0, gentlest(ends.start, rounding_slack(eps, start_chord, start_chord)));
+  curvature(0, gentlest(ends.start, eps, start_chord, start_chord));
   // Per stretch between cusps; a cusp is measured on the path unfolded there.
   for (std::size_t k = 1; k + 1 < tr.points.size(); ++k) {
     const auto [a, b] = interior_sides(tr, k);
-    const double centre = gentlest(interior_curvature(tr, k), rounding_slack(eps, a, b));
+    const double centre = gentlest(interior_curvature(tr, k), eps, a, b);
     curvature(k, rear_axle_curvature(centre, wheelbase));
   }
-  curvature(tr.points.size() - 1, gentlest(ends.goal, rounding_slack(eps, goal_chord, goal_chord)));
+  curvature(tr.points.size() - 1, gentlest(ends.goal, eps, goal_chord, goal_chord));
 
   for (std::size_t k = 0; k + 1 < tr.points.size(); ++k) {
     const double speed = (tr.points[k + 1] - tr.points[k]).norm() / tr.dt;

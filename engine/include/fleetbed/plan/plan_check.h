@@ -22,10 +22,10 @@
 ///     (its position at the end is exact, at the neighbouring waypoint found with the
 ///     heading the arc gives there), or, where the neighbour is closer than about L and that
 ///     does not settle, the centre's tangent arc (end_curvatures()) converted. Waypoints known
-///     only to `coordinate_resolution` (a file's rounding) are judged by the gentlest
-///     curvature they allow: 4 resolution / (a b) less, for sides a and b (the three points'
-///     Menger curvature 2 h / (a b), h the middle point's offset from the outer chord, which
-///     rounding moves by at most twice the resolution);
+///     only to `coordinate_resolution` e (a file's rounding) are judged by the gentlest
+///     curvature they allow, (|kappa| a b - 4 e) / ((a + 2 e) (b + 2 e)) for sides a and b
+///     (the three points' Menger curvature is 2 h / (a b), h the middle point's offset from
+///     the outer chord, and rounding moves h and each side by at most 2 e);
 ///   - never asks for a speed above its model's max_speed on a forward segment, nor above
 ///     its max_reverse_speed on a reverse one;
 ///   - never asks for an acceleration above its model's max_accel: with segment speeds
