@@ -1,7 +1,8 @@
 #pragma once
 /// \file scenario.h
 /// A scenario: the world, the vehicles with their start and goal poses and models, and
-/// every setting of the planner, tracker, simulation, renderer and plan checker. Constant during a run.
+/// every setting of the planner, tracker, simulation, renderer and plan checker. Constant
+/// during a run.
 
 #include "fleetbed/core/geometry.h"
 #include "fleetbed/core/vehicle_model.h"
