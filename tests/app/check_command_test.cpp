@@ -65,7 +65,10 @@ TEST(CheckCommand, ValidInvalidAndBadInput) {
       << out;
   nlohmann::json verdict = nlohmann::json::parse(out);
   EXPECT_EQ(verdict["violation_counts"]["start_pose"], 1);
-  EXPECT_EQ(verdict["violations"][0]["vehicles"][0], "b");
+  for (const auto& v : verdict["violations"])
+    if (v["kind"] == "start_pose") EXPECT_EQ(v["vehicles"][0], "b");
+  // a drives its 12 m at 1.5 m/s from rest in one 8 s segment: 0.19 m/s^2 at both ends.
+  EXPECT_EQ(verdict["violation_counts"]["acceleration"], 0);
 
   EXPECT_EQ(run("check " + (dir / "s.yaml").string() + " --plan " + (dir / "head_on.csv").string() +
                     " --json",
@@ -84,20 +87,28 @@ TEST(CheckCommand, ValidInvalidAndBadInput) {
   fs::remove_all(dir);
 }
 
-TEST(CheckCommand, AFleetbedPlanOfTheDefaultScenarioIsValid) {
+// The default planner's plans start and stop at cruise speed: everything else about the
+// port terminal's plan is valid, and the acceleration check refuses exactly its two ends per
+// vehicle. The check: keys apply on the command line as in the file.
+TEST(CheckCommand, AFleetbedPlanOfTheDefaultScenarioFailsOnlyOnStartingAndStopping) {
   const fs::path dir =
       fs::temp_directory_path() / ("fleetbed_check_pt_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   ASSERT_EQ(run("plan " + std::string(FLEETBED_SOURCE_DIR) +
                 "/scenarios/port-terminal.yaml --out " + dir.string()),
             0);
+  const std::string check =
+      "check " + (dir / "scenario.yaml").string() + " --plan " + (dir / "plan.csv").string();
   std::string out;
-  EXPECT_EQ(
-      run("check " + (dir / "scenario.yaml").string() + " --plan " + (dir / "plan.csv").string(),
-          &out),
-      0)
-      << out;
+  EXPECT_EQ(run(check + " --json", &out), 4) << out;
+  const nlohmann::json verdict = nlohmann::json::parse(out);
+  EXPECT_EQ(verdict["violation_counts"]["acceleration"], 8) << out;
+  EXPECT_EQ(verdict["violations"].size(), 8u) << out;
+  for (const auto& v : verdict["violations"]) EXPECT_EQ(v["kind"], "acceleration");
+  EXPECT_EQ(run(check + " --set check.accel_tolerance=100", &out), 0) << out;
   EXPECT_NE(out.find("plan check: valid (4 vehicles)"), std::string::npos) << out;
+  EXPECT_EQ(run(check + " --set check.sample_spacing=0", &out), 2) << out;
+  EXPECT_NE(out.find("check.sample_spacing"), std::string::npos) << out;
   fs::remove_all(dir);
 }
 

@@ -85,15 +85,19 @@ TEST(PlanCheck, CurvatureAgainstTheTurningRadiusInsideAndAtBothEnds) {
       EXPECT_TRUE(v.valid()) << plan_violation_name(v.violations[0].kind);
       continue;
     }
-    // Every waypoint, ends included, asks the body centre for 1 / (0.9 R_min): Menger
-    // curvature of points on a circle and the tangent arc from the circle's own heading are
-    // both exact. The rear axle, L / 2 behind the centre, then runs a circle of radius
-    // sqrt(r^2 - (L/2)^2), which the checker measures.
+    // Every interior waypoint asks the body centre for 1 / (0.9 R_min) (Menger curvature of
+    // points on a circle is exact); the rear axle, L / 2 behind the centre, then runs a
+    // circle of radius sqrt(r^2 - (L/2)^2), which the checker measures. At the two ends the
+    // checker solves for the axle arc that takes the car from its end pose to the neighbour
+    // 0.14 m away (closer than 2 L): the centre of a turning car moves off its heading
+    // towards the turn, so from a heading along the centre's own circle that arc is gentle.
     const double half = 0.5 * s.vehicles[0].model.wheelbase;
     const double axle_radius = std::sqrt(r * r - half * half);
-    ASSERT_EQ(v.violations.size(), 13u);
+    ASSERT_EQ(v.violations.size(), 11u);
     for (const PlanViolation& x : v.violations) {
       EXPECT_EQ(x.kind, PlanViolationKind::curvature);
+      EXPECT_GT(x.time, 0.0);
+      EXPECT_LT(x.time, 0.5 * kPi * r - 1e-9);  // before the goal
       EXPECT_NEAR(x.amount, r_min / axle_radius, 1e-9);
     }
   }
