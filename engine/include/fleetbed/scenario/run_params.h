@@ -18,7 +18,7 @@ struct TrackerParams {
   /// goal heading. 0.6 rad = 34.4 deg: pure pursuit cuts the last lookahead of a goal arc
   /// and ends about l_min / R off it, 30.1 deg for the agv at full lock (docs/execution.md,
   /// "What is measured", says why).
-  double heading_tolerance = 0.01;
+  double heading_tolerance = 0.6;
   double goal_decel_fraction =
       0.8;  ///< share of max_accel the tracker plans to brake with for the goal
   double projection_window =
