@@ -87,10 +87,9 @@ TEST(CheckCommand, ValidInvalidAndBadInput) {
   fs::remove_all(dir);
 }
 
-// The default planner's plans start and stop at cruise speed: everything else about the
-// port terminal's plan is valid, and the acceleration check refuses exactly its two ends per
-// vehicle. The check: keys apply on the command line as in the file.
-TEST(CheckCommand, AFleetbedPlanOfTheDefaultScenarioFailsOnlyOnStartingAndStopping) {
+// The port terminal's plan is valid (its cars start and stop within max_accel); the
+// check: keys apply on the command line as in the file.
+TEST(CheckCommand, AFleetbedPlanOfTheDefaultScenarioIsValid) {
   const fs::path dir =
       fs::temp_directory_path() / ("fleetbed_check_pt_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -100,12 +99,7 @@ TEST(CheckCommand, AFleetbedPlanOfTheDefaultScenarioFailsOnlyOnStartingAndStoppi
   const std::string check =
       "check " + (dir / "scenario.yaml").string() + " --plan " + (dir / "plan.csv").string();
   std::string out;
-  EXPECT_EQ(run(check + " --json", &out), 4) << out;
-  const nlohmann::json verdict = nlohmann::json::parse(out);
-  EXPECT_EQ(verdict["violation_counts"]["acceleration"], 8) << out;
-  EXPECT_EQ(verdict["violations"].size(), 8u) << out;
-  for (const auto& v : verdict["violations"]) EXPECT_EQ(v["kind"], "acceleration");
-  EXPECT_EQ(run(check + " --set check.accel_tolerance=100", &out), 0) << out;
+  EXPECT_EQ(run(check, &out), 0) << out;
   EXPECT_NE(out.find("plan check: valid (4 vehicles)"), std::string::npos) << out;
   EXPECT_EQ(run(check + " --set check.sample_spacing=0", &out), 2) << out;
   EXPECT_NE(out.find("check.sample_spacing"), std::string::npos) << out;
