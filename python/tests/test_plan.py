@@ -97,9 +97,10 @@ def test_check_is_fleetbed_check_json(cli, tmp_path):
     assert out.returncode == (0 if fleetbed.check(s, plan)["valid"] else 4)
 
 
-def test_planning_releases_the_gil(scenario_path):
+def test_planning_releases_the_gil():
     """A Python thread keeps running while the planner works."""
-    s = fleetbed.Scenario.from_file(scenario_path("port-terminal.yaml"))
+    # A 40-car ring: long enough to plan (about 1 s here) that the counter's ticks tell.
+    s = fleetbed.generate("antipodal", seed=1, vehicles=40)
     ticks, stop = [], threading.Event()
 
     def count():

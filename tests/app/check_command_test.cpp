@@ -65,8 +65,11 @@ TEST(CheckCommand, ValidInvalidAndBadInput) {
       << out;
   nlohmann::json verdict = nlohmann::json::parse(out);
   EXPECT_EQ(verdict["violation_counts"]["start_pose"], 1);
-  for (const auto& v : verdict["violations"])
-    if (v["kind"] == "start_pose") EXPECT_EQ(v["vehicles"][0], "b");
+  for (const auto& v : verdict["violations"]) {
+    if (v["kind"] == "start_pose") {
+      EXPECT_EQ(v["vehicles"][0], "b");
+    }
+  }
   // a drives its 12 m at 1.5 m/s from rest in one 8 s segment: 0.19 m/s^2 at both ends.
   EXPECT_EQ(verdict["violation_counts"]["acceleration"], 0);
 
