@@ -99,24 +99,14 @@ class EglContext final : public GlContext {
   }
 
   // RGBA is the renderbuffer's own layout (no conversion in glReadPixels): read it whole,
-  // then drop alpha and flip rows in one pass, as the OSMesa context does.
+  // then drop alpha and flip rows in one pass (rgba_bottom_up_to_rgb), as OSMesa's does.
   bool read_rgb(std::vector<std::uint8_t>& rgb, std::string& error) const override {
-    const size_t w = static_cast<size_t>(width_), h = static_cast<size_t>(height_);
-    rgba_.resize(w * h * 4);
+    rgba_.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
     error = take_gl_errors("glReadPixels");
     if (!error.empty()) return false;
-    rgb.resize(w * h * 3);
-    for (size_t row = 0; row < h; ++row) {
-      const std::uint8_t* src = rgba_.data() + (h - 1 - row) * w * 4;
-      std::uint8_t* dst = rgb.data() + row * w * 3;
-      for (size_t x = 0; x < w; ++x, src += 4, dst += 3) {
-        dst[0] = src[0];
-        dst[1] = src[1];
-        dst[2] = src[2];
-      }
-    }
+    detail::rgba_bottom_up_to_rgb(rgba_.data(), width_, height_, rgb);
     return true;
   }
 

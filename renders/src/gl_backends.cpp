@@ -43,6 +43,21 @@ GlBackend default_gl_backend() {
 
 namespace detail {
 
+void rgba_bottom_up_to_rgb(const std::uint8_t* rgba, int width, int height,
+                           std::vector<std::uint8_t>& rgb) {
+  const size_t w = static_cast<size_t>(width), h = static_cast<size_t>(height);
+  rgb.resize(w * h * 3);
+  for (size_t row = 0; row < h; ++row) {
+    const std::uint8_t* src = rgba + (h - 1 - row) * w * 4;
+    std::uint8_t* dst = rgb.data() + row * w * 3;
+    for (size_t x = 0; x < w; ++x, src += 4, dst += 3) {
+      dst[0] = src[0];
+      dst[1] = src[1];
+      dst[2] = src[2];
+    }
+  }
+}
+
 bool valid_context_size(int width, int height, std::string& error) {
   if (width > 0 && height > 0 && width <= 16384 && height <= 16384) return true;
   error = "invalid frame size " + std::to_string(width) + "x" + std::to_string(height);

@@ -4,10 +4,18 @@
 
 #include "fleetbed/renders/gl_context.h"
 
+#include <cstdint>
+#include <vector>
+
 namespace fleetbed::renders::detail {
 
 /// Checks the frame size shared by every backend: 1 to 16384 px per side.
 bool valid_context_size(int width, int height, std::string& error);
+
+/// Converts a frame read back from GL (RGBA, bottom row first, rows packed) into RGB, top
+/// row first: what GlContext::read_rgb() returns, for every backend.
+void rgba_bottom_up_to_rgb(const std::uint8_t* rgba, int width, int height,
+                           std::vector<std::uint8_t>& rgb);
 
 #ifdef FLEETBED_HAVE_OSMESA
 std::unique_ptr<GlContext> create_osmesa_context(int width, int height, std::string& error);

@@ -38,17 +38,7 @@ class OsmesaContext final : public GlContext {
     glFinish();
     error = take_gl_errors("glFinish");
     if (!error.empty()) return false;
-    const size_t w = static_cast<size_t>(width_), h = static_cast<size_t>(height_);
-    rgb.resize(w * h * 3);
-    for (size_t row = 0; row < h; ++row) {
-      const std::uint8_t* src = buffer_.data() + (h - 1 - row) * w * 4;
-      std::uint8_t* dst = rgb.data() + row * w * 3;
-      for (size_t x = 0; x < w; ++x, src += 4, dst += 3) {
-        dst[0] = src[0];
-        dst[1] = src[1];
-        dst[2] = src[2];
-      }
-    }
+    detail::rgba_bottom_up_to_rgb(buffer_.data(), width_, height_, rgb);
     return true;
   }
 
