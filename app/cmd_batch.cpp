@@ -178,28 +178,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
     if (auto error = parse_generator_spec(opt.generator, base))
       return fail("--generator: " + *error);
     spec.count = opt.count;
-    const ScenarioOverrides overrides = opt.overrides;
-    const std::uint64_t seed = opt.seed;
-    // Run i uses seed S + i: a run's scenario depends on neither --jobs nor --shard.
-    spec.make_run = [base, overrides, seed](long index) {
-      GeneratorRequest request = base;
-      request.seed = seed + static_cast<std::uint64_t>(index);
-      sim::RunInput input;
-      input.seed = request.seed;
-      input.scenario_id = request.kind + "-s" + std::to_string(request.seed);
-      GeneratorResult generated = generate_scenario(request);
-      if (!generated.ok()) {
-        input.error = "command line: --generator: " + generated.error;
-        return input;
-      }
-      if (auto error = apply_scenario_overrides(*generated.scenario, overrides)) {
-        input.error = *error;
-        return input;
-      }
-      input.scenario_id = generated.scenario->name;
-      input.scenario = std::move(generated.scenario);
-      return input;
-    };
+    spec.make_run =
+        sim::generated_runs(base, opt.overrides, opt.seed, "command line: --generator: ");
     // Keys, values and overrides are the same for every run: check them once, up front.
     const sim::RunInput probe = spec.make_run(0);
     if (!probe.scenario) {

@@ -30,25 +30,7 @@ void generator_spec(sim::BatchSpec& spec, const std::string& generator, long cou
     raise_scenario_error("batch: generator: " + *error);
   if (count < 1) throw py::value_error("batch: a generator needs count >= 1");
   spec.count = count;
-  spec.make_run = [base, overrides, seed](long index) {
-    GeneratorRequest request = base;
-    request.seed = seed + static_cast<std::uint64_t>(index);
-    sim::RunInput input;
-    input.seed = request.seed;
-    input.scenario_id = request.kind + "-s" + std::to_string(request.seed);
-    GeneratorResult generated = generate_scenario(request);
-    if (!generated.ok()) {
-      input.error = "generator: " + generated.error;
-      return input;
-    }
-    if (auto error = apply_scenario_overrides(*generated.scenario, overrides)) {
-      input.error = *error;
-      return input;
-    }
-    input.scenario_id = generated.scenario->name;
-    input.scenario = std::move(generated.scenario);
-    return input;
-  };
+  spec.make_run = sim::generated_runs(base, overrides, seed, "generator: ");
   // Keys, values and overrides are the same for every run: check them once, up front.
   const sim::RunInput probe = spec.make_run(0);
   if (!probe.scenario) raise_scenario_error("batch: " + probe.error);

@@ -321,4 +321,29 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
   return outcome;
 }
 
+std::function<RunInput(long index)> generated_runs(const GeneratorRequest& base,
+                                                   const ScenarioOverrides& overrides,
+                                                   std::uint64_t seed,
+                                                   const std::string& error_prefix) {
+  return [base, overrides, seed, error_prefix](long index) {
+    GeneratorRequest request = base;
+    request.seed = seed + static_cast<std::uint64_t>(index);
+    RunInput input;
+    input.seed = request.seed;
+    input.scenario_id = request.kind + "-s" + std::to_string(request.seed);
+    GeneratorResult generated = generate_scenario(request);
+    if (!generated.ok()) {
+      input.error = error_prefix + generated.error;
+      return input;
+    }
+    if (auto error = apply_scenario_overrides(*generated.scenario, overrides)) {
+      input.error = *error;
+      return input;
+    }
+    input.scenario_id = generated.scenario->name;
+    input.scenario = std::move(generated.scenario);
+    return input;
+  };
+}
+
 }  // namespace fleetbed::sim

@@ -8,6 +8,8 @@
 /// (one row per run, appended and fsync'ed as runs finish, rewritten in index order once
 /// the batch or shard is complete) and summary.json (written atomically at the end).
 
+#include "fleetbed/scenario/generators.h"
+#include "fleetbed/scenario/overrides.h"
 #include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/runner.h"
 #include "fleetbed/sim/statistics.h"
@@ -186,6 +188,14 @@ struct BatchSpec {
   /// each other's results only when their manifests agree (merge ignores "shard").
   nlohmann::json manifest = nlohmann::json::object();
 };
+
+/// The runs of a generator batch, for BatchSpec::make_run: run i is `base` with seed
+/// `seed` + i (so a run's scenario depends on neither jobs nor shard), `overrides` applied.
+/// A generator error reads `error_prefix` + the generator's message.
+std::function<RunInput(long index)> generated_runs(const GeneratorRequest& base,
+                                                   const ScenarioOverrides& overrides,
+                                                   std::uint64_t seed,
+                                                   const std::string& error_prefix);
 
 /// How to run it.
 struct BatchOptions {
