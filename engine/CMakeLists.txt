@@ -6,6 +6,7 @@ add_library(fleetbed_engine)
 # core/: geometry, trajectories, vehicle models, scenario fields, the uniform grid
 target_sources(fleetbed_engine PRIVATE
   src/core/geometry.cpp
+  src/core/number_text.cpp
   src/core/physics_limits.cpp
   src/core/uniform_grid.cpp
   src/core/trajectory.cpp

@@ -1,5 +1,6 @@
 // The CSV files of a run folder (engine/src/record/output.cpp): round trips of each writer
-// with its reader, the errors on malformed input, and the number formatting.
+// with its reader and the errors on malformed input (the number formatting is
+// tests/core/number_text_test.cpp).
 #include "fleetbed/record/output.h"
 #include "record/test_scene.h"
 
@@ -121,51 +122,6 @@ TEST(RunFiles, ErrorsNameFileAndLine) {
       parse_trace_csv("t,vehicle,x,y,heading,speed,steer,steer_cmd,speed_cmd\n0,a,0,0\n", {"a"})
           .error.find("trace.csv:2: expected 9 columns, got 4"),
       std::string::npos);
-}
-
-// format_double() is "%.17g" in the C locale (now by std::to_chars, which is specified as
-// that printf): the same text as snprintf over random bit patterns of every magnitude, the
-// edge values, infinities and NaNs of both signs; append_double() appends the same.
-TEST(FormatDouble, IsPrintfsSeventeenSignificantDigits) {
-  auto printf17 = [](double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return std::string(buf);
-  };
-  std::vector<double> values = {0.0,
-                                -0.0,
-                                1.0,
-                                -1.0,
-                                0.1,
-                                1e21,
-                                1e-7,
-                                123456789012345678.0,
-                                5e-324,
-                                2.2250738585072014e-308,
-                                1.7976931348623157e308,
-                                1e16,
-                                9007199254740993.0,
-                                std::numeric_limits<double>::infinity(),
-                                -std::numeric_limits<double>::infinity(),
-                                std::numeric_limits<double>::quiet_NaN(),
-                                -std::numeric_limits<double>::quiet_NaN()};
-  std::mt19937_64 rng(3);
-  for (int i = 0; i < 200000; ++i) {
-    const std::uint64_t bits = rng();
-    double v;
-    std::memcpy(&v, &bits, sizeof v);
-    values.push_back(v);
-  }
-  std::uniform_real_distribution<double> metres(-500.0, 500.0);
-  for (int i = 0; i < 100000; ++i) values.push_back(metres(rng));
-  std::string appended, expected;
-  for (double v : values) {
-    ASSERT_EQ(format_double(v), printf17(v)) << printf17(v);
-    append_double(appended, v);
-    appended += ';';
-    expected += printf17(v) + ';';
-  }
-  EXPECT_EQ(appended, expected);
 }
 
 }  // namespace

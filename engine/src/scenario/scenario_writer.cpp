@@ -2,7 +2,7 @@
 // run saves so that it can be repeated from that file alone).
 #include "fleetbed/scenario/scenario_loader.h"
 
-#include "fleetbed/record/output.h"
+#include "fleetbed/core/number_text.h"
 
 #include <cmath>
 #include <cstdio>

@@ -2,11 +2,13 @@
 /// \file output.h
 /// The CSV files of a run folder (DESIGN.md, Measurement), each writer beside its reader:
 /// plan.csv, convergence.csv, and the reader of trace.csv (its writer, trace_csv(), is in
-/// trace.h); and the number formatting they share. Numbers read back bit-identically.
+/// trace.h). Numbers are written by format_double() (core/number_text.h) and read back
+/// bit-identically.
 /// Readers find columns by name in the header, in any order; columns a reader does not
 /// know (added by later versions) are ignored, so older readers keep working. Whole run
 /// folders are written and read by run_folder.h, files by files.h.
 
+#include "fleetbed/core/number_text.h"  // format_double(), the numbers of every file
 #include "fleetbed/plan/plan_result.h"
 #include "fleetbed/record/trace.h"
 #include "fleetbed/scenario/scenario.h"
@@ -54,16 +56,5 @@ RunFileRead<std::vector<IterationRecord>> parse_convergence_csv(
 RunFileRead<Trace> parse_trace_csv(const std::string& text,
                                    const std::vector<std::string>& vehicle_names,
                                    const std::string& source = "trace.csv");
-
-/// Formats a double with enough digits to read it back bit-identically: the text of
-/// printf's "%.17g" in the C locale.
-std::string format_double(double value);
-
-/// Appends format_double(value) to `out`, without a temporary string (trace.csv writes nine
-/// numbers per sample).
-void append_double(std::string& out, double value);
-
-/// The shortest text that reads back as exactly `value` (integers without exponent: "100").
-std::string format_shortest(double value);
 
 }  // namespace fleetbed
