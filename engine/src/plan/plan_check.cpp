@@ -96,13 +96,15 @@ class ContactRuns {
  public:
   explicit ContactRuns(std::vector<PlanViolation>& out) : out_(out) {}
   void begin_sample() { ++stamp_; }
-  /// One contact key in this sample: `depth` > 0 means touching.
-  void sample(std::size_t key, double depth, const PlanViolation& at) {
+  /// One contact key in this sample: `depth` > 0 means touching; `at()` makes the
+  /// violation reported for a new contact (called only then).
+  template <class MakeViolation>
+  void sample(std::size_t key, double depth, MakeViolation&& at) {
     if (depth <= 0.0) return;
     auto [it, fresh] = open_.try_emplace(key, Run{out_.size(), stamp_});
     if (fresh || it->second.stamp + 1 < stamp_) {  // a new contact
       it->second.violation = out_.size();
-      out_.push_back(at);
+      out_.push_back(at());
       out_.back().amount = depth;
     } else {
       out_[it->second.violation].amount = std::max(out_[it->second.violation].amount, depth);
@@ -388,32 +390,32 @@ void check_footprints(const Scenario& scenario, const std::vector<SampledPlan>& 
       const std::size_t a = static_cast<std::size_t>(ab.first);
       const std::size_t b = static_cast<std::size_t>(ab.second);
       const double depth = s - convex_polygon_distance(corners[a], corners[b]);
-      PlanViolation pair{PlanViolationKind::vehicle_overlap,
-                         {cars[a]->vehicle->name, cars[b]->vehicle->name},
-                         -1,
-                         t,
-                         centres[a],
-                         0.0};
-      pairs.sample(a * n + b, depth, pair);
+      pairs.sample(a * n + b, depth, [&] {
+        return PlanViolation{PlanViolationKind::vehicle_overlap,
+                             {cars[a]->vehicle->name, cars[b]->vehicle->name},
+                             -1,
+                             t,
+                             centres[a],
+                             0.0};
+      });
     }
     for (std::size_t a = 0; a < n; ++a) {
       const VehicleSpec& va = *cars[a]->vehicle;
       const double ra = va.model.bounding_radius();
-      PlanViolation at{PlanViolationKind::obstacle_overlap, {va.name}, -1, t, centres[a], 0};
+      const auto at = [&](PlanViolationKind kind, int obstacle) {
+        return PlanViolation{kind, {va.name}, obstacle, t, centres[a], 0.0};
+      };
       for (std::size_t o = 0; o < obstacles.size(); ++o) {
-        double depth = 0.0;
-        if ((obstacles[o].center - pose[a].position()).norm() <
-            ra + obstacle_reach(obstacles[o]) + 0.5 * s)
-          depth = 0.5 * s - polygon_obstacle_distance(corners[a], obstacles[o]);
-        PlanViolation hit = at;
-        hit.obstacle = static_cast<int>(o);
-        hits.sample(a * obstacles.size() + o, depth, hit);
+        if (!((obstacles[o].center - centres[a]).norm() <
+              ra + obstacle_reach(obstacles[o]) + 0.5 * s))
+          continue;  // bounding circles apart: no contact, and none to end (ContactRuns)
+        const double depth = 0.5 * s - polygon_obstacle_distance(corners[a], obstacles[o]);
+        hits.sample(a * obstacles.size() + o, depth,
+                    [&] { return at(PlanViolationKind::obstacle_overlap, static_cast<int>(o)); });
       }
-      if (scenario.world.bounds) {
-        PlanViolation wall = at;
-        wall.kind = PlanViolationKind::wall_overlap;
-        walls.sample(a, 0.5 * s - margin_inside(*scenario.world.bounds, corners[a]), wall);
-      }
+      if (scenario.world.bounds)
+        walls.sample(a, 0.5 * s - margin_inside(*scenario.world.bounds, corners[a]),
+                     [&] { return at(PlanViolationKind::wall_overlap, -1); });
     }
   }
 }
