@@ -1,5 +1,6 @@
 // `fleetbed batch` and `fleetbed merge`: headless parallel batches of runs, their
 // statistics, shards and their merge (docs/batch.md).
+#include "batch_outputs.h"
 #include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
@@ -41,14 +42,6 @@ struct BatchCommandOptions {
   std::string gl;  ///< --gl: the GL context of summary.png and the failures' videos
   bool quiet = false;
 };
-
-/// The planner settings of the command line, for batch.json.
-nlohmann::json overrides_json(const ScenarioOverrides& o) {
-  return nlohmann::json{{"preset", o.preset},
-                        {"interference", o.interference},
-                        {"max_iterations", o.max_iterations},
-                        {"sets", o.sets}};
-}
 
 std::string interval_text(const nlohmann::json& p) {
   char buf[128];
@@ -171,7 +164,6 @@ int run_batch_command(const BatchCommandOptions& opt) {
   failure_video.video = opt.render_failures > 0;
   sim::BatchSpec spec;
   spec.planner = opt.planner;
-  spec.manifest = overrides_json(opt.overrides);
   if (!opt.generator.empty()) {
     if (opt.count < 1) return fail("--generator needs --count N (N >= 1)");
     GeneratorRequest base;
@@ -189,13 +181,7 @@ int run_batch_command(const BatchCommandOptions& opt) {
     if (auto problem = sim::execution_problem(*probe.scenario)) return fail(*problem);
     if (auto problem = render_request_problem(failure_video, *probe.scenario))
       return fail(*problem);
-    nlohmann::json settings = nlohmann::json::array();
-    for (const auto& [key, value] : base.settings) settings.push_back({key, value});
-    spec.manifest["source"] = {{"generator", base.kind},
-                               {"settings", settings},
-                               {"vehicles", base.vehicles},
-                               {"seed", opt.seed},
-                               {"count", opt.count}};
+    spec.manifest = sim::generator_batch_manifest(opt.overrides, base, opt.seed, opt.count);
   } else {
     auto scenarios = std::make_shared<std::vector<Scenario>>();
     auto plan_files = std::make_shared<std::vector<std::string>>();
@@ -234,10 +220,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
       }
       return input;
     };
-    spec.manifest["source"] = {{"files", opt.scenarios}};
-    if (external)
-      spec.manifest["plans"] = {
-          {"folder", opt.plans}, {"step_time", opt.step_time}, {"retime", opt.retime}};
+    spec.manifest =
+        sim::files_batch_manifest(opt.overrides, opt.scenarios, opt.plans, spec.plan_options);
   }
 
   sim::BatchOptions options;
@@ -262,12 +246,7 @@ int run_batch_command(const BatchCommandOptions& opt) {
     std::printf("plans missing:    %ld (row status plan_missing)\n",
                 outcome.summary["run_status"].value("plan_missing", 0L));
   std::printf("wrote %s/{batch.json,results.csv,summary.json}\n", opt.out.c_str());
-  const int figure = write_batch_summary_figure(outcome.rows, outcome.summary, opt.out, opt.gl);
-  if (opt.render_failures > 0) {
-    const int rc = render_failures(spec, outcome.rows, opt.render_failures, opt.out, opt.gl);
-    if (rc != kExitOk) return rc;
-  }
-  return figure;
+  return write_batch_outputs(spec, outcome, opt.out, opt.render_failures, opt.gl);
 }
 
 struct MergeCommandOptions {
@@ -295,6 +274,16 @@ int run_merge_command(const MergeCommandOptions& opt) {
 }
 
 }  // namespace
+
+int write_batch_outputs(const sim::BatchSpec& spec, const sim::BatchOutcome& outcome,
+                        const std::string& out_dir, int failures, const std::string& gl) {
+  const int figure = write_batch_summary_figure(outcome.rows, outcome.summary, out_dir, gl);
+  if (failures > 0) {
+    const int rc = render_failures(spec, outcome.rows, failures, out_dir, gl);
+    if (rc != kExitOk) return rc;
+  }
+  return figure;
+}
 
 void add_batch_command(CLI::App& app, CommandFn& selected) {
   auto opt = std::make_shared<BatchCommandOptions>();

@@ -34,8 +34,9 @@ message(STATUS "fleetbed Python module: for ${Python3_EXECUTABLE} ${Python3_VERS
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 
 # The extension is a shared object: the static libraries it links are built position
-# independent (the command-line program links the same objects).
-foreach(library fleetbed_engine fleetbed_sim fleetbed_renders)
+# independent (the command-line program links the same objects). fleetbed_cli holds what
+# `fleetbed batch` writes after its runs (app/batch_outputs.h), which fleetbed.batch() calls.
+foreach(library fleetbed_engine fleetbed_sim fleetbed_renders fleetbed_cli)
   if(TARGET ${library})
     set_property(TARGET ${library} PROPERTY POSITION_INDEPENDENT_CODE ON)
   endif()
@@ -52,7 +53,8 @@ pybind11_add_module(fleetbed_python
 set_target_properties(fleetbed_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${FLEETBED_PYTHON_PACKAGE})
 target_include_directories(fleetbed_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fleetbed_python PRIVATE fleetbed::sim yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(fleetbed_python PRIVATE fleetbed_cli fleetbed::sim yaml-cpp
+  nlohmann_json::nlohmann_json)
 if(TARGET fleetbed::renders)
   target_link_libraries(fleetbed_python PRIVATE fleetbed::renders)
   target_compile_definitions(fleetbed_python PRIVATE FLEETBED_HAVE_RENDERS=1)

@@ -179,23 +179,71 @@ def _plan_from_arrays(scenario, arrays):
 Plan.from_arrays = staticmethod(_plan_from_arrays)
 
 
-def check(scenario, plan):
+def _plan_from_file(scenario, path, step_time=None, retime=False):
+    """A plan file read as `fleetbed run --plan FILE [--step-time S] [--retime]` reads it:
+    fleetbed's plan.csv (a name ending in .csv) or a CL-CBS solution (YAML; docs/interop.md).
+
+    step_time: s per CL-CBS step (None: the smallest at which no step exceeds the vehicle's
+    speed limit); retime: drive each stretch between cusps and waits rest to rest at 0.9
+    max_accel. A file that cannot be read raises ScenarioError with the reader's message and
+    its file, line, column and key. The plan's status is "external"; checks and runs of it
+    allow the file's rounding (plan.coordinate_resolution), as the command line does.
+    """
+    return Plan._from_file(scenario, os.fspath(path), _step_time(step_time), bool(retime))
+
+
+Plan.from_file = staticmethod(_plan_from_file)
+
+
+def _step_time(step_time):
+    return 0.0 if step_time is None else float(step_time)
+
+
+def _is_path(plan):
+    return isinstance(plan, (str, os.PathLike))
+
+
+def _file_options_only(plan, step_time, retime, call):
+    if not _is_path(plan) and (step_time is not None or retime):
+        raise TypeError(
+            f"{call}: step_time and retime apply to a plan file (give its path, or read it "
+            "with Plan.from_file(scenario, path, step_time=, retime=))"
+        )
+
+
+def check(scenario, plan, step_time=None, retime=False):
     """The plan checker's verdict on `plan` for `scenario` as a dict, as `fleetbed check
-    --json` prints it: valid, vehicles_checked, violation_counts, violations."""
+    --json` prints it: valid, vehicles_checked, violation_counts, violations.
+
+    `plan` is a Plan or the path of a plan file, read as `fleetbed check --plan FILE
+    [--step-time S] [--retime]` reads it (a vehicle the file lacks is a violation, not an
+    error; an unreadable file raises ScenarioError).
+    """
+    _file_options_only(plan, step_time, retime, "check")
+    if _is_path(plan):
+        return json.loads(
+            _core._check_file(scenario, os.fspath(plan), _step_time(step_time), bool(retime))
+        )
     return json.loads(_core._check(scenario, plan))
 
 
-def run(scenario, plan=None, planner="chomp", preset=None, **overrides):
+def run(scenario, plan=None, planner="chomp", preset=None, step_time=None, retime=False,
+        **overrides):
     """Executes a plan in Box2D and measures it, as `fleetbed run`; returns a Run.
 
     Without `plan` the scenario is planned first with `planner`. A Plan made by plan(),
     read, or built with Plan.from_arrays() is executed as given (an external one as
-    `fleetbed run --plan`). Overrides as for plan(). A run that cannot execute (a failed
-    plan, a point-vehicle scenario) raises ValueError; collisions are results.
+    `fleetbed run --plan`). A path is a plan file, run as `fleetbed run --plan FILE
+    [--step-time S] [--retime]` (step_time and retime as for Plan.from_file()). Overrides as
+    for plan(). A run that cannot execute (a failed plan, a point-vehicle scenario) raises
+    ValueError (ScenarioError for a plan file that cannot be read); collisions are results.
     """
+    _file_options_only(plan, step_time, retime, "run")
     scenario = _overridden(scenario, preset, overrides)
     if plan is None:
         return _core._run(scenario, planner)
+    if _is_path(plan):
+        return _core._run_file(scenario, os.fspath(plan), _step_time(step_time), bool(retime))
     return _core._run_plan(scenario, plan)
 
 
@@ -262,20 +310,28 @@ def _plan_file(plans, scenario_path):
 
 
 def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_time=0.0,
-          jobs=0, out="batch", planner="chomp", preset=None, interference=None,
-          max_iterations=None, set=None, shard="1/1", resume=False, progress=False):
+          retime=False, jobs=0, out="batch", planner="chomp", preset=None, interference=None,
+          max_iterations=None, set=None, shard="1/1", resume=False, progress=False,
+          render_failures=0, gl=None):
     """Plans and executes many scenarios in parallel, as `fleetbed batch` (docs/batch.md).
 
     Either generator="KIND[:key=value,...]" with count and seed (run i uses seed + i), or
     scenarios: scenario files (loaded without the placement check, as the command does) or
     Scenario objects. plans: a folder of external plans for scenario files (NAME.yaml runs
-    PLANS/NAME.yaml or PLANS/NAME.csv). Writes batch.json, results.csv and summary.json
-    into `out`; jobs 0 uses every core; shard "K/N"; resume skips the runs already there.
-    Returns (summary, results): summary.json as a dict and one dict per results.csv row
-    (None for an empty cell).
+    PLANS/NAME.yaml or PLANS/NAME.csv), read with step_time and retime as Plan.from_file()
+    reads them. Writes batch.json, results.csv, summary.json and summary.png into `out`;
+    render_failures=K reruns the first K failed runs into out/failures/run-INDEX/ with a
+    video; gl "egl" or "osmesa" is their GL context (None: $FLEETBED_GL, else osmesa). jobs 0
+    uses every core; shard "K/N"; resume skips the runs already there (also those of a
+    `fleetbed batch` of the same batch). Returns (summary, results): summary.json as a dict
+    and one dict per results.csv row (None for an empty cell). Raises RuntimeError when
+    summary.png or a failure's render could not be written (the reason is on stderr; the
+    other files are written), warns when ffmpeg is missing (the frames are then PNG).
     """
     if (generator is None) == (scenarios is None):
         raise ValueError("batch: give either generator= and count=, or scenarios= (not both)")
+    if plans is None and (retime or step_time):
+        raise ValueError("batch: step_time and retime apply to plans (a folder of plan files)")
     loaded, ids, plan_files = [], [], []
     if scenarios is not None:
         for item in scenarios:
@@ -287,6 +343,7 @@ def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_t
                 loaded.append(Scenario.from_file(path, check_placement=False))
                 ids.append(path)
         if plans is not None:
+            plans = os.fspath(plans)
             if not os.path.isdir(plans):
                 raise ValueError(f"batch: plans {plans}: no such folder")
             if any(isinstance(item, Scenario) for item in scenarios):
@@ -294,12 +351,23 @@ def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_t
             plan_files = [_plan_file(plans, path) for path in ids]
     elif plans is not None:
         raise ValueError("batch: plans need scenario files")
-    summary_text, results_text = _core._batch(
+    out = os.fspath(out)
+    summary_text, results_text, status = _core._batch(
         generator or "", int(count or 0), int(seed), loaded, ids, plan_files, plans or "",
-        float(step_time), int(jobs), os.fspath(out), planner, preset or "", interference or "",
-        -1 if max_iterations is None else int(max_iterations), _assignments(set), shard,
-        bool(resume), bool(progress),
+        float(step_time), bool(retime), int(jobs), out, planner, preset or "",
+        interference or "", -1 if max_iterations is None else int(max_iterations),
+        _assignments(set), shard, bool(resume), bool(progress), int(render_failures), gl or "",
     )
+    if status == _EXIT_NO_VIDEO:
+        warnings.warn(f"batch {out}: ffmpeg is missing: the failed runs' videos were written "
+                      "as PNG frames", RuntimeWarning, stacklevel=2)
+    elif status != 0:
+        raise RuntimeError(f"batch {out}: summary.png or a failed run's render could not be "
+                           "written (the reason is on stderr); the batch's other files are")
     reader = csv.DictReader(io.StringIO(results_text))
     results = [{column: _cell(column, text) for column, text in row.items()} for row in reader]
     return json.loads(summary_text), results
+
+
+# The exit status of `fleetbed batch` when ffmpeg is missing (app/commands.h, kExitNoVideo).
+_EXIT_NO_VIDEO = 3

@@ -1,6 +1,12 @@
 // fleetbed.batch(): sim::run_batch() over a generator or a list of scenarios, as
-// `fleetbed batch` builds it (app/cmd_batch.cpp), without the terminal output.
+// `fleetbed batch` builds it (app/cmd_batch.cpp), then what the command writes after the
+// runs (app::write_batch_outputs(): summary.png, the failed runs' videos), without the
+// terminal summary.
 #include "bindings.h"
+
+#include "batch_outputs.h"
+#include "commands.h"
+#include "render_options.h"
 
 #include "fleetbed/scenario/generators.h"
 #include "fleetbed/sim/batch.h"
@@ -8,23 +14,17 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 namespace fleetbed::python {
 namespace {
 
-/// The planner settings for batch.json, as the command line writes them.
-nlohmann::json overrides_json(const ScenarioOverrides& o) {
-  return nlohmann::json{{"preset", o.preset},
-                        {"interference", o.interference},
-                        {"max_iterations", o.max_iterations},
-                        {"sets", o.sets}};
-}
-
 /// A generator batch: run i is KIND with seed + i, the overrides applied.
 void generator_spec(sim::BatchSpec& spec, const std::string& generator, long count,
-                    std::uint64_t seed, const ScenarioOverrides& overrides) {
+                    std::uint64_t seed, const ScenarioOverrides& overrides,
+                    const app::RenderOptions& failure_video) {
   GeneratorRequest base;
   if (auto error = parse_generator_spec(generator, base))
     raise_scenario_error("batch: generator: " + *error);
@@ -36,26 +36,26 @@ void generator_spec(sim::BatchSpec& spec, const std::string& generator, long cou
   if (!probe.scenario) raise_scenario_error("batch: " + probe.error);
   if (auto problem = sim::execution_problem(*probe.scenario))
     throw py::value_error("batch: " + *problem);
-  nlohmann::json settings = nlohmann::json::array();
-  for (const auto& [key, value] : base.settings) settings.push_back({key, value});
-  spec.manifest["source"] = {{"generator", base.kind},
-                             {"settings", settings},
-                             {"vehicles", base.vehicles},
-                             {"seed", seed},
-                             {"count", count}};
+  if (auto problem = app::render_request_problem(failure_video, *probe.scenario))
+    throw py::value_error("batch: render_failures: " + *problem);
+  spec.manifest = sim::generator_batch_manifest(overrides, base, seed, count);
 }
 
 /// A batch over given scenarios (`ids` name them in results.csv), each run with its plan
-/// file when `plan_files` is not empty ("" for a scenario without one).
+/// file when `plan_files` is not empty ("" for a scenario without one) from the folder
+/// `plans_dir`.
 void scenarios_spec(sim::BatchSpec& spec, const std::vector<Scenario>& scenarios,
                     const std::vector<std::string>& ids, const std::vector<std::string>& plan_files,
-                    const ScenarioOverrides& overrides) {
+                    const std::string& plans_dir, const ScenarioOverrides& overrides,
+                    const app::RenderOptions& failure_video) {
   auto prepared = std::make_shared<std::vector<Scenario>>();
   for (const Scenario& scenario : scenarios) {
     Scenario s = scenario;
     if (auto error = apply_scenario_overrides(s, overrides, PlacementCheck::off))
       raise_scenario_error(*error);
     if (auto problem = sim::execution_problem(s)) throw py::value_error(s.source + ": " + *problem);
+    if (auto problem = app::render_request_problem(failure_video, s))
+      throw py::value_error("batch: render_failures: " + s.source + ": " + *problem);
     prepared->push_back(std::move(s));
   }
   spec.count = static_cast<long>(prepared->size());
@@ -72,17 +72,20 @@ void scenarios_spec(sim::BatchSpec& spec, const std::vector<Scenario>& scenarios
     }
     return input;
   };
-  spec.manifest["source"] = {{"files", ids}};
+  spec.manifest =
+      sim::files_batch_manifest(overrides, ids, external ? plans_dir : "", spec.plan_options);
 }
 
-/// Runs the batch; returns (summary.json text, results.csv text).
-std::pair<std::string, std::string> batch(
+/// Runs the batch and writes what the command writes after it; returns (summary.json text,
+/// results.csv text, the exit status of app::write_batch_outputs()).
+std::tuple<std::string, std::string, int> batch(
     const std::string& generator, long count, std::uint64_t seed,
     const std::vector<Scenario>& scenarios, const std::vector<std::string>& ids,
     const std::vector<std::string>& plan_files, const std::string& plans_dir, double step_time,
-    int jobs, const std::string& out, const std::string& planner, const std::string& preset,
-    const std::string& interference, int max_iterations, const std::vector<std::string>& sets,
-    const std::string& shard_text, bool resume, bool progress) {
+    bool retime, int jobs, const std::string& out, const std::string& planner,
+    const std::string& preset, const std::string& interference, int max_iterations,
+    const std::vector<std::string>& sets, const std::string& shard_text, bool resume, bool progress,
+    int render_failures, const std::string& gl) {
   ScenarioOverrides overrides;
   overrides.preset = preset;
   overrides.interference = interference;
@@ -91,18 +94,22 @@ std::pair<std::string, std::string> batch(
   std::string shard_error;
   const auto shard = sim::parse_shard(shard_text, shard_error);
   if (!shard) throw py::value_error("batch: shard: " + shard_error);
+  if (render_failures < 0) throw py::value_error("batch: render_failures must be >= 0");
+  std::string gl_name;  // summary.png is always drawn: its GL context is checked before any run
+  if (auto problem = app::gl_backend_problem(gl, gl_name))
+    throw py::value_error("batch: gl: " + *problem);
+  app::RenderOptions failure_video;  // what render_failures renders: checked before any run
+  failure_video.video = render_failures > 0;
+  failure_video.gl = gl;
 
   sim::BatchSpec spec;
   spec.planner = planner_from_name(planner);
-  spec.manifest = overrides_json(overrides);
   spec.plan_options.step_time = step_time;
-  if (!generator.empty()) {
-    generator_spec(spec, generator, count, seed, overrides);
-  } else {
-    scenarios_spec(spec, scenarios, ids, plan_files, overrides);
-    if (!plan_files.empty())
-      spec.manifest["plans"] = {{"folder", plans_dir}, {"step_time", step_time}};
-  }
+  if (retime) spec.plan_options.retime = RetimeOptions{};
+  if (!generator.empty())
+    generator_spec(spec, generator, count, seed, overrides, failure_video);
+  else
+    scenarios_spec(spec, scenarios, ids, plan_files, plans_dir, overrides, failure_video);
   sim::BatchOptions options;
   options.jobs = jobs;
   options.out_dir = out;
@@ -111,6 +118,7 @@ std::pair<std::string, std::string> batch(
   options.progress = progress;
   sim::BatchOutcome outcome;
   std::string refused;  // a folder the batch may not use as asked (BatchInputError)
+  int status = app::kExitOk;
   {
     py::gil_scoped_release release;
     try {
@@ -118,9 +126,10 @@ std::pair<std::string, std::string> batch(
     } catch (const sim::BatchInputError& e) {
       refused = e.what();
     }
+    if (refused.empty()) status = app::write_batch_outputs(spec, outcome, out, render_failures, gl);
   }
   if (!refused.empty()) throw py::value_error("batch: " + refused);
-  return {outcome.summary.dump(), sim::results_csv_text(outcome.rows)};
+  return {outcome.summary.dump(), sim::results_csv_text(outcome.rows), status};
 }
 
 }  // namespace
@@ -128,9 +137,10 @@ std::pair<std::string, std::string> batch(
 void bind_batch(py::module_& m) {
   m.def("_batch", &batch, py::arg("generator"), py::arg("count"), py::arg("seed"),
         py::arg("scenarios"), py::arg("ids"), py::arg("plan_files"), py::arg("plans_dir"),
-        py::arg("step_time"), py::arg("jobs"), py::arg("out"), py::arg("planner"),
-        py::arg("preset"), py::arg("interference"), py::arg("max_iterations"), py::arg("sets"),
-        py::arg("shard"), py::arg("resume"), py::arg("progress"));
+        py::arg("step_time"), py::arg("retime"), py::arg("jobs"), py::arg("out"),
+        py::arg("planner"), py::arg("preset"), py::arg("interference"), py::arg("max_iterations"),
+        py::arg("sets"), py::arg("shard"), py::arg("resume"), py::arg("progress"),
+        py::arg("render_failures"), py::arg("gl"));
 }
 
 }  // namespace fleetbed::python

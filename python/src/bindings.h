@@ -4,6 +4,7 @@
 // values; every call goes through the same public functions as the command line (app/).
 
 #include "fleetbed/plan/plan_result.h"
+#include "fleetbed/record/external_plan.h"
 #include "fleetbed/record/run_folder.h"
 #include "fleetbed/scenario/overrides.h"
 #include "fleetbed/scenario/scenario.h"
@@ -26,6 +27,10 @@ struct Plan {
   std::shared_ptr<const Scenario> scenario;
   PlanResult result;
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
+  /// m, the rounding of the file a plan was read from (ExternalPlanRead::
+  /// coordinate_resolution): checks and runs of it raise the scenario's
+  /// check.coordinate_resolution to it, as the command line does; 0 for any other plan.
+  double coordinate_resolution = 0.0;
 };
 
 /// A run as a run folder holds it (scenario, plan, trace, execution report; report_json()
@@ -43,8 +48,20 @@ struct Run {
 /// request): file, line, column and key None.
 [[noreturn]] void raise_scenario_error(const std::string& message);
 
+/// Raises fleetbed.ScenarioError from an error of the plan reader (ExternalPlanRead::error,
+/// "file:line:column: key: message" or "file: message") about the plan `source`: the
+/// attributes file, line, column and key are its parts, None where it has none.
+[[noreturn]] void raise_plan_error(const std::string& error, const std::string& source);
+
 /// `scenario` with `overrides` applied (apply_scenario_overrides()); raises ScenarioError.
 Scenario with_overrides(const Scenario& scenario, const ScenarioOverrides& overrides);
+
+/// How a plan file is read: `fleetbed run --plan FILE [--step-time S] [--retime]`.
+ExternalPlanOptions plan_file_options(double step_time, bool retime);
+
+/// `scenario` with check.coordinate_resolution raised to the rounding of the file `plan` was
+/// read from (with_plan_resolution()); unchanged for a plan made otherwise.
+Scenario with_resolution(const Scenario& scenario, const Plan& plan);
 
 /// The planner named "chomp", "search", "straight" (or "external"); raises ValueError.
 sim::PlannerChoice planner_from_name(const std::string& name);

@@ -86,23 +86,71 @@ Plan plan_scenario(const Scenario& scenario, const std::string& planner_name) {
   return plan;
 }
 
-/// A plan made elsewhere, as plan.csv text: read by the reader of `fleetbed run --plan`.
-Plan plan_from_csv(const Scenario& scenario, const std::string& text, const std::string& source) {
-  const ExternalPlanRead read = read_external_plan_text(scenario, text, source);
-  if (!read.ok()) throw py::value_error(read.error);
-  return Plan{std::make_shared<const Scenario>(scenario), *read.plan, sim::PlannerChoice::external};
+/// The plan `read` gave, or ScenarioError with the reader's message.
+Plan external(const Scenario& scenario, const ExternalPlanRead& read, const std::string& source) {
+  if (!read.ok()) raise_plan_error(read.error, source);
+  return Plan{std::make_shared<const Scenario>(scenario), *read.plan, sim::PlannerChoice::external,
+              read.coordinate_resolution};
 }
 
-std::string check(const Scenario& scenario, const Plan& plan) {
+/// A plan made elsewhere, as plan.csv text: read by the reader of `fleetbed run --plan`.
+Plan plan_from_csv(const Scenario& scenario, const std::string& text, const std::string& source) {
+  return external(scenario, read_external_plan_text(scenario, text, source), source);
+}
+
+/// A plan file (plan.csv or a CL-CBS solution), read as `fleetbed run --plan FILE` reads it.
+Plan plan_from_file(const Scenario& scenario, const std::string& path, double step_time,
+                    bool retime) {
+  ExternalPlanRead read;
+  {
+    py::gil_scoped_release release;
+    read = read_external_plan_file(scenario, path, plan_file_options(step_time, retime));
+  }
+  return external(scenario, read, path);
+}
+
+std::string verdict_json(const Scenario& scenario, const std::vector<Trajectory>& trajectories) {
   PlanVerdict verdict;
   {
     py::gil_scoped_release release;
-    verdict = check_plan(scenario, plan.result.trajectories);
+    verdict = check_plan(scenario, trajectories);
   }
   return plan_verdict_json(verdict);
 }
 
+std::string check(const Scenario& scenario, const Plan& plan) {
+  return verdict_json(with_resolution(scenario, plan), plan.result.trajectories);
+}
+
+/// `fleetbed check SCENARIO --plan FILE [--step-time S] [--retime] --json`: a vehicle the
+/// file has no plan for is the checker's verdict, not an error.
+std::string check_file(const Scenario& scenario, const std::string& path, double step_time,
+                       bool retime) {
+  ExternalPlanOptions options = plan_file_options(step_time, retime);
+  options.require_every_vehicle = false;
+  ExternalPlanRead read;
+  {
+    py::gil_scoped_release release;
+    read = read_external_plan_file(scenario, path, options);
+  }
+  if (!read.ok()) raise_plan_error(read.error, path);
+  return verdict_json(with_plan_resolution(scenario, read), read.plan->trajectories);
+}
+
 }  // namespace
+
+ExternalPlanOptions plan_file_options(double step_time, bool retime) {
+  ExternalPlanOptions options;
+  options.step_time = step_time;
+  if (retime) options.retime = RetimeOptions{};
+  return options;
+}
+
+Scenario with_resolution(const Scenario& scenario, const Plan& plan) {
+  ExternalPlanRead read;
+  read.coordinate_resolution = plan.coordinate_resolution;
+  return with_plan_resolution(scenario, read);
+}
 
 sim::PlannerChoice planner_from_name(const std::string& name) {
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
@@ -146,12 +194,20 @@ void bind_plan(py::module_& m) {
           "The plan as plan.csv text.")
       .def_static("_from_csv", &plan_from_csv, py::arg("scenario"), py::arg("text"),
                   py::arg("source"))
+      .def_static("_from_file", &plan_from_file, py::arg("scenario"), py::arg("path"),
+                  py::arg("step_time"), py::arg("retime"))
+      .def_property_readonly(
+          "coordinate_resolution", [](const Plan& p) { return p.coordinate_resolution; },
+          "m, the rounding of the file the plan was read from (0 for plan.csv and plans "
+          "made here): its checks and runs raise check.coordinate_resolution to it.")
       .def("__repr__", [](const Plan& p) {
         return "<fleetbed.Plan " + std::string(enum_name(p.result.status)) + ", " +
                std::to_string(p.result.trajectories.size()) + " vehicles>";
       });
   m.def("_plan", &plan_scenario, py::arg("scenario"), py::arg("planner"));
   m.def("_check", &check, py::arg("scenario"), py::arg("plan"));
+  m.def("_check_file", &check_file, py::arg("scenario"), py::arg("path"), py::arg("step_time"),
+        py::arg("retime"));
 }
 
 }  // namespace fleetbed::python

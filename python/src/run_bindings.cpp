@@ -55,7 +55,26 @@ Run run_given(const Scenario& scenario, const Plan& plan) {
       run.planner = plan.planner;
     }
   }
-  return finished(scenario, std::move(run));
+  return finished(with_resolution(scenario, plan), std::move(run));
+}
+
+/// `fleetbed run SCENARIO --plan FILE [--step-time S] [--retime]`: read by run_plan_file(),
+/// recorded with the file's coordinate resolution. A file that cannot be read raises
+/// ScenarioError naming it.
+Run run_file(const Scenario& scenario, const std::string& path, double step_time, bool retime) {
+  if (const auto problem = sim::execution_problem(scenario))
+    throw py::value_error(scenario.source + ": " + *problem);
+  const ExternalPlanOptions options = plan_file_options(step_time, retime);
+  sim::RunResult run;
+  Scenario recorded;
+  {
+    py::gil_scoped_release release;
+    run = sim::run_plan_file(scenario, path, options);
+    if (run.status != sim::RunStatus::plan_failed)
+      recorded = with_plan_file_resolution(scenario, path, options);
+  }
+  if (run.status == sim::RunStatus::plan_failed) raise_plan_error(run.message, path);
+  return finished(recorded, std::move(run));
 }
 
 /// The trace as a read-only structured array over the Run's own samples (no copy): fields
@@ -163,6 +182,8 @@ void bind_run(py::module_& m) {
            py::arg("figures"), py::arg("fps"), py::arg("size"));
   m.def("_run", &run_planned, py::arg("scenario"), py::arg("planner"));
   m.def("_run_plan", &run_given, py::arg("scenario"), py::arg("plan"));
+  m.def("_run_file", &run_file, py::arg("scenario"), py::arg("path"), py::arg("step_time"),
+        py::arg("retime"));
   m.def("_time_cpp_run", &time_cpp_run, py::arg("scenario"), py::arg("planner"),
         py::arg("repeats"));
 }

@@ -9,6 +9,7 @@
 
 #include <pybind11/stl.h>
 
+#include <regex>
 #include <utility>
 #include <vector>
 
@@ -90,6 +91,21 @@ void raise_scenario_error(const ScenarioError& e) {
 
 void raise_scenario_error(const std::string& message) {
   raise_with(message, py::none(), py::none(), py::none(), py::none(), message);
+}
+
+void raise_plan_error(const std::string& error, const std::string& source) {
+  const std::string prefix = source + ":";
+  if (source.empty() || error.rfind(prefix, 0) != 0) raise_scenario_error(error);
+  const std::string rest = error.substr(prefix.size());
+  // "LINE:COLUMN: KEY: MESSAGE" (KEY "(file)" when there is none), else " MESSAGE".
+  static const std::regex placed(R"(^(\d+):(\d+): (.*?): ([\s\S]*)$)");
+  std::smatch m;
+  if (!std::regex_match(rest, m, placed))
+    raise_with(error, py::str(source), py::none(), py::none(), py::none(),
+               rest.rfind(" ", 0) == 0 ? rest.substr(1) : rest);
+  const std::string key = m[3].str();
+  raise_scenario_error(ScenarioError{source, std::stoi(m[1].str()), std::stoi(m[2].str()),
+                                     key == "(file)" ? "" : key, m[4].str()});
 }
 
 Scenario with_overrides(const Scenario& scenario, const ScenarioOverrides& overrides) {

@@ -1,3 +1,5 @@
+// batch.json (the manifests of generator and file batches, its reader), the JSON text of
+// the batch files and the folder lock.
 #include "batch_files.h"
 
 #include "fleetbed/record/files.h"
@@ -10,6 +12,47 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+
+namespace fleetbed::sim {
+namespace {
+
+/// The planner settings of the command line.
+nlohmann::json overrides_json(const ScenarioOverrides& o) {
+  return nlohmann::json{{"preset", o.preset},
+                        {"interference", o.interference},
+                        {"max_iterations", o.max_iterations},
+                        {"sets", o.sets}};
+}
+
+}  // namespace
+
+nlohmann::json generator_batch_manifest(const ScenarioOverrides& overrides,
+                                        const GeneratorRequest& base, std::uint64_t seed,
+                                        long count) {
+  nlohmann::json manifest = overrides_json(overrides);
+  nlohmann::json settings = nlohmann::json::array();
+  for (const auto& [key, value] : base.settings) settings.push_back({key, value});
+  manifest["source"] = {{"generator", base.kind},
+                        {"settings", settings},
+                        {"vehicles", base.vehicles},
+                        {"seed", seed},
+                        {"count", count}};
+  return manifest;
+}
+
+nlohmann::json files_batch_manifest(const ScenarioOverrides& overrides,
+                                    const std::vector<std::string>& files, const std::string& plans,
+                                    const ExternalPlanOptions& plan_options) {
+  nlohmann::json manifest = overrides_json(overrides);
+  manifest["source"] = {{"files", files}};
+  if (!plans.empty())
+    manifest["plans"] = {{"folder", plans},
+                         {"step_time", plan_options.step_time},
+                         {"retime", plan_options.retime.has_value()}};
+  return manifest;
+}
+
+}  // namespace fleetbed::sim
 
 namespace fleetbed::sim::detail {
 

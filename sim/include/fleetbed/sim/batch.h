@@ -197,6 +197,22 @@ std::function<RunInput(long index)> generated_runs(const GeneratorRequest& base,
                                                    std::uint64_t seed,
                                                    const std::string& error_prefix);
 
+/// batch.json's description of a generator batch, for BatchSpec::manifest: the planner
+/// overrides {"preset", "interference", "max_iterations", "sets"} and "source":
+/// {"generator", "settings": [[key, value], ...], "vehicles", "seed", "count"}. `fleetbed
+/// batch` and fleetbed.batch() both write it, so that either resumes the other's folder.
+nlohmann::json generator_batch_manifest(const ScenarioOverrides& overrides,
+                                        const GeneratorRequest& base, std::uint64_t seed,
+                                        long count);
+
+/// batch.json's description of a batch of scenario files (`files`, their ids in
+/// results.csv), for BatchSpec::manifest: the planner overrides as above, "source":
+/// {"files"} and, when `plans` (the folder of external plans) is not empty, "plans":
+/// {"folder", "step_time", "retime"} as `plan_options` reads them.
+nlohmann::json files_batch_manifest(const ScenarioOverrides& overrides,
+                                    const std::vector<std::string>& files, const std::string& plans,
+                                    const ExternalPlanOptions& plan_options);
+
 /// How to run it.
 struct BatchOptions {
   int jobs = 0;  ///< worker threads; 0 = std::thread::hardware_concurrency()
