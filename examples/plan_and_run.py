@@ -34,13 +34,16 @@ except ImportError:
     plt = None
 if plt is not None and not args.no_plot:
     trace = run.trace  # a numpy structured array: trace["x"], trace["vehicle"], ...
-    fig, ax = plt.subplots(figsize=(6, 6))
+    fig, ax = plt.subplots(figsize=(7, 6))
     for i, (name, rows) in enumerate(plan.arrays().items()):  # rows t, x, y, heading, ...
         line, = ax.plot(rows[:, 1], rows[:, 2], "--", label=f"{name} planned")
         driven = trace[trace["vehicle"] == i]
         ax.plot(driven["x"], driven["y"], color=line.get_color(), label=f"{name} driven")
     ax.set_aspect("equal")
-    ax.legend(fontsize="small")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"{scenario.name}: planned (dashed) and driven paths")
+    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.02, 1.0))
     figure = os.path.join(args.out, "paths.png")
-    fig.savefig(figure, dpi=120)
+    fig.savefig(figure, dpi=120, bbox_inches="tight")
     print(f"wrote {figure}")
