@@ -125,3 +125,18 @@ def test_a_bad_plan_file_raises_as_the_command_line_says(cli, clcbs, tmp_path):
     with pytest.raises(fleetbed.ScenarioError) as error:
         fleetbed.Plan.from_file(s, csv, retime=True)
     assert str(error.value) == message and error.value.file == str(csv)
+
+
+def test_plan_arrays_the_reader_refuses_raise_with_the_line_of_the_row():
+    s = fleetbed.generate("antipodal", seed=1, vehicles=2)
+    arrays = fleetbed.plan(s, planner="straight").arrays()
+    late = {name: rows.copy() for name, rows in arrays.items()}
+    late["agv2"][3, 0] += 0.01  # t of waypoint 3 no longer k * dt
+    with pytest.raises(fleetbed.ScenarioError) as error:
+        fleetbed.Plan.from_arrays(s, late)
+    # The header is line 1, agv1's rows follow, then agv2's from k = 0.
+    assert error.value.file == "<arrays>.csv"
+    assert error.value.line == 1 + len(arrays["agv1"]) + 3 + 1
+    assert error.value.key == "t" and "waypoint 3 of agv2" in error.value.message
+    with pytest.raises(fleetbed.ScenarioError, match="no plan for vehicle 'agv2'"):
+        fleetbed.Plan.from_arrays(s, {"agv1": arrays["agv1"]})
