@@ -1,6 +1,6 @@
 // `fleetbed batch` and `fleetbed merge`: headless parallel batches of runs, their
 // statistics, shards and their merge (docs/batch.md).
-#include "batch_outputs.h"
+#include "batch_steps.h"
 #include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
@@ -83,32 +83,6 @@ void print_summary(const nlohmann::json& s) {
   std::printf("planning time:    p50 %.3f s, p90 %.3f s, p99 %.3f s, max %.3f s\n",
               t["p50"].get<double>(), t["p90"].get<double>(), t["p99"].get<double>(),
               t["max"].get<double>());
-}
-
-/// The plan file for the scenario file `scenario` in the folder `plans`: DIR/NAME.yaml or
-/// DIR/NAME.csv for NAME.yaml; "" when there is none; an error when there are both, or when
-/// the plan cannot be read for any reason but an empty file (what CL-CBS writes when it
-/// finds no solution: a planner failure, kept as the run's row).
-std::string find_plan_file(const std::string& plans, const std::string& scenario_path,
-                           const Scenario& scenario, const ExternalPlanOptions& options,
-                           std::string& error) {
-  const std::string stem = std::filesystem::path(scenario_path).stem().string();
-  const std::string yaml = join_path(plans, stem + ".yaml"), csv = join_path(plans, stem + ".csv");
-  const bool has_yaml = std::filesystem::is_regular_file(yaml);
-  const bool has_csv = std::filesystem::is_regular_file(csv);
-  if (has_yaml && has_csv) {
-    error = scenario_path + ": two plans, " + yaml + " and " + csv + "; keep one";
-    return "";
-  }
-  if (!has_yaml && !has_csv) return "";
-  const std::string path = has_yaml ? yaml : csv;
-  const std::optional<std::string> text = read_file_if_exists(path);
-  const bool empty = text && text->find_first_not_of(" \t\r\n") == std::string::npos;
-  if (!empty) {
-    const ExternalPlanRead read = read_external_plan_file(scenario, path, options);
-    if (!read.ok()) error = read.error;
-  }
-  return path;
 }
 
 /// Reruns the first `k` failed runs (index order) and writes their outputs, rendered as a
@@ -274,6 +248,28 @@ int run_merge_command(const MergeCommandOptions& opt) {
 }
 
 }  // namespace
+
+std::string find_plan_file(const std::string& plans, const std::string& scenario_path,
+                           const Scenario& scenario, const ExternalPlanOptions& options,
+                           std::string& error) {
+  const std::string stem = std::filesystem::path(scenario_path).stem().string();
+  const std::string yaml = join_path(plans, stem + ".yaml"), csv = join_path(plans, stem + ".csv");
+  const bool has_yaml = std::filesystem::is_regular_file(yaml);
+  const bool has_csv = std::filesystem::is_regular_file(csv);
+  if (has_yaml && has_csv) {
+    error = scenario_path + ": two plans, " + yaml + " and " + csv + "; keep one";
+    return "";
+  }
+  if (!has_yaml && !has_csv) return "";
+  const std::string path = has_yaml ? yaml : csv;
+  const std::optional<std::string> text = read_file_if_exists(path);
+  const bool empty = text && text->find_first_not_of(" \t\r\n") == std::string::npos;
+  if (!empty) {
+    const ExternalPlanRead read = read_external_plan_file(scenario, path, options);
+    if (!read.ok()) error = read.error;
+  }
+  return path;
+}
 
 int write_batch_outputs(const sim::BatchSpec& spec, const sim::BatchOutcome& outcome,
                         const std::string& out_dir, int failures, const std::string& gl) {

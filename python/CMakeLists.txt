@@ -34,8 +34,8 @@ message(STATUS "fleetbed Python module: for ${Python3_EXECUTABLE} ${Python3_VERS
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 
 # The extension is a shared object: the static libraries it links are built position
-# independent (the command-line program links the same objects). fleetbed_cli holds what
-# `fleetbed batch` writes after its runs (app/batch_outputs.h), which fleetbed.batch() calls.
+# independent (the command-line program links the same objects). fleetbed_cli holds the
+# steps of `fleetbed batch` around its runs (app/batch_steps.h), which fleetbed.batch() takes.
 foreach(library fleetbed_engine fleetbed_sim fleetbed_renders fleetbed_cli)
   if(TARGET ${library})
     set_property(TARGET ${library} PROPERTY POSITION_INDEPENDENT_CODE ON)

@@ -299,16 +299,6 @@ def _cell(column, text):
     return text
 
 
-def _plan_file(plans, scenario_path):
-    """PLANS/NAME.yaml or PLANS/NAME.csv for NAME.yaml, as `fleetbed batch --plans`."""
-    stem = os.path.splitext(os.path.basename(scenario_path))[0]
-    found = [p for p in (os.path.join(plans, stem + ext) for ext in (".yaml", ".csv"))
-             if os.path.isfile(p)]
-    if len(found) == 2:
-        raise ValueError(f"{scenario_path}: two plans, {found[0]} and {found[1]}; keep one")
-    return found[0] if found else ""
-
-
 def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_time=0.0,
           retime=False, jobs=0, out="batch", planner="chomp", preset=None, interference=None,
           max_iterations=None, set=None, shard="1/1", resume=False, progress=False,
@@ -319,7 +309,7 @@ def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_t
     scenarios: scenario files (loaded without the placement check, as the command does) or
     Scenario objects. plans: a folder of external plans for scenario files (NAME.yaml runs
     PLANS/NAME.yaml or PLANS/NAME.csv), read with step_time and retime as Plan.from_file()
-    reads them. Writes batch.json, results.csv, summary.json and summary.png into `out`;
+    reads them, all before any run (a bad one raises ScenarioError). Writes batch.json, results.csv, summary.json and summary.png into `out`;
     render_failures=K reruns the first K failed runs into out/failures/run-INDEX/ with a
     video; gl "egl" or "osmesa" is their GL context (None: $FLEETBED_GL, else osmesa). jobs 0
     uses every core; shard "K/N"; resume skips the runs already there (also those of a
@@ -332,7 +322,7 @@ def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_t
         raise ValueError("batch: give either generator= and count=, or scenarios= (not both)")
     if plans is None and (retime or step_time):
         raise ValueError("batch: step_time and retime apply to plans (a folder of plan files)")
-    loaded, ids, plan_files = [], [], []
+    loaded, ids = [], []
     if scenarios is not None:
         for item in scenarios:
             if isinstance(item, Scenario):
@@ -348,12 +338,11 @@ def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_t
                 raise ValueError(f"batch: plans {plans}: no such folder")
             if any(isinstance(item, Scenario) for item in scenarios):
                 raise ValueError("batch: plans need scenario files (NAME.yaml runs PLANS/NAME.*)")
-            plan_files = [_plan_file(plans, path) for path in ids]
     elif plans is not None:
         raise ValueError("batch: plans need scenario files")
     out = os.fspath(out)
     summary_text, results_text, status = _core._batch(
-        generator or "", int(count or 0), int(seed), loaded, ids, plan_files, plans or "",
+        generator or "", int(count or 0), int(seed), loaded, ids, plans or "",
         float(step_time), bool(retime), int(jobs), out, planner, preset or "",
         interference or "", -1 if max_iterations is None else int(max_iterations),
         _assignments(set), shard, bool(resume), bool(progress), int(render_failures), gl or "",

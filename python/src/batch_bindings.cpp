@@ -1,10 +1,10 @@
 // fleetbed.batch(): sim::run_batch() over a generator or a list of scenarios, as
-// `fleetbed batch` builds it (app/cmd_batch.cpp), then what the command writes after the
-// runs (app::write_batch_outputs(): summary.png, the failed runs' videos), without the
-// terminal summary.
+// `fleetbed batch` builds it (app/cmd_batch.cpp), with the command's steps around it
+// (app/batch_steps.h: the plan files read before any run; summary.png and the failed runs'
+// videos after), without the terminal summary.
 #include "bindings.h"
 
-#include "batch_outputs.h"
+#include "batch_steps.h"
 #include "commands.h"
 #include "render_options.h"
 
@@ -41,25 +41,30 @@ void generator_spec(sim::BatchSpec& spec, const std::string& generator, long cou
   spec.manifest = sim::generator_batch_manifest(overrides, base, seed, count);
 }
 
-/// A batch over given scenarios (`ids` name them in results.csv), each run with its plan
-/// file when `plan_files` is not empty ("" for a scenario without one) from the folder
-/// `plans_dir`.
+/// A batch over given scenarios (`ids` name them in results.csv: the files' paths), each
+/// run with its plan file from the folder `plans_dir` when it is not empty (found and read
+/// by app::find_plan_file(); ScenarioError for a bad one).
 void scenarios_spec(sim::BatchSpec& spec, const std::vector<Scenario>& scenarios,
-                    const std::vector<std::string>& ids, const std::vector<std::string>& plan_files,
-                    const std::string& plans_dir, const ScenarioOverrides& overrides,
-                    const app::RenderOptions& failure_video) {
+                    const std::vector<std::string>& ids, const std::string& plans_dir,
+                    const ScenarioOverrides& overrides, const app::RenderOptions& failure_video) {
   auto prepared = std::make_shared<std::vector<Scenario>>();
-  for (const Scenario& scenario : scenarios) {
-    Scenario s = scenario;
+  std::vector<std::string> plan_files;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    Scenario s = scenarios[i];
     if (auto error = apply_scenario_overrides(s, overrides, PlacementCheck::off))
       raise_scenario_error(*error);
     if (auto problem = sim::execution_problem(s)) throw py::value_error(s.source + ": " + *problem);
     if (auto problem = app::render_request_problem(failure_video, s))
       throw py::value_error("batch: render_failures: " + s.source + ": " + *problem);
+    if (!plans_dir.empty()) {  // every plan is read once up front: a bad one stops the batch
+      std::string error;
+      plan_files.push_back(app::find_plan_file(plans_dir, ids[i], s, spec.plan_options, error));
+      if (!error.empty()) raise_plan_error(error, plan_files.back());
+    }
     prepared->push_back(std::move(s));
   }
   spec.count = static_cast<long>(prepared->size());
-  const bool external = !plan_files.empty();
+  const bool external = !plans_dir.empty();
   if (external) spec.planner = sim::PlannerChoice::external;
   spec.make_run = [prepared, ids, plan_files, external](long index) {
     const auto i = static_cast<std::size_t>(index);
@@ -81,11 +86,10 @@ void scenarios_spec(sim::BatchSpec& spec, const std::vector<Scenario>& scenarios
 std::tuple<std::string, std::string, int> batch(
     const std::string& generator, long count, std::uint64_t seed,
     const std::vector<Scenario>& scenarios, const std::vector<std::string>& ids,
-    const std::vector<std::string>& plan_files, const std::string& plans_dir, double step_time,
-    bool retime, int jobs, const std::string& out, const std::string& planner,
-    const std::string& preset, const std::string& interference, int max_iterations,
-    const std::vector<std::string>& sets, const std::string& shard_text, bool resume, bool progress,
-    int render_failures, const std::string& gl) {
+    const std::string& plans_dir, double step_time, bool retime, int jobs, const std::string& out,
+    const std::string& planner, const std::string& preset, const std::string& interference,
+    int max_iterations, const std::vector<std::string>& sets, const std::string& shard_text,
+    bool resume, bool progress, int render_failures, const std::string& gl) {
   ScenarioOverrides overrides;
   overrides.preset = preset;
   overrides.interference = interference;
@@ -109,7 +113,7 @@ std::tuple<std::string, std::string, int> batch(
   if (!generator.empty())
     generator_spec(spec, generator, count, seed, overrides, failure_video);
   else
-    scenarios_spec(spec, scenarios, ids, plan_files, plans_dir, overrides, failure_video);
+    scenarios_spec(spec, scenarios, ids, plans_dir, overrides, failure_video);
   sim::BatchOptions options;
   options.jobs = jobs;
   options.out_dir = out;
@@ -136,11 +140,10 @@ std::tuple<std::string, std::string, int> batch(
 
 void bind_batch(py::module_& m) {
   m.def("_batch", &batch, py::arg("generator"), py::arg("count"), py::arg("seed"),
-        py::arg("scenarios"), py::arg("ids"), py::arg("plan_files"), py::arg("plans_dir"),
-        py::arg("step_time"), py::arg("retime"), py::arg("jobs"), py::arg("out"),
-        py::arg("planner"), py::arg("preset"), py::arg("interference"), py::arg("max_iterations"),
-        py::arg("sets"), py::arg("shard"), py::arg("resume"), py::arg("progress"),
-        py::arg("render_failures"), py::arg("gl"));
+        py::arg("scenarios"), py::arg("ids"), py::arg("plans_dir"), py::arg("step_time"),
+        py::arg("retime"), py::arg("jobs"), py::arg("out"), py::arg("planner"), py::arg("preset"),
+        py::arg("interference"), py::arg("max_iterations"), py::arg("sets"), py::arg("shard"),
+        py::arg("resume"), py::arg("progress"), py::arg("render_failures"), py::arg("gl"));
 }
 
 }  // namespace fleetbed::python

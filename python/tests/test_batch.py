@@ -157,3 +157,26 @@ def test_a_plans_batch_resumes_across_python_and_the_command(cli, plans_batch, t
     # Another retiming is another batch: refused, as the command refuses it.
     with pytest.raises(ValueError, match="describes a different batch"):
         fleetbed.batch(**{**py_args, "retime": False}, out=tmp_path / "cli", resume=True)
+
+
+def test_a_bad_plan_stops_the_batch_before_any_run_as_the_command(cli, plans_batch, tmp_path):
+    cli_args, py_args = plans_batch
+    plans = tmp_path / "plans"
+    plans.mkdir()
+    first, second = py_args["scenarios"]
+    solution = os.path.join(py_args["plans"], os.path.basename(second))
+    (plans / os.path.basename(second)).write_text(open(solution).read().replace("x:", "x: z #", 1))
+    files = [first, second]
+    out = cli("batch", *files, "--plans", plans, "--out", tmp_path / "cli", check=False)
+    assert out.returncode == 2
+    with pytest.raises(fleetbed.ScenarioError) as error:
+        fleetbed.batch(scenarios=files, plans=plans, out=tmp_path / "py")
+    assert str(error.value) == out.stderr.strip()
+    assert error.value.file == str(plans / os.path.basename(second)) and error.value.line
+    assert not (tmp_path / "py" / "batch.json").exists()
+    # Two plans for one scenario: refused as well.
+    (plans / os.path.basename(second)).unlink()
+    for ext in (".yaml", ".csv"):
+        (plans / (os.path.basename(first)[:-5] + ext)).write_text("")
+    with pytest.raises(fleetbed.ScenarioError, match="two plans"):
+        fleetbed.batch(scenarios=files, plans=plans, out=tmp_path / "py")

@@ -1,12 +1,26 @@
 #pragma once
-// What `fleetbed batch` writes after its runs, beside the files of sim::run_batch(): one
-// function for the command and the Python module's fleetbed.batch() (docs/python.md).
+// The steps of `fleetbed batch` around sim::run_batch() that the Python module's
+// fleetbed.batch() takes too (docs/python.md): finding and reading the external plans of
+// scenario files before any run, and what the command writes after the runs.
 
+#include "fleetbed/record/external_plan.h"
+#include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/batch.h"
 
 #include <string>
 
 namespace fleetbed::app {
+
+/// The plan file of the scenario file `scenario_path` in the folder `plans` (`--plans`):
+/// PLANS/NAME.yaml (a CL-CBS solution) or PLANS/NAME.csv (plan.csv) for NAME.yaml; "" when
+/// there is none (the run's row: plan_missing). Read once with `options` for `scenario`, so
+/// that a bad plan stops the batch before any run: `error` is set when there are both files
+/// ("" returned) or when the plan cannot be read for any reason but an empty file (what
+/// CL-CBS writes when it finds no solution: a planner failure, kept as the run's row; the
+/// plan's path returned, `error` the reader's message).
+std::string find_plan_file(const std::string& plans, const std::string& scenario_path,
+                           const Scenario& scenario, const ExternalPlanOptions& options,
+                           std::string& error);
 
 /// Writes OUT/summary.png of the batch (write_batch_summary_figure()) and, when `failures`
 /// > 0, reruns the first `failures` failed runs of `outcome.rows` (index order; invalid
