@@ -1,5 +1,6 @@
 // `fleetbed batch` and `fleetbed merge`: headless parallel batches of runs, their
 // statistics, shards and their merge (docs/batch.md).
+#include "batch_steps.h"
 #include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
@@ -42,14 +43,6 @@ struct BatchCommandOptions {
   bool quiet = false;
 };
 
-/// The planner settings of the command line, for batch.json.
-nlohmann::json overrides_json(const ScenarioOverrides& o) {
-  return nlohmann::json{{"preset", o.preset},
-                        {"interference", o.interference},
-                        {"max_iterations", o.max_iterations},
-                        {"sets", o.sets}};
-}
-
 std::string interval_text(const nlohmann::json& p) {
   char buf[128];
   std::snprintf(buf, sizeof buf, "%ld/%ld = %.3f [%.3f, %.3f]", p["count"].get<long>(),
@@ -90,32 +83,6 @@ void print_summary(const nlohmann::json& s) {
   std::printf("planning time:    p50 %.3f s, p90 %.3f s, p99 %.3f s, max %.3f s\n",
               t["p50"].get<double>(), t["p90"].get<double>(), t["p99"].get<double>(),
               t["max"].get<double>());
-}
-
-/// The plan file for the scenario file `scenario` in the folder `plans`: DIR/NAME.yaml or
-/// DIR/NAME.csv for NAME.yaml; "" when there is none; an error when there are both, or when
-/// the plan cannot be read for any reason but an empty file (what CL-CBS writes when it
-/// finds no solution: a planner failure, kept as the run's row).
-std::string find_plan_file(const std::string& plans, const std::string& scenario_path,
-                           const Scenario& scenario, const ExternalPlanOptions& options,
-                           std::string& error) {
-  const std::string stem = std::filesystem::path(scenario_path).stem().string();
-  const std::string yaml = join_path(plans, stem + ".yaml"), csv = join_path(plans, stem + ".csv");
-  const bool has_yaml = std::filesystem::is_regular_file(yaml);
-  const bool has_csv = std::filesystem::is_regular_file(csv);
-  if (has_yaml && has_csv) {
-    error = scenario_path + ": two plans, " + yaml + " and " + csv + "; keep one";
-    return "";
-  }
-  if (!has_yaml && !has_csv) return "";
-  const std::string path = has_yaml ? yaml : csv;
-  const std::optional<std::string> text = read_file_if_exists(path);
-  const bool empty = text && text->find_first_not_of(" \t\r\n") == std::string::npos;
-  if (!empty) {
-    const ExternalPlanRead read = read_external_plan_file(scenario, path, options);
-    if (!read.ok()) error = read.error;
-  }
-  return path;
 }
 
 /// Reruns the first `k` failed runs (index order) and writes their outputs, rendered as a
@@ -171,7 +138,6 @@ int run_batch_command(const BatchCommandOptions& opt) {
   failure_video.video = opt.render_failures > 0;
   sim::BatchSpec spec;
   spec.planner = opt.planner;
-  spec.manifest = overrides_json(opt.overrides);
   if (!opt.generator.empty()) {
     if (opt.count < 1) return fail("--generator needs --count N (N >= 1)");
     GeneratorRequest base;
@@ -189,13 +155,7 @@ int run_batch_command(const BatchCommandOptions& opt) {
     if (auto problem = sim::execution_problem(*probe.scenario)) return fail(*problem);
     if (auto problem = render_request_problem(failure_video, *probe.scenario))
       return fail(*problem);
-    nlohmann::json settings = nlohmann::json::array();
-    for (const auto& [key, value] : base.settings) settings.push_back({key, value});
-    spec.manifest["source"] = {{"generator", base.kind},
-                               {"settings", settings},
-                               {"vehicles", base.vehicles},
-                               {"seed", opt.seed},
-                               {"count", opt.count}};
+    spec.manifest = sim::generator_batch_manifest(opt.overrides, base, opt.seed, opt.count);
   } else {
     auto scenarios = std::make_shared<std::vector<Scenario>>();
     auto plan_files = std::make_shared<std::vector<std::string>>();
@@ -234,10 +194,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
       }
       return input;
     };
-    spec.manifest["source"] = {{"files", opt.scenarios}};
-    if (external)
-      spec.manifest["plans"] = {
-          {"folder", opt.plans}, {"step_time", opt.step_time}, {"retime", opt.retime}};
+    spec.manifest =
+        sim::files_batch_manifest(opt.overrides, opt.scenarios, opt.plans, spec.plan_options);
   }
 
   sim::BatchOptions options;
@@ -262,12 +220,7 @@ int run_batch_command(const BatchCommandOptions& opt) {
     std::printf("plans missing:    %ld (row status plan_missing)\n",
                 outcome.summary["run_status"].value("plan_missing", 0L));
   std::printf("wrote %s/{batch.json,results.csv,summary.json}\n", opt.out.c_str());
-  const int figure = write_batch_summary_figure(outcome.rows, outcome.summary, opt.out, opt.gl);
-  if (opt.render_failures > 0) {
-    const int rc = render_failures(spec, outcome.rows, opt.render_failures, opt.out, opt.gl);
-    if (rc != kExitOk) return rc;
-  }
-  return figure;
+  return write_batch_outputs(spec, outcome, opt.out, opt.render_failures, opt.gl);
 }
 
 struct MergeCommandOptions {
@@ -295,6 +248,38 @@ int run_merge_command(const MergeCommandOptions& opt) {
 }
 
 }  // namespace
+
+std::string find_plan_file(const std::string& plans, const std::string& scenario_path,
+                           const Scenario& scenario, const ExternalPlanOptions& options,
+                           std::string& error) {
+  const std::string stem = std::filesystem::path(scenario_path).stem().string();
+  const std::string yaml = join_path(plans, stem + ".yaml"), csv = join_path(plans, stem + ".csv");
+  const bool has_yaml = std::filesystem::is_regular_file(yaml);
+  const bool has_csv = std::filesystem::is_regular_file(csv);
+  if (has_yaml && has_csv) {
+    error = scenario_path + ": two plans, " + yaml + " and " + csv + "; keep one";
+    return "";
+  }
+  if (!has_yaml && !has_csv) return "";
+  const std::string path = has_yaml ? yaml : csv;
+  const std::optional<std::string> text = read_file_if_exists(path);
+  const bool empty = text && text->find_first_not_of(" \t\r\n") == std::string::npos;
+  if (!empty) {
+    const ExternalPlanRead read = read_external_plan_file(scenario, path, options);
+    if (!read.ok()) error = read.error;
+  }
+  return path;
+}
+
+int write_batch_outputs(const sim::BatchSpec& spec, const sim::BatchOutcome& outcome,
+                        const std::string& out_dir, int failures, const std::string& gl) {
+  const int figure = write_batch_summary_figure(outcome.rows, outcome.summary, out_dir, gl);
+  if (failures > 0) {
+    const int rc = render_failures(spec, outcome.rows, failures, out_dir, gl);
+    if (rc != kExitOk) return rc;
+  }
+  return figure;
+}
 
 void add_batch_command(CLI::App& app, CommandFn& selected) {
   auto opt = std::make_shared<BatchCommandOptions>();
