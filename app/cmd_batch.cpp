@@ -315,11 +315,12 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
   const std::map<std::string, sim::PlannerChoice> planners{
       {"chomp", sim::PlannerChoice::chomp},
       {"search", sim::PlannerChoice::search},
+      {"search-chomp", sim::PlannerChoice::search_chomp},
       {"straight", sim::PlannerChoice::straight}};
   CLI::Option* planner =
       sub->add_option("--planner", opt->planner,
-                      "chomp, search (hybrid A* only), or straight: the baseline "
-                      "without optimisation")
+                      "chomp, search (hybrid A* only), search-chomp (hybrid A*, then CHOMP), "
+                      "or straight: the baseline without optimisation")
           ->transform(CLI::CheckedTransformer(planners, CLI::ignore_case))
           ->default_str("chomp");
   CLI::Option* plans =

@@ -148,9 +148,9 @@ void add_run_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
   CLI::Option* planner =
       sub->add_option("--planner", opt->planner,
-                      "chomp, search (hybrid A* only), or straight: the baseline without "
-                      "optimisation")
-          ->check(CLI::IsMember({"chomp", "search", "straight"}))
+                      "chomp, search (hybrid A* only), search-chomp (hybrid A*, then CHOMP), "
+                      "or straight: the baseline without optimisation")
+          ->check(CLI::IsMember({"chomp", "search", "search-chomp", "straight"}))
           ->capture_default_str();
   CLI::Option* plan =
       sub->add_option("--plan", opt->plan,

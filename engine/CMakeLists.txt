@@ -43,6 +43,9 @@ target_sources(fleetbed_engine PRIVATE
   src/plan/chomp_speed.cpp
   src/plan/plan_metrics.cpp
   src/plan/plan_check.cpp
+  src/plan/refine_gaps.cpp
+  src/plan/refine_offsets.cpp
+  src/plan/refine_planner.cpp
   src/plan/search_motion.cpp
   src/plan/search_planner.cpp
   src/plan/search_problem.cpp

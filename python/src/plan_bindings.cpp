@@ -4,6 +4,7 @@
 
 #include "fleetbed/plan/chomp.h"
 #include "fleetbed/plan/plan_check.h"
+#include "fleetbed/plan/search_chomp.h"
 #include "fleetbed/plan/search_planner.h"
 #include "fleetbed/record/external_plan.h"
 #include "fleetbed/record/output.h"
@@ -79,9 +80,10 @@ Plan plan_scenario(const Scenario& scenario, const std::string& planner_name) {
   Plan plan{std::make_shared<const Scenario>(scenario), {}, planner};
   {
     py::gil_scoped_release release;
-    plan.result = planner == sim::PlannerChoice::chomp    ? plan_chomp(scenario)
-                  : planner == sim::PlannerChoice::search ? plan_search(scenario)
-                                                          : plan_straight(scenario);
+    plan.result = planner == sim::PlannerChoice::chomp          ? plan_chomp(scenario)
+                  : planner == sim::PlannerChoice::search       ? plan_search(scenario)
+                  : planner == sim::PlannerChoice::search_chomp ? plan_search_chomp(scenario)
+                                                                : plan_straight(scenario);
   }
   return plan;
 }
@@ -107,7 +109,8 @@ std::string check(const Scenario& scenario, const Plan& plan) {
 sim::PlannerChoice planner_from_name(const std::string& name) {
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
   if (!parse_enum(name, planner))
-    throw py::value_error("unknown planner '" + name + "' (expected chomp, search or straight)");
+    throw py::value_error("unknown planner '" + name +
+                          "' (expected chomp, search, search-chomp or straight)");
   return planner;
 }
 

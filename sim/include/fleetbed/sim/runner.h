@@ -8,6 +8,7 @@
 #include "fleetbed/core/fields.h"
 #include "fleetbed/plan/chomp.h"
 #include "fleetbed/plan/plan_check.h"
+#include "fleetbed/plan/search_chomp.h"
 #include "fleetbed/plan/search_planner.h"
 #include "fleetbed/record/external_plan.h"
 #include "fleetbed/record/trace.h"
@@ -21,10 +22,11 @@ namespace fleetbed::sim {
 
 /// Which planner made the plan: the one run_scenario() calls, or none (external).
 enum class PlannerChoice {
-  chomp,     ///< plan_chomp(): multi-vehicle CHOMP with scenario.planner
-  straight,  ///< plan_straight(): the baseline, straight lines at constant speed
-  external,  ///< a plan made elsewhere, read from a file (run_plan_file()); nothing planned
-  search,    ///< plan_search(): space-time hybrid A* per vehicle, prioritised (no CHOMP)
+  chomp,         ///< plan_chomp(): multi-vehicle CHOMP with scenario.planner
+  straight,      ///< plan_straight(): the baseline, straight lines at constant speed
+  external,      ///< a plan made elsewhere, read from a file (run_plan_file()); nothing planned
+  search,        ///< plan_search(): space-time hybrid A* per vehicle, prioritised (no CHOMP)
+  search_chomp,  ///< plan_search_chomp(): plan_search(), then a feasible CHOMP stage
 };
 
 /// How a run ended. Collisions and missed goals are outcomes, not statuses.
@@ -158,11 +160,12 @@ namespace fleetbed {
 
 template <>
 struct EnumTable<sim::PlannerChoice> {
-  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 4> entries{
+  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 5> entries{
       {{sim::PlannerChoice::chomp, "chomp"},
        {sim::PlannerChoice::straight, "straight"},
        {sim::PlannerChoice::external, "external"},
-       {sim::PlannerChoice::search, "search"}}};
+       {sim::PlannerChoice::search, "search"},
+       {sim::PlannerChoice::search_chomp, "search-chomp"}}};
 };
 
 template <>
