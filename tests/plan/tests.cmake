@@ -41,3 +41,8 @@ fleetbed_add_test(search_planner_test
 fleetbed_add_test(search_motion_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_motion_test.cpp LIBS fleetbed::engine)
 target_include_directories(search_motion_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fleetbed_add_test(search_chomp_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_chomp_test.cpp
+  LIBS fleetbed::engine)
+fleetbed_add_test(refine_offsets_test SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/plan/refine_offsets_test.cpp LIBS fleetbed::engine)
+target_include_directories(refine_offsets_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
