@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <iostream>
 
 namespace fleetbed {
 namespace {
@@ -107,7 +106,6 @@ TEST(SearchChomp, ACarThroughAnOffCentreGapGainsClearanceAndStaysValid) {
               refined.status == PlannerStatus::max_iterations)
       << refined.message;
   expect_feasible_refinement(s, search, refined);
-  std::cout << "DIAG " << refined.message << " " << refined.wall_time_s << "\n";
   const PlanGaps before = plan_gaps(s, search.trajectories);
   const PlanGaps after = plan_gaps(s, refined.trajectories);
   // The search plan keeps its 0.1 m or a little more; half of the 0.5 m that centring in the
@@ -123,7 +121,6 @@ TEST(SearchChomp, TwoCarsPassingEachOtherGetMoreSeparation) {
   ASSERT_EQ(search.status, PlannerStatus::converged) << search.message;
   const PlanResult refined = plan_search_chomp(s);
   expect_feasible_refinement(s, search, refined);
-  std::cout << "DIAG " << refined.message << " " << refined.wall_time_s << "\n";
   const PlanGaps before = plan_gaps(s, search.trajectories);
   const PlanGaps after = plan_gaps(s, refined.trajectories);
   EXPECT_GE(after.vehicle, before.vehicle + 0.2) << refined.message;
@@ -140,7 +137,6 @@ TEST(SearchChomp, AReversingPlanKeepsItsCuspAndItsBounds) {
   ASSERT_EQ(search.status, PlannerStatus::converged) << search.message;
   const PlanResult refined = plan_search_chomp(s);
   expect_feasible_refinement(s, search, refined);
-  std::cout << "DIAG " << refined.message << " " << refined.wall_time_s << "\n";
   EXPECT_GE(plan_gaps(s, refined.trajectories).smallest(),
             plan_gaps(s, search.trajectories).smallest());
 }
@@ -158,7 +154,6 @@ TEST(SearchChomp, GeneratedYardsStayWithinTheLockAndTheAccelerationBound) {
     const PlanResult refined = plan_search_chomp(s);
     SCOPED_TRACE(kind);
     expect_feasible_refinement(s, search, refined);
-  std::cout << "DIAG " << refined.message << " " << refined.wall_time_s << "\n";
     EXPECT_GE(plan_gaps(s, refined.trajectories).smallest(),
               plan_gaps(s, search.trajectories).smallest());
   }
