@@ -46,7 +46,8 @@ struct Run {
 /// `scenario` with `overrides` applied (apply_scenario_overrides()); raises ScenarioError.
 Scenario with_overrides(const Scenario& scenario, const ScenarioOverrides& overrides);
 
-/// The planner named "chomp", "search", "straight" (or "external"); raises ValueError.
+/// The planner named "chomp", "search", "search-chomp", "straight" (or "external"); raises
+/// ValueError.
 sim::PlannerChoice planner_from_name(const std::string& name);
 
 void bind_scenario(py::module_& m);
