@@ -31,8 +31,9 @@ struct RefineParams {
   double min_step = 1e-3;  ///< m: the trust region shrinking below this stops the iteration
   /// Accepted iterates in a row without a better checker-accepted plan that stop the iteration.
   int patience = 12;
-  /// A sample moves only where both its segments are at least this share of its gear's speed
-  /// limit: the ramps out of and into every rest stay the search's.
+  /// A sample moves only where both its segments are at least this share of the slower of
+  /// the vehicle's speed limits (forward, reverse) fast: the ramps out of and into every rest
+  /// stay the search's.
   double free_speed_fraction = 0.3;
   /// Curvature bound of every moved stretch: the rear axle on at least this many times R_min
   /// (or the search plan's own curvature there, where that is tighter).
