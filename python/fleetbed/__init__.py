@@ -130,7 +130,7 @@ def plan(scenario, preset=None, planner="chomp", **overrides):
     """Plans every vehicle of `scenario` (as `fleetbed plan`) and returns a Plan.
 
     planner: "chomp" (multi-vehicle CHOMP with the scenario's planner settings), "search"
-    (hybrid A*) or "straight" (the baseline). preset, interference, max_iterations,
+    (hybrid A*), "search-chomp" (the search, then CHOMP on it) or "straight" (the baseline). preset, interference, max_iterations,
     vehicle_model, duration and set={key: value} are the command line's overrides. A plan
     that failed comes back with its status (plan.status, plan.message), not as an error.
     """

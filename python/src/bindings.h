@@ -63,7 +63,8 @@ ExternalPlanOptions plan_file_options(double step_time, bool retime);
 /// read from (with_plan_resolution()); unchanged for a plan made otherwise.
 Scenario with_resolution(const Scenario& scenario, const Plan& plan);
 
-/// The planner named "chomp", "search", "straight" (or "external"); raises ValueError.
+/// The planner named "chomp", "search", "search-chomp", "straight" (or "external"); raises
+/// ValueError.
 sim::PlannerChoice planner_from_name(const std::string& name);
 
 void bind_scenario(py::module_& m);
