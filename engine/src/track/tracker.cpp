@@ -326,7 +326,9 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
   const double cross = forward.x() * to_target.y() - forward.y() * to_target.x();
   out.curvature_demanded = distance2 > 0.0 ? 2.0 * cross / distance2 : 0.0;
   out.steer_demanded = std::atan(model.wheelbase * out.curvature_demanded);
-  out.saturated = std::abs(out.curvature_demanded) > model.max_curvature();
+  // |atan(L kappa)| > max_steer exactly when |kappa| > tan(max_steer) / L (atan is monotonic):
+  // the angle just computed, without a tan per car and step.
+  out.saturated = std::abs(out.steer_demanded) > model.max_steer;
   out.steer_cmd = std::clamp(out.steer_demanded, -model.max_steer, model.max_steer);
 
   // Speed: keep the schedule, but never faster than braking for the stretch's end allows;
