@@ -91,7 +91,8 @@ struct Simulation::Model {
   Model(const Scenario& s, const PlanResult& plan)
       : scenario(s), dt(s.sim.dt), steps_limit(step_count(run_duration(s, plan), s.sim.dt)) {
     for (size_t i = 0; i < s.vehicles.size(); ++i) {
-      paths.push_back(make_tracked_path(plan.trajectories[i], s.vehicles[i].goal.heading));
+      paths.push_back(make_tracked_path(plan.trajectories[i], s.vehicles[i].start.heading,
+                                        s.vehicles[i].goal.heading, s.vehicles[i].model.wheelbase));
       min_turning_radius.push_back(s.vehicles[i].model.min_turning_radius());
     }
   }

@@ -49,16 +49,19 @@ TEST(PurePursuitReverse, SteersTheRearAxleArcThroughAPointBehind) {
   VehicleModel model;
   TrackerParams params;
   // Backing west along y = 1, the car at the origin facing east: the path is on its left.
-  const TrackedPath path = make_tracked_path(line({0, 1}, {-20, 1}, 20, 1.0, Gear::reverse), 0.0);
+  const TrackedPath path =
+      make_tracked_path(line({0, 1}, {-20, 1}, 20, 1.0, Gear::reverse), 0.0, 0.0, model.wheelbase);
   VehicleState state;
   const TrackerOutput out = pure_pursuit(path, model, params, state, 0.5, {});
-  // Projection (0, 1) at arc 0; at rest l_d = l_min = 0.6, and in reverse the point is
-  // l_d + L = 1.4 m along: (-1.4, 1). From the rear axle (-0.4, 0): (-1, 1), so
-  // kappa = 2 (f x d) / |d|^2 = 2 * 1 / 2 = 1 and delta = atan(L) to the left.
-  EXPECT_NEAR(out.lookahead_point.x(), -1.4, 1e-12);
+  // The rear-axle path, facing east: y = 1 from x = -0.4 to -20.4. The rear axle (-0.4, 0)
+  // projects onto (-0.4, 1) at arc 0; at rest l_d = l_min = 0.6 along it, westwards:
+  // (-1, 1). From the rear axle d = (-0.6, 1), so kappa = 2 (f x d) / |d|^2 = 2 / 1.36 and
+  // delta = atan(L kappa), to the left.
+  EXPECT_NEAR(out.rear_projection.point.x(), -0.4, 1e-12);
+  EXPECT_NEAR(out.lookahead_point.x(), -1.0, 1e-12);
   EXPECT_NEAR(out.lookahead_point.y(), 1.0, 1e-12);
-  EXPECT_NEAR(out.curvature_demanded, 1.0, 1e-12);
-  EXPECT_NEAR(out.steer_demanded, std::atan(model.wheelbase), 1e-12);
+  EXPECT_NEAR(out.curvature_demanded, 2.0 / 1.36, 1e-12);
+  EXPECT_NEAR(out.steer_demanded, std::atan(model.wheelbase * 2.0 / 1.36), 1e-12);
   // Schedule: s_plan(0.5) = 0.5 at 1 m/s, so 1 + 1 * (0.5 - 0) = 1.5 m/s, held to the
   // reverse limit, backwards.
   EXPECT_EQ(out.speed_cmd, -model.max_reverse_speed);
@@ -72,7 +75,7 @@ TEST(PurePursuitReverse, AKinematicBicycleBackingOnItConvergesToThePath) {
   TrackerParams params;
   const double dt = 0.01;
   const Trajectory tr = line({0, 0.5}, {-30, 0.5}, 60, 1.0, Gear::reverse);
-  const TrackedPath path = make_tracked_path(tr, 0.0);
+  const TrackedPath path = make_tracked_path(tr, 0.0, 0.0, model.wheelbase);
   VehicleState state;
   TrackerMemory memory;
   Vec2 rear(-0.5 * model.wheelbase, 0.0);
@@ -98,14 +101,21 @@ TEST(PurePursuitReverse, AKinematicBicycleBackingOnItConvergesToThePath) {
 TEST(PurePursuitReverse, StopsAtTheCuspThenChangesGear) {
   VehicleModel model;
   TrackerParams params;
-  const TrackedPath path = make_tracked_path(there_and_back(), 0.0);
+  // Facing east throughout: the rear-axle path runs from -0.4 to 4.6 and back.
+  const TrackedPath path = make_tracked_path(there_and_back(), 0.0, 0.0, model.wheelbase);
+  const double cusp = 5.0 - 0.5 * model.wheelbase;
+  EXPECT_EQ(path.stretches[0].rear_end_point, Vec2(cusp, 0.0));
+  EXPECT_EQ(path.rear_segments[5].start, Vec2(cusp, 0.0));
   VehicleState state;
-  // Before the cusp the lookahead point continues east past it, not onto the way back.
+  // Before the cusp the lookahead point stays on this stretch: 0.5 m left of it for the
+  // rear axle (at 4.1), l_d shrinks to 0.5 and the point is the cusp.
   state.pose = {4.5, 0.0, 0.0};
   state.speed = 0.5;
-  const TrackerMemory memory{4, false};
+  TrackerMemory memory;
+  memory.segment = memory.rear_segment = 4;
   const TrackerOutput before = pure_pursuit(path, model, params, state, 4.5, memory);
-  EXPECT_GT(before.lookahead_point.x(), 5.0);
+  EXPECT_NEAR(before.lookahead, 0.5, 1e-12);
+  EXPECT_NEAR(before.lookahead_point.x(), cusp, 1e-12);
   EXPECT_GT(before.speed_cmd, 0.0);
   EXPECT_EQ(before.memory.stretch, 0u);
   // At rest short of the cusp: still the forward stretch.
@@ -122,7 +132,8 @@ TEST(PurePursuitReverse, StopsAtTheCuspThenChangesGear) {
   EXPECT_EQ(braking.memory.stretch, 0u);
   EXPECT_NEAR(braking.speed_cmd, std::sqrt(2.0 * params.goal_decel_fraction * 0.1), 1e-12);
   EXPECT_FALSE(braking.arrived);
-  // Rolling on past it: nothing left to drive, speed 0, still the same stretch.
+  // Rolling on past it (the rear axle past the line through the cusp): nothing left to
+  // drive, speed 0, still the same stretch.
   state.pose.x = 5.1;
   state.speed = 0.1;
   const TrackerOutput still = pure_pursuit(path, model, params, state, 5.1, braking.memory);
@@ -137,10 +148,10 @@ TEST(PurePursuitReverse, StopsAtTheCuspThenChangesGear) {
   EXPECT_GE(reversing.projection.segment, 5u);
   EXPECT_FALSE(reversing.arrived);
   // At the goal, the end of the last stretch, it stops for good.
-  state.pose = {0.05, 0.0, 0.0};
+  state.pose = {0.0, 0.0, 0.0};
   state.speed = -0.2;
   TrackerMemory last = reversing.memory;
-  last.segment = 9;
+  last.segment = last.rear_segment = 9;
   const TrackerOutput goal = pure_pursuit(path, model, params, state, 11.0, last);
   EXPECT_TRUE(goal.arrived);
   EXPECT_EQ(goal.speed_cmd, 0.0);

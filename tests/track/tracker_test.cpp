@@ -140,12 +140,22 @@ TEST(PurePursuit, ClampsToTheLockAndFlagsSaturation) {
 TEST(PurePursuit, StopsAndLatchesAtTheGoal) {
   VehicleModel model;
   TrackerParams params;
-  const TrackedPath path = make_tracked_path(line_trajectory({0, 0}, {5, 0}, 5, 1.0), 0.0);
+  const TrackedPath path =
+      make_tracked_path(line_trajectory({0, 0}, {5, 0}, 5, 1.0), 0.0, 0.0, model.wheelbase);
   VehicleState state;
   state.pose = {4.9, 0.02, 0.0};
   state.speed = 0.2;
   state.steer = 0.05;
-  const TrackerMemory near_the_end{4, false};  // progress so far: the last segment
+  TrackerMemory near_the_end;  // progress so far: the last segment
+  near_the_end.segment = near_the_end.rear_segment = 4;
+  // Within the tolerance but still rolling, 0.1 m short: it drives on to the end, braking.
+  const TrackerOutput rolling = pure_pursuit(path, model, params, state, 10.0, near_the_end);
+  EXPECT_FALSE(rolling.arrived);
+  // The schedule after the plan's end: k_s (s_plan - s) = 1 * 0.1, below braking's
+  // sqrt(2 * 0.8 * 1 * 0.1) = 0.4.
+  EXPECT_NEAR(rolling.speed_cmd, params.speed_gain * 0.1, 1e-12);
+  // Its rear axle at its end (L/2 behind the goal): arrived.
+  state.pose.x = 5.0;
   const TrackerOutput out = pure_pursuit(path, model, params, state, 10.0, near_the_end);
   EXPECT_TRUE(out.arrived);
   EXPECT_EQ(out.speed_cmd, 0.0);
@@ -155,8 +165,8 @@ TEST(PurePursuit, StopsAndLatchesAtTheGoal) {
   const TrackerOutput again = pure_pursuit(path, model, params, state, 10.1, out.memory);
   EXPECT_TRUE(again.arrived);
   // Far from the goal the speed is limited by braking distance: sqrt(2 * 0.8 * 1 * 1) at 1 m.
-  state.pose = {4.0, 0.0, 0.0};
-  params.speed_gain = 5.0;  // the schedule asks for full speed: 1 + 5 * 1 > max_speed
+  state.pose = {4.0, 0.0, 0.0};  // the rear axle 1 m short of its end, at 3.6
+  params.speed_gain = 5.0;       // the schedule asks for full speed: 1 + 5 * 1 > max_speed
   const TrackerOutput braking =
       pure_pursuit(path, model, params, state, 10.0, TrackerMemory{3, false});
   EXPECT_FALSE(braking.arrived);

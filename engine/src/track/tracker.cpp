@@ -13,19 +13,18 @@ constexpr double kDegenerateSegment = 1e-9;  // m: shorter segments carry no dir
 
 Vec2 unit_heading(double heading) { return {std::cos(heading), std::sin(heading)}; }
 
-// point_at_arc_length() on `stretch` for an s at or after the start of segment `from`:
-// walks forward from there instead of searching the whole path (the lookahead point is a few
-// segments past the projection); past the stretch's end it continues along its direction.
-Vec2 point_at_arc_length_from(const TrackedPath& path, const PathStretch& stretch, double s,
-                              std::size_t from) {
-  const std::size_t segments = path.segments.size();
-  if (segments != 0 && s >= stretch.end_arc)
-    return stretch.end_point + (s - stretch.end_arc) * stretch.end_direction;
-  if (segments == 0 || from >= segments || s < path.segments[from].arc_start)
-    return point_at_arc_length(path, s);
-  std::size_t k = from;
-  while (k + 1 < segments && path.segments[k + 1].arc_start <= s) ++k;
-  const PathSegment& g = path.segments[k];
+// The point at arc length s of the rear-axle path on `stretch`, for an s at or after the
+// start of segment `from`: walks forward from there (the lookahead point is a few segments
+// past the projection); past the stretch's end it continues along its direction of travel.
+Vec2 rear_point_at_arc_length_from(const TrackedPath& path, const PathStretch& stretch, double s,
+                                   std::size_t from) {
+  const std::vector<PathSegment>& rear = path.rear_segments;
+  if (rear.empty() || s >= stretch.rear_end_arc)
+    return stretch.rear_end_point + (s - stretch.rear_end_arc) * stretch.rear_end_direction;
+  std::size_t k = std::min(from, rear.size() - 1);
+  if (s < rear[k].arc_start) return rear[k].start;
+  while (k + 1 < stretch.end_segment && rear[k + 1].arc_start <= s) ++k;
+  const PathSegment& g = rear[k];
   // (s - s_k) / |delta| without a division: |delta| / |delta|^2 (0 for a degenerate segment).
   const double f = (s - g.arc_start) * g.length * g.inverse_squared_length;
   return g.start + f * g.delta;
@@ -33,7 +32,76 @@ Vec2 point_at_arc_length_from(const TrackedPath& path, const PathStretch& stretc
 
 }  // namespace
 
+namespace {
+
+PathSegment make_segment(const Vec2& a, const Vec2& b, double arc_start) {
+  PathSegment g;
+  g.arc_start = arc_start;
+  g.start = a;
+  g.delta = b - a;
+  const double len2 = g.delta.squaredNorm();
+  if (len2 > kDegenerateSegment * kDegenerateSegment) g.inverse_squared_length = 1.0 / len2;
+  g.length = std::sqrt(len2);
+  return g;
+}
+
+constexpr double kRearStep = 0.005;  // m of the centre's path per step of the rear axle
+
+// The rear axle pulled from `rear` as the centre moves from a to b: it stays `half` behind
+// the centre and moves towards it (a bicycle's rear axle moves along its heading).
+Vec2 pull_rear_axle(Vec2 rear, const Vec2& a, const Vec2& b, double half) {
+  const double length = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / kRearStep)));
+  for (int j = 1; j <= steps; ++j) {
+    const Vec2 c = a + (b - a) * (static_cast<double>(j) / steps);
+    const Vec2 d = c - rear;
+    const double n = d.norm();
+    if (n > kDegenerateSegment) rear = c - (half / n) * d;
+  }
+  return rear;
+}
+
+// The rear-axle waypoints of each segment of the stretch (first and last waypoint) of
+// make_tracked_path(): start[k] and end[k] of segment k.
+void rear_stretch(const std::vector<Vec2>& c, const GearStretch& g, const Vec2& seed_heading,
+                  double half, std::vector<Vec2>& start, std::vector<Vec2>& end) {
+  if (g.gear == Gear::forward) {
+    Vec2 r = c[g.first] - half * seed_heading;
+    for (std::size_t k = g.first; k < g.last; ++k) {
+      start[k] = r;
+      r = pull_rear_axle(r, c[k], c[k + 1], half);
+      end[k] = r;
+    }
+  } else {
+    Vec2 r = c[g.last] - half * seed_heading;
+    for (std::size_t k = g.last; k-- > g.first;) {
+      end[k] = r;
+      r = pull_rear_axle(r, c[k + 1], c[k], half);
+      start[k] = r;
+    }
+  }
+}
+
+// The unit vector of the first (from_end: last) non-degenerate chord of waypoints
+// first ... last, or `fallback`.
+Vec2 chord_direction(const std::vector<Vec2>& c, std::size_t first, std::size_t last, bool from_end,
+                     const Vec2& fallback) {
+  for (std::size_t j = 0; j < last - first; ++j) {
+    const std::size_t k = from_end ? last - 1 - j : first + j;
+    const Vec2 d = c[k + 1] - c[k];
+    if (d.norm() > kDegenerateSegment) return d.normalized();
+  }
+  return fallback;
+}
+
+}  // namespace
+
 TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading) {
+  return make_tracked_path(trajectory, goal_heading, goal_heading, 0.0);
+}
+
+TrackedPath make_tracked_path(const Trajectory& trajectory, double start_heading,
+                              double goal_heading, double wheelbase) {
   const std::vector<Vec2>& points = trajectory.points;
   const std::vector<double> arc_length = cumulative_arc_length(trajectory);
   TrackedPath path;
@@ -44,16 +112,8 @@ TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading)
   path.total_length = arc_length.back();
   path.end_point = points.back();
   path.segments.reserve(points.size() - 1);
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    PathSegment g;
-    g.arc_start = arc_length[k];
-    g.start = points[k];
-    g.delta = points[k + 1] - points[k];
-    const double len2 = g.delta.squaredNorm();
-    if (len2 > kDegenerateSegment * kDegenerateSegment) g.inverse_squared_length = 1.0 / len2;
-    g.length = std::sqrt(len2);
-    path.segments.push_back(g);
-  }
+  for (std::size_t k = 0; k + 1 < points.size(); ++k)
+    path.segments.push_back(make_segment(points[k], points[k + 1], arc_length[k]));
   for (std::size_t k = points.size(); k-- > 1;) {
     const Vec2 d = points[k] - points[k - 1];
     if (d.norm() > kDegenerateSegment) {
@@ -61,7 +121,30 @@ TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading)
       break;
     }
   }
-  for (const GearStretch& g : gear_stretches(trajectory)) {
+  const std::vector<GearStretch> stretches = gear_stretches(trajectory);
+  // The rear-axle path: per stretch, pulled along behind the centre (header).
+  path.wheelbase = wheelbase;
+  const double half = 0.5 * wheelbase;
+  std::vector<Vec2> rear_start(path.segments.size()), rear_end(path.segments.size());
+  for (std::size_t i = 0; i < stretches.size(); ++i) {
+    const GearStretch& g = stretches[i];
+    Vec2 seed;
+    if (g.gear == Gear::forward)
+      seed = i == 0 ? unit_heading(start_heading)
+                    : chord_direction(points, g.first, g.last, false, unit_heading(goal_heading));
+    else
+      seed = i + 1 == stretches.size()
+                 ? unit_heading(goal_heading)
+                 : -chord_direction(points, g.first, g.last, true, -unit_heading(goal_heading));
+    rear_stretch(points, g, seed, half, rear_start, rear_end);
+  }
+  double rear_arc = 0.0;
+  path.rear_segments.reserve(path.segments.size());
+  for (std::size_t k = 0; k < path.segments.size(); ++k) {
+    path.rear_segments.push_back(make_segment(rear_start[k], rear_end[k], rear_arc));
+    rear_arc += path.rear_segments.back().length;
+  }
+  for (const GearStretch& g : stretches) {
     PathStretch st;
     st.first_segment = g.first;
     st.end_segment = g.last;
@@ -80,6 +163,16 @@ TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading)
           st.end_direction = d.normalized();
           break;
         }
+      }
+    }
+    const PathSegment& last = path.rear_segments[g.last - 1];
+    st.rear_end_arc = last.arc_start + last.length;
+    st.rear_end_point = last.start + last.delta;
+    st.rear_end_direction = st.end_direction;
+    for (std::size_t k = g.last; k-- > g.first;) {
+      if (path.rear_segments[k].length > kDegenerateSegment) {
+        st.rear_end_direction = path.rear_segments[k].delta / path.rear_segments[k].length;
+        break;
       }
     }
     path.stretches.push_back(st);
@@ -107,13 +200,14 @@ inline double segment_foot(const PathSegment& g, const Vec2& p, double& f) {
 // it was projected on, and |p - m| - |delta| / 2 when the midpoint test skipped it.
 // The search covers segments first ... end - 1 only (a stretch; 0 and the segment count for
 // the whole path).
-inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, std::size_t hint,
-                                       double window, std::size_t first, std::size_t end,
-                                       double* margin = nullptr) {
+inline PathProjection project_segments(const TrackedPath& path,
+                                       const std::vector<PathSegment>& line, const Vec2& p,
+                                       std::size_t hint, double window, std::size_t first,
+                                       std::size_t end, double* margin = nullptr) {
   if (margin) *margin = -1.0;
   PathProjection best;
   const std::size_t segments = end;
-  if (path.segments.empty()) {
+  if (line.empty()) {
     if (!path.has_waypoints) return best;
     best.point = path.end_point;
     best.distance = (p - best.point).norm();
@@ -124,9 +218,9 @@ inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, s
   double best_dist = best_dist2;
   double best_f = 0.0;
   double others = std::numeric_limits<double>::infinity();  // bound on the other segments
-  const double horizon = path.segments[hint].arc_start + window;
+  const double horizon = line[hint].arc_start + window;
   for (std::size_t k = hint; k < segments; ++k) {
-    const PathSegment& g = path.segments[k];
+    const PathSegment& g = line[k];
     // The window, but always the next segment: a hint segment longer than the window would
     // otherwise hold progress at its end forever.
     if (k > hint + 1 && g.arc_start > horizon) break;
@@ -154,7 +248,7 @@ inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, s
     }
   }
   if (margin && others > best_dist) *margin = others - best_dist;
-  const PathSegment& g = path.segments[best.segment];
+  const PathSegment& g = line[best.segment];
   best.point = g.start + best_f * g.delta;
   best.distance = best_dist;
   best.arc_length = g.arc_start + best_f * g.length;
@@ -163,8 +257,9 @@ inline PathProjection project_segments(const TrackedPath& path, const Vec2& p, s
 
 // The projection onto segment k alone, computed as project_segments() computes it (so with
 // the same bits when k is its hint and the result).
-inline PathProjection project_on_segment(const TrackedPath& path, const Vec2& p, std::size_t k) {
-  const PathSegment& g = path.segments[k];
+inline PathProjection project_on_segment(const std::vector<PathSegment>& line, const Vec2& p,
+                                         std::size_t k) {
+  const PathSegment& g = line[k];
   double f = 0.0;
   PathProjection out;
   out.segment = k;
@@ -174,21 +269,25 @@ inline PathProjection project_on_segment(const TrackedPath& path, const Vec2& p,
   return out;
 }
 
-// The tracker's projection: certified (TrackerMemory::margin) when it can be, searched and
-// certified anew otherwise.
-inline PathProjection project_tracked(const TrackedPath& path, const PathStretch& stretch,
-                                      const Vec2& centre, const TrackerMemory& memory,
-                                      double window, TrackerMemory& next) {
-  if (memory.margin > 0.0 && memory.segment < stretch.end_segment &&
-      4.0 * (centre - memory.anchor).squaredNorm() < memory.margin * memory.margin)
-    return project_on_segment(path, centre, memory.segment);
-  double margin = -1.0;
-  const PathProjection found = project_segments(
-      path, centre, memory.segment, window, stretch.first_segment, stretch.end_segment, &margin);
+// The tracker's projection of `point` onto `line` (the centre's or the rear axle's
+// segments): certified (TrackerMemory::margin) when it can be, searched and certified anew
+// otherwise. `segment`, `anchor` and `margin` are the memory of this projection; the new
+// anchor and margin are written to next_anchor and next_margin.
+inline PathProjection project_tracked(const TrackedPath& path, const std::vector<PathSegment>& line,
+                                      const PathStretch& stretch, const Vec2& point,
+                                      std::size_t segment, const Vec2& anchor, double margin,
+                                      double window, Vec2& next_anchor, double& next_margin) {
+  if (margin > 0.0 && segment < stretch.end_segment &&
+      4.0 * (point - anchor).squaredNorm() < margin * margin)
+    return project_on_segment(line, point, segment);
+  double found_margin = -1.0;
+  const PathProjection found =
+      project_segments(path, line, point, segment, window, stretch.first_segment,
+                       stretch.end_segment, &found_margin);
   // Only a result at the hint is certified: the next search starts there, over the same window.
-  next.anchor = centre;
-  next.margin = found.segment == memory.segment && margin > kCertificateSlack
-                    ? margin - kCertificateSlack
+  next_anchor = point;
+  next_margin = found.segment == segment && found_margin > kCertificateSlack
+                    ? found_margin - kCertificateSlack
                     : -1.0;
   return found;
 }
@@ -197,7 +296,7 @@ inline PathProjection project_tracked(const TrackedPath& path, const PathStretch
 
 PathProjection project_onto_path(const TrackedPath& path, const Vec2& p, std::size_t hint,
                                  double window) {
-  return project_segments(path, p, hint, window, 0, path.segments.size());
+  return project_segments(path, path.segments, p, hint, window, 0, path.segments.size());
 }
 
 Vec2 point_at_arc_length(const TrackedPath& path, double s) {
@@ -265,39 +364,57 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
   TrackerOutput out;
   out.memory = memory;
   const Vec2 centre = state.pose.position();
+  const Vec2 rear_axle = centre - 0.5 * model.wheelbase * forward;
   // The stretch being tracked; a path without segments is one point, its own end.
   PathStretch point_stretch;
   point_stretch.end_point = path.end_point;
   point_stretch.end_direction = path.end_direction;
+  point_stretch.rear_end_point = path.end_point - 0.5 * path.wheelbase * path.end_direction;
+  point_stretch.rear_end_direction = path.end_direction;
   const bool has_stretches = memory.stretch < path.stretches.size();
   const PathStretch& stretch = has_stretches ? path.stretches[memory.stretch] : point_stretch;
   const bool last_stretch = memory.stretch + 1 >= path.stretches.size();
 
-  // Progress: project the body centre onto the stretch, never behind the last projection.
-  out.projection =
-      project_tracked(path, stretch, centre, memory, params.projection_window, out.memory);
+  // Progress: project the body centre onto the centre's path (the errors measured) and the
+  // rear axle onto the rear-axle path (the steering), never behind the last projections.
+  out.projection = project_tracked(path, path.segments, stretch, centre, memory.segment,
+                                   memory.anchor, memory.margin, params.projection_window,
+                                   out.memory.anchor, out.memory.margin);
   out.memory.segment = std::max(memory.segment, out.projection.segment);
+  out.rear_projection = project_tracked(
+      path, path.rear_segments, stretch, rear_axle, memory.rear_segment, memory.rear_anchor,
+      memory.rear_margin, params.projection_window, out.memory.rear_anchor, out.memory.rear_margin);
+  out.memory.rear_segment = std::max(memory.rear_segment, out.rear_projection.segment);
   const PlanSchedule schedule = plan_schedule_at(path, t);
   out.plan_arc_length = schedule.arc_length;
   out.schedule_error = schedule.arc_length - out.projection.arc_length;
 
-  // The stretch's end. At a cusp: once the vehicle has braked to a stop there (eq. PP-4
-  // brings it to rest at the end; within goal_tolerance of it along the path), change gear
-  // and take the next stretch from its start. At the goal: latch arrival once the centre
-  // is within tolerance, along the path and in the plane.
-  const double remaining = stretch.end_arc - out.projection.arc_length;
+  // The stretch's end, for the rear axle: along its path, and in the plane up to the line
+  // through the end across the direction of travel (a car that cut a corner onto the end
+  // has projected further than it has got).
+  const double along = stretch.rear_end_arc - out.rear_projection.arc_length;
+  const double to_line = (stretch.rear_end_point - rear_axle).dot(stretch.rear_end_direction);
+  const double remaining = std::max(along, to_line);
+  // At a cusp: once the vehicle has braked to a stop there (eq. PP-4 brings it to rest at
+  // the end; within goal_tolerance of it), change gear and take the next stretch from its
+  // start. At the goal: latch arrival once the centre is within tolerance, along the
+  // centre's path and in the plane, and the car has stopped or its rear axle has reached
+  // the end (so that it drives the last arc to its end instead of stopping on it).
   if (!last_stretch) {
     if (remaining <= params.goal_tolerance && std::abs(state.speed) < kCuspStopSpeed) {
       TrackerMemory next = out.memory;
       next.stretch = memory.stretch + 1;
       next.segment = path.stretches[next.stretch].first_segment;
+      next.rear_segment = next.segment;
       next.margin = -1.0;
+      next.rear_margin = -1.0;
       return pure_pursuit(path, model, params, state, t, next);
     }
   } else {
     const Vec2 goal = path.has_waypoints ? path.end_point : centre;
-    if (!memory.arrived && remaining <= params.goal_tolerance &&
-        (goal - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance)
+    if (!memory.arrived && stretch.end_arc - out.projection.arc_length <= params.goal_tolerance &&
+        (goal - centre).squaredNorm() <= params.goal_tolerance * params.goal_tolerance &&
+        (remaining <= 0.0 || std::abs(state.speed) < kCuspStopSpeed))
       out.memory.arrived = true;
   }
   out.arrived = out.memory.arrived;
@@ -308,17 +425,18 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
     return out;
   }
 
-  // Steering: the rear-axle arc through the lookahead point (DESIGN.md; docs eq. PP-1..3).
-  // In reverse the point lies behind the car, l_d + L past the centre's projection (about
-  // l_d + L/2 behind the rear axle, as it is ahead of it in forward); the arc tangent to the
-  // heading at the rear axle through it has the same curvature formula, and a bicycle
-  // driven backwards on it steers the same way (w = u tan(delta) / L with u < 0).
+  // Steering: the rear-axle arc through the lookahead point (DESIGN.md; docs eq. PP-1..3),
+  // l_d along the rear-axle path in the direction of travel (behind the car in reverse: the
+  // arc tangent to the heading at the rear axle through it has the same curvature formula,
+  // and a bicycle driven backwards on it steers the same way, w = u tan(delta) / L with
+  // u < 0). Near the stretch's end l_d shrinks to what is left, down to a floor, so that the
+  // point stays on the path's last arc instead of its continuation, which the car would cut
+  // towards.
   const bool reverse = stretch.gear == Gear::reverse;
-  out.lookahead = lookahead_distance(state.speed, params);
-  const double ahead = reverse ? out.lookahead + model.wheelbase : out.lookahead;
-  out.lookahead_point = point_at_arc_length_from(path, stretch, out.projection.arc_length + ahead,
-                                                 out.projection.segment);
-  const Vec2 rear_axle = centre - 0.5 * model.wheelbase * forward;
+  const double floor = kLookaheadFloorFraction * params.lookahead;
+  out.lookahead = std::min(lookahead_distance(state.speed, params), std::max(along, floor));
+  out.lookahead_point = rear_point_at_arc_length_from(
+      path, stretch, out.rear_projection.arc_length + out.lookahead, out.rear_projection.segment);
   const Vec2 to_target = out.lookahead_point - rear_axle;
   // sin(alpha) = (forward x to_target) / D, so kappa = 2 sin(alpha) / D = 2 (forward x
   // to_target) / D^2: no angle, no square root.

@@ -35,20 +35,33 @@ struct PathStretch {
   double end_arc = 0.0;                 ///< m, arc length at its last waypoint
   Vec2 end_point = Vec2::Zero();        ///< m, its last waypoint (a cusp or the goal)
   Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector of travel continued past its end
+  /// The same end on the rear-axle path (TrackedPath::rear_segments).
+  double rear_end_arc = 0.0;                 ///< m, rear-axle arc length at its end
+  Vec2 rear_end_point = Vec2::Zero();        ///< m
+  Vec2 rear_end_direction = Vec2(1.0, 0.0);  ///< unit vector of travel past its end
 };
 
 /// A planned trajectory prepared for tracking: its segments with their arc length, the
 /// time step, the direction in which the path is continued past its end (the last
 /// non-degenerate segment's, else the goal heading), and its stretches between cusps (one
 /// for a plan without reverse). Build it with make_tracked_path().
+///
+/// Besides the body centre's path (`segments`, which the cross-track and schedule errors
+/// are measured on) it holds the path the rear axle of a bicycle of wheelbase `wheelbase`
+/// drives when its centre follows the plan (`rear_segments`, one per segment, in the same
+/// stretches): the rear axle is pulled along at L/2 behind the centre, moving along the
+/// body's heading (a tractrix; make_tracked_path()). The tracker steers the rear axle
+/// along it. With wheelbase 0 the two paths coincide.
 struct TrackedPath {
-  std::vector<PathSegment> segments;    ///< segment k joins waypoints k and k + 1
-  std::vector<PathStretch> stretches;   ///< in order; empty only without segments
-  Vec2 end_point = Vec2::Zero();        ///< m, the last waypoint (zero without waypoints)
-  double total_length = 0.0;            ///< m, arc length at the last waypoint
-  double dt = 1.0;                      ///< s between waypoints
-  Vec2 end_direction = Vec2(1.0, 0.0);  ///< unit vector
-  bool has_waypoints = false;           ///< false for a trajectory without points
+  std::vector<PathSegment> segments;       ///< segment k joins waypoints k and k + 1
+  std::vector<PathSegment> rear_segments;  ///< the rear axle's, segment k at time k dt
+  double wheelbase = 0.0;                  ///< m, of the rear-axle path
+  std::vector<PathStretch> stretches;      ///< in order; empty only without segments
+  Vec2 end_point = Vec2::Zero();           ///< m, the last waypoint (zero without waypoints)
+  double total_length = 0.0;               ///< m, arc length at the last waypoint
+  double dt = 1.0;                         ///< s between waypoints
+  Vec2 end_direction = Vec2(1.0, 0.0);     ///< unit vector
+  bool has_waypoints = false;              ///< false for a trajectory without points
 
   /// Total length (m).
   double length() const { return total_length; }
@@ -60,8 +73,20 @@ struct TrackedPath {
 
 /// Prepares `trajectory` for tracking. `goal_heading` (rad) continues a path (or a stretch)
 /// whose every segment has zero length. `trajectory.gears` must be empty or hold one gear
-/// per segment.
+/// per segment. Without a wheelbase the rear-axle path is the centre's path itself.
 TrackedPath make_tracked_path(const Trajectory& trajectory, double goal_heading);
+
+/// Prepares `trajectory` for a car of wheelbase L (m) that starts facing `start_heading`
+/// (rad): also the rear-axle path, integrated as the bicycle's (the rear axle r stays L/2
+/// behind the centre c and moves towards it, r <- c - (L/2) (c - r) / |c - r|, in steps of
+/// at most 5 mm along the centre's path). A forward stretch is integrated from its start,
+/// the rear axle at L/2 behind the centre along the start heading (the first stretch) or
+/// the stretch's first direction of travel; a reverse stretch, in which the rear axle
+/// leads, from its end backwards, along the goal heading (the last stretch) or the
+/// stretch's last direction of travel reversed. On an arc of radius R >= L/2 the rear
+/// axle settles on the concentric circle of radius sqrt(R^2 - L^2/4), as a bicycle's does.
+TrackedPath make_tracked_path(const Trajectory& trajectory, double start_heading,
+                              double goal_heading, double wheelbase);
 
 /// Where a point projects onto a path.
 struct PathProjection {
@@ -139,6 +164,10 @@ struct TrackerMemory {
   Vec2 anchor = Vec2::Zero();
   double margin = -1.0;
   std::size_t stretch = 0;  ///< the stretch being tracked (TrackedPath::stretches)
+  /// The same for the rear axle's projection onto the rear-axle path.
+  std::size_t rear_segment = 0;
+  Vec2 rear_anchor = Vec2::Zero();
+  double rear_margin = -1.0;
 };
 
 /// Slower than this (m/s) a vehicle at a cusp (within goal_tolerance of it along the path)
@@ -147,29 +176,36 @@ constexpr double kCuspStopSpeed = 0.01;
 
 /// One tracker decision and what it measured on the way.
 struct TrackerOutput {
-  double steer_cmd = 0.0;           ///< rad, demanded steering clamped to +/- max_steer
-  double speed_cmd = 0.0;           ///< m/s, in [-max_reverse_speed, max_speed]
-  double steer_demanded = 0.0;      ///< rad, before the clamp
-  double curvature_demanded = 0.0;  ///< 1/m, signed, pure_pursuit_curvature()
-  bool saturated = false;           ///< |curvature_demanded| > kappa_max
-  double lookahead = 0.0;           ///< m, l_d
-  Vec2 lookahead_point = Vec2::Zero();
-  PathProjection projection;     ///< of the body centre
-  double plan_arc_length = 0.0;  ///< m, s_plan(t)
-  double schedule_error = 0.0;   ///< m, s_plan(t) - s_vehicle
-  bool arrived = false;          ///< at the goal: speed_cmd is 0, steering held
-  TrackerMemory memory;          ///< to pass to the next call
+  double steer_cmd = 0.0;               ///< rad, demanded steering clamped to +/- max_steer
+  double speed_cmd = 0.0;               ///< m/s, in [-max_reverse_speed, max_speed]
+  double steer_demanded = 0.0;          ///< rad, before the clamp
+  double curvature_demanded = 0.0;      ///< 1/m, signed, pure_pursuit_curvature()
+  bool saturated = false;               ///< |curvature_demanded| > kappa_max
+  double lookahead = 0.0;               ///< m, l_d (after the shrink towards a stretch's end)
+  Vec2 lookahead_point = Vec2::Zero();  ///< on the rear-axle path
+  PathProjection projection;            ///< of the body centre onto the centre's path
+  PathProjection rear_projection;       ///< of the rear axle onto the rear-axle path
+  double plan_arc_length = 0.0;         ///< m, s_plan(t)
+  double schedule_error = 0.0;          ///< m, s_plan(t) - s_vehicle
+  bool arrived = false;                 ///< at the goal: speed_cmd is 0, steering held
+  TrackerMemory memory;                 ///< to pass to the next call
 };
 
+/// Shortest lookahead (m) near a stretch's end (docs/execution.md, "Lookahead"), as a
+/// fraction of tracker.lookahead: the lookahead shrinks to the distance left, not below this.
+constexpr double kLookaheadFloorFraction = 0.25;
+
 /// One pure-pursuit step for a vehicle of `model` at time t (s) (DESIGN.md, Tracking;
-/// docs/execution.md, "Reverse and cusps"): project the centre onto the stretch being
-/// tracked (monotone), put the lookahead point further along it (l_d ahead of the centre's
-/// projection in forward; l_d + L behind it in reverse, so that it lies about l_d + L/2 from
-/// the rear axle in both gears), steer the rear-axle arc through it, keep the schedule with
-/// the speed (negative in reverse), brake to rest at the stretch's end (eq. PP-4). At a
-/// cusp, stopped (below kCuspStopSpeed) within tracker.goal_tolerance of it along the path,
-/// the vehicle takes the next stretch in the other gear; at the goal it latches arrival
-/// within goal_tolerance and stops for good. `model` must not be a point model.
+/// docs/execution.md, "Tracker"): project the centre onto the centre's path of the stretch
+/// being tracked (the cross-track and schedule errors) and the rear axle onto the rear-axle
+/// path (both monotone), put the lookahead point l_d further along the rear-axle path (in
+/// the direction of travel, behind the car in reverse), l_d shrunk to what is left of the
+/// stretch, steer the rear-axle arc through it, keep the schedule with the speed (negative
+/// in reverse), brake to rest at the stretch's end (eq. PP-4). At a cusp, stopped (below
+/// kCuspStopSpeed) within tracker.goal_tolerance of it along the path, the vehicle takes
+/// the next stretch in the other gear; at the goal it latches arrival within goal_tolerance
+/// and stops for good. `model` must not be a point model; its wheelbase should be the
+/// path's (make_tracked_path()).
 TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
                            const TrackerParams& params, const VehicleState& state, double t,
                            const TrackerMemory& memory);
