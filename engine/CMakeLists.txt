@@ -51,6 +51,7 @@ target_sources(fleetbed_engine PRIVATE
 )
 # track/: pure pursuit and its projection onto the plan
 target_sources(fleetbed_engine PRIVATE
+  src/track/tracked_path.cpp
   src/track/tracker.cpp
 )
 # record/: file helpers, trace, run folder (one reader and one writer per file), report.json,
