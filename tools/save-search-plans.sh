@@ -4,6 +4,7 @@
 # OUT/KIND/NAME.yaml and, when the planner solved it, its plan OUT/KIND/plans/NAME.csv.
 # Execute them with: fleetbed batch OUT/KIND/*.yaml --plans OUT/KIND/plans --out DIR
 # Usage: tools/save-search-plans.sh FLEETBED OUT [COUNT [SEED [VEHICLES [KIND...]]]]
+# PLANNER=chomp (or straight) saves that planner's plans instead.
 set -euo pipefail
 fleetbed=${1:?usage: $0 FLEETBED OUT [COUNT [SEED [VEHICLES [KIND...]]]]}
 out=${2:?usage: $0 FLEETBED OUT [COUNT [SEED [VEHICLES [KIND...]]]]}
@@ -22,7 +23,7 @@ for kind in "${kinds[@]}"; do
     "$fleetbed" generate "$kind" -n "$vehicles" --seed "$s" -o "$out/$kind/$name.yaml"
     run="$out/$kind/runs/$name"
     rc=0
-    "$fleetbed" run "$out/$kind/$name.yaml" --planner search --out "$run" >"$run.log" 2>&1 ||
+    "$fleetbed" run "$out/$kind/$name.yaml" --planner "${PLANNER:-search}" --out "$run" >"$run.log" 2>&1 ||
       rc=$?
     if [ -f "$run/plan.csv" ] && [ ! -e "$run/INCOMPLETE" ] && [ "$rc" -ne 2 ]; then
       cp "$run/plan.csv" "$out/$kind/plans/$name.csv"

@@ -174,9 +174,12 @@ TEST(Success, AFullLockGoalArcEndsWithinTheDefaultTolerance) {
   const sim::VehicleOutcome& o = run.vehicles[0].outcome;
   std::printf("full-lock goal arc: ends %.2f deg off (l_min / R_min %.2f deg)\n",
               rad_to_deg(o.heading_error), rad_to_deg(goal_arc_lag(r)));
-  // Measured at 1, 1.11, 1.25, 1.5, 2 and 3 R_min: 31.9, 28.3, 24.7, 20.0, 14.3, 9.4 deg
-  // against l_min / r = 30.1, 27.1, 24.1, 20.1, 15.0, 10.0 deg.
-  EXPECT_NEAR(o.heading_error, goal_arc_lag(r), deg_to_rad(3.0));
+  // The tracker steers the rear axle along the rear-axle path with a lookahead that shrinks
+  // to the end (docs/execution.md), so it no longer lags l_min / r: it ends with about the
+  // bicycle's heading on the arc, atan(L / (2 sqrt(r^2 - L^2 / 4))) = 20.5 deg off the
+  // centre's tangent here (measured 23.5 deg; the rear axle would need a circle tighter
+  // than the lock). The default tolerance was sized by l_min / R_min, which stays the bound.
+  EXPECT_LE(o.heading_error, goal_arc_lag(r));
   EXPECT_TRUE(o.succeeded());
   EXPECT_TRUE(run.success);
 }
