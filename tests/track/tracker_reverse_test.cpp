@@ -132,8 +132,8 @@ TEST(PurePursuitReverse, StopsAtTheCuspThenChangesGear) {
   EXPECT_EQ(braking.memory.stretch, 0u);
   EXPECT_NEAR(braking.speed_cmd, std::sqrt(2.0 * params.goal_decel_fraction * 0.1), 1e-12);
   EXPECT_FALSE(braking.arrived);
-  // Rolling on past it (the rear axle past the line through the cusp): nothing left to
-  // drive, speed 0, still the same stretch.
+  // Rolling on past it (the rear axle projects onto the cusp): nothing left to drive,
+  // speed 0, still the same stretch.
   state.pose.x = 5.1;
   state.speed = 0.1;
   const TrackerOutput still = pure_pursuit(path, model, params, state, 5.1, braking.memory);

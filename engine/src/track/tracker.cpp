@@ -239,12 +239,8 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
   out.plan_arc_length = schedule.arc_length;
   out.schedule_error = schedule.arc_length - out.projection.arc_length;
 
-  // The stretch's end, for the rear axle: along its path, and in the plane up to the line
-  // through the end across the direction of travel (a car that cut a corner onto the end
-  // has projected further than it has got).
-  const double along = stretch.rear_end_arc - out.rear_projection.arc_length;
-  const double to_line = (stretch.rear_end_point - rear_axle).dot(stretch.rear_end_direction);
-  const double remaining = std::max(along, to_line);
+  // What is left of the stretch, for the rear axle, along its path.
+  const double remaining = stretch.rear_end_arc - out.rear_projection.arc_length;
   // At a cusp: once the vehicle has braked to a stop there (eq. PP-4 brings it to rest at
   // the end; within goal_tolerance of it), change gear and take the next stretch from its
   // start. At the goal: latch arrival once the centre is within tolerance, along the
@@ -284,7 +280,7 @@ TrackerOutput pure_pursuit(const TrackedPath& path, const VehicleModel& model,
   // towards.
   const bool reverse = stretch.gear == Gear::reverse;
   const double floor = kLookaheadFloorFraction * params.lookahead;
-  out.lookahead = std::min(lookahead_distance(state.speed, params), std::max(along, floor));
+  out.lookahead = std::min(lookahead_distance(state.speed, params), std::max(remaining, floor));
   out.lookahead_point = rear_point_at_arc_length_from(
       path, stretch, out.rear_projection.arc_length + out.lookahead, out.rear_projection.segment);
   const Vec2 to_target = out.lookahead_point - rear_axle;
