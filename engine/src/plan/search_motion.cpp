@@ -48,6 +48,15 @@ void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, 
   }
 }
 
+void append_placed(const Pose& from, const Samples& local, Samples& out) {
+  const double c = std::cos(from.heading);
+  const double s = std::sin(from.heading);
+  for (const Pose& p : local.poses)
+    out.poses.push_back({from.x + c * p.x - s * p.y, from.y + s * p.x + c * p.y,
+                         wrap_angle(from.heading + p.heading)});
+  out.gears.insert(out.gears.end(), local.gears.begin(), local.gears.end());
+}
+
 // The shot's profile ------------------------------------------------------------------------
 
 namespace {

@@ -45,6 +45,12 @@ inline bool ends_moving(const Motion& m) { return m.moves > 0 && !m.creep && m.v
 /// Appends the poses of `m` from `from` to `out` (the gear of each segment too).
 void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, Samples& out);
 
+/// Appends `local`, samples driven from the pose (0, 0, 0), driven from `from` instead: each
+/// pose turned by from.heading and moved to `from`, its gear kept. One motion's samples are
+/// the same from every pose, so a search samples each motion once (append_motion agrees
+/// with it to rounding).
+void append_placed(const Pose& from, const Samples& local, Samples& out);
+
 /// One piece of a car curve: a curvature (1/m) and a signed length (m, negative reverse).
 struct CurvePiece {
   double kappa = 0.0;

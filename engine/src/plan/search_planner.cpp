@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <queue>
@@ -25,6 +26,7 @@ using search::GearMotion;
 using search::GridDistance;
 using search::Motion;
 using search::Reservation;
+using search::Reserved;
 using search::Samples;
 using search::VehicleProblem;
 
@@ -32,6 +34,9 @@ using search::VehicleProblem;
 // between two tested samples no footprint point moves more than this times sample_motion,
 // which the obstacle clearance covers with the checker's own spacing to spare.
 constexpr int kStaticStride = 2;
+
+// m between the nodes of the static world's clearance field.
+constexpr double kFieldSpacing = 0.1;
 
 struct Node {
   Pose pose;
@@ -70,7 +75,7 @@ struct VehicleOutcome {
 class VehicleSearch {
  public:
   VehicleSearch(const VehicleProblem& problem, const CollisionWorld& world,
-                const GridDistance& grid, const std::vector<Reservation>& reserved)
+                const GridDistance& grid, const Reserved& reserved)
       : p_(problem),
         world_(world),
         grid_(grid),
@@ -161,7 +166,7 @@ class VehicleSearch {
     const double speed = p_.forward.speed;
     for (const Motion& m : motions(node)) {
       Samples s;
-      search::append_motion(node.pose, node.gear, m, p_.dt, s);
+      search::append_placed(node.pose, local_samples(m, node.gear), s);
       if (m.moves > 0 && !static_free(s, static_cast<std::size_t>(m.dwell))) continue;
       if (!world_.dynamic_free(s.poses, node.k + 1, reserved_)) continue;
       Node next;
@@ -189,6 +194,20 @@ class VehicleSearch {
     }
   }
 
+  // The samples of `m` after `previous` driven from the origin, sampled on first use.
+  const Samples& local_samples(const Motion& m, Gear previous) const {
+    for (const auto& [key, samples] : local_) {
+      const Motion& k = key.first;
+      if (k.kappa == m.kappa && k.gear == m.gear && k.dwell == m.dwell && k.moves == m.moves &&
+          k.v0 == m.v0 && k.v1 == m.v1 && k.creep == m.creep && key.second == previous)
+        return samples;
+    }
+    Samples s;
+    search::append_motion(Pose{0.0, 0.0, 0.0}, previous, m, p_.dt, s);
+    local_.push_back({{m, previous}, std::move(s)});
+    return local_.back().second;
+  }
+
   // The samples from the root to node `id`.
   Samples path_to(int id) const {
     std::vector<int> chain;
@@ -199,8 +218,8 @@ class VehicleSearch {
     s.gears.push_back(Gear::forward);
     for (std::size_t c = 1; c < chain.size(); ++c) {
       const Node& parent = nodes_[static_cast<std::size_t>(chain[c - 1])];
-      search::append_motion(parent.pose, parent.gear, nodes_[std::size_t(chain[c])].motion, p_.dt,
-                            s);
+      search::append_placed(parent.pose,
+                            local_samples(nodes_[std::size_t(chain[c])].motion, parent.gear), s);
     }
     return s;
   }
@@ -268,8 +287,10 @@ class VehicleSearch {
   const VehicleProblem& p_;
   const CollisionWorld& world_;
   const GridDistance& grid_;
-  const std::vector<Reservation>& reserved_;
+  const Reserved& reserved_;
   CarCurves curves_;
+  // Each motion's samples driven from the origin, after a gear (of its dwell), once each.
+  mutable std::vector<std::pair<std::pair<Motion, Gear>, Samples>> local_;
   std::vector<Node> nodes_;
   using Entry = std::pair<double, int>;  // f, then node id: a deterministic order
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
@@ -303,46 +324,61 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return trip[a] > trip[b]; });
 
+  // The static world of every vehicle, and its grid heuristic, built once for all orders.
+  double reach = 0.0;
+  for (const VehicleSpec& v : scenario.vehicles)
+    reach = std::max(reach, v.model.bounding_radius() + sp.obstacle_clearance);
+  const search::ClearanceField field(scenario.world, area, reach + 0.5, kFieldSpacing);
+  std::vector<std::unique_ptr<CollisionWorld>> worlds(count);
+  std::vector<std::unique_ptr<GridDistance>> grids(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const VehicleSpec& v = scenario.vehicles[i];
+    worlds[i] = std::make_unique<CollisionWorld>(scenario.world, area, v.model, &field,
+                                                 sp.obstacle_clearance, sp.vehicle_clearance);
+    grids[i] =
+        std::make_unique<GridDistance>(*worlds[i], v.model, v.goal.position(), problems[i].cell);
+  }
+
   std::vector<std::optional<Samples>> planned(count);
   std::vector<std::pair<std::size_t, std::string>> failures;
   int expansions = 0;
   for (int attempt = 0; attempt < sp.max_order_attempts; ++attempt) {
     const bool last = attempt + 1 == sp.max_order_attempts;
-    std::vector<Reservation> reserved;
+    std::vector<Reservation> reserved(count);  // by vehicle: its plan, or its start
     failures.clear();
     planned.assign(count, std::nullopt);
     for (std::size_t n = 0; n < count; ++n) {
       const std::size_t i = order[n];
-      const VehicleSpec& v = scenario.vehicles[i];
       // Vehicles not planned yet stand at their starts for start_hold (their own search
       // then gets them away in time, or fails); those that failed stand there for ever.
-      std::vector<Reservation> others = reserved;
+      Reserved others;
       for (std::size_t j = 0; j < count; ++j) {
-        if (j == i || planned[j]) continue;
-        const bool failed = std::any_of(failures.begin(), failures.end(),
-                                        [&](const auto& f) { return f.first == j; });
-        Reservation r;
-        r.model = scenario.vehicles[j].model;
-        r.poses.assign(failed ? 1 : hold_samples, scenario.vehicles[j].start);
-        r.holds_at_end = failed;
-        r.index();
-        others.push_back(std::move(r));
+        if (j == i) continue;
+        if (!planned[j]) {
+          const bool failed = std::any_of(failures.begin(), failures.end(),
+                                          [&](const auto& f) { return f.first == j; });
+          Reservation& r = reserved[j];
+          if (r.poses.empty() || r.holds_at_end != failed) {
+            r.model = scenario.vehicles[j].model;
+            r.poses.assign(failed ? 1 : hold_samples, scenario.vehicles[j].start);
+            r.holds_at_end = failed;
+            r.index();
+          }
+        }
+        others.push_back(&reserved[j]);
       }
-      const CollisionWorld world(scenario.world, area, v.model, {}, sp.obstacle_clearance,
-                                 sp.vehicle_clearance);
-      const GridDistance grid(world, v.model, v.goal.position(), problems[i].cell);
-      VehicleOutcome outcome = VehicleSearch(problems[i], world, grid, others).run();
+      VehicleOutcome outcome = VehicleSearch(problems[i], *worlds[i], *grids[i], others).run();
       expansions += outcome.expansions;
       if (!outcome.samples) {
         failures.emplace_back(i, outcome.reason);
         if (!last) break;
         continue;
       }
-      Reservation r;
-      r.model = v.model;
+      Reservation& r = reserved[i];
+      r.model = scenario.vehicles[i].model;
       r.poses = outcome.samples->poses;
+      r.holds_at_end = true;
       r.index();
-      reserved.push_back(std::move(r));
       planned[i] = std::move(outcome.samples);
     }
     if (failures.empty() || last) break;

@@ -89,6 +89,22 @@ std::vector<CurvePiece> CarCurves::shortest(const Pose& a, const Pose& b) const 
   return pieces;
 }
 
+// Discs -------------------------------------------------------------------------------------
+
+DiscCover disc_cover(const VehicleModel& model) {
+  DiscCover cover;
+  const auto count = static_cast<int>(std::ceil(model.length / std::max(1e-9, model.width))) + 1;
+  const double slice = model.length / count;
+  cover.radius = std::hypot(0.5 * slice, 0.5 * model.width);
+  for (int i = 0; i < count; ++i) cover.offsets.push_back((i + 0.5) * slice - 0.5 * model.length);
+  return cover;
+}
+
+void disc_centres(const DiscCover& cover, const Pose& pose, std::vector<Vec2>& out) {
+  const Vec2 u(std::cos(pose.heading), std::sin(pose.heading));
+  for (double offset : cover.offsets) out.push_back(pose.position() + offset * u);
+}
+
 // Reservation -------------------------------------------------------------------------------
 
 void Reservation::index() {
@@ -105,6 +121,13 @@ void Reservation::index() {
     block_centre.push_back(0.5 * (box.min + box.max));
     block_radius.push_back(0.5 * (box.max - box.min).norm() + bound);
   }
+  footprints.clear();
+  discs.clear();
+  cover = disc_cover(model);
+  for (const Pose& pose : poses) {
+    footprints.push_back(vehicle_footprint(model, pose));
+    disc_centres(cover, pose, discs);
+  }
 }
 
 // CollisionWorld ----------------------------------------------------------------------------
@@ -120,17 +143,37 @@ double obstacle_reach(const Obstacle& o) {
 
 }  // namespace
 
+ClearanceField::ClearanceField(const World& world, const Bounds& area, double reach, double spacing)
+    : grid_(UniformGrid::covering(area, spacing)), half_diagonal_(0.5 * std::sqrt(2.0) * spacing) {
+  distance_.assign(grid_.cell_count(), static_cast<float>(reach));
+  for (const Obstacle& o : world.obstacles) {
+    const double grow = obstacle_reach(o) + reach + grid_.cell;
+    GridCellRange range;
+    if (!grid_.cells_overlapping({o.center - Vec2(grow, grow), o.center + Vec2(grow, grow)}, range))
+      continue;
+    for (int y = range.y0; y <= range.y1; ++y)
+      for (int x = range.x0; x <= range.x1; ++x) {
+        const double d = signed_distance(o, grid_.center(x, y)).value;
+        float& cell = distance_[grid_.index(x, y)];
+        // Rounded down to a float, so that the stored value never exceeds the distance.
+        const float f = std::nextafter(static_cast<float>(d), -std::numeric_limits<float>::max());
+        if (f < cell) cell = f;
+      }
+  }
+}
+
 CollisionWorld::CollisionWorld(const World& world, const Bounds& area, const VehicleModel& model,
-                               std::vector<Obstacle> extra, double obstacle_clearance,
+                               const ClearanceField* field, double obstacle_clearance,
                                double vehicle_clearance)
     : model_(model),
+      field_(field),
       bound_(model.bounding_radius()),
       obstacle_clearance_(obstacle_clearance),
       vehicle_clearance_(vehicle_clearance),
       obstacles_(world.obstacles),
       walls_(world.bounds),
       area_(area) {
-  obstacles_.insert(obstacles_.end(), extra.begin(), extra.end());
+  cover_ = disc_cover(model);
   grid_ = UniformGrid::covering(area_, std::max(1.0, bound_));
   std::vector<GridCellRange> ranges(obstacles_.size());
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
@@ -144,6 +187,27 @@ CollisionWorld::CollisionWorld(const World& world, const Bounds& area, const Veh
 }
 
 bool CollisionWorld::static_free(const Pose& pose) const {
+  if (field_ != nullptr) {
+    // The discs hold the footprint: each clear of obstacles and walls by the clearance (and
+    // a hair for rounding) proves the exact test would pass; any doubt asks the exact test.
+    const double need = cover_.radius + obstacle_clearance_ + 1e-9;
+    const Vec2 u(std::cos(pose.heading), std::sin(pose.heading));
+    bool clear = true;
+    for (double offset : cover_.offsets) {
+      const Vec2 c = pose.position() + offset * u;
+      if ((walls_ && (c.x() - walls_->min.x() < need || walls_->max.x() - c.x() < need ||
+                      c.y() - walls_->min.y() < need || walls_->max.y() - c.y() < need)) ||
+          field_->lower_bound(c) < need) {
+        clear = false;
+        break;
+      }
+    }
+    if (clear) return true;
+  }
+  return static_free_exact(pose);
+}
+
+bool CollisionWorld::static_free_exact(const Pose& pose) const {
   const std::vector<Vec2> footprint = vehicle_footprint(model_, pose);
   if (walls_) {
     for (const Vec2& c : footprint)
@@ -176,17 +240,31 @@ double CollisionWorld::point_clearance(const Vec2& p, double reach) const {
   return best;
 }
 
-bool CollisionWorld::pair_free(const std::vector<Vec2>& mine, const Pose& pose,
-                               const Reservation& r, long k) const {
+bool CollisionWorld::pair_free(Shape& mine, const Pose& pose, const Reservation& r, long k) const {
   if (!r.present(k)) return true;
-  const Pose& other = r.at(k);
-  if ((other.position() - pose.position()).norm() >= bound_ + r.bound + vehicle_clearance_)
+  const auto at =
+      static_cast<std::size_t>(std::min<long>(k, static_cast<long>(r.poses.size()) - 1));
+  if ((r.poses[at].position() - pose.position()).norm() >= bound_ + r.bound + vehicle_clearance_)
     return true;
-  return convex_polygon_distance(mine, vehicle_footprint(r.model, other)) >= vehicle_clearance_;
+  // The discs holding both footprints apart by the clearance (and a hair for rounding)
+  // prove the polygons are; any doubt asks the polygons.
+  if (mine.discs.empty()) disc_centres(cover_, pose, mine.discs);
+  const double apart = cover_.radius + r.cover.radius + vehicle_clearance_ + 1e-9;
+  const std::size_t n = r.cover.offsets.size();
+  bool discs_apart = true;
+  for (std::size_t j = 0; j < n && discs_apart; ++j)
+    for (const Vec2& c : mine.discs)
+      if ((c - r.discs[at * n + j]).squaredNorm() < apart * apart) {
+        discs_apart = false;
+        break;
+      }
+  if (discs_apart) return true;
+  if (mine.footprint.empty()) mine.footprint = vehicle_footprint(model_, pose);
+  return convex_polygon_distance(mine.footprint, r.footprints[at]) >= vehicle_clearance_;
 }
 
 bool CollisionWorld::dynamic_free(const std::vector<Pose>& samples, long k_first,
-                                  const std::vector<Reservation>& reserved) const {
+                                  const Reserved& reserved) const {
   if (samples.empty()) return true;
   // One circle around all the samples' footprints, against each block's circle first.
   const Vec2 centre = samples.front().position();
@@ -194,8 +272,9 @@ bool CollisionWorld::dynamic_free(const std::vector<Pose>& samples, long k_first
   for (const Pose& s : samples) radius = std::max(radius, (s.position() - centre).norm());
   radius += bound_ + vehicle_clearance_;
   const long k_last = k_first + static_cast<long>(samples.size()) - 1;
-  std::vector<Vec2> footprint;
-  for (const Reservation& r : reserved) {
+  std::vector<Shape> shapes(samples.size());  // made when first needed
+  for (const Reservation* rp : reserved) {
+    const Reservation& r = *rp;
     const long n = static_cast<long>(r.poses.size());
     for (long k = k_first; k <= k_last && r.present(k);) {
       const long block = std::min(k, n - 1) / kReservationBlock;
@@ -204,9 +283,8 @@ bool CollisionWorld::dynamic_free(const std::vector<Pose>& samples, long k_first
       const double reach = radius + r.block_radius[static_cast<std::size_t>(block)];
       if ((r.block_centre[static_cast<std::size_t>(block)] - centre).norm() < reach) {
         for (long j = k; j <= block_end; ++j) {
-          const Pose& mine = samples[static_cast<std::size_t>(j - k_first)];
-          footprint = vehicle_footprint(model_, mine);
-          if (!pair_free(footprint, mine, r, j)) return false;
+          const auto i = static_cast<std::size_t>(j - k_first);
+          if (!pair_free(shapes[i], samples[i], r, j)) return false;
         }
       }
       k = block_end + 1;
@@ -215,10 +293,10 @@ bool CollisionWorld::dynamic_free(const std::vector<Pose>& samples, long k_first
   return true;
 }
 
-bool CollisionWorld::hold_free(const Pose& pose, long k_first,
-                               const std::vector<Reservation>& reserved) const {
-  const std::vector<Vec2> footprint = vehicle_footprint(model_, pose);
-  for (const Reservation& r : reserved) {
+bool CollisionWorld::hold_free(const Pose& pose, long k_first, const Reserved& reserved) const {
+  Shape shape;
+  for (const Reservation* rp : reserved) {
+    const Reservation& r = *rp;
     const long n = static_cast<long>(r.poses.size());
     // Every sample from k_first on, and the held last pose once when k_first is past it.
     for (long k = r.holds_at_end ? std::min(k_first, n - 1) : k_first; k < n;) {
@@ -227,7 +305,7 @@ bool CollisionWorld::hold_free(const Pose& pose, long k_first,
       const double reach = bound_ + vehicle_clearance_ + r.block_radius[std::size_t(block)];
       if ((r.block_centre[std::size_t(block)] - pose.position()).norm() < reach)
         for (long j = k; j <= block_end; ++j)
-          if (!pair_free(footprint, pose, r, j)) return false;
+          if (!pair_free(shape, pose, r, j)) return false;
       k = block_end + 1;
     }
   }

@@ -41,6 +41,16 @@ class CarCurves {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Discs that hold a vehicle's footprint: `count` of radius `radius` (m) centred on its axis
+/// at `offsets` (m ahead of the centre), each covering a length / count slice of the body.
+struct DiscCover {
+  std::vector<double> offsets;
+  double radius = 0.0;
+};
+DiscCover disc_cover(const VehicleModel& model);
+/// The cover's disc centres at `pose`, appended to `out`.
+void disc_centres(const DiscCover& cover, const Pose& pose, std::vector<Vec2>& out);
+
 /// A vehicle as the vehicle being planned sees it: its pose at every sample k * dt, the last
 /// one held for ever after (a planned vehicle at its goal) or gone (a vehicle not planned
 /// yet, standing at its start for a while), and bounding circles per block of samples.
@@ -48,11 +58,14 @@ struct Reservation {
   VehicleModel model;
   double bound = 0.0;  ///< bounding_radius() of the model (m)
   std::vector<Pose> poses;
-  bool holds_at_end = true;          ///< false: no longer there after the last sample
-  std::vector<Vec2> block_centre;    ///< centre of the circle holding block b's footprints
-  std::vector<double> block_radius;  ///< its radius (m)
+  bool holds_at_end = true;                   ///< false: no longer there after the last sample
+  std::vector<Vec2> block_centre;             ///< centre of the circle holding block b's footprints
+  std::vector<double> block_radius;           ///< its radius (m)
+  std::vector<std::vector<Vec2>> footprints;  ///< vehicle_footprint at every pose
+  DiscCover cover;                            ///< disc_cover of the model
+  std::vector<Vec2> discs;                    ///< its centres, cover.offsets.size() per pose
 
-  /// Fills the blocks from `poses`.
+  /// Fills the blocks and the footprints from `poses`.
   void index();
   /// True if it is there at sample k.
   bool present(long k) const { return holds_at_end || k < static_cast<long>(poses.size()); }
@@ -65,23 +78,49 @@ struct Reservation {
 /// Samples per block of a Reservation.
 constexpr long kReservationBlock = 32;
 
+/// The vehicles another one is planned against (not owned).
+using Reserved = std::vector<const Reservation*>;
+
+/// A lower bound of the distance (m) from any point to the world's obstacles (walls not
+/// included), read off a grid of `spacing` m: the distance at the centre of the point's cell,
+/// capped at `reach`, less the half diagonal (a distance moves by no more than the point).
+class ClearanceField {
+ public:
+  ClearanceField(const World& world, const Bounds& area, double reach, double spacing);
+  /// At most the distance from `p` to the nearest obstacle, and below 0 outside the grid.
+  double lower_bound(const Vec2& p) const {
+    const Vec2 local = (p - grid_.origin) / grid_.cell;
+    if (!(local.x() >= 0.0 && local.y() >= 0.0 && local.x() < grid_.columns &&
+          local.y() < grid_.rows))
+      return -1.0;
+    return distance_[grid_.index(static_cast<int>(local.x()), static_cast<int>(local.y()))] -
+           half_diagonal_;
+  }
+
+ private:
+  UniformGrid grid_;
+  double half_diagonal_ = 0.0;
+  std::vector<float> distance_;  // floats rounded down: still lower bounds
+};
+
 /// Collision tests of one vehicle: its footprint grown by the clearances against the
-/// world's obstacles and walls, against `extra` obstacles (the starts of vehicles not yet
-/// planned) and against reservations at equal samples.
+/// world's obstacles and walls and against reservations at equal samples.
 class CollisionWorld {
  public:
-  /// `area` bounds the heuristic grid (the walls, or a box around everything).
+  /// `area` bounds the heuristic grid (the walls, or a box around everything); `field`, the
+  /// world's (it must outlive this), lets free poses pass without the exact test.
   CollisionWorld(const World& world, const Bounds& area, const VehicleModel& model,
-                 std::vector<Obstacle> extra, double obstacle_clearance, double vehicle_clearance);
+                 const ClearanceField* field, double obstacle_clearance, double vehicle_clearance);
   /// True if the footprint at `pose` keeps obstacle_clearance from every obstacle and wall.
   bool static_free(const Pose& pose) const;
+  /// static_free by the exact test alone (polygon distances), without the field.
+  bool static_free_exact(const Pose& pose) const;
   /// True if the footprints at `samples` (samples[i] at sample k_first + i) keep
   /// vehicle_clearance from every reservation at the same samples.
-  bool dynamic_free(const std::vector<Pose>& samples, long k_first,
-                    const std::vector<Reservation>& reserved) const;
+  bool dynamic_free(const std::vector<Pose>& samples, long k_first, const Reserved& reserved) const;
   /// True if the footprint standing at `pose` from sample k_first to the last sample of
   /// every reservation keeps vehicle_clearance from them all.
-  bool hold_free(const Pose& pose, long k_first, const std::vector<Reservation>& reserved) const;
+  bool hold_free(const Pose& pose, long k_first, const Reserved& reserved) const;
   /// The area the tests know (obstacles, walls), for the heuristic grid.
   const Bounds& area() const { return area_; }
   /// Signed distance (m) from a point to the nearest obstacle within `reach` of it
@@ -89,9 +128,16 @@ class CollisionWorld {
   double point_clearance(const Vec2& p, double reach) const;
 
  private:
-  bool pair_free(const std::vector<Vec2>& mine, const Pose& pose, const Reservation& r,
-                 long k) const;
+  // The footprint and the disc centres at one pose, each made when first needed.
+  struct Shape {
+    std::vector<Vec2> footprint;
+    std::vector<Vec2> discs;
+  };
+  // True if the vehicle at `pose` (its shape `mine`) keeps clear of `r` at sample k.
+  bool pair_free(Shape& mine, const Pose& pose, const Reservation& r, long k) const;
   VehicleModel model_;
+  const ClearanceField* field_ = nullptr;
+  DiscCover cover_;
   double bound_ = 0.0;
   double obstacle_clearance_ = 0.0;
   double vehicle_clearance_ = 0.0;
