@@ -7,6 +7,7 @@ function(fleetbed_add_bench name)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/search.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/renders.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/batch.cmake)

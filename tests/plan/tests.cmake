@@ -41,3 +41,6 @@ fleetbed_add_test(search_planner_test
 fleetbed_add_test(search_motion_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_motion_test.cpp LIBS fleetbed::engine)
 target_include_directories(search_motion_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fleetbed_add_test(search_space_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_space_test.cpp LIBS fleetbed::engine)
+target_include_directories(search_space_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)

@@ -70,13 +70,17 @@ struct VehicleOutcome {
   std::optional<Samples> samples;
   std::string reason;  // why not, when no samples
   int expansions = 0;
+  bool exhausted = false;  // the budget ran out
 };
 
 class VehicleSearch {
  public:
+  // A search at heuristic weight `weight` within `budget` expansions.
   VehicleSearch(const VehicleProblem& problem, const CollisionWorld& world,
-                const GridDistance& grid, const Reserved& reserved)
-      : p_(problem),
+                const GridDistance& grid, const Reserved& reserved, double weight, int budget)
+      : weight_(weight),
+        budget_(budget),
+        p_(problem),
         world_(world),
         grid_(grid),
         reserved_(reserved),
@@ -106,8 +110,11 @@ class VehicleSearch {
           out.samples = std::move(shot);
           return out;
         }
-      if (++out.expansions > sp.max_expansions)
-        return fail("no path within " + std::to_string(sp.max_expansions) + " expansions");
+      if (++out.expansions > budget_) {
+        out.reason = "no path within " + std::to_string(sp.max_expansions) + " expansions";
+        out.exhausted = true;
+        return out;
+      }
       expand(id);
     }
     return fail("no path: every reachable state was searched");
@@ -186,7 +193,7 @@ class VehicleSearch {
       const auto found = best_g_.find(key);
       if (found != best_g_.end() && found->second <= next.g) continue;
       best_g_[key] = next.g;
-      next.f = next.g + heuristic(next.pose);
+      next.f = next.g + weight_ * heuristic(next.pose);
       next.parent = id;
       next.motion = m;
       nodes_.push_back(next);
@@ -284,6 +291,8 @@ class VehicleSearch {
     return path;
   }
 
+  double weight_ = 1.0;
+  int budget_ = 0;
   const VehicleProblem& p_;
   const CollisionWorld& world_;
   const GridDistance& grid_;
@@ -367,7 +376,17 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
         }
         others.push_back(&reserved[j]);
       }
-      VehicleOutcome outcome = VehicleSearch(problems[i], *worlds[i], *grids[i], others).run();
+      // A greedier search with the rest of the budget when the first one runs out.
+      const int first = std::min(sp.first_expansions, sp.max_expansions);
+      VehicleOutcome outcome =
+          VehicleSearch(problems[i], *worlds[i], *grids[i], others, sp.heuristic_weight, first)
+              .run();
+      if (outcome.exhausted && sp.retry_weight > 0.0 && outcome.expansions <= sp.max_expansions) {
+        expansions += outcome.expansions;
+        outcome = VehicleSearch(problems[i], *worlds[i], *grids[i], others, sp.retry_weight,
+                                sp.max_expansions - outcome.expansions)
+                      .run();
+      }
       expansions += outcome.expansions;
       if (!outcome.samples) {
         failures.emplace_back(i, outcome.reason);

@@ -37,7 +37,11 @@ std::optional<std::string> settings_problem(const Scenario& scenario, const Sear
       !(sp.sample_motion > 0.0) || !(sp.vehicle_clearance >= 0.0) ||
       !(sp.obstacle_clearance >= 0.0) || !(sp.reverse_cost_factor >= 1.0) ||
       !(sp.cusp_cost >= 0.0) || !(sp.start_hold >= 0.0) || !(sp.cusp_dwell >= 0.0) ||
-      !(sp.wait_duration > 0.0) || !(sp.goal_straight_lookaheads >= 0.0) ||
+      !(sp.heuristic_weight >= 1.0 && sp.heuristic_weight <= 100.0) ||
+      !(sp.retry_weight == 0.0 ||
+        (sp.retry_weight >= sp.heuristic_weight && sp.retry_weight <= 100.0)) ||
+      sp.first_expansions < 1 || !(sp.wait_duration > 0.0) ||
+      !(sp.goal_straight_lookaheads >= 0.0) ||
       !(sp.accel_fraction > 0.0 && sp.accel_fraction <= 1.0) ||
       !(sp.turn_radius_factor >= 1.0 && sp.turn_radius_factor <= 10.0) || sp.heading_bins < 4 ||
       sp.heading_bins > 1000 || sp.max_expansions < 1 || sp.max_order_attempts < 1)

@@ -240,6 +240,14 @@ double CollisionWorld::point_clearance(const Vec2& p, double reach) const {
   return best;
 }
 
+bool CollisionWorld::point_clear_by(const Vec2& p, double d) const {
+  if (field_ != nullptr && field_->lower_bound(p) >= d &&
+      (!walls_ || std::min({p.x() - walls_->min.x(), walls_->max.x() - p.x(),
+                            p.y() - walls_->min.y(), walls_->max.y() - p.y()}) >= d))
+    return true;
+  return point_clearance(p, d) >= d;
+}
+
 bool CollisionWorld::pair_free(Shape& mine, const Pose& pose, const Reservation& r, long k) const {
   if (!r.present(k)) return true;
   const auto at =
@@ -329,7 +337,7 @@ GridDistance::GridDistance(const CollisionWorld& world, const VehicleModel& mode
   for (int y = 0; y < grid_.rows; ++y)
     for (int x = 0; x < grid_.columns; ++x)
       // Closed only if no point of the cell can hold the centre (the disc would touch).
-      if (world.point_clearance(grid_.center(x, y), disc) < disc - half_diagonal)
+      if (!world.point_clear_by(grid_.center(x, y), disc - half_diagonal))
         open[grid_.index(x, y)] = 0;
   distance_.assign(grid_.cell_count(), std::numeric_limits<double>::infinity());
   const auto [gx, gy] = grid_.cell_of(goal);

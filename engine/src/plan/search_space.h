@@ -126,6 +126,8 @@ class CollisionWorld {
   /// Signed distance (m) from a point to the nearest obstacle within `reach` of it
   /// (reach when none is nearer), walls included.
   double point_clearance(const Vec2& p, double reach) const;
+  /// point_clearance(p, d) >= d, asked of the field first.
+  bool point_clear_by(const Vec2& p, double d) const;
 
  private:
   // The footprint and the disc centres at one pose, each made when first needed.

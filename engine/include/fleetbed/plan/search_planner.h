@@ -38,8 +38,17 @@ struct SearchParams {
   /// s a vehicle not planned yet is taken to stand at its start: those planned before it
   /// keep off its start until then, and its own search must leave before they come.
   double start_hold = 5.0;
-  int heading_bins = 48;       ///< heading cells of the closed set per turn
-  int max_expansions = 20000;  ///< per vehicle and attempt: the search budget
+  /// Each vehicle's A* orders its open states by g + heuristic_weight x h (>= 1): above 1 it
+  /// expands far fewer states, and a plan it returns costs at most this many times the
+  /// cheapest in the search's own terms.
+  double heuristic_weight = 1.5;
+  /// A vehicle that finds no plan within first_expansions at heuristic_weight searches
+  /// again at retry_weight (>= heuristic_weight; 0: never) with the rest of max_expansions.
+  double retry_weight = 3.0;
+  int first_expansions = 5000;  ///< of max_expansions, the first search's share
+  int heading_bins = 48;        ///< heading cells of the closed set per turn
+  /// per vehicle and attempt: the search budget, both weights together
+  int max_expansions = 20000;
   int max_order_attempts = 4;  ///< priority orders tried before giving up
   int shot_interval = 5;       ///< try the analytic Reeds-Shepp shot every this many expansions
   bool allow_reverse = true;   ///< false: forward motion only, Dubins heuristic and shot
