@@ -151,6 +151,14 @@ TEST(SearchPlanner, ACarFacingAWallHalfAMetreAwayReachesAGoalBehindItByReversing
   expect_acceleration_limited(s, plan);
 }
 
+// The corridor leaves two agvs side by side 0.2 m to spare at 0.15 m between them (less
+// than a closed-set cell at the default vehicle_clearance): the swap is planned at 0.15 m.
+SearchParams corridor_params() {
+  SearchParams sp;
+  sp.vehicle_clearance = 0.15;
+  return sp;
+}
+
 Scenario corridor_swap() {
   Scenario s;
   s.world.bounds = Bounds{{0, 0}, {20, 3}};
@@ -160,7 +168,7 @@ Scenario corridor_swap() {
 
 TEST(SearchPlanner, TwoCarsSwappingEndsOfACorridorNeverOverlap) {
   const Scenario s = corridor_swap();
-  const PlanResult plan = plan_search(s);
+  const PlanResult plan = plan_search(s, corridor_params());
   ASSERT_EQ(plan.status, PlannerStatus::converged) << plan.message;
   const Trajectory &a = plan.trajectories.at(0), &b = plan.trajectories.at(1);
   EXPECT_LT((a.points.back() - Vec2(17, 1.5)).norm(), 1e-12);
@@ -190,7 +198,7 @@ TEST(SearchPlanner, TwoCarsSwappingEndsOfACorridorNeverOverlap) {
 
 TEST(SearchPlanner, TheSameInputGivesTheSamePlan) {
   const Scenario s = corridor_swap();
-  const PlanResult one = plan_search(s), two = plan_search(s);
+  const PlanResult one = plan_search(s, corridor_params()), two = plan_search(s, corridor_params());
   ASSERT_EQ(one.status, PlannerStatus::converged);
   ASSERT_EQ(one.trajectories.size(), two.trajectories.size());
   for (std::size_t i = 0; i < one.trajectories.size(); ++i) {

@@ -29,7 +29,7 @@ struct SearchParams {
   /// instead of cutting the last arc beside the goal. 0: the shot ends as it may.
   double goal_straight_lookaheads = 0.0;
   double sample_motion = 0.05;       ///< m, largest motion of any footprint point per sample
-  double vehicle_clearance = 0.15;   ///< m, smallest footprint gap to another vehicle
+  double vehicle_clearance = 0.3;    ///< m, smallest footprint gap to another vehicle
   double obstacle_clearance = 0.1;   ///< m, smallest footprint gap to an obstacle or wall
   double reverse_cost_factor = 1.5;  ///< cost per metre reversed, against 1 forward
   double cusp_cost = 3.0;            ///< m of cost added at every change of gear
@@ -45,7 +45,7 @@ struct SearchParams {
   /// A vehicle that finds no plan within first_expansions at heuristic_weight searches
   /// again at retry_weight (>= heuristic_weight; 0: never) with the rest of max_expansions.
   double retry_weight = 3.0;
-  int first_expansions = 5000;  ///< of max_expansions, the first search's share
+  int first_expansions = 2000;  ///< of max_expansions, the first search's share
   int heading_bins = 48;        ///< heading cells of the closed set per turn
   /// per vehicle and attempt: the search budget, both weights together
   int max_expansions = 20000;
