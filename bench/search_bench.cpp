@@ -2,9 +2,9 @@
 // call on a fixed set, a generated 4-agv random yard (seed 1000000) and a CL-CBS 50x50
 // instance with 10 cars and 25 disc obstacles (tests/data/clcbs), each planned with the
 // planner's defaults and with the baseline in the same process: heuristic_weight 1 and no
-// retry, the A* that expands by g + h. Counters: expansions, the plan's flowtime (sum over vehicles
-// of the time of their last motion, s) and, on the default runs, the baseline's time over
-// this one's (`speedup`).
+// retry, the A* that expands by g + h. Counters: converged, expansions, the plan's flowtime (sum
+// over vehicles of the time of their last motion, s) and, on the default runs, the baseline's time
+// over this one's (`speedup`).
 #include "fleetbed/plan/search_planner.h"
 #include "fleetbed/scenario/generators.h"
 #include "fleetbed/scenario/import_clcbs.h"
@@ -86,7 +86,8 @@ void run(benchmark::State& state, const std::string& name, bool baseline) {
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     benchmark::DoNotOptimize(plan.trajectories.data());
   }
-  if (plan.status != PlannerStatus::converged) state.SkipWithError(plan.message.c_str());
+  // 1 when every vehicle got a plan (the baseline may run out of its budget).
+  state.counters["converged"] = plan.status == PlannerStatus::converged ? 1.0 : 0.0;
   state.counters["expansions"] = plan.iterations;
   state.counters["flowtime_s"] = flowtime(plan);
   if (!baseline && seconds > 0.0)
