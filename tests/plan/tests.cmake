@@ -46,3 +46,6 @@ fleetbed_add_test(search_chomp_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/sea
 fleetbed_add_test(refine_offsets_test SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/plan/refine_offsets_test.cpp LIBS fleetbed::engine)
 target_include_directories(refine_offsets_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fleetbed_add_test(search_space_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_space_test.cpp LIBS fleetbed::engine)
+target_include_directories(search_space_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
