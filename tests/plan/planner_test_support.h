@@ -23,6 +23,16 @@ inline VehicleSpec make_vehicle(const std::string& name, const Vec2& start, cons
 }
 
 inline VehicleModel point_model() { return *named_vehicle_model("point"); }
+
+// An agv (1.2 m x 0.7 m, wheelbase 0.8 m, lock 35 deg, 1.5 m/s, 1 m/s^2) from `start` to `goal`.
+inline VehicleSpec agv(const std::string& name, const Pose& start, const Pose& goal) {
+  VehicleSpec v;
+  v.name = name;
+  v.start = start;
+  v.goal = goal;
+  v.model = *named_vehicle_model("agv");
+  return v;
+}
 inline VehicleModel agv_model() { return *named_vehicle_model("agv"); }
 
 // Smallest distance between two vehicles' waypoints of the same time index (m).

@@ -6,6 +6,8 @@
 #include "fleetbed/plan/plan_check.h"
 #include "fleetbed/scenario/generators.h"
 
+#include "planner_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,14 +15,8 @@
 namespace fleetbed {
 namespace {
 
-// The agv: 1.2 m x 0.7 m, wheelbase 0.8 m, lock 35 deg, 1.5 m/s, 1 m/s^2.
 VehicleSpec car(const std::string& name, Pose start, Pose goal) {
-  VehicleSpec v;
-  v.name = name;
-  v.start = start;
-  v.goal = goal;
-  v.model = *named_vehicle_model("agv");
-  return v;
+  return test::agv(name, start, goal);
 }
 
 // A car along y = 0 through a gap between two discs of radius 0.5 at x = 7: the gap spans

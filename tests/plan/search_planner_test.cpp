@@ -6,6 +6,8 @@
 #include "fleetbed/plan/plan_check.h"
 #include "fleetbed/scenario/generators.h"
 
+#include "planner_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -14,14 +16,8 @@
 namespace fleetbed {
 namespace {
 
-// The agv: 1.2 m x 0.7 m, wheelbase 0.8 m, lock 35 deg, 1.5 m/s.
 VehicleSpec car(const std::string& name, Pose start, Pose goal) {
-  VehicleSpec v;
-  v.name = name;
-  v.start = start;
-  v.goal = goal;
-  v.model = *named_vehicle_model("agv");
-  return v;
+  return test::agv(name, start, goal);
 }
 
 Scenario open_yard(std::vector<VehicleSpec> vehicles) {
