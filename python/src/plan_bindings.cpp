@@ -21,7 +21,8 @@ namespace {
 /// Rows t, x, y, heading, curvature, direction of one trajectory: the numbers of its rows of
 /// plan.csv, computed by the functions plan_csv() calls.
 py::array_t<double> trajectory_rows(const Trajectory& tr, const VehicleSpec& vehicle) {
-  const auto headings = waypoint_headings(tr, vehicle.start.heading, vehicle.goal.heading);
+  const auto headings = waypoint_headings(tr, vehicle.start.heading, vehicle.goal.heading,
+                                          vehicle.model.heading_wheelbase());
   const auto curvatures = waypoint_curvatures(tr);
   const py::ssize_t n = static_cast<py::ssize_t>(tr.points.size());
   py::array_t<double> rows({n, py::ssize_t{6}});

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fleetbed {
@@ -88,6 +89,44 @@ TEST(Trajectory, HeadingsFaceAwayFromTheMotionInReverse) {
   Trajectory forward = tr;
   forward.gears.clear();
   EXPECT_NEAR(std::abs(waypoint_headings(forward, 0.0, 0.0)[3]), kPi, 1e-15);
+}
+
+// A car whose rear axle drives a circle of radius r about the origin, anticlockwise, its
+// body centre lead = L / 2 ahead: poses at n equal turns of `step` from heading 0.
+Trajectory car_on_a_circle(double r, double lead, int n, double step, std::vector<double>* h) {
+  Trajectory tr;
+  for (int k = 0; k <= n; ++k) {
+    const double heading = k * step;  // the rear axle at (r sin, -r cos) faces along it
+    const Vec2 rear(r * std::sin(heading), -r * std::cos(heading));
+    tr.points.push_back(rear + lead * Vec2(std::cos(heading), std::sin(heading)));
+    h->push_back(heading);
+  }
+  return tr;
+}
+
+TEST(Trajectory, CarHeadingsAreTheBicyclesNotTheCentresTangent) {
+  const double r = 1.3, wheelbase = 0.8;
+  std::vector<double> truth;
+  const Trajectory tr = car_on_a_circle(r, 0.5 * wheelbase, 12, 0.1, &truth);
+  const std::vector<double> h = waypoint_headings(tr, truth.front(), truth.back(), wheelbase);
+  // The centre runs the circle of radius hypot(r, L / 2) and moves atan(L / (2 r)) off the
+  // body's heading, which the chord alone would report.
+  const std::vector<double> chord = waypoint_headings(tr, truth.front(), truth.back());
+  for (std::size_t k = 1; k + 1 < tr.points.size(); ++k) {
+    EXPECT_NEAR(h[k], truth[k], 1e-12) << k;
+    EXPECT_NEAR(chord[k] - truth[k], std::atan(0.5 * wheelbase / r), 1e-12) << k;
+  }
+  // Backed round the same circle the other way, the body faces as it did at each point.
+  Trajectory back = tr;
+  std::reverse(back.points.begin(), back.points.end());
+  back.gears.assign(back.points.size() - 1, Gear::reverse);
+  const std::vector<double> hb = waypoint_headings(back, truth.back(), truth.front(), wheelbase);
+  for (std::size_t k = 1; k + 1 < back.points.size(); ++k)
+    EXPECT_NEAR(hb[k], truth[truth.size() - 1 - k], 1e-12) << k;
+  // A straight has no slip; the slip of a centre circle of radius R is asin(L / (2 R)).
+  EXPECT_EQ(bicycle_slip(0.0, wheelbase), 0.0);
+  EXPECT_NEAR(bicycle_slip(-1.0 / std::hypot(r, 0.4), wheelbase), -std::atan(0.4 / r), 1e-15);
+  EXPECT_EQ(bicycle_slip(0.7, 0.0), 0.0);
 }
 
 TEST(Trajectory, CurvatureOfACuspIsThatOfThePathUnfoldedThere) {

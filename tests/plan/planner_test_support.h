@@ -90,7 +90,8 @@ inline CarPlanMeasure measure_car_plan(const Scenario& s, const PlanResult& plan
   for (size_t r = 0; r < plan.trajectories.size(); ++r) {
     const Trajectory& tr = plan.trajectories[r];
     const VehicleSpec& v = s.vehicles[r];
-    const std::vector<double> headings = waypoint_headings(tr, v.start.heading, v.goal.heading);
+    const std::vector<double> headings =
+        waypoint_headings(tr, v.start.heading, v.goal.heading, v.model.heading_wheelbase());
     std::vector<std::vector<Vec2>> body;
     for (size_t k = 0; k < tr.points.size(); ++k)
       body.push_back(rectangle_corners(tr.points[k], headings[k], v.model.length, v.model.width));

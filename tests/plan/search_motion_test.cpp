@@ -144,5 +144,32 @@ TEST(SearchMotion, TheEndGoesOnTheGoalWithoutBendingTheLastChord) {
   }
 }
 
+TEST(SearchMotion, OnAnArcTheSamplesAreTheBicyclesBodyAsTheCheckerPutsIt) {
+  // An agv (wheelbase 0.8) on an arc of the centre's radius 1.5 faces asin(0.4 / 1.5) into
+  // the turn from the centre's tangent, forward and in reverse; a straight has no slip.
+  const double wheelbase = 0.8, kappa = 1.0 / 1.5, slip = std::asin(0.4 / 1.5);
+  for (Gear gear : {Gear::forward, Gear::reverse}) {
+    const Motion arc{kappa, gear, 2, 10, 0.0, 1.0, false};
+    Samples path, body;
+    append_motion({0, 0, 0}, gear, arc, kDt, path);
+    append_motion({0, 0, 0}, gear, arc, kDt, body, wheelbase);
+    ASSERT_EQ(path.poses.size(), body.poses.size());
+    for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(body.poses[i].heading, 0.0);  // the dwell
+    for (std::size_t i = 2; i < body.poses.size(); ++i) {
+      EXPECT_EQ(body.poses[i].position(), path.poses[i].position());
+      EXPECT_NEAR(wrap_angle(path.poses[i].heading - body.poses[i].heading), slip, 1e-12);
+    }
+  }
+  ShotProfile p = profile();
+  p.wheelbase = wheelbase;
+  p.dwell = 3;
+  p.start_slip = slip;  // standing where an arc ended: a cusp's dwell keeps that body
+  p.dwell_first = true;
+  const auto s = sample_curve({0, 0, 0}, Gear::forward, {{0.0, -2.0}}, p, kDt);
+  ASSERT_TRUE(s);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(s->poses[std::size_t(i)].heading, -slip, 1e-15);
+  EXPECT_NEAR(s->poses[3].heading, 0.0, 1e-15);
+}
+
 }  // namespace
 }  // namespace fleetbed::search

@@ -28,7 +28,7 @@ bool is_cusp(const Trajectory& tr, size_t k) {
 Vec2 unfolded_next(const Trajectory& tr, size_t k) { return 2.0 * tr.points[k] - tr.points[k + 1]; }
 
 std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading,
-                                      double goal_heading) {
+                                      double goal_heading, double wheelbase) {
   const size_t n = tr.points.size();
   std::vector<double> h(n, start_heading);
   if (n == 0) return h;
@@ -37,15 +37,25 @@ std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading
     const Vec2 next = is_cusp(tr, k) ? unfolded_next(tr, k) : tr.points[k + 1];
     const Vec2 chord = next - tr.points[k - 1];
     if (chord.norm() > 1e-9) {
+      // In reverse the car faces away from its motion (the gear it arrives in at a cusp),
+      // and its centre trails the rear axle: the slip turns the other way.
+      const double slip = bicycle_slip(interior_curvature(tr, k), wheelbase);
       previous = std::atan2(chord.y(), chord.x());
-      // In reverse the car faces away from its motion (the gear it arrives in at a cusp).
-      if (tr.gear(k - 1) == Gear::reverse) previous = wrap_angle(previous + kPi);
+      if (tr.gear(k - 1) == Gear::reverse)
+        previous = wrap_angle(previous + kPi + slip);
+      else if (slip != 0.0)
+        previous = wrap_angle(previous - slip);
     }
     h[k] = previous;
   }
   h.back() = goal_heading;
   h.front() = start_heading;
   return h;
+}
+
+double bicycle_slip(double kappa_centre, double wheelbase) {
+  if (!(wheelbase > 0.0)) return 0.0;
+  return std::asin(std::clamp(0.5 * wheelbase * kappa_centre, -1.0, 1.0));
 }
 
 // A waypoint closer than this to an end (m) is the vehicle still standing there.

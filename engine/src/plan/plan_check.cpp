@@ -34,9 +34,7 @@ const char* plan_violation_name(PlanViolationKind kind) {
 
 namespace {
 
-/// A vehicle's plan as the checker samples it: positions, and body headings at the
-/// waypoints (the scenario's at the ends, waypoint_headings() inside: the chord through the
-/// neighbours, turned by pi on a reverse segment).
+/// A vehicle's plan as the checker samples it: positions and body headings (waypoint_headings()).
 struct SampledPlan {
   const VehicleSpec* vehicle = nullptr;
   const Trajectory* trajectory = nullptr;
@@ -439,7 +437,9 @@ PlanVerdict check_plan(const Scenario& scenario, const std::vector<Trajectory>& 
           {PlanViolationKind::start_pose, {v.name}, -1, 0.0, v.start.position(), 0.0});
       continue;
     }
-    SampledPlan p{&v, &plan[i], waypoint_headings(plan[i], v.start.heading, v.goal.heading)};
+    const double wheelbase = v.model.heading_wheelbase();
+    SampledPlan p{&v, &plan[i],
+                  waypoint_headings(plan[i], v.start.heading, v.goal.heading, wheelbase)};
     check_poses_curvature_speed(p, params, verdict.violations);
     plans.push_back(p);
   }

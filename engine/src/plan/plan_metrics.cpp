@@ -40,7 +40,8 @@ PlanMetrics measure_plan(const Scenario& scenario, const PlanResult& plan) {
   for (size_t r = 0; r < count; ++r) {
     const Trajectory& tr = plan.trajectories[r];
     const VehicleSpec& v = scenario.vehicles[r];
-    const auto headings = waypoint_headings(tr, v.start.heading, v.goal.heading);
+    const auto headings =
+        waypoint_headings(tr, v.start.heading, v.goal.heading, v.model.heading_wheelbase());
     PlanVehicleMetrics vm = plan_curvature_metrics(tr, v.model);
     if (!vm.ends_counted) {
       const EndCurvatures ends = end_curvatures(tr, v.start.heading, v.goal.heading);

@@ -34,7 +34,8 @@ PlanGaps plan_gaps(const Scenario& scenario, const std::vector<Trajectory>& plan
   size_t samples = 0;
   for (size_t r = 0; r < vehicles; ++r) {
     const VehicleSpec& v = scenario.vehicles[r];
-    headings.push_back(waypoint_headings(plan[r], v.start.heading, v.goal.heading));
+    headings.push_back(
+        waypoint_headings(plan[r], v.start.heading, v.goal.heading, v.model.heading_wheelbase()));
     samples = std::max(samples, plan[r].points.size());
   }
   std::vector<double> reach;

@@ -15,6 +15,21 @@ Pose drive(const Pose& from, double kappa, double length) {
           from.y - (std::cos(heading) - std::cos(from.heading)) / kappa, wrap_angle(heading)};
 }
 
+Pose body_pose(const Pose& path, double kappa, double wheelbase) {
+  const double slip = bicycle_slip(kappa, wheelbase);
+  if (slip == 0.0) return path;
+  return {path.x, path.y, wrap_angle(path.heading - slip)};
+}
+
+Pose path_pose(const Pose& body, double slip) {
+  return {body.x, body.y, wrap_angle(body.heading + slip)};
+}
+
+void stand(Samples& s, std::size_t first, std::size_t count, double heading) {
+  for (std::size_t i = first; i < first + count && i < s.poses.size(); ++i)
+    s.poses[i].heading = heading;
+}
+
 // Motions ----------------------------------------------------------------------------------
 
 double motion_distance(const Motion& m, int j, double dt) {
@@ -35,7 +50,8 @@ double motion_distance(const Motion& m, int j, double dt) {
 
 int motion_samples(const Motion& m) { return m.creep ? 2 * m.moves : m.moves; }
 
-void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, Samples& out) {
+void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, Samples& out,
+                   double wheelbase) {
   for (int j = 0; j < m.dwell; ++j) {
     out.poses.push_back(from);
     out.gears.push_back(previous);
@@ -43,7 +59,8 @@ void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, 
   const double sign = gear_sign(m.gear);
   const int n = motion_samples(m);
   for (int j = 1; j <= n; ++j) {
-    out.poses.push_back(drive(from, m.kappa, sign * motion_distance(m, j, dt)));
+    out.poses.push_back(
+        body_pose(drive(from, m.kappa, sign * motion_distance(m, j, dt)), m.kappa, wheelbase));
     out.gears.push_back(m.gear);
   }
 }
@@ -123,6 +140,7 @@ std::optional<Samples> sample_curve(const Pose& from, Gear gear,
   Samples s;
   if (pieces.empty() && profile.v0 > 0.0) return std::nullopt;  // at the goal, but moving
   Pose at = from;
+  double slip = profile.start_slip;  // of the body standing at `at`
   for (std::size_t first = 0; first < pieces.size();) {
     // The stretch: pieces first ... last - 1 of one gear.
     const Gear stretch_gear = pieces[first].length >= 0.0 ? Gear::forward : Gear::reverse;
@@ -135,7 +153,7 @@ std::optional<Samples> sample_curve(const Pose& from, Gear gear,
     if (opening && profile.v0 > 0.0 && stretch_gear != gear) return std::nullopt;
     if (stretch_gear != gear && (!opening || profile.dwell_first))
       for (int j = 0; j < profile.dwell; ++j) {
-        s.poses.push_back(at);
+        s.poses.push_back({at.x, at.y, wrap_angle(at.heading - slip)});
         s.gears.push_back(gear);
       }
     gear = stretch_gear;
@@ -163,9 +181,10 @@ std::optional<Samples> sample_curve(const Pose& from, Gear gear,
       const Pose pose =
           j == n ? starts.back()
                  : drive(starts[piece], pieces[first + piece].kappa, sign * (d - arc[piece]));
-      s.poses.push_back(pose);
+      s.poses.push_back(body_pose(pose, pieces[first + piece].kappa, profile.wheelbase));
       s.gears.push_back(gear);
     }
+    slip = bicycle_slip(pieces[last - 1].kappa, profile.wheelbase);
     at = starts.back();
     first = last;
   }

@@ -42,8 +42,11 @@ int motion_samples(const Motion& m);
 /// True if `m` ends moving (at v1 > 0), false if it ends at rest.
 inline bool ends_moving(const Motion& m) { return m.moves > 0 && !m.creep && m.v1 > 0.0; }
 
-/// Appends the poses of `m` from `from` to `out` (the gear of each segment too).
-void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, Samples& out);
+/// Appends the poses of `m` from `from` to `out` (the gear of each segment too). The poses
+/// driven are the body's (body_pose()) of a car of `wheelbase` (0: the path's own); the
+/// dwell's are `from`.
+void append_motion(const Pose& from, Gear previous, const Motion& m, double dt, Samples& out,
+                   double wheelbase = 0.0);
 
 /// Appends `local`, samples driven from the pose (0, 0, 0), driven from `from` instead: each
 /// pose turned by from.heading and moved to `from`, its gear kept. One motion's samples are
@@ -56,6 +59,19 @@ struct CurvePiece {
   double kappa = 0.0;
   double length = 0.0;
 };
+
+/// The body's pose where the path pose `path` (heading along the body centre's tangent) lies
+/// on an arc of curvature `kappa` (1/m, 0 a straight): its heading turned back by
+/// bicycle_slip(kappa, wheelbase), the heading of a bicycle whose centre runs that circle,
+/// as the plan checker derives it from the plan's points (waypoint_headings()).
+Pose body_pose(const Pose& path, double kappa, double wheelbase);
+
+/// The path's pose (its heading the centre's tangent) where the body is `body` on an arc of
+/// bicycle_slip() `slip`: the inverse of body_pose().
+Pose path_pose(const Pose& body, double slip);
+
+/// Samples first ... first + count - 1 of `s` (those it has) face `heading`: a car standing.
+void stand(Samples& s, std::size_t first, std::size_t count, double heading);
 
 /// The pose after driving `length` (m, negative in reverse) from `from` on curvature
 /// `kappa` (1/m, positive left): a circular arc of the body centre, or a straight line.
@@ -72,6 +88,10 @@ struct ShotProfile {
   double min_stretch = 0.0;  ///< m, a stretch between cusps shorter than this is refused
   /// m, a stretch that ends in a cusp must end in a straight at least this long
   double cusp_straight = 0.0;
+  double wheelbase = 0.0;  ///< m, the car whose body poses are sampled (0: the path's)
+  /// rad, bicycle_slip() of the arc the car stands on at `from` (after an arc): its body
+  /// faces from.heading minus this
+  double start_slip = 0.0;
 };
 
 /// Samples of `pieces` driven from `from`: the pieces of one gear form a stretch that is
@@ -79,6 +99,8 @@ struct ShotProfile {
 /// its end, at most the gear's speed, at `accel`), its duration the quickest one rounded up
 /// to whole samples (the peak lowered to fit, so the stop falls on a sample and the last
 /// sample moves accel dt^2 / 2); pieces shorter than a sample fall between samples.
+/// Driven samples are body poses (body_pose() with profile.wheelbase); those standing at a
+/// cusp keep the body of the piece before it.
 /// nullopt when the first stretch is too short to brake from v0 to rest, starts moving in
 /// the other gear, a stretch is shorter than min_stretch, or one ends in a cusp after less
 /// than cusp_straight of straight.

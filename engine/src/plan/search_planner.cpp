@@ -47,6 +47,8 @@ struct Node {
   double f = 0.0;
   int parent = -1;
   Motion motion;
+  double slip = 0.0;  // of the arc it arrived on: pose is the path's (search::body_pose)
+  double body() const { return wrap_angle(pose.heading - slip); }
 };
 
 std::uint64_t state_key(const VehicleProblem& p, const Node& n) {
@@ -127,6 +129,9 @@ class VehicleSearch {
     return out;
   }
 
+  // Bodies are tested where the checker puts them (waypoint_headings()).
+  double wheelbase() const { return p_.spec->model.heading_wheelbase(); }
+
   double heuristic(const Pose& pose) const {
     return std::max(curves_.distance(pose, p_.spec->goal), grid_.lower_bound(pose.position()));
   }
@@ -174,10 +179,12 @@ class VehicleSearch {
     for (const Motion& m : motions(node)) {
       Samples s;
       search::append_placed(node.pose, local_samples(m, node.gear), s);
+      search::stand(s, 0, m.moves > 0 ? std::size_t(m.dwell) : s.poses.size(), node.body());
       if (m.moves > 0 && !static_free(s, static_cast<std::size_t>(m.dwell))) continue;
       if (!world_.dynamic_free(s.poses, node.k + 1, reserved_)) continue;
       Node next;
-      next.pose = s.poses.back();
+      next.slip = m.moves > 0 ? bicycle_slip(m.kappa, wheelbase()) : node.slip;
+      next.pose = m.moves > 0 ? search::path_pose(s.poses.back(), next.slip) : node.pose;
       next.gear = m.moves > 0 ? m.gear : node.gear;
       next.moving = search::ends_moving(m);
       next.k = node.k + static_cast<long>(s.poses.size());
@@ -210,7 +217,7 @@ class VehicleSearch {
         return samples;
     }
     Samples s;
-    search::append_motion(Pose{0.0, 0.0, 0.0}, previous, m, p_.dt, s);
+    search::append_motion(Pose{0.0, 0.0, 0.0}, previous, m, p_.dt, s, wheelbase());
     local_.push_back({{m, previous}, std::move(s)});
     return local_.back().second;
   }
@@ -225,8 +232,10 @@ class VehicleSearch {
     s.gears.push_back(Gear::forward);
     for (std::size_t c = 1; c < chain.size(); ++c) {
       const Node& parent = nodes_[static_cast<std::size_t>(chain[c - 1])];
-      search::append_placed(parent.pose,
-                            local_samples(nodes_[std::size_t(chain[c])].motion, parent.gear), s);
+      const Motion& m = nodes_[std::size_t(chain[c])].motion;
+      const std::size_t first = s.poses.size();
+      search::append_placed(parent.pose, local_samples(m, parent.gear), s);
+      search::stand(s, first, m.moves > 0 ? std::size_t(m.dwell) : s.poses.size(), parent.body());
     }
     return s;
   }
@@ -245,6 +254,8 @@ class VehicleSearch {
     profile.dwell = p_.dwell_samples;
     profile.dwell_first = node.parent >= 0;
     profile.min_stretch = p_.params->sample_motion;
+    profile.wheelbase = wheelbase();
+    profile.start_slip = node.slip;
     for (const std::vector<search::CurvePiece>& pieces : shot_curves(node.pose)) {
       std::optional<Samples> s = search::sample_curve(node.pose, node.gear, pieces, profile, p_.dt);
       if (!s || !search::end_exactly_at(*s, node.pose, goal, 1e-6)) continue;

@@ -18,7 +18,8 @@ std::string plan_csv(const Scenario& scenario, const PlanResult& plan) {
   for (size_t r = 0; r < plan.trajectories.size(); ++r) {
     const Trajectory& tr = plan.trajectories[r];
     const VehicleSpec& v = scenario.vehicles[r];
-    const auto headings = waypoint_headings(tr, v.start.heading, v.goal.heading);
+    const auto headings =
+        waypoint_headings(tr, v.start.heading, v.goal.heading, v.model.heading_wheelbase());
     const auto curvatures = waypoint_curvatures(tr);
     const std::string vehicle = csv_cell(tr.vehicle);
     for (size_t k = 0; k < tr.points.size(); ++k) {

@@ -78,8 +78,21 @@ bool is_cusp(const Trajectory& trajectory, std::size_t k);
 /// driven in reverse (the car faces away from its motion). At a cusp the chord is that of
 /// the unfolded path (the waypoint after it mirrored through it, unfolded_next()), in the
 /// gear the car arrives in. Zero-length chords keep the previous heading.
+///
+/// `wheelbase` > 0 (a car-like vehicle): the points are the body centre's, which leads the
+/// rear axle by wheelbase / 2, and the heading is the bicycle's: on an arc the centre moves
+/// bicycle_slip() off the body's heading, towards the inside of the turn forward and the
+/// outside in reverse, so the chord direction is turned back by it (interior_curvature() of
+/// the waypoint). Exact on every arc of the rear axle, the straight included; 0: the chord.
 std::vector<double> waypoint_headings(const Trajectory& trajectory, double start_heading,
-                                      double goal_heading);
+                                      double goal_heading, double wheelbase = 0.0);
+
+/// The angle (rad, signed as the curvature) between the direction a car's body centre moves
+/// in and its heading when the centre runs a circle of curvature `kappa_centre` (1/m) and
+/// the rear axle lies wheelbase / 2 behind it: asin(kappa_centre * wheelbase / 2), the
+/// centre's radius R_c against the rear axle's sqrt(R_c^2 - wheelbase^2 / 4). 0 for
+/// wheelbase 0; |kappa_centre| >= 2 / wheelbase, which no car can drive, gives +-pi / 2.
+double bicycle_slip(double kappa_centre, double wheelbase);
 
 /// The waypoint after cusp k mirrored through it, 2 points[k] - points[k + 1]: the path
 /// unfolded at the cusp, along which the car's heading turns as it does on the folded path.

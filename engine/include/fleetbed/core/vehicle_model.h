@@ -37,6 +37,9 @@ struct VehicleModel {
   double min_turning_radius() const;
   /// Radius of the circle around the reference point that contains the footprint (m).
   double bounding_radius() const;
+  /// The wheelbase a plan's headings are derived with (waypoint_headings()): `wheelbase`
+  /// for a car, whose heading is the bicycle's; 0 for the point model, whose is the chord's.
+  double heading_wheelbase() const { return point ? 0.0 : wheelbase; }
 };
 
 /// True if `max_steer` (rad) is a usable steering lock for a car-like model: above 0 and
