@@ -9,6 +9,7 @@ add_library(fleetbed_cli STATIC
   cmd_generate.cpp
   cmd_import.cpp
   cmd_check.cpp
+  plan_file_flags.cpp
   check_report.cpp
   cmd_batch.cpp
   cmd_keys.cpp

@@ -4,6 +4,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
+#include "plan_file_flags.h"
 #include "render_options.h"
 
 #include "fleetbed/record/external_plan.h"
@@ -30,8 +31,7 @@ struct BatchCommandOptions {
   std::uint64_t seed = 0;
   std::vector<std::string> scenarios;  ///< scenario files instead of a generator
   std::string plans;                   ///< folder of external plans, one per scenario file
-  double step_time = 0.0;              ///< s per CL-CBS step; 0 = the smallest within max_speed
-  bool retime = false;                 ///< retime CL-CBS solutions (ExternalPlanOptions::retime)
+  PlanFileFlags plan_flags;            ///< --step-time, --retime
   int jobs = 0;
   std::string out = "batch";
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
@@ -159,8 +159,7 @@ int run_batch_command(const BatchCommandOptions& opt) {
   } else {
     auto scenarios = std::make_shared<std::vector<Scenario>>();
     auto plan_files = std::make_shared<std::vector<std::string>>();
-    spec.plan_options.step_time = opt.step_time;
-    if (opt.retime) spec.plan_options.retime = RetimeOptions{};
+    spec.plan_options = plan_file_options(opt.plan_flags);
     for (const std::string& path : opt.scenarios) {
       // Placement unchecked: an instance whose starts or goals conflict becomes a row
       // "invalid_instance" (run_batch(), footprint_conflicts()), not a refused batch.
@@ -313,14 +312,7 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
                       "folder of external plans: scenario NAME.yaml runs DIR/NAME.yaml (a CL-CBS "
                       "solution) or DIR/NAME.csv (plan.csv); none: row status plan_missing")
           ->excludes(planner);
-  sub->add_flag("--retime", opt->retime,
-                "retime CL-CBS solutions: rest to rest per stretch between cusps and waits, at "
-                "0.9 max_accel (docs/interop.md)");
-  sub->add_option("--step-time", opt->step_time,
-                  "s per step of the CL-CBS solutions (default: the smallest at which no step "
-                  "needs more than the vehicle's max_speed)")
-      ->check(number_between(0.0, 3600.0, true))
-      ->needs(plans);
+  add_plan_file_flags(sub, opt->plan_flags, plans);
   add_planner_override_options(sub, opt->overrides);
   sub->add_option("--shard", opt->shard,
                   "K/N: run only the runs with index % N == K - 1 (K is 1-based)")

@@ -4,8 +4,7 @@
 #include "check_report.h"
 #include "commands.h"
 #include "common.h"
-
-#include "cli_checks.h"
+#include "plan_file_flags.h"
 
 #include "fleetbed/plan/plan_check.h"
 #include "fleetbed/record/external_plan.h"
@@ -20,20 +19,15 @@ namespace {
 struct CheckOptions {
   std::string scenario;
   std::string plan;
-  double step_time = 0.0;  ///< s per CL-CBS step; 0 = the smallest within max_speed
+  PlanFileFlags plan_flags;  ///< --step-time, --retime
   bool json = false;
-  bool retime = false;  ///< retime a CL-CBS solution (ExternalPlanOptions::retime)
   ScenarioOverrides overrides;
 };
 
 int run_check(const CheckOptions& opt) {
   const auto scenario = load_scenario_for_command(opt.scenario, opt.overrides);
   if (!scenario) return kExitBadInput;
-  ExternalPlanOptions options;
-  options.step_time = opt.step_time;
-  if (opt.retime) options.retime = RetimeOptions{};
-  options.require_every_vehicle = false;  // a vehicle without a plan is the checker's verdict
-  const ExternalPlanRead plan = read_external_plan_file(*scenario, opt.plan, options);
+  const ExternalPlanRead plan = read_plan_file_to_check(*scenario, opt.plan, opt.plan_flags);
   if (!plan.ok()) {
     std::cerr << plan.error << '\n';
     return kExitBadInput;
@@ -59,13 +53,7 @@ void add_check_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("--plan", opt->plan,
                   "the plan: fleetbed's plan.csv (FILE.csv) or a CL-CBS solution (YAML)")
       ->required();
-  sub->add_option("--step-time", opt->step_time,
-                  "s per step of a CL-CBS solution (default: the smallest at which no step "
-                  "needs more than the vehicle's max_speed)")
-      ->check(number_between(0.0, 3600.0, true));
-  sub->add_flag("--retime", opt->retime,
-                "retime a CL-CBS solution: rest to rest per stretch between cusps and waits, at "
-                "0.9 max_accel (docs/interop.md)");
+  add_plan_file_flags(sub, opt->plan_flags);  // --plan is required
   sub->add_flag("--json", opt->json, "print the verdict and every violation as JSON");
   add_planner_override_options(sub, opt->overrides);
   sub->callback([opt, &selected] { selected = [opt] { return run_check(*opt); }; });

@@ -5,6 +5,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
+#include "plan_file_flags.h"
 #include "render_options.h"
 
 #include "fleetbed/record/files.h"
@@ -26,9 +27,8 @@ struct RunOptions {
   std::string scenario;
   std::string out = "out";
   std::string planner = "chomp";
-  std::string plan;        ///< an external plan file (plan.csv or a CL-CBS solution)
-  double step_time = 0.0;  ///< s per CL-CBS step; 0 = the smallest within max_speed
-  bool retime = false;     ///< retime a CL-CBS solution (ExternalPlanOptions::retime)
+  std::string plan;          ///< an external plan file (plan.csv or a CL-CBS solution)
+  PlanFileFlags plan_flags;  ///< --step-time, --retime
   ScenarioOverrides overrides;
   RenderOptions render;  ///< --video, --frames, --figures, --fps, --size
 };
@@ -114,9 +114,7 @@ int run_run(const RunOptions& opt) {
 
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
   parse_enum(opt.planner, planner);  // checked by the option
-  ExternalPlanOptions plan_options;
-  plan_options.step_time = opt.step_time;
-  if (opt.retime) plan_options.retime = RetimeOptions{};
+  const ExternalPlanOptions plan_options = plan_file_options(opt.plan_flags);
   sim::RunResult run = opt.plan.empty() ? sim::run_scenario(*scenario, planner)
                                         : sim::run_plan_file(*scenario, opt.plan, plan_options);
   if (run.status == sim::RunStatus::plan_failed || run.status == sim::RunStatus::invalid_input) {
@@ -157,14 +155,7 @@ void add_run_command(CLI::App& app, CommandFn& selected) {
                       "execute this plan instead of planning: fleetbed's plan.csv (FILE.csv) or "
                       "a CL-CBS solution (YAML); docs/interop.md")
           ->excludes(planner);
-  sub->add_flag("--retime", opt->retime,
-                "retime a CL-CBS solution: rest to rest per stretch between cusps and waits, at "
-                "0.9 max_accel (docs/interop.md)");
-  sub->add_option("--step-time", opt->step_time,
-                  "s per step of a CL-CBS solution (default: the smallest at which no step "
-                  "needs more than the vehicle's max_speed)")
-      ->check(number_between(0.0, 3600.0, true))
-      ->needs(plan);
+  add_plan_file_flags(sub, opt->plan_flags, plan);
   sub->add_option("--vehicle-model", opt->overrides.vehicle_model,
                   "replace every vehicle's model by a named one (e.g. agv: drive the point-robot "
                   "thesis cases)");

@@ -6,6 +6,7 @@
 
 #include "batch_steps.h"
 #include "commands.h"
+#include "plan_file_flags.h"
 #include "render_options.h"
 
 #include "fleetbed/scenario/generators.h"
@@ -108,8 +109,7 @@ std::tuple<std::string, std::string, int> batch(
 
   sim::BatchSpec spec;
   spec.planner = planner_from_name(planner);
-  spec.plan_options.step_time = step_time;
-  if (retime) spec.plan_options.retime = RetimeOptions{};
+  spec.plan_options = app::plan_file_options({step_time, retime});
   if (!generator.empty())
     generator_spec(spec, generator, count, seed, overrides, failure_video);
   else

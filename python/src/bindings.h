@@ -56,9 +56,6 @@ struct Run {
 /// `scenario` with `overrides` applied (apply_scenario_overrides()); raises ScenarioError.
 Scenario with_overrides(const Scenario& scenario, const ScenarioOverrides& overrides);
 
-/// How a plan file is read: `fleetbed run --plan FILE [--step-time S] [--retime]`.
-ExternalPlanOptions plan_file_options(double step_time, bool retime);
-
 /// `scenario` with check.coordinate_resolution raised to the rounding of the file `plan` was
 /// read from (with_plan_resolution()); unchanged for a plan made otherwise.
 Scenario with_resolution(const Scenario& scenario, const Plan& plan);

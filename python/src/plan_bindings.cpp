@@ -1,6 +1,7 @@
 // fleetbed.Plan, planning and the plan checker: plan_chomp(), plan_search(), plan_straight()
 // (chomp.h, search_planner.h), plans read as plan.csv text (external_plan.h), check_plan().
 #include "bindings.h"
+#include "plan_file_flags.h"
 
 #include "fleetbed/plan/chomp.h"
 #include "fleetbed/plan/plan_check.h"
@@ -106,7 +107,7 @@ Plan plan_from_file(const Scenario& scenario, const std::string& path, double st
   ExternalPlanRead read;
   {
     py::gil_scoped_release release;
-    read = read_external_plan_file(scenario, path, plan_file_options(step_time, retime));
+    read = read_external_plan_file(scenario, path, app::plan_file_options({step_time, retime}));
   }
   return external(scenario, read, path);
 }
@@ -128,25 +129,16 @@ std::string check(const Scenario& scenario, const Plan& plan) {
 /// file has no plan for is the checker's verdict, not an error.
 std::string check_file(const Scenario& scenario, const std::string& path, double step_time,
                        bool retime) {
-  ExternalPlanOptions options = plan_file_options(step_time, retime);
-  options.require_every_vehicle = false;
   ExternalPlanRead read;
   {
     py::gil_scoped_release release;
-    read = read_external_plan_file(scenario, path, options);
+    read = app::read_plan_file_to_check(scenario, path, {step_time, retime});
   }
   if (!read.ok()) raise_plan_error(read.error, path);
   return verdict_json(with_plan_resolution(scenario, read), read.plan->trajectories);
 }
 
 }  // namespace
-
-ExternalPlanOptions plan_file_options(double step_time, bool retime) {
-  ExternalPlanOptions options;
-  options.step_time = step_time;
-  if (retime) options.retime = RetimeOptions{};
-  return options;
-}
 
 Scenario with_resolution(const Scenario& scenario, const Plan& plan) {
   ExternalPlanRead read;

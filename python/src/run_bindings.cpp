@@ -1,6 +1,7 @@
 // fleetbed.Run: execution in Box2D (runner.h), the record of a run folder (run_folder.h,
 // run_report.h) and its renders (run_render.h).
 #include "bindings.h"
+#include "plan_file_flags.h"
 
 #include "fleetbed/record/files.h"
 #include "fleetbed/sim/run_report.h"
@@ -64,7 +65,7 @@ Run run_given(const Scenario& scenario, const Plan& plan) {
 Run run_file(const Scenario& scenario, const std::string& path, double step_time, bool retime) {
   if (const auto problem = sim::execution_problem(scenario))
     throw py::value_error(scenario.source + ": " + *problem);
-  const ExternalPlanOptions options = plan_file_options(step_time, retime);
+  const ExternalPlanOptions options = app::plan_file_options({step_time, retime});
   sim::RunResult run;
   Scenario recorded;
   {

@@ -176,6 +176,30 @@ TEST_F(ExternalPlanCommand, BadPlansExitTwoAndWriteNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// One rule for --step-time in run, check and batch (app/plan_file_flags.h): a number above 0
+// up to 3600 s, and only with the plan file or folder it applies to.
+TEST_F(ExternalPlanCommand, StepTimeIsCheckedAlikeByRunCheckAndBatch) {
+  const fs::path out = dir_ / "out";
+  const std::string plan = " --plan " + kSolution.string();
+  const std::string plans = " --plans " + (kData / "solutions").string();
+  const std::string commands[] = {"run " + scenario_.string() + plan + " -o " + out.string(),
+                                  "check " + scenario_.string() + plan,
+                                  "batch " + scenario_.string() + plans + " -o " + out.string()};
+  for (const std::string& command : commands) {
+    for (const std::string value : {"0", "nan", "3600.5", "abc"}) {
+      std::string log;
+      EXPECT_EQ(run(command + " --step-time " + value, &log), 2) << command;
+      EXPECT_EQ(log, "--step-time: must be a number above 0 up to 3600, got '" + value +
+                         "'\nRun with --help for more information.\n")
+          << command;
+    }
+  }
+  std::string log;
+  EXPECT_EQ(run("batch " + scenario_.string() + " --step-time 1 -o " + out.string(), &log), 2);
+  EXPECT_EQ(log, "--step-time requires --plans\nRun with --help for more information.\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(ExternalPlanCommand, CheckReadsTheClcbsSolution) {
   std::string out;
   const int status =
