@@ -3,6 +3,7 @@
 #include "plan/banded_solver.h"
 #include "plan/chomp_problem.h"
 #include "plan/chomp_terms.h"
+#include "plan/wall_clock.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,12 +11,6 @@
 namespace fleetbed {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // The changing state of a run (STYLE.md item 4): trajectory, gradients, buffers.
 struct ChompState {

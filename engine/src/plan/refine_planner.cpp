@@ -3,6 +3,7 @@
 #include "plan/chomp_problem.h"
 #include "plan/chomp_terms.h"
 #include "plan/refine_offsets.h"
+#include "plan/wall_clock.h"
 
 #include <algorithm>
 #include <chrono>
@@ -13,12 +14,6 @@
 namespace fleetbed {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // What the stage holds fixed (STYLE.md item 4): the CHOMP terms' data over the samples of
 // the start plan, padded at the goal to one length, and each vehicle's offset path.
