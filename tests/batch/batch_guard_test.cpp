@@ -1,20 +1,16 @@
 // Tests of the batch folder's guards (sim/src/batch_*.cpp): a merge never writes into one
 // of its inputs, an edited row is refused by its checksum, a folder in use by one batch is
 // refused to a second, and worker threads that cannot start are not an abort.
-#include "fleetbed/scenario/generators.h"
-#include "fleetbed/sim/batch.h"
+#include "batch/batch_test_support.h"
 
 #include <gtest/gtest.h>
 
 #include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
-#include <fstream>
 #include <future>
-#include <sstream>
 #include <thread>
 
 extern char** environ;
@@ -24,54 +20,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using test::options_for;
+using test::read_file;
+using test::write_file;
+
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(FLEETBED_BINARY_DIR) / "test-output" / "batch-guard" /
-                       std::to_string(::getpid()) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir.parent_path());
-  return dir.string();
+  return test::fresh_batch_dir("batch-guard", name);
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-/// Two-vehicle antipodal scenarios driven by the straight baseline (fast).
-BatchSpec antipodal_spec(long count) {
-  BatchSpec spec;
-  spec.count = count;
-  spec.planner = PlannerChoice::straight;
-  spec.manifest = {{"test", "guard"}};
-  spec.make_run = [](long index) {
-    GeneratorRequest request;
-    request.kind = "antipodal";
-    request.vehicles = 2;
-    request.seed = 300 + static_cast<std::uint64_t>(index);
-    GeneratorResult g = generate_scenario(request);
-    RunInput input;
-    input.seed = request.seed;
-    input.scenario_id = g.ok() ? g.scenario->name : "antipodal";
-    input.scenario = std::move(g.scenario);
-    input.error = g.error;
-    return input;
-  };
-  return spec;
-}
-
-BatchOptions options_for(const std::string& dir, int jobs = 1) {
-  BatchOptions o;
-  o.out_dir = dir;
-  o.jobs = jobs;
-  o.progress = false;
-  return o;
-}
+BatchSpec antipodal_spec(long count) { return test::antipodal_spec(count, 300, "guard"); }
 
 template <class F>
 std::string error_of(F&& f) {
@@ -186,7 +143,7 @@ TEST(BatchGuard, WorkerThreadsThatCannotStartAreNotAnAbort) {
   // threads start, the others fail with EAGAIN, as under `ulimit -u` on a shared machine.
   const std::string dir = fresh_dir("threads");
   const std::string log = dir + ".log";
-  const std::string fleetbed = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
+  const std::string fleetbed = test::fleetbed_program();
   const int status = run_shell("ulimit -s 1048576 && ulimit -v 4194304 && exec '" + fleetbed +
                                    "' batch --generator antipodal:vehicles=2 --count 12 "
                                    "--planner straight --jobs 12 --quiet --out '" +

@@ -6,33 +6,26 @@
 #include "fleetbed/scenario/scenario_loader.h"
 #include "fleetbed/sim/batch.h"
 
-#include <gtest/gtest.h>
+#include "batch/batch_test_support.h"
 
-#include <unistd.h>
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace fleetbed::sim {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(FLEETBED_BINARY_DIR) / "test-output" / "batch-outcomes" /
-                       std::to_string(::getpid()) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+using test::read_file;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+/// A new empty folder.
+std::string fresh_dir(const std::string& name) {
+  const std::string dir = test::fresh_batch_dir("batch-outcomes", name);
+  fs::create_directories(dir);
+  return dir;
 }
 
 const std::string kClcbsInstance =
@@ -141,10 +134,8 @@ TEST(BatchOutcomes, AResultsFileOfTheOlderColumnsIsRefusedClearly) {
   BatchSpec spec;
   spec.count = 1;
   spec.make_run = [](long) { return RunInput{}; };
-  BatchOptions options;
-  options.out_dir = dir;
+  BatchOptions options = test::options_for(dir);
   options.resume = true;
-  options.progress = false;
   EXPECT_THROW(run_batch(spec, options), BatchInputError);
 }
 
@@ -173,10 +164,7 @@ BatchSpec clcbs_spec() {
 }
 
 TEST(BatchOutcomes, AnInstanceWithConflictingGoalsIsAnInvalidInstanceOutsideTheRates) {
-  BatchOptions options;
-  options.out_dir = fresh_dir("clcbs");
-  options.jobs = 2;
-  options.progress = false;
+  const BatchOptions options = test::options_for(fresh_dir("clcbs"), 2);
   const BatchOutcome outcome = run_batch(clcbs_spec(), options);
   ASSERT_EQ(outcome.rows.size(), 2u);
   EXPECT_EQ(outcome.rows[0].status, "completed");
@@ -201,12 +189,12 @@ TEST(BatchOutcomes, TheCommandRunsImportedInstancesWhoseStartsSitOnAnObstacle) {
   // The loader refuses a start on an obstacle; `fleetbed batch` loads scenario files with
   // placement unchecked and reports the instance as invalid instead of refusing the batch.
   const std::string dir = fresh_dir("command");
-  std::string instance = read_text(kClcbsInstance);
+  std::string instance = read_file(kClcbsInstance);
   const std::string start = "start: [9, 10, 1.57]";
   ASSERT_NE(instance.find(start), std::string::npos);
   instance.replace(instance.find(start), start.size(), "start: [26.9, 10.3, 1.57]");  // obstacle 14
   std::ofstream(dir + "/bad.yaml", std::ios::binary) << instance;
-  const std::string fleetbed = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
+  const std::string fleetbed = test::fleetbed_program();
   const std::string quiet = " >" + dir + "/log.txt 2>&1";
   ASSERT_EQ(std::system((fleetbed + " import clcbs " + dir + "/bad.yaml -o " + dir +
                          "/bad_scenario.yaml" + quiet)
@@ -221,12 +209,12 @@ TEST(BatchOutcomes, TheCommandRunsImportedInstancesWhoseStartsSitOnAnObstacle) {
       std::system((fleetbed + " batch " + dir + "/good_scenario.yaml " + dir +
                    "/bad_scenario.yaml --planner straight --quiet --out " + dir + "/out" + quiet)
                       .c_str());
-  ASSERT_EQ(rc, 0) << read_text(dir + "/log.txt");
+  ASSERT_EQ(rc, 0) << read_file(dir + "/log.txt");
   const ResultsFile file = read_results_csv(dir + "/out/results.csv");
   ASSERT_EQ(file.rows.size(), 2u);
   EXPECT_EQ(file.rows[0].status, "completed");
   EXPECT_EQ(file.rows[1].status, "invalid_instance");
-  EXPECT_NE(read_text(dir + "/log.txt").find("1 invalid instances outside the rates"),
+  EXPECT_NE(read_file(dir + "/log.txt").find("1 invalid instances outside the rates"),
             std::string::npos);
 }
 

@@ -1,7 +1,6 @@
 // Tests of sim/src/batch_*.cpp: results.csv rows, determinism across --jobs, resume after
 // a cut row and after a SIGKILL'ed process, shard + merge equal to one unsharded batch.
-#include "fleetbed/sim/batch.h"
-#include "fleetbed/scenario/generators.h"
+#include "batch/batch_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +11,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 extern char** environ;
@@ -22,52 +19,14 @@ namespace fleetbed::sim {
 namespace {
 
 namespace fs = std::filesystem;
+using test::options_for;
+using test::read_file;
+using test::write_file;
 
-/// A new empty folder. The process id keeps test processes that CTest runs in parallel
-/// (one per test case, each with its own fixture set-up) out of each other's folders.
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::path(FLEETBED_BINARY_DIR) / "test-output" / "batch" / std::to_string(::getpid()) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir.parent_path());
-  return dir.string();
-}
+std::string fresh_dir(const std::string& name) { return test::fresh_batch_dir("batch", name); }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// A small, fast batch: two-vehicle antipodal scenarios driven by the straight baseline.
 BatchSpec antipodal_spec(long count, std::uint64_t seed = 100) {
-  BatchSpec spec;
-  spec.count = count;
-  spec.planner = PlannerChoice::straight;
-  spec.manifest = {{"test", "antipodal-2"}, {"seed", seed}};
-  spec.make_run = [seed](long index) {
-    GeneratorRequest request;
-    request.kind = "antipodal";
-    request.vehicles = 2;
-    request.seed = seed + static_cast<std::uint64_t>(index);
-    GeneratorResult g = generate_scenario(request);
-    RunInput input;
-    input.seed = request.seed;
-    input.scenario_id = g.ok() ? g.scenario->name : "antipodal";
-    input.scenario = std::move(g.scenario);
-    input.error = g.error;
-    return input;
-  };
-  return spec;
-}
-
-BatchOptions options_for(const std::string& dir, int jobs) {
-  BatchOptions o;
-  o.out_dir = dir;
-  o.jobs = jobs;
-  o.progress = false;
-  return o;
+  return test::antipodal_spec(count, seed, "antipodal-2");
 }
 
 std::vector<RunRow> deterministic(const std::vector<RunRow>& rows) {
@@ -138,13 +97,12 @@ TEST(BatchRows, ReadingDropsOnlyAPartialLastLine) {
   a.index = 0;
   b.index = 1;
   const std::string full = results_csv_text({a, b});
-  std::ofstream(dir + "/results.csv", std::ios::binary) << full.substr(0, full.size() - 5);
+  write_file(dir + "/results.csv", full.substr(0, full.size() - 5));
   ResultsFile file = read_results_csv(dir + "/results.csv");
   EXPECT_TRUE(file.dropped_partial_line);
   ASSERT_EQ(file.rows.size(), 1u);
   EXPECT_EQ(file.complete_bytes, results_csv_text({a}).size());
-  std::ofstream(dir + "/results.csv", std::ios::binary) << results_csv_header() << "\n1,broken\n"
-                                                        << format_row(b);
+  write_file(dir + "/results.csv", results_csv_header() + "\n1,broken\n" + format_row(b));
   EXPECT_THROW(read_results_csv(dir + "/results.csv"), BatchInputError);
   EXPECT_TRUE(read_results_csv(dir + "/missing.csv").rows.empty());
 }
@@ -214,7 +172,7 @@ TEST_F(BatchFixture, ResumeAfterARowCutMidWriteGivesTheSameResults) {
   std::size_t cut = 0;
   for (int line = 0; line < 5; ++line) cut = text.find('\n', cut) + 1;
   cut += (text.find('\n', cut) - cut) / 2;
-  std::ofstream(dir + "/results.csv", std::ios::binary) << text.substr(0, cut);
+  write_file(dir + "/results.csv", text.substr(0, cut));
 
   BatchOptions o = options_for(dir, 2);
   o.resume = true;
@@ -272,7 +230,7 @@ TEST_F(BatchFixture, ShardsMergedEqualTheUnshardedBatch) {
 
 /// Runs the fleetbed program with `args`; returns its pid.
 pid_t spawn_fleetbed(const std::vector<std::string>& args) {
-  std::vector<std::string> argv_text{std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed"};
+  std::vector<std::string> argv_text{test::fleetbed_program()};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& a : argv_text) argv.push_back(a.data());
