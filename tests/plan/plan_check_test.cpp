@@ -2,6 +2,8 @@
 // the arcs at both ends), speed, and overlaps found continuously in time.
 #include "fleetbed/plan/plan_check.h"
 
+#include "planner_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,12 +11,9 @@
 namespace fleetbed {
 namespace {
 
+/// An agv (1.2 m x 0.7 m, R_min = 0.8 / tan 35 deg, 1.5 m/s) of unlimited acceleration.
 VehicleSpec car(const std::string& name, Pose start, Pose goal) {
-  VehicleSpec v;
-  v.name = name;
-  v.start = start;
-  v.goal = goal;
-  v.model = *named_vehicle_model("agv");  // 1.2 m x 0.7 m, R_min = 0.8 / tan 35 deg, 1.5 m/s
+  VehicleSpec v = test::agv(name, start, goal);
   // These plans start and stop at full speed; accelerations have tests of their own
   // (PlanCheck.Acceleration...), with the agv's own max_accel.
   v.model.max_accel = 1e6;
@@ -75,7 +74,7 @@ Trajectory arc(double r, int n) {
 }
 
 TEST(PlanCheck, CurvatureAgainstTheTurningRadiusInsideAndAtBothEnds) {
-  const double r_min = named_vehicle_model("agv")->min_turning_radius();
+  const double r_min = test::agv_model().min_turning_radius();
   for (const double factor : {1.1, 0.9}) {
     const double r = factor * r_min;
     Scenario s;
@@ -257,13 +256,12 @@ Trajectory trapezoid(double accel, double peak, double cruise_s, double dt) {
 
 Scenario one_agv(double goal_x) {
   Scenario s;
-  s.vehicles = {car("a", {0, 0, 0}, {goal_x, 0, 0})};
-  s.vehicles[0].model = *named_vehicle_model("agv");  // max_accel 1 m/s^2, max_speed 1.5 m/s
+  s.vehicles = {test::agv("a", {0, 0, 0}, {goal_x, 0, 0})};  // 1 m/s^2, 1.5 m/s
   return s;
 }
 
 TEST(PlanCheck, AccelerationTrapezoidAtMaxAccelIsValidAndTwoPercentMoreIsNot) {
-  const double a_max = named_vehicle_model("agv")->max_accel;
+  const double a_max = test::agv_model().max_accel;
   ASSERT_EQ(a_max, 1.0);
   // 1 s up to 1 m/s, 2 s at it, 1 s down: 3 m. Waypoints 0.1 s apart, exact in binary to
   // within rounding, so every a_k is a_max to ~1e-14.
