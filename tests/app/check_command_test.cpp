@@ -1,35 +1,24 @@
 // `fleetbed check SCENARIO --plan FILE`: exit 0 for a valid plan, 4 for an invalid one (with
 // --json, every violation), 2 for bad input.
+#include "app/cli_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kBinary = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
-
 int run(const std::string& args, std::string* out = nullptr) {
-  const fs::path log =
-      fs::temp_directory_path() / ("fleetbed_check_log_" + std::to_string(::getpid()));
-  const int raw = std::system((kBinary + " " + args + " > " + log.string() + " 2>&1").c_str());
-  if (out) {
-    std::stringstream s;
-    s << std::ifstream(log).rdbuf();
-    *out = s.str();
-  }
-  fs::remove(log);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return fleetbed::test::run_fleetbed(args, out);
 }
 
 // Two AGVs 12 m apart drive head-on along one line at 1.5 m/s.

@@ -1,43 +1,29 @@
 // Adversarial inputs through the `fleetbed` program: shapes Box2D cannot hold, render and
 // command-line values out of range. Each must exit 2 with "file:line:column: key: message"
 // (or "command line: --flag: message") and write nothing; none may abort.
+#include "app/cli_test_support.h"
+
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kBinary = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
-
 fs::path temp_path(const std::string& name) {
   return fs::temp_directory_path() /
          ("fleetbed_cli_input_" + name + "_" + std::to_string(::getpid()));
 }
 
-/// Runs the program with `args` (quoted by the test itself), capturing stderr into `err`;
-/// returns the exit status, or 128 + the signal that ended it (134: an abort).
-int run(const std::string& args, std::string* err) {
-  const fs::path log = temp_path("log");
-  const std::string cmd = kBinary + " " + args + " > /dev/null 2> " + log.string();
-  const int raw = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  *err = s.str();
-  fs::remove(log);
-  if (WIFSIGNALED(raw)) return 128 + WTERMSIG(raw);
-  // The shell reports a child killed by a signal as 128 + the signal.
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+/// Runs the program with `args`, capturing stderr into `err`.
+int run(const std::string& args, std::string* err = nullptr) {
+  return fleetbed::test::run_fleetbed(args, err, fleetbed::test::Printed::stderr_only);
 }
 
 /// Writes `yaml` to a scenario file named after `name`; returns its path.

@@ -1,37 +1,23 @@
 // End-to-end tests of the `fleetbed` program: exit statuses, files written, and nothing
 // written on bad input.
+#include "app/cli_test_support.h"
+
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
-#include <sys/wait.h>
-
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kBinary = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
 const std::string kScenarios = std::string(FLEETBED_SOURCE_DIR) + "/scenarios";
 
-/// Runs the program with `args` (a shell-quoted string made by the test itself),
-/// capturing stderr into `err`; returns the exit status.
+/// Runs the program with `args`, capturing stderr into `err`.
 int run(const std::string& args, std::string* err = nullptr) {
-  const fs::path log =
-      fs::temp_directory_path() / ("fleetbed_cli_test_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = kBinary + " " + args + " > /dev/null 2> " + log.string();
-  const int raw = std::system(cmd.c_str());
-  if (err) {
-    std::ifstream in(log);
-    std::stringstream s;
-    s << in.rdbuf();
-    *err = s.str();
-  }
-  fs::remove(log);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return fleetbed::test::run_fleetbed(args, err, fleetbed::test::Printed::stderr_only);
 }
 
 fs::path fresh_dir(const std::string& name) {

@@ -3,13 +3,14 @@
 // errors, `fleetbed check` of the same solution, and `fleetbed batch --plans DIR`.
 #include "fleetbed/core/vehicle_model.h"
 
+#include "app/cli_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -17,29 +18,18 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kBinary = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
 const fs::path kData = fs::path(FLEETBED_SOURCE_DIR) / "tests/data/clcbs";
 const std::string kInstance = "map_50by50_obst25_agents5_ex1";
 const fs::path kSolution = kData / "solutions" / (kInstance + ".yaml");
 
 int run(const std::string& args, std::string* out = nullptr) {
-  const fs::path log =
-      fs::temp_directory_path() / ("fleetbed_external_log_" + std::to_string(::getpid()));
-  const int raw = std::system((kBinary + " " + args + " > " + log.string() + " 2>&1").c_str());
-  if (out) {
-    std::stringstream s;
-    s << std::ifstream(log).rdbuf();
-    *out = s.str();
-  }
-  fs::remove(log);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return fleetbed::test::run_fleetbed(args, out);
 }
 
 std::string slurp(const fs::path& path) {

@@ -4,6 +4,8 @@
 // specification: a commit that changes behaviour on purpose regenerates them with
 //   FLEETBED_UPDATE_GOLDEN=1 ctest --test-dir build -R GoldenOutputs
 // and says so in its message; a commit that only moves code must leave them as they are.
+#include "app/cli_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -17,14 +19,12 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kBinary = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
 const std::string kSource = FLEETBED_SOURCE_DIR;
 const fs::path kGoldenFile = fs::path(kSource) / "tests/data/golden_outputs.txt";
 
@@ -62,12 +62,6 @@ const std::vector<GoldenCase> kCases = {
     {"terminal-2", "terminal --seed 2", "run", "", ""},
 };
 
-int run_program(const std::string& args) {
-  const std::string cmd = kBinary + " " + args + " > /dev/null 2>&1";
-  const int raw = std::system(cmd.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
@@ -100,9 +94,12 @@ std::map<std::string, std::string> fingerprints(const GoldenCase& c, const fs::p
   std::string scenario = kSource + "/scenarios/" + c.scenario;
   if (!c.generate.empty()) {
     scenario = (dir.parent_path() / (c.name + ".yaml")).string();
-    EXPECT_EQ(run_program("generate " + c.generate + " -o " + scenario), 0) << c.name;
+    EXPECT_EQ(fleetbed::test::run_fleetbed("generate " + c.generate + " -o " + scenario), 0)
+        << c.name;
   }
-  EXPECT_EQ(run_program(c.verb + " " + scenario + " --out " + dir.string() + " " + c.options), 0)
+  EXPECT_EQ(fleetbed::test::run_fleetbed(c.verb + " " + scenario + " --out " + dir.string() + " " +
+                                         c.options),
+            0)
       << c.name;
   std::map<std::string, std::string> out;
   for (const char* f :

@@ -1,35 +1,26 @@
 // `fleetbed import clcbs`: one instance to a file, a folder to a folder with index.csv, the
 // invalid instances named, bad input refused with nothing written.
+#include "app/cli_test_support.h"
+
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kBinary = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
 const fs::path kInstance =
     fs::path(FLEETBED_SOURCE_DIR) / "tests/data/clcbs/map_50by50_obst25_agents10_ex0.yaml";
 
+/// Runs the program with `args`, capturing stderr into `err`.
 int run(const std::string& args, std::string* err = nullptr) {
-  const fs::path log =
-      fs::temp_directory_path() / ("fleetbed_import_" + std::to_string(::getpid()));
-  const int raw = std::system((kBinary + " " + args + " > /dev/null 2> " + log.string()).c_str());
-  if (err) {
-    std::stringstream s;
-    s << std::ifstream(log).rdbuf();
-    *err = s.str();
-  }
-  fs::remove(log);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return fleetbed::test::run_fleetbed(args, err, fleetbed::test::Printed::stderr_only);
 }
 
 std::string read(const fs::path& p) {
