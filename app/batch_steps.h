@@ -1,13 +1,16 @@
 #pragma once
 // The steps of `fleetbed batch` around sim::run_batch() that the Python module's
 // fleetbed.batch() takes too (docs/python.md): finding and reading the external plans of
-// scenario files before any run, and what the command writes after the runs.
+// scenario files before any run, the runs of scenario files, and what the command writes
+// after the runs.
 
 #include "fleetbed/record/external_plan.h"
+#include "fleetbed/scenario/overrides.h"
 #include "fleetbed/scenario/scenario.h"
 #include "fleetbed/sim/batch.h"
 
 #include <string>
+#include <vector>
 
 namespace fleetbed::app {
 
@@ -21,6 +24,16 @@ namespace fleetbed::app {
 std::string find_plan_file(const std::string& plans, const std::string& scenario_path,
                            const Scenario& scenario, const ExternalPlanOptions& options,
                            std::string& error);
+
+/// Makes `spec` the batch over `scenarios`, loaded from the files `paths` (which name the
+/// runs in results.csv), overrides applied: sets its count, its runs and its manifest
+/// (sim::files_batch_manifest() of `overrides`, `paths`, `plans` and spec.plan_options).
+/// With a folder `plans`, the planner is external and run i executes `plan_files[i]` (found
+/// by find_plan_file(); "" makes the run's row plan_missing).
+void set_scenario_file_runs(sim::BatchSpec& spec, std::vector<Scenario> scenarios,
+                            const std::vector<std::string>& paths, const std::string& plans,
+                            std::vector<std::string> plan_files,
+                            const ScenarioOverrides& overrides);
 
 /// Writes OUT/summary.png of the batch (write_batch_summary_figure()) and, when `failures`
 /// > 0, reruns the first `failures` failed runs of `outcome.rows` (index order; invalid

@@ -157,8 +157,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
       return fail(*problem);
     spec.manifest = sim::generator_batch_manifest(opt.overrides, base, opt.seed, opt.count);
   } else {
-    auto scenarios = std::make_shared<std::vector<Scenario>>();
-    auto plan_files = std::make_shared<std::vector<std::string>>();
+    std::vector<Scenario> scenarios;
+    std::vector<std::string> plan_files;
     spec.plan_options = plan_file_options(opt.plan_flags);
     for (const std::string& path : opt.scenarios) {
       // Placement unchecked: an instance whose starts or goals conflict becomes a row
@@ -170,31 +170,16 @@ int run_batch_command(const BatchCommandOptions& opt) {
         return fail(path + ": " + *problem);
       if (!opt.plans.empty()) {  // every plan is read once up front: a bad one stops the batch
         std::string error;
-        plan_files->push_back(find_plan_file(opt.plans, path, *scenario, spec.plan_options, error));
+        plan_files.push_back(find_plan_file(opt.plans, path, *scenario, spec.plan_options, error));
         if (!error.empty()) {
           std::cerr << error << '\n';
           return kExitBadInput;
         }
       }
-      scenarios->push_back(std::move(*scenario));
+      scenarios.push_back(std::move(*scenario));
     }
-    spec.count = static_cast<long>(scenarios->size());
-    const std::vector<std::string> paths = opt.scenarios;
-    const bool external = !opt.plans.empty();
-    if (external) spec.planner = sim::PlannerChoice::external;
-    spec.make_run = [scenarios, paths, plan_files, external](long index) {
-      const auto i = static_cast<std::size_t>(index);
-      sim::RunInput input;
-      input.scenario_id = paths[i];
-      input.scenario = (*scenarios)[i];
-      if (external) {
-        input.plan_file = (*plan_files)[i];
-        input.plan_missing = input.plan_file.empty();
-      }
-      return input;
-    };
-    spec.manifest =
-        sim::files_batch_manifest(opt.overrides, opt.scenarios, opt.plans, spec.plan_options);
+    set_scenario_file_runs(spec, std::move(scenarios), opt.scenarios, opt.plans,
+                           std::move(plan_files), opt.overrides);
   }
 
   sim::BatchOptions options;
@@ -268,6 +253,28 @@ std::string find_plan_file(const std::string& plans, const std::string& scenario
     if (!read.ok()) error = read.error;
   }
   return path;
+}
+
+void set_scenario_file_runs(sim::BatchSpec& spec, std::vector<Scenario> scenarios,
+                            const std::vector<std::string>& paths, const std::string& plans,
+                            std::vector<std::string> plan_files,
+                            const ScenarioOverrides& overrides) {
+  spec.count = static_cast<long>(scenarios.size());
+  const bool external = !plans.empty();
+  if (external) spec.planner = sim::PlannerChoice::external;
+  auto shared = std::make_shared<const std::vector<Scenario>>(std::move(scenarios));
+  spec.make_run = [shared, paths, plan_files = std::move(plan_files), external](long index) {
+    const auto i = static_cast<std::size_t>(index);
+    sim::RunInput input;
+    input.scenario_id = paths[i];
+    input.scenario = (*shared)[i];
+    if (external) {
+      input.plan_file = plan_files[i];
+      input.plan_missing = input.plan_file.empty();
+    }
+    return input;
+  };
+  spec.manifest = sim::files_batch_manifest(overrides, paths, plans, spec.plan_options);
 }
 
 int write_batch_outputs(const sim::BatchSpec& spec, const sim::BatchOutcome& outcome,

@@ -48,7 +48,7 @@ void generator_spec(sim::BatchSpec& spec, const std::string& generator, long cou
 void scenarios_spec(sim::BatchSpec& spec, const std::vector<Scenario>& scenarios,
                     const std::vector<std::string>& ids, const std::string& plans_dir,
                     const ScenarioOverrides& overrides, const app::RenderOptions& failure_video) {
-  auto prepared = std::make_shared<std::vector<Scenario>>();
+  std::vector<Scenario> prepared;
   std::vector<std::string> plan_files;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     Scenario s = scenarios[i];
@@ -62,24 +62,10 @@ void scenarios_spec(sim::BatchSpec& spec, const std::vector<Scenario>& scenarios
       plan_files.push_back(app::find_plan_file(plans_dir, ids[i], s, spec.plan_options, error));
       if (!error.empty()) raise_plan_error(error, plan_files.back());
     }
-    prepared->push_back(std::move(s));
+    prepared.push_back(std::move(s));
   }
-  spec.count = static_cast<long>(prepared->size());
-  const bool external = !plans_dir.empty();
-  if (external) spec.planner = sim::PlannerChoice::external;
-  spec.make_run = [prepared, ids, plan_files, external](long index) {
-    const auto i = static_cast<std::size_t>(index);
-    sim::RunInput input;
-    input.scenario_id = ids[i];
-    input.scenario = (*prepared)[i];
-    if (external) {
-      input.plan_file = plan_files[i];
-      input.plan_missing = input.plan_file.empty();
-    }
-    return input;
-  };
-  spec.manifest =
-      sim::files_batch_manifest(overrides, ids, external ? plans_dir : "", spec.plan_options);
+  app::set_scenario_file_runs(spec, std::move(prepared), ids, plans_dir, std::move(plan_files),
+                              overrides);
 }
 
 /// Runs the batch and writes what the command writes after it; returns (summary.json text,
