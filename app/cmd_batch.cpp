@@ -4,6 +4,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "common.h"
+#include "plan_file_flags.h"
 #include "render_options.h"
 
 #include "fleetbed/record/external_plan.h"
@@ -30,8 +31,7 @@ struct BatchCommandOptions {
   std::uint64_t seed = 0;
   std::vector<std::string> scenarios;  ///< scenario files instead of a generator
   std::string plans;                   ///< folder of external plans, one per scenario file
-  double step_time = 0.0;              ///< s per CL-CBS step; 0 = the smallest within max_speed
-  bool retime = false;                 ///< retime CL-CBS solutions (ExternalPlanOptions::retime)
+  PlanFileFlags plan_flags;            ///< --step-time, --retime
   int jobs = 0;
   std::string out = "batch";
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
@@ -157,10 +157,9 @@ int run_batch_command(const BatchCommandOptions& opt) {
       return fail(*problem);
     spec.manifest = sim::generator_batch_manifest(opt.overrides, base, opt.seed, opt.count);
   } else {
-    auto scenarios = std::make_shared<std::vector<Scenario>>();
-    auto plan_files = std::make_shared<std::vector<std::string>>();
-    spec.plan_options.step_time = opt.step_time;
-    if (opt.retime) spec.plan_options.retime = RetimeOptions{};
+    std::vector<Scenario> scenarios;
+    std::vector<std::string> plan_files;
+    spec.plan_options = plan_file_options(opt.plan_flags);
     for (const std::string& path : opt.scenarios) {
       // Placement unchecked: an instance whose starts or goals conflict becomes a row
       // "invalid_instance" (run_batch(), footprint_conflicts()), not a refused batch.
@@ -171,31 +170,16 @@ int run_batch_command(const BatchCommandOptions& opt) {
         return fail(path + ": " + *problem);
       if (!opt.plans.empty()) {  // every plan is read once up front: a bad one stops the batch
         std::string error;
-        plan_files->push_back(find_plan_file(opt.plans, path, *scenario, spec.plan_options, error));
+        plan_files.push_back(find_plan_file(opt.plans, path, *scenario, spec.plan_options, error));
         if (!error.empty()) {
           std::cerr << error << '\n';
           return kExitBadInput;
         }
       }
-      scenarios->push_back(std::move(*scenario));
+      scenarios.push_back(std::move(*scenario));
     }
-    spec.count = static_cast<long>(scenarios->size());
-    const std::vector<std::string> paths = opt.scenarios;
-    const bool external = !opt.plans.empty();
-    if (external) spec.planner = sim::PlannerChoice::external;
-    spec.make_run = [scenarios, paths, plan_files, external](long index) {
-      const auto i = static_cast<std::size_t>(index);
-      sim::RunInput input;
-      input.scenario_id = paths[i];
-      input.scenario = (*scenarios)[i];
-      if (external) {
-        input.plan_file = (*plan_files)[i];
-        input.plan_missing = input.plan_file.empty();
-      }
-      return input;
-    };
-    spec.manifest =
-        sim::files_batch_manifest(opt.overrides, opt.scenarios, opt.plans, spec.plan_options);
+    set_scenario_file_runs(spec, std::move(scenarios), opt.scenarios, opt.plans,
+                           std::move(plan_files), opt.overrides);
   }
 
   sim::BatchOptions options;
@@ -271,6 +255,28 @@ std::string find_plan_file(const std::string& plans, const std::string& scenario
   return path;
 }
 
+void set_scenario_file_runs(sim::BatchSpec& spec, std::vector<Scenario> scenarios,
+                            const std::vector<std::string>& paths, const std::string& plans,
+                            std::vector<std::string> plan_files,
+                            const ScenarioOverrides& overrides) {
+  spec.count = static_cast<long>(scenarios.size());
+  const bool external = !plans.empty();
+  if (external) spec.planner = sim::PlannerChoice::external;
+  auto shared = std::make_shared<const std::vector<Scenario>>(std::move(scenarios));
+  spec.make_run = [shared, paths, plan_files = std::move(plan_files), external](long index) {
+    const auto i = static_cast<std::size_t>(index);
+    sim::RunInput input;
+    input.scenario_id = paths[i];
+    input.scenario = (*shared)[i];
+    if (external) {
+      input.plan_file = plan_files[i];
+      input.plan_missing = input.plan_file.empty();
+    }
+    return input;
+  };
+  spec.manifest = sim::files_batch_manifest(overrides, paths, plans, spec.plan_options);
+}
+
 int write_batch_outputs(const sim::BatchSpec& spec, const sim::BatchOutcome& outcome,
                         const std::string& out_dir, int failures, const std::string& gl) {
   const int figure = write_batch_summary_figure(outcome.rows, outcome.summary, out_dir, gl);
@@ -313,14 +319,7 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
                       "folder of external plans: scenario NAME.yaml runs DIR/NAME.yaml (a CL-CBS "
                       "solution) or DIR/NAME.csv (plan.csv); none: row status plan_missing")
           ->excludes(planner);
-  sub->add_flag("--retime", opt->retime,
-                "retime CL-CBS solutions: rest to rest per stretch between cusps and waits, at "
-                "0.9 max_accel (docs/interop.md)");
-  sub->add_option("--step-time", opt->step_time,
-                  "s per step of the CL-CBS solutions (default: the smallest at which no step "
-                  "needs more than the vehicle's max_speed)")
-      ->check(number_between(0.0, 3600.0, true))
-      ->needs(plans);
+  add_plan_file_flags(sub, opt->plan_flags, plans);
   add_planner_override_options(sub, opt->overrides);
   sub->add_option("--shard", opt->shard,
                   "K/N: run only the runs with index % N == K - 1 (K is 1-based)")

@@ -3,13 +3,14 @@
 // errors, `fleetbed check` of the same solution, and `fleetbed batch --plans DIR`.
 #include "fleetbed/core/vehicle_model.h"
 
+#include "app/cli_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -17,29 +18,18 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kBinary = std::string(FLEETBED_BINARY_DIR) + "/app/fleetbed";
 const fs::path kData = fs::path(FLEETBED_SOURCE_DIR) / "tests/data/clcbs";
 const std::string kInstance = "map_50by50_obst25_agents5_ex1";
 const fs::path kSolution = kData / "solutions" / (kInstance + ".yaml");
 
 int run(const std::string& args, std::string* out = nullptr) {
-  const fs::path log =
-      fs::temp_directory_path() / ("fleetbed_external_log_" + std::to_string(::getpid()));
-  const int raw = std::system((kBinary + " " + args + " > " + log.string() + " 2>&1").c_str());
-  if (out) {
-    std::stringstream s;
-    s << std::ifstream(log).rdbuf();
-    *out = s.str();
-  }
-  fs::remove(log);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return fleetbed::test::run_fleetbed(args, out);
 }
 
 std::string slurp(const fs::path& path) {
@@ -173,6 +163,30 @@ TEST_F(ExternalPlanCommand, BadPlansExitTwoAndWriteNothing) {
   EXPECT_EQ(run(base + kSolution.string() + " --planner straight", &log), 2);
   EXPECT_EQ(run("run " + scenario_.string() + " --step-time 1 -o " + out.string(), &log), 2);
   EXPECT_NE(log.find("--step-time requires --plan"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// One rule for --step-time in run, check and batch (app/plan_file_flags.h): a number above 0
+// up to 3600 s, and only with the plan file or folder it applies to.
+TEST_F(ExternalPlanCommand, StepTimeIsCheckedAlikeByRunCheckAndBatch) {
+  const fs::path out = dir_ / "out";
+  const std::string plan = " --plan " + kSolution.string();
+  const std::string plans = " --plans " + (kData / "solutions").string();
+  const std::string commands[] = {"run " + scenario_.string() + plan + " -o " + out.string(),
+                                  "check " + scenario_.string() + plan,
+                                  "batch " + scenario_.string() + plans + " -o " + out.string()};
+  for (const std::string& command : commands) {
+    for (const std::string value : {"0", "nan", "3600.5", "abc"}) {
+      std::string log;
+      EXPECT_EQ(run(command + " --step-time " + value, &log), 2) << command;
+      EXPECT_EQ(log, "--step-time: must be a number above 0 up to 3600, got '" + value +
+                         "'\nRun with --help for more information.\n")
+          << command;
+    }
+  }
+  std::string log;
+  EXPECT_EQ(run("batch " + scenario_.string() + " --step-time 1 -o " + out.string(), &log), 2);
+  EXPECT_EQ(log, "--step-time requires --plans\nRun with --help for more information.\n");
   EXPECT_FALSE(fs::exists(out));
 }
 
