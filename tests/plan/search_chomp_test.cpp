@@ -81,9 +81,9 @@ void expect_feasible_refinement(const Scenario& s, const PlanResult& search,
       if (is_cusp(a, k)) {
         EXPECT_EQ(b.points[k], a.points[k]) << "cusp " << k;
       }
-    // The stage's own bounds: 1.08 R_min, 0.95 of the speed limit, 0.9 max_accel (or the
+    // The stage's own bounds: 2 R_min, 0.95 of the speed limit, 0.9 max_accel (or the
     // search plan's value where that is beyond them; it never is, so these are the bounds).
-    EXPECT_LE(worst_axle_curvature(b, m), std::max(1.0 / 1.08, worst_axle_curvature(a, m)) + 1e-9)
+    EXPECT_LE(worst_axle_curvature(b, m), std::max(1.0 / 2.0, worst_axle_curvature(a, m)) + 1e-9)
         << s.vehicles[i].name;
     EXPECT_LE(worst_accel(b), 0.9 * m.max_accel + 1e-6) << s.vehicles[i].name;
     for (std::size_t k = 0; k + 1 < b.points.size(); ++k) {

@@ -36,8 +36,9 @@ struct RefineParams {
   /// stay the search's.
   double free_speed_fraction = 0.3;
   /// Curvature bound of every moved stretch: the rear axle on at least this many times R_min
-  /// (or the search plan's own curvature there, where that is tighter).
-  double turn_radius_factor = 1.08;
+  /// (or the search plan's own curvature there, where that is tighter); the search's, so
+  /// that the tracker keeps half its lock in hand here too.
+  double turn_radius_factor = 2.0;
   double speed_fraction = 0.95;  ///< segment speeds within this share of the gear's limit
   double accel_fraction = 0.9;   ///< speed changes within this share of max_accel
   int max_halvings = 6;          ///< a stretch's step is halved at most this often, then dropped

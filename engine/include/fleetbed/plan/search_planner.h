@@ -22,8 +22,10 @@ struct SearchParams {
   /// (start, wait, cusp, goal) starts and ends at rest.
   double accel_fraction = 0.5;
   /// Arcs are planned with the rear axle on this many times R_min (>= 1), so that the
-  /// tracker keeps steering in hand; the body centre's radius follows.
-  double turn_radius_factor = 1.15;
+  /// tracker keeps steering in hand (at 2, half the lock) to correct its errors; the body
+  /// centre's radius follows. Measured on CL-CBS instances and the generators
+  /// (docs/planner.md): at 1.15 most vehicles timed out beside their goals.
+  double turn_radius_factor = 2.0;
   /// Every plan ends in a straight this many times the scenario's tracker.lookahead (l_min)
   /// long: pure pursuit, its lookahead on that straight as the car brakes, stops on the line
   /// instead of cutting the last arc beside the goal. 0: the shot ends as it may.
