@@ -98,7 +98,8 @@ double rear_axle_sideslip(const Trajectory& t, const VehicleSpec& v) {
 
 // The sideslip a plan may have, summed over the plan (m): a centimetre, what rounding and
 // the chord between samples leave. (A plan whose heading is its centre path's tangent
-// slides the rear axle by sin(atan(L / (2 R))) of every metre of arc, 0.29 m for the agv.)
+// slides the rear axle by sin(atan(L / (2 R))) of every metre of arc, 0.17 m for the agv at 2
+// R_min.)
 constexpr double kSideslip = 0.01;
 
 // Every trajectory of a converged plan changes speed at no more than accel_fraction of its
@@ -156,7 +157,7 @@ TEST(SearchPlanner, AUTurnTwoMetresWideKeepsEveryStretchWithinTheLock) {
 
 // Known failure: a car's rear wheels roll, they do not slide, but where an arc of a plan
 // meets a straight the checker's heading (and the search's body) turns by the arc's slip at
-// one waypoint, so the rear axle, L / 2 behind, jumps sideways by about L / 2 x 0.3 rad
+// one waypoint, so the rear axle, L / 2 behind, jumps sideways by about L / 2 x 0.17 rad
 // there (a real car turns its heading over about L / 2 of path as its steering turns).
 // The requirement is kSideslip over a plan; the search's curves switch curvature at once,
 // so they cannot meet it. When they become curvature-continuous this becomes EXPECT_LE.
@@ -185,7 +186,7 @@ TEST(SearchPlanner, ACarFacingAWallHalfAMetreAwayReachesAGoalBehindItByReversing
 }
 
 // A 3.2 m corridor: two agvs pass side by side at 0.15 m between them, planned so. On the
-// arcs of a swerve the body faces bicycle_slip() (0.3 rad) into the turn, so a car takes
+// arcs of a swerve the body faces bicycle_slip() (0.17 rad) into the turn, so a car takes
 // more of the corridor's width than its tangent says; in 3 m the search found no swap
 // within its budget.
 SearchParams corridor_params() {
