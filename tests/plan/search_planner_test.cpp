@@ -132,6 +132,7 @@ TEST(SearchPlanner, AGoalStraightAheadGetsAStraightPlanOfThatLength) {
   EXPECT_EQ(t.end_headings->goal, 0.0);
   EXPECT_TRUE(check_plan(s, plan.trajectories).valid());
   expect_acceleration_limited(s, plan);
+  EXPECT_LE(rear_axle_sideslip(t, s.vehicles[0]), kSideslip);  // a straight does not slide
   // The ramps are there: the first and last segments move at most a dt^2 / 2.
   EXPECT_LE((t.points[1] - t.points[0]).norm(), 0.5 * 0.5 * t.dt * t.dt * (1 + 1e-9));
   EXPECT_LE((t.points.back() - t.points[t.points.size() - 2]).norm(),

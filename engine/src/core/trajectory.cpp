@@ -39,7 +39,8 @@ std::vector<double> waypoint_headings(const Trajectory& tr, double start_heading
     if (chord.norm() > 1e-9) {
       // In reverse the car faces away from its motion (the gear it arrives in at a cusp),
       // and its centre trails the rear axle: the slip turns the other way.
-      const double slip = bicycle_slip(interior_curvature(tr, k), wheelbase);
+      const double slip =
+          wheelbase > 0.0 ? bicycle_slip(interior_curvature(tr, k), wheelbase) : 0.0;
       previous = std::atan2(chord.y(), chord.x());
       if (tr.gear(k - 1) == Gear::reverse)
         previous = wrap_angle(previous + kPi + slip);
