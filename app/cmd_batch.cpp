@@ -34,7 +34,6 @@ struct BatchCommandOptions {
   PlanFileFlags plan_flags;            ///< --step-time, --retime
   int jobs = 0;
   std::string out = "batch";
-  sim::PlannerChoice planner = sim::PlannerChoice::chomp;
   ScenarioOverrides overrides;
   std::string shard = "1/1";
   bool resume = false;
@@ -104,7 +103,7 @@ int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& 
         input.plan_file.empty()
             ? scenario
             : with_plan_file_resolution(scenario, input.plan_file, spec.plan_options),
-        input.plan_file.empty() ? sim::run_scenario(scenario, spec.planner)
+        input.plan_file.empty() ? sim::run_scenario(scenario)
                                 : sim::run_plan_file(scenario, input.plan_file, spec.plan_options));
     write_run_folder(dir, record);
     RenderOptions video;
@@ -137,7 +136,6 @@ int run_batch_command(const BatchCommandOptions& opt) {
   RenderOptions failure_video;  // what --render-failures renders: checked before any run
   failure_video.video = opt.render_failures > 0;
   sim::BatchSpec spec;
-  spec.planner = opt.planner;
   if (!opt.generator.empty()) {
     if (opt.count < 1) return fail("--generator needs --count N (N >= 1)");
     GeneratorRequest base;
@@ -303,17 +301,7 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("--jobs,-j", opt->jobs, "runs at once (default: the number of cores)")
       ->check(whole_number_between(0, 4096));
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
-  const std::map<std::string, sim::PlannerChoice> planners{
-      {"chomp", sim::PlannerChoice::chomp},
-      {"search", sim::PlannerChoice::search},
-      {"search-chomp", sim::PlannerChoice::search_chomp},
-      {"straight", sim::PlannerChoice::straight}};
-  CLI::Option* planner =
-      sub->add_option("--planner", opt->planner,
-                      "chomp, search (hybrid A* only), search-chomp (hybrid A*, then CHOMP), "
-                      "or straight: the baseline without optimisation")
-          ->transform(CLI::CheckedTransformer(planners, CLI::ignore_case))
-          ->default_str("chomp");
+  CLI::Option* planner = add_planner_choice_option(sub, opt->overrides);
   CLI::Option* plans =
       sub->add_option("--plans", opt->plans,
                       "folder of external plans: scenario NAME.yaml runs DIR/NAME.yaml (a CL-CBS "

@@ -26,7 +26,6 @@ namespace {
 struct RunOptions {
   std::string scenario;
   std::string out = "out";
-  std::string planner = "chomp";
   std::string plan;          ///< an external plan file (plan.csv or a CL-CBS solution)
   PlanFileFlags plan_flags;  ///< --step-time, --retime
   ScenarioOverrides overrides;
@@ -112,10 +111,8 @@ int run_run(const RunOptions& opt) {
     return kExitBadInput;
   }
 
-  sim::PlannerChoice planner = sim::PlannerChoice::chomp;
-  parse_enum(opt.planner, planner);  // checked by the option
   const ExternalPlanOptions plan_options = plan_file_options(opt.plan_flags);
-  sim::RunResult run = opt.plan.empty() ? sim::run_scenario(*scenario, planner)
+  sim::RunResult run = opt.plan.empty() ? sim::run_scenario(*scenario)
                                         : sim::run_plan_file(*scenario, opt.plan, plan_options);
   if (run.status == sim::RunStatus::plan_failed || run.status == sim::RunStatus::invalid_input) {
     // The plan reader's errors name the plan file; the others concern the scenario.
@@ -144,12 +141,7 @@ void add_run_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("scenario", opt->scenario,
                   "scenario file (YAML); omitted: the built-in port-terminal scenario");
   sub->add_option("--out,-o", opt->out, "output folder")->capture_default_str();
-  CLI::Option* planner =
-      sub->add_option("--planner", opt->planner,
-                      "chomp, search (hybrid A* only), search-chomp (hybrid A*, then CHOMP), "
-                      "or straight: the baseline without optimisation")
-          ->check(CLI::IsMember({"chomp", "search", "search-chomp", "straight"}))
-          ->capture_default_str();
+  CLI::Option* planner = add_planner_choice_option(sub, opt->overrides);
   CLI::Option* plan =
       sub->add_option("--plan", opt->plan,
                       "execute this plan instead of planning: fleetbed's plan.csv (FILE.csv) or "

@@ -23,6 +23,15 @@ void add_planner_override_options(CLI::App* sub, ScenarioOverrides& o) {
                   "override a setting, e.g. planner.eta=50 or sim.dt=0.005 (repeatable)");
 }
 
+CLI::Option* add_planner_choice_option(CLI::App* sub, ScenarioOverrides& o) {
+  return sub
+      ->add_option("--planner", o.planner,
+                   "search (hybrid A*), search-chomp (hybrid A*, then CHOMP), chomp, or "
+                   "straight: the baseline without optimisation (default: the scenario's "
+                   "planner.algorithm; preset default: search, thesis2015: chomp)")
+      ->check(CLI::IsMember({"search", "search-chomp", "chomp", "straight"}));
+}
+
 std::optional<Scenario> load_scenario_for_command(const std::string& path,
                                                   const ScenarioOverrides& o,
                                                   PlacementCheck placement) {

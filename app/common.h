@@ -15,6 +15,10 @@ namespace fleetbed::app {
 /// Adds --preset, --interference, --max-iterations and --set to a subcommand.
 void add_planner_override_options(CLI::App* sub, ScenarioOverrides& o);
 
+/// Adds --planner NAME (ScenarioOverrides::planner, the scenario's planner.algorithm) and
+/// returns it, for the options it excludes (--plan, --plans).
+CLI::Option* add_planner_choice_option(CLI::App* sub, ScenarioOverrides& o);
+
 /// Loads `path` (empty: the built-in default scenario) and applies the overrides. On bad
 /// input prints "file:line:column: key: message" to stderr and returns nullopt; the
 /// caller then exits with kExitBadInput without writing anything.

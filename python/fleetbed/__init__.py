@@ -126,15 +126,17 @@ def generate(kind, seed=0, vehicles=None, **params):
     return _core._generate(kind, int(seed), -1 if vehicles is None else int(vehicles), settings)
 
 
-def plan(scenario, preset=None, planner="chomp", **overrides):
+def plan(scenario, preset=None, planner=None, **overrides):
     """Plans every vehicle of `scenario` (as `fleetbed plan`) and returns a Plan.
 
-    planner: "chomp" (multi-vehicle CHOMP with the scenario's planner settings), "search"
-    (hybrid A*), "search-chomp" (the search, then CHOMP on it) or "straight" (the baseline). preset, interference, max_iterations,
-    vehicle_model, duration and set={key: value} are the command line's overrides. A plan
-    that failed comes back with its status (plan.status, plan.message), not as an error.
+    planner: "search" (hybrid A*), "search-chomp" (hybrid A*, then CHOMP on it), "chomp"
+    (multi-vehicle CHOMP with the scenario's planner settings) or "straight" (the
+    baseline); None: the scenario's planner.algorithm (preset default: search, thesis2015:
+    chomp). preset, interference, max_iterations, vehicle_model, duration and
+    set={key: value} are the command line's overrides. A plan that failed comes back with
+    its status (plan.status, plan.message), not as an error.
     """
-    return _core._plan(_overridden(scenario, preset, overrides), planner)
+    return _core._plan(_overridden(scenario, preset, overrides), planner or "")
 
 
 def _plan_from_arrays(scenario, arrays):
@@ -227,12 +229,12 @@ def check(scenario, plan, step_time=None, retime=False):
     return json.loads(_core._check(scenario, plan))
 
 
-def run(scenario, plan=None, planner="chomp", preset=None, step_time=None, retime=False,
+def run(scenario, plan=None, planner=None, preset=None, step_time=None, retime=False,
         **overrides):
     """Executes a plan in Box2D and measures it, as `fleetbed run`; returns a Run.
 
-    Without `plan` the scenario is planned first with `planner`. A Plan made by plan(),
-    read, or built with Plan.from_arrays() is executed as given (an external one as
+    Without `plan` the scenario is planned first with `planner` (as for plan()). A Plan
+    made by plan(), read, or built with Plan.from_arrays() is executed as given (an external one as
     `fleetbed run --plan`). A path is a plan file, run as `fleetbed run --plan FILE
     [--step-time S] [--retime]` (step_time and retime as for Plan.from_file()). Overrides as
     for plan(). A run that cannot execute (a failed plan, a point-vehicle scenario) raises
@@ -241,7 +243,7 @@ def run(scenario, plan=None, planner="chomp", preset=None, step_time=None, retim
     _file_options_only(plan, step_time, retime, "run")
     scenario = _overridden(scenario, preset, overrides)
     if plan is None:
-        return _core._run(scenario, planner)
+        return _core._run(scenario, planner or "")
     if _is_path(plan):
         return _core._run_file(scenario, os.fspath(plan), _step_time(step_time), bool(retime))
     return _core._run_plan(scenario, plan)
@@ -300,7 +302,7 @@ def _cell(column, text):
 
 
 def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_time=0.0,
-          retime=False, jobs=0, out="batch", planner="chomp", preset=None, interference=None,
+          retime=False, jobs=0, out="batch", planner=None, preset=None, interference=None,
           max_iterations=None, set=None, shard="1/1", resume=False, progress=False,
           render_failures=0, gl=None):
     """Plans and executes many scenarios in parallel, as `fleetbed batch` (docs/batch.md).
@@ -343,7 +345,7 @@ def batch(generator=None, count=None, seed=0, scenarios=None, plans=None, step_t
     out = os.fspath(out)
     summary_text, results_text, status = _core._batch(
         generator or "", int(count or 0), int(seed), loaded, ids, plans or "",
-        float(step_time), bool(retime), int(jobs), out, planner, preset or "",
+        float(step_time), bool(retime), int(jobs), out, planner or "", preset or "",
         interference or "", -1 if max_iterations is None else int(max_iterations),
         _assignments(set), shard, bool(resume), bool(progress), int(render_failures), gl or "",
     )

@@ -94,7 +94,7 @@ std::tuple<std::string, std::string, int> batch(
   failure_video.gl = gl;
 
   sim::BatchSpec spec;
-  spec.planner = planner_from_name(planner);
+  if (!planner.empty()) spec.planner = planner_from_name(planner);
   spec.plan_options = app::plan_file_options({step_time, retime});
   if (!generator.empty())
     generator_spec(spec, generator, count, seed, overrides, failure_video);

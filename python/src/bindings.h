@@ -64,6 +64,9 @@ Scenario with_resolution(const Scenario& scenario, const Plan& plan);
 /// ValueError.
 sim::PlannerChoice planner_from_name(const std::string& name);
 
+/// The planner named `name`, or the scenario's own planner.algorithm when `name` is empty.
+sim::PlannerChoice planner_for(const Scenario& scenario, const std::string& name);
+
 void bind_scenario(py::module_& m);
 void bind_plan(py::module_& m);
 void bind_run(py::module_& m);

@@ -1,12 +1,11 @@
-// fleetbed.Plan, planning and the plan checker: plan_chomp(), plan_search(), plan_straight()
-// (chomp.h, search_planner.h), plans read as plan.csv text (external_plan.h), check_plan().
+// fleetbed.Plan, planning and the plan checker: plan_scenario() (planners.h), plans read as
+// plan.csv text (external_plan.h), check_plan().
 #include "bindings.h"
 #include "plan_file_flags.h"
 
 #include "fleetbed/plan/chomp.h"
 #include "fleetbed/plan/plan_check.h"
-#include "fleetbed/plan/search_chomp.h"
-#include "fleetbed/plan/search_planner.h"
+#include "fleetbed/plan/planners.h"
 #include "fleetbed/record/external_plan.h"
 #include "fleetbed/record/output.h"
 
@@ -75,17 +74,14 @@ py::dict convergence_arrays(const PlanResult& plan) {
   return columns;
 }
 
-Plan plan_scenario(const Scenario& scenario, const std::string& planner_name) {
-  const sim::PlannerChoice planner = planner_from_name(planner_name);
+Plan plan_with(const Scenario& scenario, const std::string& planner_name) {
+  const sim::PlannerChoice planner = planner_for(scenario, planner_name);
   if (planner == sim::PlannerChoice::external)
     throw py::value_error("plan: 'external' is not a planner (use Plan.from_arrays)");
   Plan plan{std::make_shared<const Scenario>(scenario), {}, planner};
   {
     py::gil_scoped_release release;
-    plan.result = planner == sim::PlannerChoice::chomp          ? plan_chomp(scenario)
-                  : planner == sim::PlannerChoice::search       ? plan_search(scenario)
-                  : planner == sim::PlannerChoice::search_chomp ? plan_search_chomp(scenario)
-                                                                : plan_straight(scenario);
+    plan.result = plan_scenario(scenario, planner);
   }
   return plan;
 }
@@ -151,8 +147,12 @@ sim::PlannerChoice planner_from_name(const std::string& name) {
   sim::PlannerChoice planner = sim::PlannerChoice::chomp;
   if (!parse_enum(name, planner))
     throw py::value_error("unknown planner '" + name +
-                          "' (expected chomp, search, search-chomp or straight)");
+                          "' (expected search, search-chomp, chomp or straight)");
   return planner;
+}
+
+sim::PlannerChoice planner_for(const Scenario& scenario, const std::string& name) {
+  return name.empty() ? scenario.planner.algorithm : planner_from_name(name);
 }
 
 void bind_plan(py::module_& m) {
@@ -200,7 +200,7 @@ void bind_plan(py::module_& m) {
         return "<fleetbed.Plan " + std::string(enum_name(p.result.status)) + ", " +
                std::to_string(p.result.trajectories.size()) + " vehicles>";
       });
-  m.def("_plan", &plan_scenario, py::arg("scenario"), py::arg("planner"));
+  m.def("_plan", &plan_with, py::arg("scenario"), py::arg("planner"));
   m.def("_check", &check, py::arg("scenario"), py::arg("plan"));
   m.def("_check_file", &check_file, py::arg("scenario"), py::arg("path"), py::arg("step_time"),
         py::arg("retime"));

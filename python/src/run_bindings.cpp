@@ -30,7 +30,7 @@ Run finished(const Scenario& scenario, sim::RunResult run) {
 }
 
 Run run_planned(const Scenario& scenario, const std::string& planner_name) {
-  const sim::PlannerChoice planner = planner_from_name(planner_name);
+  const sim::PlannerChoice planner = planner_for(scenario, planner_name);
   if (const auto problem = sim::execution_problem(scenario))
     throw py::value_error(scenario.source + ": " + *problem);
   sim::RunResult run;
@@ -138,7 +138,7 @@ py::dict render(const Run& run, const std::string& dir, bool video, bool frames,
 /// the baseline of the Python call overhead (python/bench/overhead.py).
 std::vector<double> time_cpp_run(const Scenario& scenario, const std::string& planner_name,
                                  int repeats) {
-  const sim::PlannerChoice planner = planner_from_name(planner_name);
+  const sim::PlannerChoice planner = planner_for(scenario, planner_name);
   std::vector<double> seconds;
   py::gil_scoped_release release;
   for (int i = 0; i < repeats; ++i) {

@@ -19,6 +19,7 @@ namespace {
 /// The planner settings of the command line.
 nlohmann::json overrides_json(const ScenarioOverrides& o) {
   return nlohmann::json{{"preset", o.preset},
+                        {"algorithm", o.planner},
                         {"interference", o.interference},
                         {"max_iterations", o.max_iterations},
                         {"sets", o.sets}};

@@ -216,7 +216,7 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
   const auto start = Clock::now();
   nlohmann::json manifest = spec.manifest;
   manifest["runs"] = spec.count;
-  manifest["planner"] = enum_name(spec.planner);
+  manifest["planner"] = spec.planner ? enum_name(*spec.planner) : "each scenario's algorithm";
   manifest["shard"] = options.shard.to_string();
 
   BatchOutcome outcome;
@@ -267,7 +267,8 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
                 run_plan_file(*input.scenario, input.plan_file, spec.plan_options);
             row = make_row(index, input.scenario_id, input.seed, run);
           } else {
-            const RunResult run = run_scenario(*input.scenario, spec.planner);
+            const RunResult run = spec.planner ? run_scenario(*input.scenario, *spec.planner)
+                                               : run_scenario(*input.scenario);
             row = make_row(index, input.scenario_id, input.seed, run);
           }
           const std::string line = format_row(row);

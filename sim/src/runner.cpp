@@ -1,5 +1,6 @@
 #include "fleetbed/sim/runner.h"
 
+#include "fleetbed/plan/planners.h"
 #include "fleetbed/sim/simulation.h"
 
 #include <chrono>
@@ -82,10 +83,7 @@ RunResult run_scenario(const Scenario& scenario, PlannerChoice planner) {
     return failed;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const PlanResult plan = planner == PlannerChoice::chomp          ? plan_chomp(scenario)
-                          : planner == PlannerChoice::search       ? plan_search(scenario)
-                          : planner == PlannerChoice::search_chomp ? plan_search_chomp(scenario)
-                                                                   : plan_straight(scenario);
+  const PlanResult plan = plan_scenario(scenario, planner);
   const double plan_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RunResult run = execute_plan(scenario, plan);

@@ -57,6 +57,28 @@ TEST(Cli, PlanWritesItsFiles) {
   fs::remove_all(out);
 }
 
+// The preset chooses the planner (default: search, thesis2015: chomp); --planner
+// replaces it, and the resolved scenario.yaml records the one that planned.
+TEST(Cli, ThePresetChoosesThePlannerAndPlannerReplacesIt) {
+  const fs::path out = fresh_dir("algorithm");
+  auto planned_with = [&](const std::string& args) {
+    std::string printed;
+    EXPECT_EQ(fleetbed::test::run_fleetbed("plan " + args + " --out " + out.string(), &printed), 0)
+        << args << printed;
+    const std::string yaml = read(out / "scenario.yaml");
+    const auto at = yaml.find("algorithm: ");
+    return at == std::string::npos ? std::string("?")
+                                   : yaml.substr(at + 11, yaml.find('\n', at) - at - 11);
+  };
+  EXPECT_EQ(planned_with(kScenarios + "/port-terminal.yaml"), "search");
+  EXPECT_EQ(planned_with(kScenarios + "/port-terminal.yaml --planner chomp"), "chomp");
+  EXPECT_EQ(planned_with(kScenarios + "/thesis-case-1.yaml"), "chomp");
+  EXPECT_EQ(planned_with(kScenarios + "/port-terminal.yaml --preset thesis2015"), "chomp");
+  EXPECT_EQ(planned_with(kScenarios + "/port-terminal.yaml --planner search-chomp"),
+            "search-chomp");
+  fs::remove_all(out);
+}
+
 TEST(Cli, ResolvedScenarioRepeatsThePlan) {
   const fs::path a = fresh_dir("repeat_a");
   const fs::path b = fresh_dir("repeat_b");

@@ -39,6 +39,8 @@ struct GoldenCase {
 const std::vector<GoldenCase> kCases = {
     {"port-terminal", "", "run", "", "port-terminal.yaml"},
     {"port-terminal-straight", "", "run", "--planner straight", "port-terminal.yaml"},
+    {"port-terminal-search-chomp", "", "run", "--planner search-chomp", "port-terminal.yaml"},
+    {"port-terminal-chomp", "", "run", "--planner chomp", "port-terminal.yaml"},
     {"thesis-1", "", "plan", "", "thesis-case-1.yaml"},
     {"thesis-2", "", "plan", "", "thesis-case-2.yaml"},
     {"thesis-3", "", "plan", "", "thesis-case-3.yaml"},
@@ -56,9 +58,11 @@ const std::vector<GoldenCase> kCases = {
     {"antipodal-12-3", "antipodal --seed 3 --vehicles 12", "run", "", ""},
     {"intersection-1", "intersection --seed 1", "run", "", ""},
     {"random-1", "random --seed 1", "run", "", ""},
+    {"random-1-chomp", "random --seed 1", "run", "--planner chomp", ""},
     {"random-2", "random --seed 2", "run", "", ""},
     {"random-8-4", "random --seed 4 --vehicles 8", "run", "", ""},
     {"terminal-1", "terminal --seed 1", "run", "", ""},
+    {"terminal-1-chomp", "terminal --seed 1", "run", "--planner chomp", ""},
     {"terminal-2", "terminal --seed 2", "run", "", ""},
 };
 

@@ -13,6 +13,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace fleetbed::sim {
@@ -22,8 +23,10 @@ constexpr long kRuns = 60;
 constexpr std::uint64_t kSeed = 20260;
 
 /// A generator batch of `runs` runs of `kind` with `vehicles` vehicles, optionally with
-/// another interference method, run with two threads.
-inline Proportion collision_rate(const std::string& kind, int vehicles, PlannerChoice planner,
+/// another interference method, run with two threads. `planner` nullopt: the scenario's own
+/// (the default preset's).
+inline Proportion collision_rate(const std::string& kind, int vehicles,
+                                 std::optional<PlannerChoice> planner,
                                  const std::string& interference, Proportion* success = nullptr,
                                  long runs = kRuns) {
   BatchSpec spec;
@@ -47,7 +50,8 @@ inline Proportion collision_rate(const std::string& kind, int vehicles, PlannerC
   BatchOptions options;
   options.jobs = 2;
   options.progress = false;
-  const std::string name = kind + std::to_string(vehicles) + "-" + enum_name(planner) + "-" +
+  const std::string name = kind + std::to_string(vehicles) + "-" +
+                           (planner ? enum_name(*planner) : "default") + "-" +
                            (interference.empty() ? "preset" : interference);
   // The process id keeps test cases that CTest runs in parallel apart.
   options.out_dir = (std::filesystem::path(FLEETBED_BINARY_DIR) / "test-output" / "collision-rate" /
@@ -56,7 +60,7 @@ inline Proportion collision_rate(const std::string& kind, int vehicles, PlannerC
   std::filesystem::remove_all(options.out_dir);
   const BatchOutcome outcome = run_batch(spec, options);
   std::filesystem::remove_all(options.out_dir);
-  EXPECT_EQ(outcome.summary["executed_runs"].get<long>(), runs) << name;
+  EXPECT_EQ(outcome.summary["runs"].get<long>(), runs) << name;  // planner failures included
   auto proportion = [](const nlohmann::json& p) {
     Proportion out;
     out.count = p["count"];

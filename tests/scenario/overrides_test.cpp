@@ -43,6 +43,19 @@ TEST(ScenarioOverrides, PresetFirstThenFlagsThenSetsInOrder) {
   EXPECT_DOUBLE_EQ(s.sim.duration, 12.5);
 }
 
+TEST(ScenarioOverrides, PlannerFlagChoosesTheAlgorithmAfterThePreset) {
+  Scenario s = two_vehicles();
+  EXPECT_EQ(s.planner.algorithm, PlannerChoice::search);
+  ScenarioOverrides o;
+  o.preset = "thesis2015";  // brings chomp ...
+  ASSERT_FALSE(apply_scenario_overrides(s, o).has_value());
+  EXPECT_EQ(s.planner.algorithm, PlannerChoice::chomp);
+  o.planner = "search-chomp";  // ... which --planner then replaces
+  ASSERT_FALSE(apply_scenario_overrides(s, o).has_value());
+  EXPECT_EQ(s.planner.algorithm, PlannerChoice::search_chomp);
+  EXPECT_EQ(s.planner.waypoints, 20);  // the rest is still the preset's
+}
+
 TEST(ScenarioOverrides, BadOnesNameTheirSourceAndChangeNothing) {
   const std::string before = scenario_to_yaml(two_vehicles());
   auto expect_error = [&](const ScenarioOverrides& o, const std::string& text) {
@@ -55,6 +68,9 @@ TEST(ScenarioOverrides, BadOnesNameTheirSourceAndChangeNothing) {
   ScenarioOverrides preset;
   preset.preset = "fastest";
   expect_error(preset, "command line: --preset: unknown preset 'fastest'");
+  ScenarioOverrides planner;
+  planner.planner = "external";  // a plan file is run with --plan, not planned
+  expect_error(planner, "command line: --planner: unknown planner 'external'");
   ScenarioOverrides model;
   model.vehicle_model = "tank";
   expect_error(model, "command line: --vehicle-model: unknown vehicle model 'tank'");

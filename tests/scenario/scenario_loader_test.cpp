@@ -55,6 +55,7 @@ TEST(ScenarioLoader, LoadsTheDesignExample) {
   EXPECT_DOUBLE_EQ(s.tracker.lookahead, 1.0);
   EXPECT_DOUBLE_EQ(s.sim.duration, 60.0);
   EXPECT_EQ(s.planner.preset, "default");
+  EXPECT_EQ(s.planner.algorithm, PlannerChoice::search);  // the default preset's planner
 }
 
 TEST(ScenarioLoader, PresetThenKeysOverride) {
@@ -64,8 +65,9 @@ planner: {preset: thesis2015, eta: 50, interference: unit}
 )");
   ASSERT_TRUE(load.ok()) << load.error->to_string();
   EXPECT_EQ(load.scenario->planner.preset, "thesis2015");
-  EXPECT_EQ(load.scenario->planner.waypoints, 20);     // from the preset
-  EXPECT_DOUBLE_EQ(load.scenario->planner.eta, 50.0);  // overridden
+  EXPECT_EQ(load.scenario->planner.waypoints, 20);                    // from the preset
+  EXPECT_EQ(load.scenario->planner.algorithm, PlannerChoice::chomp);  // the thesis' planner
+  EXPECT_DOUBLE_EQ(load.scenario->planner.eta, 50.0);                 // overridden
   EXPECT_EQ(load.scenario->planner.interference, InterferenceMethod::unit);
 }
 
@@ -177,6 +179,10 @@ const Malformed kMalformed[] = {
     {"unknown preset",
      "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner: {preset: fast}\n", 3,
      "planner.preset", "unknown preset"},
+    {"external is no algorithm",
+     "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  algorithm: "
+     "external\n",
+     4, "planner.algorithm", "not a planner"},
     {"bad enum value",
      "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [9, 0, 0]}\nplanner:\n  interference: "
      "magnetic\n",

@@ -15,6 +15,13 @@ std::optional<std::string> apply_scenario_overrides(Scenario& scenario, const Sc
   if (!o.preset.empty() && !apply_planner_preset(s, o.preset))
     return flag_error("--preset",
                       "unknown preset '" + o.preset + "' (expected default or thesis2015)");
+  if (!o.planner.empty()) {
+    PlannerChoice planner{};
+    if (!parse_enum(o.planner, planner) || planner == PlannerChoice::external)
+      return flag_error("--planner", "unknown planner '" + o.planner +
+                                         "' (expected search, search-chomp, chomp or straight)");
+    s.planner.algorithm = planner;
+  }
   if (!o.interference.empty()) {
     InterferenceMethod method{};
     if (!parse_enum(o.interference, method))

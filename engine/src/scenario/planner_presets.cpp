@@ -13,6 +13,7 @@ std::optional<PlannerParams> planner_preset(const std::string& name) {
     // Every constant of the thesis' demonstrations (Table 4.1, section 4.3).
     PlannerParams p;
     p.preset = "thesis2015";
+    p.algorithm = PlannerChoice::chomp;
     p.waypoints = 20;
     p.dt = 1.0;
     p.smoothness_weight = 1.0;

@@ -147,7 +147,11 @@ std::optional<ScenarioIssue> check_settings(const Scenario& s) {
   {
     const PlannerParams& p = s.planner;
     RangeChecker c{"planner", std::nullopt};
-    if (p.waypoints < 1) c.issue = ScenarioIssue{"planner.waypoints", "must be at least 1"};
+    if (p.algorithm == PlannerChoice::external)
+      c.issue = ScenarioIssue{"planner.algorithm",
+                              "external is not a planner: run a plan file with --plan or --plans"};
+    if (!c.issue && p.waypoints < 1)
+      c.issue = ScenarioIssue{"planner.waypoints", "must be at least 1"};
     c.non_negative("dt", p.dt);
     c.positive("cruise_speed_fraction", p.cruise_speed_fraction);
     c.non_negative("smoothness_weight", p.smoothness_weight);

@@ -17,6 +17,7 @@ namespace fleetbed {
 /// The overrides of one command line; each default keeps the scenario's value.
 struct ScenarioOverrides {
   std::string preset;             ///< --preset NAME (empty: keep the file's)
+  std::string planner;            ///< --planner NAME: planner.algorithm (empty: keep)
   std::string interference;       ///< --interference unit|obstacle (empty: keep)
   int max_iterations = -1;        ///< --max-iterations N (negative: keep)
   std::string vehicle_model;      ///< --vehicle-model NAME: every vehicle's (empty: keep)

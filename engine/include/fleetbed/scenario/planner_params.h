@@ -1,6 +1,7 @@
 #pragma once
 /// \file planner_params.h
-/// Settings of the multi-vehicle CHOMP planner and its presets (`thesis2015`, `default`).
+/// Settings of the planners and their presets (`default`: the search planner;
+/// `thesis2015`: multi-vehicle CHOMP exactly as the thesis' demonstrations).
 
 #include "fleetbed/core/fields.h"
 
@@ -9,6 +10,25 @@
 #include <vector>
 
 namespace fleetbed {
+
+/// Which planner makes a scenario's plan (`planner.algorithm`, `--planner`), or none.
+enum class PlannerChoice {
+  chomp,         ///< plan_chomp(): multi-vehicle CHOMP with the scenario's planner settings
+  straight,      ///< plan_straight(): the baseline, straight lines at constant speed
+  external,      ///< a plan made elsewhere, read from a file; never a scenario's algorithm
+  search,        ///< plan_search(): space-time hybrid A* per vehicle, prioritised (no CHOMP)
+  search_chomp,  ///< plan_search_chomp(): plan_search(), then a feasible CHOMP stage
+};
+
+template <>
+struct EnumTable<PlannerChoice> {
+  static constexpr std::array<std::pair<PlannerChoice, const char*>, 5> entries{
+      {{PlannerChoice::chomp, "chomp"},
+       {PlannerChoice::straight, "straight"},
+       {PlannerChoice::external, "external"},
+       {PlannerChoice::search, "search"},
+       {PlannerChoice::search_chomp, "search-chomp"}}};
+};
 
 /// Cost of a distance d (thesis eq. 3.12, 3.13).
 enum class CostFunction {
@@ -93,9 +113,12 @@ struct EnumTable<MetricScaling> {
 };
 
 /// Every setting of the planner. Defaults here are those of the `default` preset; see
-/// planner_preset() for `thesis2015`. Distances in metres, times in seconds.
+/// planner_preset() for `thesis2015`. Distances in metres, times in seconds. The CHOMP
+/// settings below `algorithm` are those of plan_chomp() and of search-chomp's CHOMP stage.
 struct PlannerParams {
-  std::string preset = "default";      ///< the preset these values started from
+  std::string preset = "default";  ///< the preset these values started from
+  /// The planner that plans the scenario (never external: a plan file is run by --plan).
+  PlannerChoice algorithm = PlannerChoice::search;
   int waypoints = 40;                  ///< n, free waypoints per vehicle
   double dt = 0.0;                     ///< s between waypoints; 0 = choose from distance and speed
   double cruise_speed_fraction = 0.6;  ///< auto dt: fraction of max_speed the slowest vehicle needs
@@ -157,6 +180,9 @@ void select_interference_method(PlannerParams& params, InterferenceMethod method
 /// Visits every scenario key of the planner section except `preset` (see fields.h).
 template <class V>
 void visit_fields(PlannerParams& p, V&& v) {
+  v("algorithm", p.algorithm,
+    "planner: search (hybrid A*), search-chomp (hybrid A*, then CHOMP), chomp or straight "
+    "(external names a plan read from a file, never a scenario's planner)");
   v("waypoints", p.waypoints, "free waypoints per vehicle (n)");
   v("dt", p.dt, "s between waypoints; 0 chooses it from the distance and the vehicles' speed");
   v("cruise_speed_fraction", p.cruise_speed_fraction,

@@ -169,7 +169,7 @@ struct RunInput {
   std::optional<std::uint64_t> seed;  ///< the generator seed, if generated
   std::string error;                  ///< why there is no scenario
   /// An external plan to execute instead of planning (`fleetbed batch --plans`): read with
-  /// BatchSpec::plan_options by run_plan_file(); empty: plan with BatchSpec::planner.
+  /// BatchSpec::plan_options by run_plan_file(); empty: plan (BatchSpec::planner).
   std::string plan_file;
   /// The batch executes external plans and this scenario has none: its row has status
   /// "plan_missing" and nothing else (not planned, not executed, no planner failure).
@@ -181,7 +181,8 @@ struct RunInput {
 struct BatchSpec {
   long count = 0;  ///< runs in the whole batch, indices 0 ... count - 1
   std::function<RunInput(long index)> make_run;
-  PlannerChoice planner = PlannerChoice::chomp;
+  /// The planner of every run; nullopt: each scenario's own `planner.algorithm`.
+  std::optional<PlannerChoice> planner;
   ExternalPlanOptions plan_options;  ///< how RunInput::plan_file is read
   /// Describes the batch for batch.json (generator, seed, files, planner settings...);
   /// run_batch() adds "runs", "planner" and "shard". Two processes may resume or merge
@@ -198,7 +199,8 @@ std::function<RunInput(long index)> generated_runs(const GeneratorRequest& base,
                                                    const std::string& error_prefix);
 
 /// batch.json's description of a generator batch, for BatchSpec::manifest: the planner
-/// overrides {"preset", "interference", "max_iterations", "sets"} and "source":
+/// overrides {"preset", "algorithm" (--planner), "interference", "max_iterations", "sets"}
+/// and "source":
 /// {"generator", "settings": [[key, value], ...], "vehicles", "seed", "count"}. `fleetbed
 /// batch` and fleetbed.batch() both write it, so that either resumes the other's folder.
 nlohmann::json generator_batch_manifest(const ScenarioOverrides& overrides,

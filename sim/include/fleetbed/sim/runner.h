@@ -21,13 +21,7 @@
 namespace fleetbed::sim {
 
 /// Which planner made the plan: the one run_scenario() calls, or none (external).
-enum class PlannerChoice {
-  chomp,         ///< plan_chomp(): multi-vehicle CHOMP with scenario.planner
-  straight,      ///< plan_straight(): the baseline, straight lines at constant speed
-  external,      ///< a plan made elsewhere, read from a file (run_plan_file()); nothing planned
-  search,        ///< plan_search(): space-time hybrid A* per vehicle, prioritised (no CHOMP)
-  search_chomp,  ///< plan_search_chomp(): plan_search(), then a feasible CHOMP stage
-};
+using fleetbed::PlannerChoice;
 
 /// How a run ended. Collisions and missed goals are outcomes, not statuses.
 enum class RunStatus {
@@ -139,9 +133,15 @@ std::optional<std::string> execution_problem(const Scenario& scenario);
 /// `profile`. Never throws for bad numbers; they come back as a status.
 RunResult execute_plan(const Scenario& scenario, const PlanResult& plan);
 
-/// Plans the scenario with the chosen planner, then executes the plan (execute_plan()).
-/// PlannerChoice::external has no planner to call: status invalid_input (use run_plan_file()).
+/// Plans the scenario with the chosen planner (plan_scenario()), then executes the plan
+/// (execute_plan()). PlannerChoice::external has no planner to call: status invalid_input
+/// (use run_plan_file()).
 RunResult run_scenario(const Scenario& scenario, PlannerChoice planner);
+
+/// run_scenario() with the scenario's own planner (`planner.algorithm`).
+inline RunResult run_scenario(const Scenario& scenario) {
+  return run_scenario(scenario, scenario.planner.algorithm);
+}
 
 /// Executes a plan made elsewhere (status PlannerStatus::external, read by
 /// read_external_plan_file()) and measures it exactly as a planned run; planner external.
@@ -157,16 +157,6 @@ RunResult run_plan_file(const Scenario& scenario, const std::string& path,
 }  // namespace fleetbed::sim
 
 namespace fleetbed {
-
-template <>
-struct EnumTable<sim::PlannerChoice> {
-  static constexpr std::array<std::pair<sim::PlannerChoice, const char*>, 5> entries{
-      {{sim::PlannerChoice::chomp, "chomp"},
-       {sim::PlannerChoice::straight, "straight"},
-       {sim::PlannerChoice::external, "external"},
-       {sim::PlannerChoice::search, "search"},
-       {sim::PlannerChoice::search_chomp, "search-chomp"}}};
-};
 
 template <>
 struct EnumTable<sim::VehicleFailure> {
