@@ -49,8 +49,10 @@ target_sources(fleetbed_engine PRIVATE
   src/plan/refine_planner.cpp
   src/plan/search_motion.cpp
   src/plan/search_planner.cpp
+  src/plan/search_priorities.cpp
   src/plan/search_problem.cpp
   src/plan/search_space.cpp
+  src/plan/search_vehicle.cpp
   src/plan/straight_planner.cpp
 )
 # track/: pure pursuit and its projection onto the plan

@@ -1,10 +1,13 @@
 #include "fleetbed/plan/search_planner.h"
 
+#include "plan/search_priorities.h"
 #include "plan/search_problem.h"
 #include "plan/search_space.h"
+#include "plan/search_vehicle.h"
 
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -28,303 +31,30 @@ using search::Motion;
 using search::Reservation;
 using search::Reserved;
 using search::Samples;
+using search::VehicleOutcome;
 using search::VehicleProblem;
-
-// Static collisions are tested at every this many driven samples (and at a motion's last):
-// between two tested samples no footprint point moves more than this times sample_motion,
-// which the obstacle clearance covers with the checker's own spacing to spare.
-constexpr int kStaticStride = 2;
 
 // m between the nodes of the static world's clearance field.
 constexpr double kFieldSpacing = 0.1;
 
-struct Node {
-  Pose pose;
-  Gear gear = Gear::forward;
-  bool moving = false;  // at the gear's cruise speed; false: at rest
-  long k = 0;           // sample index of the pose
-  double g = 0.0;
-  double f = 0.0;
-  int parent = -1;
-  Motion motion;
-  double slip = 0.0;  // of the arc it arrived on: pose is the path's (search::body_pose)
-  double body() const { return wrap_angle(pose.heading - slip); }
-};
-
-std::uint64_t state_key(const VehicleProblem& p, const Node& n) {
-  const auto ix =
-      static_cast<std::uint64_t>(std::floor((n.pose.x - p.origin.x()) / p.cell) + 32768);
-  const auto iy =
-      static_cast<std::uint64_t>(std::floor((n.pose.y - p.origin.y()) / p.cell) + 32768);
-  const int bins = p.params->heading_bins;
-  const auto ih = static_cast<std::uint64_t>(
-      static_cast<int>(std::floor((wrap_angle(n.pose.heading) + kPi) / (2.0 * kPi) * bins)) % bins);
-  const auto gear = static_cast<std::uint64_t>(n.gear == Gear::forward ? 0 : 1);
-  const auto moving = static_cast<std::uint64_t>(n.moving ? 1 : 0);
-  const auto time_bin = static_cast<std::uint64_t>(n.k / std::max(1, p.wait_samples));
-  return (((((ix & 0xffff) << 16 | (iy & 0xffff)) << 10 | (ih & 0x3ff)) << 1 | gear) << 1 | moving)
-             << 20 |
-         (time_bin & 0xfffff);
-}
-
-/// The outcome of one vehicle's search.
-struct VehicleOutcome {
-  std::optional<Samples> samples;
-  std::string reason;  // why not, when no samples
-  int expansions = 0;
-  bool exhausted = false;  // the budget ran out
-};
-
-class VehicleSearch {
- public:
-  // A search at heuristic weight `weight` within `budget` expansions.
-  VehicleSearch(const VehicleProblem& problem, const CollisionWorld& world,
-                const GridDistance& grid, const Reserved& reserved, double weight, int budget)
-      : weight_(weight),
-        budget_(budget),
-        p_(problem),
-        world_(world),
-        grid_(grid),
-        reserved_(reserved),
-        curves_(problem.radius, problem.can_reverse()) {}
-
-  VehicleOutcome run() {
-    VehicleOutcome out;
-    const Pose start = p_.spec->start;
-    if (!world_.static_free(start)) return fail("its start touches an obstacle or wall");
-    if (!world_.dynamic_free({start}, 0, reserved_))
-      return fail("its start is within vehicle_clearance of another vehicle");
-    if (!world_.static_free(p_.spec->goal)) return fail("its goal touches an obstacle or wall");
-    Node root;
-    root.pose = start;
-    root.f = heuristic(start);
-    nodes_.push_back(root);
-    open_.push({root.f, 0});
-    best_g_[state_key(p_, root)] = 0.0;
-    const SearchParams& sp = *p_.params;
-    while (!open_.empty()) {
-      const int id = open_.top().second;
-      open_.pop();
-      const Node node = nodes_[static_cast<std::size_t>(id)];
-      if (node.g > best_g_[state_key(p_, node)]) continue;  // a better copy was expanded
-      if (out.expansions % std::max(1, sp.shot_interval) == 0)
-        if (auto shot = try_shot(id)) {
-          out.samples = std::move(shot);
-          return out;
-        }
-      if (++out.expansions > budget_) {
-        out.reason = "no path within " + std::to_string(sp.max_expansions) + " expansions";
-        out.exhausted = true;
-        return out;
-      }
-      expand(id);
-    }
-    return fail("no path: every reachable state was searched");
-  }
-
- private:
-  VehicleOutcome fail(const std::string& why) {
-    VehicleOutcome out;
-    out.reason = why;
-    return out;
-  }
-
-  // Bodies are tested where the checker puts them (waypoint_headings()).
-  double wheelbase() const { return p_.spec->model.heading_wheelbase(); }
-
-  double heuristic(const Pose& pose) const {
-    return std::max(curves_.distance(pose, p_.spec->goal), grid_.lower_bound(pose.position()));
-  }
-
-  // True if the static test passes at every kStaticStride-th driven sample and the last.
-  bool static_free(const Samples& s, std::size_t first) const {
-    for (std::size_t i = first; i < s.poses.size(); ++i)
-      if (((i - first + 1) % kStaticStride == 0 || i + 1 == s.poses.size()) &&
-          !world_.static_free(s.poses[i]))
-        return false;
-    return true;
-  }
-
-  // The motions out of `node`: at cruise, cruising on or braking to rest in its gear; at
-  // rest, accelerating to cruise or creeping (from rest to rest) in either gear (a change of
-  // gear stands cusp_dwell first), or waiting.
-  std::vector<Motion> motions(const Node& node) const {
-    const double kappas[] = {1.0 / p_.radius, 0.0, -1.0 / p_.radius};
-    std::vector<Motion> out;
-    if (node.moving) {
-      const GearMotion& g = p_.in(node.gear);
-      for (double kappa : kappas) {
-        out.push_back({kappa, node.gear, 0, g.cruise_moves, g.speed, g.speed, false});
-        out.push_back({kappa, node.gear, 0, g.ramp_moves, g.speed, 0.0, false});
-      }
-      return out;
-    }
-    for (Gear gear : {Gear::forward, Gear::reverse}) {
-      if (gear == Gear::reverse && !p_.can_reverse()) continue;
-      const GearMotion& g = p_.in(gear);
-      const int dwell = node.parent >= 0 && gear != node.gear ? p_.dwell_samples : 0;
-      for (double kappa : kappas) {
-        out.push_back({kappa, gear, dwell, g.ramp_moves, 0.0, g.speed, false});
-        out.push_back({kappa, gear, dwell, g.creep_moves, 0.0, g.creep_peak, true});
-      }
-    }
-    out.push_back({0.0, node.gear, p_.wait_samples, 0, 0.0, 0.0, false});
-    return out;
-  }
-
-  void expand(int id) {
-    const Node node = nodes_[static_cast<std::size_t>(id)];
-    const SearchParams& sp = *p_.params;
-    const double speed = p_.forward.speed;
-    for (const Motion& m : motions(node)) {
-      Samples s;
-      search::append_placed(node.pose, local_samples(m, node.gear), s);
-      search::stand(s, 0, m.moves > 0 ? std::size_t(m.dwell) : s.poses.size(), node.body());
-      if (m.moves > 0 && !static_free(s, static_cast<std::size_t>(m.dwell))) continue;
-      if (!world_.dynamic_free(s.poses, node.k + 1, reserved_)) continue;
-      Node next;
-      next.slip = m.moves > 0 ? bicycle_slip(m.kappa, wheelbase()) : node.slip;
-      next.pose = m.moves > 0 ? search::path_pose(s.poses.back(), next.slip) : node.pose;
-      next.gear = m.moves > 0 ? m.gear : node.gear;
-      next.moving = search::ends_moving(m);
-      next.k = node.k + static_cast<long>(s.poses.size());
-      // Length (reverse dearer), and every second lost against cruising it at the distance
-      // it would have driven: standing, a cusp's dwell, a ramp's lower speed.
-      const int driving = search::motion_samples(m);
-      const double driven = search::motion_distance(m, driving, p_.dt);
-      const double lost =
-          m.moves > 0 ? std::max(0.0, driving * p_.dt - driven / p_.in(m.gear).speed) : 0.0;
-      next.g = node.g + driven * (m.gear == Gear::reverse ? sp.reverse_cost_factor : 1.0) +
-               speed * (p_.dt * m.dwell + lost) + (m.dwell > 0 && m.moves > 0 ? sp.cusp_cost : 0.0);
-      const std::uint64_t key = state_key(p_, next);
-      const auto found = best_g_.find(key);
-      if (found != best_g_.end() && found->second <= next.g) continue;
-      best_g_[key] = next.g;
-      next.f = next.g + weight_ * heuristic(next.pose);
-      next.parent = id;
-      next.motion = m;
-      nodes_.push_back(next);
-      open_.push({next.f, static_cast<int>(nodes_.size()) - 1});
-    }
-  }
-
-  // The samples of `m` after `previous` driven from the origin, sampled on first use.
-  const Samples& local_samples(const Motion& m, Gear previous) const {
-    for (const auto& [key, samples] : local_) {
-      const Motion& k = key.first;
-      if (k.kappa == m.kappa && k.gear == m.gear && k.dwell == m.dwell && k.moves == m.moves &&
-          k.v0 == m.v0 && k.v1 == m.v1 && k.creep == m.creep && key.second == previous)
-        return samples;
-    }
-    Samples s;
-    search::append_motion(Pose{0.0, 0.0, 0.0}, previous, m, p_.dt, s, wheelbase());
-    local_.push_back({{m, previous}, std::move(s)});
-    return local_.back().second;
-  }
-
-  // The samples from the root to node `id`.
-  Samples path_to(int id) const {
-    std::vector<int> chain;
-    for (int i = id; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) chain.push_back(i);
-    std::reverse(chain.begin(), chain.end());
-    Samples s;
-    s.poses.push_back(nodes_.front().pose);
-    s.gears.push_back(Gear::forward);
-    for (std::size_t c = 1; c < chain.size(); ++c) {
-      const Node& parent = nodes_[static_cast<std::size_t>(chain[c - 1])];
-      const Motion& m = nodes_[std::size_t(chain[c])].motion;
-      const std::size_t first = s.poses.size();
-      search::append_placed(parent.pose, local_samples(m, parent.gear), s);
-      search::stand(s, first, m.moves > 0 ? std::size_t(m.dwell) : s.poses.size(), parent.body());
-    }
-    return s;
-  }
-
-  // The shortest car curve from node `id` to the goal, driven at a trapezoidal speed per
-  // stretch between cusps and sampled, when it is free and the goal stays free from the
-  // arrival on.
-  std::optional<Samples> try_shot(int id) const {
-    const Node& node = nodes_[static_cast<std::size_t>(id)];
-    const Pose& goal = p_.spec->goal;
-    search::ShotProfile profile;
-    profile.forward_speed = p_.forward.speed;
-    profile.reverse_speed = p_.reverse.speed;
-    profile.accel = p_.accel;
-    profile.v0 = node.moving ? p_.in(node.gear).speed : 0.0;
-    profile.dwell = p_.dwell_samples;
-    profile.dwell_first = node.parent >= 0;
-    profile.min_stretch = p_.params->sample_motion;
-    profile.wheelbase = wheelbase();
-    profile.start_slip = node.slip;
-    for (const std::vector<search::CurvePiece>& pieces : shot_curves(node.pose)) {
-      std::optional<Samples> s = search::sample_curve(node.pose, node.gear, pieces, profile, p_.dt);
-      if (!s || !search::end_exactly_at(*s, node.pose, goal, 1e-6)) continue;
-      if (!static_free(*s, 0) || !world_.dynamic_free(s->poses, node.k + 1, reserved_)) continue;
-      if (!world_.hold_free(goal, node.k + static_cast<long>(s->poses.size()), reserved_)) continue;
-      return joined(id, *s);
-    }
-    return std::nullopt;
-  }
-
-  // The curves a shot from `from` tries, cheapest first: the shortest car curve to a pose
-  // goal_straight short of the goal, then that straight into it, forward and (when it may)
-  // in reverse, so that the tracker's lookahead lies on a straight as the car stops.
-  std::vector<std::vector<search::CurvePiece>> shot_curves(const Pose& from) const {
-    const Pose& goal = p_.spec->goal;
-    const double straight = p_.goal_straight;
-    if (!(straight > 0.0) || (from.position() - goal.position()).norm() < 1e-9)
-      return {curves_.shortest(from, goal)};
-    std::vector<std::pair<double, std::vector<search::CurvePiece>>> options;
-    for (Gear g : {Gear::forward, Gear::reverse}) {
-      if (g == Gear::reverse && !p_.can_reverse()) continue;
-      const double sign = gear_sign(g);
-      const Pose before = search::drive(goal, 0.0, -sign * straight);
-      std::vector<search::CurvePiece> pieces = curves_.shortest(from, before);
-      pieces.push_back({0.0, sign * straight});
-      double cost = 0.0;
-      for (const search::CurvePiece& piece : pieces)
-        cost +=
-            std::abs(piece.length) * (piece.length < 0.0 ? p_.params->reverse_cost_factor : 1.0);
-      options.emplace_back(cost, std::move(pieces));
-    }
-    std::stable_sort(options.begin(), options.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<std::vector<search::CurvePiece>> out;
-    for (auto& option : options) out.push_back(std::move(option.second));
-    return out;
-  }
-
-  // The path to node `id`, then the shot's samples `s`.
-  Samples joined(int id, const Samples& s) const {
-    Samples path = path_to(id);
-    path.poses.insert(path.poses.end(), s.poses.begin(), s.poses.end());
-    path.gears.insert(path.gears.end(), s.gears.begin(), s.gears.end());
-    return path;
-  }
-
-  double weight_ = 1.0;
-  int budget_ = 0;
-  const VehicleProblem& p_;
-  const CollisionWorld& world_;
-  const GridDistance& grid_;
-  const Reserved& reserved_;
-  CarCurves curves_;
-  // Each motion's samples driven from the origin, after a gear (of its dwell), once each.
-  mutable std::vector<std::pair<std::pair<Motion, Gear>, Samples>> local_;
-  std::vector<Node> nodes_;
-  using Entry = std::pair<double, int>;  // f, then node id: a deterministic order
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
-  std::unordered_map<std::uint64_t, double> best_g_;
-};
-
 }  // namespace
 
 PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
+  return search::plan_search_traced(scenario, sp, nullptr);
+}
+
+PlanResult search::plan_search_traced(const Scenario& scenario, const SearchParams& sp,
+                                      search::FleetOutcome* diagnostics) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
   if (auto problem = search::settings_problem(scenario, sp)) {
     result.status = PlannerStatus::invalid_input;
     result.message = *problem;
+    return result;
+  }
+  if (sp.max_total_expansions < 1) {
+    result.status = PlannerStatus::invalid_input;
+    result.message = "search planner settings out of range: max_total_expansions < 1";
     return result;
   }
   const std::size_t count = scenario.vehicles.size();
@@ -351,81 +81,57 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
   const search::ClearanceField field(scenario.world, area, reach + 0.5, kFieldSpacing);
   std::vector<std::unique_ptr<CollisionWorld>> worlds(count);
   std::vector<std::unique_ptr<GridDistance>> grids(count);
+  std::vector<std::unique_ptr<CollisionWorld>> tight(count);
+  const double tight_clearance = search::tight_clearance(scenario, sp);
   for (std::size_t i = 0; i < count; ++i) {
     const VehicleSpec& v = scenario.vehicles[i];
     worlds[i] = std::make_unique<CollisionWorld>(scenario.world, area, v.model, &field,
                                                  sp.obstacle_clearance, sp.vehicle_clearance);
+    if (tight_clearance < sp.obstacle_clearance &&
+        (!worlds[i]->static_free_exact(v.start) || !worlds[i]->static_free_exact(v.goal)))
+      tight[i] = std::make_unique<CollisionWorld>(scenario.world, area, v.model, &field,
+                                                  tight_clearance, sp.vehicle_clearance);
     grids[i] =
         std::make_unique<GridDistance>(*worlds[i], v.model, v.goal.position(), problems[i].cell);
   }
 
-  std::vector<std::optional<Samples>> planned(count);
-  std::vector<std::pair<std::size_t, std::string>> failures;
-  int expansions = 0;
-  for (int attempt = 0; attempt < sp.max_order_attempts; ++attempt) {
-    const bool last = attempt + 1 == sp.max_order_attempts;
-    std::vector<Reservation> reserved(count);  // by vehicle: its plan, or its start
-    failures.clear();
-    planned.assign(count, std::nullopt);
-    for (std::size_t n = 0; n < count; ++n) {
-      const std::size_t i = order[n];
-      // Vehicles not planned yet stand at their starts for start_hold (their own search
-      // then gets them away in time, or fails); those that failed stand there for ever.
-      Reserved others;
-      for (std::size_t j = 0; j < count; ++j) {
-        if (j == i) continue;
-        if (!planned[j]) {
-          const bool failed = std::any_of(failures.begin(), failures.end(),
-                                          [&](const auto& f) { return f.first == j; });
-          Reservation& r = reserved[j];
-          if (r.poses.empty() || r.holds_at_end != failed) {
-            r.model = scenario.vehicles[j].model;
-            r.poses.assign(failed ? 1 : hold_samples, scenario.vehicles[j].start);
-            r.holds_at_end = failed;
-            r.index();
-          }
-        }
-        others.push_back(&reserved[j]);
+  // One vehicle against the others: a greedier search with the rest of the budget when the
+  // first one runs out, the blockers of both charged.
+  const search::VehicleSearchFn search = [&](std::size_t i, const Reserved& others, int budget) {
+    const search::VehicleWorld vehicle{&problems[i], worlds[i].get(), tight[i].get(),
+                                       grids[i].get()};
+    const int first = std::min(sp.first_expansions, budget);
+    VehicleOutcome outcome = search::search_vehicle(vehicle, others, sp.heuristic_weight, first);
+    if (outcome.exhausted && sp.retry_weight > 0.0 && outcome.expansions <= budget) {
+      VehicleOutcome retry =
+          search::search_vehicle(vehicle, others, sp.retry_weight, budget - outcome.expansions);
+      retry.expansions += outcome.expansions;
+      for (std::size_t e = 0; e < retry.blocked.size(); ++e) {
+        retry.blocked[e] += outcome.blocked[e];
+        retry.parked[e] += outcome.parked[e];
       }
-      // A greedier search with the rest of the budget when the first one runs out.
-      const int first = std::min(sp.first_expansions, sp.max_expansions);
-      VehicleOutcome outcome =
-          VehicleSearch(problems[i], *worlds[i], *grids[i], others, sp.heuristic_weight, first)
-              .run();
-      if (outcome.exhausted && sp.retry_weight > 0.0 && outcome.expansions <= sp.max_expansions) {
-        expansions += outcome.expansions;
-        outcome = VehicleSearch(problems[i], *worlds[i], *grids[i], others, sp.retry_weight,
-                                sp.max_expansions - outcome.expansions)
-                      .run();
-      }
-      expansions += outcome.expansions;
-      if (!outcome.samples) {
-        failures.emplace_back(i, outcome.reason);
-        if (!last) break;
-        continue;
-      }
-      Reservation& r = reserved[i];
-      r.model = scenario.vehicles[i].model;
-      r.poses = outcome.samples->poses;
-      r.holds_at_end = true;
-      r.index();
-      planned[i] = std::move(outcome.samples);
+      if (!retry.samples) retry.reason = "no path within " + std::to_string(budget) + " expansions";
+      outcome = std::move(retry);
     }
-    if (failures.empty() || last) break;
-    // Retry with the vehicle that failed first in the order.
-    const auto at = std::find(order.begin(), order.end(), failures.front().first);
-    std::rotate(order.begin(), at, at + 1);
-  }
-  result.iterations = expansions;
+    return outcome;
+  };
+  search::FleetOutcome fleet = search::plan_in_priority(scenario, sp, order, hold_samples, search);
+  result.iterations = static_cast<int>(std::min<long>(fleet.expansions, INT_MAX));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!failures.empty()) {
+  if (!fleet.failures.empty()) {
     result.status = PlannerStatus::failed;
-    result.message = "search planner found no plan for";
-    for (std::size_t f = 0; f < failures.size(); ++f)
-      result.message += (f ? "; " : " ") + scenario.vehicles[failures[f].first].name + " (" +
-                        failures[f].second + ")";
+    result.message = "search planner found no plan";
+    if (fleet.total_exhausted)
+      result.message += " within max_total_expansions (" + std::to_string(sp.max_total_expansions) +
+                        ") over " + std::to_string(fleet.orders.size()) + " priority orders";
+    result.message += " for";
+    for (std::size_t f = 0; f < fleet.failures.size(); ++f)
+      result.message += (f ? "; " : " ") + scenario.vehicles[fleet.failures[f].vehicle].name +
+                        " (" + fleet.failures[f].reason + ")";
+    if (diagnostics) *diagnostics = std::move(fleet);
     return result;
   }
+  const std::vector<std::optional<Samples>>& planned = fleet.planned;
   for (std::size_t i = 0; i < count; ++i) {
     Trajectory tr;
     tr.vehicle = scenario.vehicles[i].name;
@@ -443,7 +149,8 @@ PlanResult plan_search(const Scenario& scenario, const SearchParams& sp) {
     result.trajectories.push_back(std::move(tr));
   }
   result.status = PlannerStatus::converged;
-  result.message = "search planner: " + std::to_string(expansions) + " expansions";
+  result.message = "search planner: " + std::to_string(fleet.expansions) + " expansions";
+  if (diagnostics) *diagnostics = std::move(fleet);
   return result;
 }
 

@@ -52,8 +52,14 @@ struct SearchParams {
   /// per vehicle and attempt: the search budget, both weights together
   int max_expansions = 20000;
   int max_order_attempts = 4;  ///< priority orders tried before giving up
-  int shot_interval = 5;       ///< try the analytic Reeds-Shepp shot every this many expansions
-  bool allow_reverse = true;   ///< false: forward motion only, Dubins heuristic and shot
+  /// Expansions over every vehicle and every priority order together: the planner fails
+  /// (naming this setting) rather than search longer, so that no plan takes without bound.
+  long max_total_expansions = 200000;
+  /// A vehicle that ran out of max_expansions with no other vehicle in its way (so that no
+  /// priority order helps it) searches once more with this budget (<= max_expansions: never).
+  int boost_expansions = 80000;
+  int shot_interval = 5;      ///< try the analytic Reeds-Shepp shot every this many expansions
+  bool allow_reverse = true;  ///< false: forward motion only, Dubins heuristic and shot
 };
 
 /// Plans every car-like vehicle of the scenario (see the file comment). Status converged
