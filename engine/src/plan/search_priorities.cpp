@@ -170,7 +170,10 @@ FleetOutcome plan_in_priority(const Scenario& scenario, const SearchParams& sp,
     // Nothing to learn: no other vehicle stood in its way, so no order helps; a search that
     // ran out of budget tries once more, in the same order, with the boosted budget.
     const std::size_t failed = out.failures.front().vehicle;
-    if (!(sp.boost_expansions > allowed[failed]) || !out.failures.front().exhausted) break;
+    const std::vector<long>& blocked = out.orders.back().blocked;
+    if (std::any_of(blocked.begin(), blocked.end(), [](long c) { return c > 0; }) ||
+        !(sp.boost_expansions > allowed[failed]) || !out.failures.front().exhausted)
+      break;
     allowed[failed] = sp.boost_expansions;
   }
   if (!out.failures.empty()) out.planned.assign(count, std::nullopt);

@@ -67,11 +67,13 @@ class VehicleSearch {
     out.parked.assign(reserved_.size(), 0);
     const Pose start = p_.spec->start;
     if (!pose_free(start))
-      return fail("its start is too close to an obstacle or wall to leave in a checked plan");
+      return fail(
+          "its start touches an obstacle or wall, or is too close to one for a checked plan");
     if (!world_.dynamic_free({start}, 0, reserved_))
       return fail("its start is within vehicle_clearance of another vehicle");
     if (!pose_free(p_.spec->goal))
-      return fail("its goal is too close to an obstacle or wall to reach in a checked plan");
+      return fail(
+          "its goal touches an obstacle or wall, or is too close to one for a checked plan");
     Node root;
     root.pose = start;
     root.f = heuristic(start);
@@ -89,11 +91,12 @@ class VehicleSearch {
           out.samples = std::move(shot);
           return std::move(out);
         }
-      if (++out.expansions > budget_) {
+      if (out.expansions >= budget_) {
         out.reason = "no path within " + std::to_string(budget_) + " expansions";
         out.exhausted = true;
         return std::move(out);
       }
+      ++out.expansions;
       expand(id);
     }
     out.reason = "no path: every reachable state was searched";
