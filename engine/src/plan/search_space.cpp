@@ -272,7 +272,7 @@ bool CollisionWorld::pair_free(Shape& mine, const Pose& pose, const Reservation&
 }
 
 bool CollisionWorld::dynamic_free(const std::vector<Pose>& samples, long k_first,
-                                  const Reserved& reserved) const {
+                                  const Reserved& reserved, std::size_t* blocker) const {
   if (samples.empty()) return true;
   // One circle around all the samples' footprints, against each block's circle first.
   const Vec2 centre = samples.front().position();
@@ -281,8 +281,8 @@ bool CollisionWorld::dynamic_free(const std::vector<Pose>& samples, long k_first
   radius += bound_ + vehicle_clearance_;
   const long k_last = k_first + static_cast<long>(samples.size()) - 1;
   std::vector<Shape> shapes(samples.size());  // made when first needed
-  for (const Reservation* rp : reserved) {
-    const Reservation& r = *rp;
+  for (std::size_t e = 0; e < reserved.size(); ++e) {
+    const Reservation& r = *reserved[e];
     const long n = static_cast<long>(r.poses.size());
     for (long k = k_first; k <= k_last && r.present(k);) {
       const long block = std::min(k, n - 1) / kReservationBlock;
@@ -292,7 +292,10 @@ bool CollisionWorld::dynamic_free(const std::vector<Pose>& samples, long k_first
       if ((r.block_centre[static_cast<std::size_t>(block)] - centre).norm() < reach) {
         for (long j = k; j <= block_end; ++j) {
           const auto i = static_cast<std::size_t>(j - k_first);
-          if (!pair_free(shapes[i], samples[i], r, j)) return false;
+          if (!pair_free(shapes[i], samples[i], r, j)) {
+            if (blocker != nullptr) *blocker = e;
+            return false;
+          }
         }
       }
       k = block_end + 1;
@@ -301,10 +304,11 @@ bool CollisionWorld::dynamic_free(const std::vector<Pose>& samples, long k_first
   return true;
 }
 
-bool CollisionWorld::hold_free(const Pose& pose, long k_first, const Reserved& reserved) const {
+bool CollisionWorld::hold_free(const Pose& pose, long k_first, const Reserved& reserved,
+                               std::size_t* blocker) const {
   Shape shape;
-  for (const Reservation* rp : reserved) {
-    const Reservation& r = *rp;
+  for (std::size_t e = 0; e < reserved.size(); ++e) {
+    const Reservation& r = *reserved[e];
     const long n = static_cast<long>(r.poses.size());
     // Every sample from k_first on, and the held last pose once when k_first is past it.
     for (long k = r.holds_at_end ? std::min(k_first, n - 1) : k_first; k < n;) {
@@ -313,7 +317,10 @@ bool CollisionWorld::hold_free(const Pose& pose, long k_first, const Reserved& r
       const double reach = bound_ + vehicle_clearance_ + r.block_radius[std::size_t(block)];
       if ((r.block_centre[std::size_t(block)] - pose.position()).norm() < reach)
         for (long j = k; j <= block_end; ++j)
-          if (!pair_free(shape, pose, r, j)) return false;
+          if (!pair_free(shape, pose, r, j)) {
+            if (blocker != nullptr) *blocker = e;
+            return false;
+          }
       k = block_end + 1;
     }
   }

@@ -116,11 +116,14 @@ class CollisionWorld {
   /// static_free by the exact test alone (polygon distances), without the field.
   bool static_free_exact(const Pose& pose) const;
   /// True if the footprints at `samples` (samples[i] at sample k_first + i) keep
-  /// vehicle_clearance from every reservation at the same samples.
-  bool dynamic_free(const std::vector<Pose>& samples, long k_first, const Reserved& reserved) const;
+  /// vehicle_clearance from every reservation at the same samples; when false and `blocker`
+  /// is not null, it is set to the index in `reserved` of the first one they touch.
+  bool dynamic_free(const std::vector<Pose>& samples, long k_first, const Reserved& reserved,
+                    std::size_t* blocker = nullptr) const;
   /// True if the footprint standing at `pose` from sample k_first to the last sample of
-  /// every reservation keeps vehicle_clearance from them all.
-  bool hold_free(const Pose& pose, long k_first, const Reserved& reserved) const;
+  /// every reservation keeps vehicle_clearance from them all (`blocker` as above).
+  bool hold_free(const Pose& pose, long k_first, const Reserved& reserved,
+                 std::size_t* blocker = nullptr) const;
   /// The area the tests know (obstacles, walls), for the heuristic grid.
   const Bounds& area() const { return area_; }
   /// Signed distance (m) from a point to the nearest obstacle within `reach` of it

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <queue>
 #include <string>
@@ -112,24 +113,12 @@ class VehicleSearch {
     return out;
   }
 
-  // Charges the first reservation that the footprints at `poses` (from sample k_first)
-  // touch, or that a vehicle standing at poses.back() from then on would touch (`hold`).
-  void charge_blocker(const std::vector<Pose>& poses, long k_first, bool hold) const {
-    for (std::size_t r = 0; r < reserved_.size(); ++r) {
-      const Reserved one{reserved_[r]};
-      if (hold ? !world_.hold_free(poses.back(), k_first, one)
-               : !world_.dynamic_free(poses, k_first, one)) {
-        ++out_.blocked[r];
-        // Parked: the rejection falls after the end of its plan, where it holds its pose.
-        const Reservation& b = *reserved_[r];
-        const auto end = static_cast<long>(b.poses.size());
-        if (b.holds_at_end && k_first + static_cast<long>(poses.size()) > end &&
-            (hold ? !world_.hold_free(poses.back(), std::max(k_first, end), one)
-                  : !world_.dynamic_free(poses, std::max(k_first, end), one)))
-          ++out_.parked[r];
-        return;
-      }
-    }
+  // Charges reservation `r` with a rejected motion that ends at sample k_last; parked
+  // when the motion reaches past the end of its plan, where it stands at its goal.
+  void charge_blocker(std::size_t r, long k_last) const {
+    ++out_.blocked[r];
+    const Reservation& b = *reserved_[r];
+    if (b.holds_at_end && k_last >= static_cast<long>(b.poses.size())) ++out_.parked[r];
   }
 
   // Bodies are tested where the checker puts them (waypoint_headings()).
@@ -196,8 +185,9 @@ class VehicleSearch {
       search::append_placed(node.pose, local_samples(m, node.gear), s);
       search::stand(s, 0, m.moves > 0 ? std::size_t(m.dwell) : s.poses.size(), node.body());
       if (m.moves > 0 && !static_free(s, static_cast<std::size_t>(m.dwell))) continue;
-      if (!world_.dynamic_free(s.poses, node.k + 1, reserved_)) {
-        charge_blocker(s.poses, node.k + 1, false);
+      std::size_t blocker = 0;
+      if (!world_.dynamic_free(s.poses, node.k + 1, reserved_, &blocker)) {
+        charge_blocker(blocker, node.k + static_cast<long>(s.poses.size()));
         continue;
       }
       Node next;
@@ -278,13 +268,14 @@ class VehicleSearch {
       std::optional<Samples> s = search::sample_curve(node.pose, node.gear, pieces, profile, p_.dt);
       if (!s || !search::end_exactly_at(*s, node.pose, goal, 1e-6)) continue;
       if (!static_free(*s, 0)) continue;
-      if (!world_.dynamic_free(s->poses, node.k + 1, reserved_)) {
-        charge_blocker(s->poses, node.k + 1, false);
+      const long arrival = node.k + static_cast<long>(s->poses.size());
+      std::size_t blocker = 0;
+      if (!world_.dynamic_free(s->poses, node.k + 1, reserved_, &blocker)) {
+        charge_blocker(blocker, arrival);
         continue;
       }
-      const long arrival = node.k + static_cast<long>(s->poses.size());
-      if (!world_.hold_free(goal, arrival, reserved_)) {
-        charge_blocker({goal}, arrival, true);
+      if (!world_.hold_free(goal, arrival, reserved_, &blocker)) {
+        charge_blocker(blocker, std::numeric_limits<long>::max());
         continue;
       }
       return joined(id, *s);
