@@ -3,8 +3,9 @@
 /// The search planner: a space-time hybrid A* per vehicle over the car's motion (arcs of
 /// turn_radius_factor x R_min left and right and straight, forward and reverse, each from
 /// rest or cruise, accelerating and braking at accel_fraction of max_accel, and waiting),
-/// prioritised across the fleet. Each vehicle is planned against the static
-/// world and against the vehicles planned before it at the same time; a vehicle that has
+/// prioritised across the fleet, the order learnt from failures (a vehicle that fails is
+/// planned before the vehicles that blocked it next time). Each vehicle is planned against the
+/// static world and against the vehicles planned before it at the same time; a vehicle that has
 /// arrived stays at its goal, and vehicles not yet planned stand at their starts for
 /// SearchParams::start_hold.
 /// docs/planner.md, "The search planner".
