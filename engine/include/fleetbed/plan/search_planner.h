@@ -3,8 +3,9 @@
 /// The search planner: a space-time hybrid A* per vehicle over the car's motion (arcs of
 /// turn_radius_factor x R_min left and right and straight, forward and reverse, each from
 /// rest or cruise, accelerating and braking at accel_fraction of max_accel, and waiting),
-/// prioritised across the fleet. Each vehicle is planned against the static
-/// world and against the vehicles planned before it at the same time; a vehicle that has
+/// prioritised across the fleet, the order learnt from failures (a vehicle that fails is
+/// planned before the vehicles that blocked it next time). Each vehicle is planned against the
+/// static world and against the vehicles planned before it at the same time; a vehicle that has
 /// arrived stays at its goal, and vehicles not yet planned stand at their starts for
 /// SearchParams::start_hold.
 /// docs/planner.md, "The search planner".
@@ -52,8 +53,14 @@ struct SearchParams {
   /// per vehicle and attempt: the search budget, both weights together
   int max_expansions = 20000;
   int max_order_attempts = 4;  ///< priority orders tried before giving up
-  int shot_interval = 5;       ///< try the analytic Reeds-Shepp shot every this many expansions
-  bool allow_reverse = true;   ///< false: forward motion only, Dubins heuristic and shot
+  /// Expansions over every vehicle and every priority order together: the planner fails
+  /// (naming this setting) rather than search longer, so that no plan takes without bound.
+  long max_total_expansions = 200000;
+  /// A vehicle that ran out of max_expansions with no other vehicle in its way (so that no
+  /// priority order helps it) searches once more with this budget (<= max_expansions: never).
+  int boost_expansions = 80000;
+  int shot_interval = 5;      ///< try the analytic Reeds-Shepp shot every this many expansions
+  bool allow_reverse = true;  ///< false: forward motion only, Dubins heuristic and shot
 };
 
 /// Plans every car-like vehicle of the scenario (see the file comment). Status converged
