@@ -266,6 +266,18 @@ TEST(ExternalPlan, PlanCsvErrors) {
                "p.csv:1:1: vehicle: no plan for vehicle 'agent0' of the scenario");
   EXPECT_PRED2(contains, error(std::string(kHeader) + "agent0,0,0,x,0,0,0\n"),
                "p.csv:2: bad number 'x' in column x");
+  // strtod reads "nan" and "inf" as numbers: each is refused at its cell, never executed
+  // (a NaN time would also pass the k * dt check, every comparison with it being false).
+  EXPECT_PRED2(contains,
+               error(std::string(kHeader) + "agent0,0,0,5,0,0,0\nagent0,1,1,nan,0,0,0\n" + agent1),
+               "p.csv:3:4: x: waypoint 1 of agent0 has x = nan; it must be a finite number");
+  EXPECT_PRED2(contains,
+               error(std::string(kHeader) + "agent0,0,0,5,0,0,0\nagent0,1,1,6,-inf,0,0\n" + agent1),
+               "p.csv:3:5: y: waypoint 1 of agent0 has y = -inf");
+  EXPECT_PRED2(contains,
+               error(std::string(kHeader) +
+                     "agent0,0,0,5,0,0,0\nagent0,1,1,6,0,0,0\nagent0,2,nan,7,0,0,0\n" + agent1),
+               "p.csv:4:3: t: waypoint 2 of agent0 has t = nan");
   ExternalPlanOptions timed;
   timed.step_time = 1.0;
   EXPECT_PRED2(contains, error(std::string(kHeader) + agent1, timed),

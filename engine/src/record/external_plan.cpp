@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <map>
 #include <sstream>
+#include <utility>
 
 namespace fleetbed {
 
@@ -242,10 +243,11 @@ struct CsvRows {
   std::map<std::string, int> first_line;
 };
 
-/// Checks that waypoint k of every vehicle is at k * dt (within 1e-6 dt), dt from the
-/// vehicle's trajectory; the file has passed parse_plan_csv(), so every row is well formed.
-CsvRows check_plan_csv_times(const std::string& text, const std::string& file,
-                             const std::vector<Trajectory>& trajectories) {
+/// Checks that every waypoint's t, x and y are finite (strtod reads "nan" and "inf") and
+/// that waypoint k of every vehicle is at k * dt (within 1e-6 dt), dt from the vehicle's
+/// trajectory; the file has passed parse_plan_csv(), so every row is well formed.
+CsvRows check_plan_csv_rows(const std::string& text, const std::string& file,
+                            const std::vector<Trajectory>& trajectories) {
   std::map<std::string, double> dt;
   for (const Trajectory& tr : trajectories) dt[tr.vehicle] = tr.dt;
   CsvRows rows;
@@ -255,17 +257,25 @@ CsvRows check_plan_csv_times(const std::string& text, const std::string& file,
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
   split_csv_line(line, cells);
-  std::size_t vehicle = 0, k_column = 0, t_column = 0;
+  std::size_t vehicle = 0, k_column = 0, t_column = 0, x_column = 0, y_column = 0;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (cells[i] == "vehicle") vehicle = i;
     if (cells[i] == "k") k_column = i;
     if (cells[i] == "t") t_column = i;
+    if (cells[i] == "x") x_column = i;
+    if (cells[i] == "y") y_column = i;
   }
   for (int number = 2; std::getline(in, line); ++number) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || !split_csv_line(line, cells)) continue;
     const std::string& name = cells[vehicle];
     rows.first_line.emplace(name, number);
+    for (const auto& [column, key] :
+         {std::pair<std::size_t, const char*>{t_column, "t"}, {x_column, "x"}, {y_column, "y"}})
+      if (!std::isfinite(std::strtod(cells[column].c_str(), nullptr)))
+        fail(file, number, static_cast<int>(column) + 1, key,
+             "waypoint " + cells[k_column] + " of " + name + " has " + key + " = " + cells[column] +
+                 "; it must be a finite number");
     const double k = std::strtod(cells[k_column].c_str(), nullptr);
     const double t = std::strtod(cells[t_column].c_str(), nullptr);
     const double expected = k * dt[name];
@@ -289,7 +299,7 @@ PlanResult read_plan_csv(const Scenario& scenario, const std::string& text, cons
     fail(file, 0, 0, "", "retiming applies to CL-CBS solutions; plan.csv has its own times");
   RunFileRead<std::vector<Trajectory>> read = parse_plan_csv(text, file);
   if (!read.ok()) throw ReadFailure{read.error};
-  const CsvRows rows = check_plan_csv_times(text, file, read.value);
+  const CsvRows rows = check_plan_csv_rows(text, file, read.value);
   std::map<int, Trajectory> by_index;
   std::size_t waypoints = 0;
   for (Trajectory& tr : read.value) {
