@@ -67,8 +67,9 @@ def _assignments(sets):
     return [str(s) for s in sets]
 
 
-def _overridden(scenario, preset, overrides):
-    """`scenario` with the command line's overrides applied (a copy), or itself without any."""
+def _overridden(scenario, preset, overrides, planner=None):
+    """`scenario` with the command line's overrides applied (a copy), or itself without any;
+    `planner` is --planner, the scenario's planner.algorithm."""
     unknown = sorted(set(overrides) - set(_OVERRIDES))
     if unknown:
         raise TypeError(
@@ -77,7 +78,7 @@ def _overridden(scenario, preset, overrides):
         )
     if not isinstance(scenario, Scenario):
         raise TypeError(f"expected a fleetbed.Scenario, got {type(scenario).__name__}")
-    if preset is None and not any(v is not None for v in overrides.values()):
+    if preset is None and planner is None and not any(v is not None for v in overrides.values()):
         return scenario
     max_iterations = overrides.get("max_iterations")
     duration = overrides.get("duration")
@@ -88,6 +89,7 @@ def _overridden(scenario, preset, overrides):
         vehicle_model=overrides.get("vehicle_model") or "",
         duration=-1.0 if duration is None else float(duration),
         sets=_assignments(overrides.get("set")),
+        planner=planner or "",
     )
 
 
@@ -136,7 +138,7 @@ def plan(scenario, preset=None, planner=None, **overrides):
     set={key: value} are the command line's overrides. A plan that failed comes back with
     its status (plan.status, plan.message), not as an error.
     """
-    return _core._plan(_overridden(scenario, preset, overrides), planner or "")
+    return _core._plan(_overridden(scenario, preset, overrides, planner), "")
 
 
 def _plan_from_arrays(scenario, arrays):
@@ -241,9 +243,9 @@ def run(scenario, plan=None, planner=None, preset=None, step_time=None, retime=F
     ValueError (ScenarioError for a plan file that cannot be read); collisions are results.
     """
     _file_options_only(plan, step_time, retime, "run")
-    scenario = _overridden(scenario, preset, overrides)
     if plan is None:
-        return _core._run(scenario, planner or "")
+        return _core._run(_overridden(scenario, preset, overrides, planner), "")
+    scenario = _overridden(scenario, preset, overrides)
     if _is_path(plan):
         return _core._run_file(scenario, os.fspath(plan), _step_time(step_time), bool(retime))
     return _core._run_plan(scenario, plan)

@@ -77,8 +77,9 @@ std::tuple<std::string, std::string, int> batch(
     const std::string& planner, const std::string& preset, const std::string& interference,
     int max_iterations, const std::vector<std::string>& sets, const std::string& shard_text,
     bool resume, bool progress, int render_failures, const std::string& gl) {
-  ScenarioOverrides overrides;
+  ScenarioOverrides overrides;  // as the command's: --planner is one of them
   overrides.preset = preset;
+  overrides.planner = planner;
   overrides.interference = interference;
   overrides.max_iterations = max_iterations;
   overrides.sets = sets;
@@ -94,7 +95,6 @@ std::tuple<std::string, std::string, int> batch(
   failure_video.gl = gl;
 
   sim::BatchSpec spec;
-  if (!planner.empty()) spec.planner = planner_from_name(planner);
   spec.plan_options = app::plan_file_options({step_time, retime});
   if (!generator.empty())
     generator_spec(spec, generator, count, seed, overrides, failure_video);

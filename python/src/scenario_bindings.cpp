@@ -149,9 +149,10 @@ void bind_scenario(py::module_& m) {
           "with_overrides",
           [](const Scenario& s, const std::string& preset, const std::string& interference,
              int max_iterations, const std::string& vehicle_model, double duration,
-             const std::vector<std::string>& sets) {
+             const std::vector<std::string>& sets, const std::string& planner) {
             ScenarioOverrides o;
             o.preset = preset;
+            o.planner = planner;
             o.interference = interference;
             o.max_iterations = max_iterations;
             o.vehicle_model = vehicle_model;
@@ -161,10 +162,10 @@ void bind_scenario(py::module_& m) {
           },
           py::arg("preset") = "", py::arg("interference") = "", py::arg("max_iterations") = -1,
           py::arg("vehicle_model") = "", py::arg("duration") = -1.0,
-          py::arg("sets") = std::vector<std::string>{},
-          "A copy with the command line's overrides applied (--preset, --interference, "
-          "--max-iterations, --vehicle-model, --duration, --set key=value); raises "
-          "ScenarioError.")
+          py::arg("sets") = std::vector<std::string>{}, py::arg("planner") = "",
+          "A copy with the command line's overrides applied (--preset, --planner, "
+          "--interference, --max-iterations, --vehicle-model, --duration, --set key=value); "
+          "raises ScenarioError.")
       .def_property_readonly("name", [](const Scenario& s) { return s.name; })
       .def_property_readonly(
           "source", [](const Scenario& s) { return s.source; },

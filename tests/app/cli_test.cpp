@@ -76,6 +76,14 @@ TEST(Cli, ThePresetChoosesThePlannerAndPlannerReplacesIt) {
   EXPECT_EQ(planned_with(kScenarios + "/port-terminal.yaml --preset thesis2015"), "chomp");
   EXPECT_EQ(planned_with(kScenarios + "/port-terminal.yaml --planner search-chomp"),
             "search-chomp");
+  // The search plans cars only: point robots under the default preset are told which
+  // planner plans them.
+  std::string err;
+  EXPECT_EQ(run("plan " + kScenarios + "/thesis-case-1.yaml --preset default --out " +
+                    (out / "point").string(),
+                &err),
+            2);
+  EXPECT_NE(err.find("--planner chomp"), std::string::npos) << err;
   fs::remove_all(out);
 }
 

@@ -32,7 +32,8 @@ std::optional<std::string> settings_problem(const Scenario& scenario, const Sear
         !(v.model.max_accel > 0.0))
       return "vehicle " + v.name +
              ": the search planner plans car-like vehicles with a "
-             "steering lock, a positive max_speed and a positive max_accel";
+             "steering lock, a positive max_speed and a positive max_accel (point models: "
+             "--planner chomp)";
   if (!(sp.cruise_speed_fraction > 0.0 && sp.cruise_speed_fraction <= 1.0) ||
       !(sp.sample_motion > 0.0) || !(sp.vehicle_clearance >= 0.0) ||
       !(sp.obstacle_clearance >= 0.0) || !(sp.reverse_cost_factor >= 1.0) ||
