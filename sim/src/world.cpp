@@ -11,6 +11,7 @@ namespace fleetbed::sim {
 // The loader checks shapes against the engine's copy of Box2D's limits: it must be this one's.
 static_assert(float(physics::kLinearSlop) == b2_linearSlop &&
                   physics::kMaxPolygonVertices == b2_maxPolygonVertices &&
+                  float(physics::kPolygonRadius) == b2_polygonRadius &&
                   float(physics::kEpsilon) == b2_epsilon,
               "engine/include/fleetbed/core/physics_limits.h differs from Box2D's b2_common.h");
 

@@ -116,6 +116,15 @@ map:
   std::string moved = text;
   moved.replace(moved.find("[14.2, 10]"), 10, "[15.0, 10]");
   EXPECT_EQ(import_clcbs_text(moved, "x.yaml").import->infeasible.size(), 1u);
+  // 5 mm from the disc the start touches it as Box2D holds a car (a 1 cm skin round its
+  // polygon; the run would collide standing still); 15 mm away it is clear.
+  moved.replace(moved.find("[15.0, 10]"), 10, "[14.805, 10]");
+  const std::vector<std::string> near = import_clcbs_text(moved, "x.yaml").import->infeasible;
+  ASSERT_EQ(near.size(), 2u);
+  EXPECT_NE(near[0].find("start of a0 touches obstacle 0"), std::string::npos) << near[0];
+  EXPECT_NE(near[0].find("0.005 m apart"), std::string::npos) << near[0];
+  moved.replace(moved.find("[14.805, 10]"), 12, "[14.815, 10]");
+  EXPECT_EQ(import_clcbs_text(moved, "x.yaml").import->infeasible.size(), 1u);
 }
 
 TEST(ClcbsImport, ErrorsNameLineColumnAndKey) {

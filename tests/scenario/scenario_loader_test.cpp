@@ -91,6 +91,19 @@ TEST(ScenarioLoader, ShippedScenariosLoad) {
   }
 }
 
+// Box2D counts contact within the sum of the two skins: 1 cm between a car and a circle, 2 cm
+// between a car and a box or the walls. A car 1.5 cm from a circle and 2.5 cm from a box and
+// the bounds stands clear of them all (the cases that touch are in kMalformed).
+TEST(ScenarioLoader, ACarMayStandJustOutsideBox2DsContactDistance) {
+  const ScenarioLoad load = load_scenario_text(
+      "world:\n  bounds: [-5, -5, 5, 5]\n  obstacles:\n"
+      "    - {circle: {center: [1.115, 0], radius: 0.5}}\n"
+      "    - {box: {center: [0, 0.875], size: [1, 1]}}\n"
+      "vehicles:\n  - {name: a, start: [0, 0, 0], goal: [4.375, -3, 0]}\n",
+      "clear.yaml");
+  EXPECT_TRUE(load.ok()) << load.error->to_string();
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   const ScenarioLoad load = load_scenario_file("/nonexistent/none.yaml");
   ASSERT_FALSE(load.ok());
@@ -160,6 +173,14 @@ const Malformed kMalformed[] = {
      "world:\n  obstacles:\n    - {circle: {center: [0, 0], radius: 2}}\nvehicles:\n  - name: a\n  "
      "  start: [0.5, 0, 0]\n    goal: [8, 0, 0]\n",
      6, "vehicles[0].start", "overlaps obstacle 0"},
+    {"start touching a box: 1.5 cm apart, within Box2D's 2 cm between two polygons' skins",
+     "world:\n  obstacles:\n    - {box: {center: [1.115, 0], size: [1, 1]}}\nvehicles:\n  - "
+     "name: a\n    start: [0, 0, 0]\n    goal: [-8, 0, 0]\n",
+     6, "vehicles[0].start", "touches obstacle 0"},
+    {"goal touching the bounds: 1.5 cm inside",
+     "world:\n  bounds: [-5, -5, 5, 5]\nvehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: "
+     "[4.385, 0, 0]\n",
+     6, "vehicles[0].goal", "touches the world bounds"},
     {"goal outside the bounds",
      "world:\n  bounds: [-5, -5, 5, 5]\nvehicles:\n  - name: a\n    start: [0, 0, 0]\n    goal: "
      "[9, 0, 0]\n",

@@ -2,6 +2,7 @@
 // determinism. Scenarios and plans are built in code so that the expected figures can be
 // derived by hand.
 #include "fleetbed/sim/runner.h"
+#include "fleetbed/core/physics_limits.h"
 #include "fleetbed/sim/run_report.h"
 #include "fleetbed/sim/simulation.h"
 #include "sim_test_support.h"
@@ -149,6 +150,33 @@ TEST(Collisions, CarDrivenIntoAnObstacleGivesOneEvent) {
   EXPECT_FALSE(run.vehicles[0].reached_goal);
   ASSERT_TRUE(run.min_obstacle_clearance.has_value());
   EXPECT_LT(*run.min_obstacle_clearance, 0.03);  // Box2D keeps its polygon skin (0.01 m) apart
+}
+
+// Box2D holds a car body as a polygon with a skin of kPolygonRadius (1 cm) and reports contact
+// once two outlines come within the sum of their skins: a car that drives past a circle
+// 5 mm from its side touches it, one 15 mm away does not; past a box (a polygon: 2 cm) at
+// 15 mm it touches, at 25 mm it does not. The loader and footprint_conflicts() refuse starts
+// and goals within these distances (physics::car_obstacle_contact_distance()).
+TEST(Collisions, ACarPassingWithinBox2DsContactDistanceTouches) {
+  const auto touches = [](const Obstacle& o) {
+    Scenario sc;
+    sc.sim.duration = 15.0;
+    sc.world.obstacles.push_back(o);
+    sc.vehicles.push_back(agv("a", {0.0, 0.0, 0.0}, {10.0, 0.0, 0.0}));
+    const RunResult run =
+        execute_plan(sc, plan_of({straight_line("a", {0, 0}, {10, 0}, 0.5, 1.0)}));
+    test::expect_clean(run);
+    return !run.collisions.empty();
+  };
+  const double side = 0.35;  // the agv is 0.7 m wide
+  const double disc = physics::car_obstacle_contact_distance(Obstacle::circle({0, 0}, 0.5));
+  const double box = physics::car_obstacle_contact_distance(Obstacle::box({0, 0}, {1, 1}, 0.0));
+  EXPECT_DOUBLE_EQ(disc, 0.01);
+  EXPECT_DOUBLE_EQ(box, 0.02);
+  EXPECT_TRUE(touches(Obstacle::circle({5.0, side + 0.5 + disc - 0.005}, 0.5)));
+  EXPECT_FALSE(touches(Obstacle::circle({5.0, side + 0.5 + disc + 0.005}, 0.5)));
+  EXPECT_TRUE(touches(Obstacle::box({5.0, side + 0.5 + box - 0.005}, {1.0, 1.0}, 0.0)));
+  EXPECT_FALSE(touches(Obstacle::box({5.0, side + 0.5 + box + 0.005}, {1.0, 1.0}, 0.0)));
 }
 
 TEST(Collisions, CarDrivenIntoTheWallGivesOneWallEvent) {

@@ -22,6 +22,18 @@ double distance_to_line(const Vec2& p, const Vec2& a, const Vec2& b) {
 
 }  // namespace
 
+const char* contact_verb(double distance) { return distance <= 0.0 ? "overlaps" : "touches"; }
+
+std::string contact_detail(double distance, double contact) {
+  if (distance <= 0.0) return "";
+  return " (" + metres(distance) + " m apart; Box2D counts contact within " + metres(contact) +
+         " m)";
+}
+
+double car_obstacle_contact_distance(const Obstacle& obstacle) {
+  return kPolygonRadius + (obstacle.kind == ShapeKind::circle ? 0.0 : kPolygonRadius);
+}
+
 std::optional<std::string> polygon_problem(const std::vector<Vec2>& points) {
   const size_t n = points.size();
   if (n < 3) return "a polygon needs at least 3 points";

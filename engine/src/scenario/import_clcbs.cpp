@@ -1,10 +1,14 @@
 #include "fleetbed/scenario/import_clcbs.h"
 
+#include "fleetbed/core/physics_limits.h"
+
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace fleetbed {
@@ -104,23 +108,44 @@ std::vector<std::string> footprint_conflicts(const Scenario& scenario) {
     for (std::size_t k = 0; k < scenario.world.obstacles.size(); ++k) {
       const Obstacle& o = scenario.world.obstacles[k];
       for (const auto& [pose, which] : {std::pair{v.start, "start"}, std::pair{v.goal, "goal"}}) {
-        if (polygon_obstacle_distance(corners(v, pose), o) <= 0.0) {
+        const double gap = polygon_obstacle_distance(corners(v, pose), o);
+        const double contact = physics::car_obstacle_contact_distance(o);
+        if (gap <= contact) {
           std::ostringstream s;
-          s << describe(v, which) << " overlaps obstacle " << k << " at (" << o.center.x() << ", "
-            << o.center.y() << ")";
+          s << describe(v, which) << " " << physics::contact_verb(gap) << " obstacle " << k
+            << " at (" << o.center.x() << ", " << o.center.y() << ")"
+            << physics::contact_detail(gap, contact);
           issues.push_back(s.str());
         }
       }
     }
   }
+  if (const auto& bounds = scenario.world.bounds) {
+    for (const VehicleSpec& v : vehicles)
+      for (const auto& [pose, which] : {std::pair{v.start, "start"}, std::pair{v.goal, "goal"}}) {
+        double gap = std::numeric_limits<double>::infinity();
+        for (const Vec2& c : corners(v, pose))
+          gap = std::min({gap, c.x() - bounds->min.x(), bounds->max.x() - c.x(),
+                          c.y() - bounds->min.y(), bounds->max.y() - c.y()});
+        const double contact = physics::kCarWallContactDistance;
+        if (gap <= contact)
+          issues.push_back(describe(v, which) + " " + physics::contact_verb(gap) +
+                           " the world's bounds" + physics::contact_detail(gap, contact));
+      }
+  }
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
     for (std::size_t j = i + 1; j < vehicles.size(); ++j) {
       const VehicleSpec& a = vehicles[i];
       const VehicleSpec& b = vehicles[j];
-      if (convex_polygon_distance(corners(a, a.start), corners(b, b.start)) <= 0.0)
-        issues.push_back(describe(a, "start") + " overlaps the " + describe(b, "start"));
-      if (convex_polygon_distance(corners(a, a.goal), corners(b, b.goal)) <= 0.0)
-        issues.push_back(describe(a, "goal") + " overlaps the " + describe(b, "goal"));
+      for (const char* which : {"start", "goal"}) {
+        const bool start = which[0] == 's';
+        const double gap = convex_polygon_distance(corners(a, start ? a.start : a.goal),
+                                                   corners(b, start ? b.start : b.goal));
+        const double contact = physics::kCarCarContactDistance;
+        if (gap <= contact)
+          issues.push_back(describe(a, which) + " " + physics::contact_verb(gap) + " the " +
+                           describe(b, which) + physics::contact_detail(gap, contact));
+      }
     }
   }
   return issues;

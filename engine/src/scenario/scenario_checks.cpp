@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 
 namespace fleetbed::detail {
@@ -295,11 +296,28 @@ static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, cons
                                       " lies outside the world bounds"};
   }
   if (placement == PlacementCheck::off) return std::nullopt;
+  // A car nearer to a shape than Box2D's contact distance collides standing there (a point
+  // vehicle is never simulated: only overlaps count).
+  const bool car = !v.model.point;
   for (size_t k = 0; k < s.world.obstacles.size(); ++k) {
-    if (polygon_obstacle_distance(footprint, s.world.obstacles[k]) <= 0.0)
+    const double gap = polygon_obstacle_distance(footprint, s.world.obstacles[k]);
+    const double contact = car ? physics::car_obstacle_contact_distance(s.world.obstacles[k]) : 0.0;
+    if (gap <= contact)
+      return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which + " " +
+                                    physics::contact_verb(gap) + " obstacle " + std::to_string(k) +
+                                    " (world.obstacles[" + std::to_string(k) + "])" +
+                                    physics::contact_detail(gap, contact)};
+  }
+  if (car && s.world.bounds) {
+    const Bounds& b = *s.world.bounds;
+    double gap = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : footprint)
+      gap = std::min(
+          {gap, p.x() - b.min.x(), b.max.x() - p.x(), p.y() - b.min.y(), b.max.y() - p.y()});
+    if (gap <= physics::kCarWallContactDistance)
       return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which +
-                                    " overlaps obstacle " + std::to_string(k) +
-                                    " (world.obstacles[" + std::to_string(k) + "])"};
+                                    " touches the world bounds" +
+                                    physics::contact_detail(gap, physics::kCarWallContactDistance)};
   }
   return std::nullopt;
 }
@@ -342,10 +360,13 @@ std::optional<ScenarioIssue> check_geometry(const Scenario& s, PlacementCheck pl
     const auto fi = vehicle_footprint(s.vehicles[i].model, s.vehicles[i].start);
     for (size_t j = 0; j < i; ++j) {
       const auto fj = vehicle_footprint(s.vehicles[j].model, s.vehicles[j].start);
-      if (convex_polygon_distance(fi, fj) <= 0.0)
+      const double gap = convex_polygon_distance(fi, fj);
+      const bool cars = !s.vehicles[i].model.point && !s.vehicles[j].model.point;
+      if (gap <= (cars ? physics::kCarCarContactDistance : 0.0))
         return ScenarioIssue{"vehicles[" + std::to_string(i) + "].start",
-                             "vehicle '" + s.vehicles[i].name + "' overlaps vehicle '" +
-                                 s.vehicles[j].name + "' at the start"};
+                             "vehicle '" + s.vehicles[i].name + "' " + physics::contact_verb(gap) +
+                                 " vehicle '" + s.vehicles[j].name + "' at the start" +
+                                 physics::contact_detail(gap, physics::kCarCarContactDistance)};
     }
   }
   return std::nullopt;

@@ -17,6 +17,27 @@ namespace fleetbed::physics {
 /// welds vertices closer than half of it; Box2D's collision tolerance.
 inline constexpr double kLinearSlop = 0.005;
 
+/// b2_polygonRadius (b2_common.h, 2 b2_linearSlop), m: the skin around every Box2D polygon
+/// (car bodies, box and polygon obstacles, the walls); circles have none. Box2D reports two
+/// shapes in contact, and the simulation counts a collision, as soon as their outlines come
+/// within the sum of their skins, before they overlap.
+inline constexpr double kPolygonRadius = 2.0 * kLinearSlop;
+
+/// m, how close a car's footprint may come to `obstacle` before the simulation counts them
+/// touching: the car's skin plus the obstacle's (kPolygonRadius, or 0 for a circle).
+double car_obstacle_contact_distance(const Obstacle& obstacle);
+
+/// m, the same between two cars, or between a car and a wall: two skins.
+inline constexpr double kCarCarContactDistance = 2.0 * kPolygonRadius;
+inline constexpr double kCarWallContactDistance = 2.0 * kPolygonRadius;
+
+/// How a car standing `distance` m from a shape, within their contact distance, is described:
+/// "overlaps" (distance <= 0) or "touches".
+const char* contact_verb(double distance);
+
+/// "" for an overlap, else " (0.006 m apart; Box2D counts contact within 0.01 m)".
+std::string contact_detail(double distance, double contact);
+
 /// b2_maxPolygonVertices (b2_settings.h): the most vertices one Box2D polygon holds; the
 /// simulation splits larger convex polygons into a fan of pieces.
 inline constexpr int kMaxPolygonVertices = 8;

@@ -40,9 +40,9 @@ Pose fleetbed_pose_to_clcbs(const Pose& pose);
 /// `width` x `height` (rear axle anywhere inside the map, any heading).
 Bounds clcbs_world_bounds(double width, double height);
 
-/// An imported instance: the scenario, and why it cannot be executed with exact footprints
-/// (a start or goal overlapping an obstacle or another vehicle's start or goal; empty when
-/// it can). CL-CBS itself accepts such instances; fleetbed reports them instead.
+/// An imported instance: the scenario, and why it cannot be executed (a start or goal
+/// overlapping or touching an obstacle or another vehicle's start or goal, footprint_conflicts();
+/// empty when it can). CL-CBS itself accepts such instances; fleetbed reports them instead.
 struct ClcbsImport {
   Scenario scenario;
   std::vector<std::string> infeasible;
@@ -64,8 +64,12 @@ ClcbsImportResult import_clcbs_text(const std::string& text, const std::string& 
 /// Reads the CL-CBS instance file at `path`.
 ClcbsImportResult import_clcbs_file(const std::string& path);
 
-/// The reasons a scenario's starts and goals are not executable with exact footprints: a
-/// footprint overlapping an obstacle, two starts or two goals overlapping. Empty when none.
+/// The reasons a scenario's starts and goals cannot be executed: a car standing at its start
+/// or goal that overlaps or touches an obstacle or the world's bounds, two starts or two goals
+/// that do. Touching is what the simulation counts as contact: footprints nearer than Box2D's
+/// contact distance (physics::car_obstacle_contact_distance(), kCarCarContactDistance,
+/// kCarWallContactDistance; 1 or 2 cm), so a car standing there collides whatever its plan.
+/// Empty when none.
 std::vector<std::string> footprint_conflicts(const Scenario& scenario);
 
 }  // namespace fleetbed
