@@ -44,6 +44,7 @@ target_sources(fleetbed_engine PRIVATE
   src/plan/chomp_speed.cpp
   src/plan/plan_metrics.cpp
   src/plan/plan_check.cpp
+  src/plan/plan_check_footprints.cpp
   src/plan/planners.cpp
   src/plan/refine_gaps.cpp
   src/plan/refine_offsets.cpp

@@ -1,6 +1,7 @@
 // The plan checker on hand-made plans whose verdict is known: poses, curvature (interior and
 // the arcs at both ends), speed, and overlaps found continuously in time.
 #include "fleetbed/plan/plan_check.h"
+#include "fleetbed/core/physics_limits.h"
 
 #include "planner_test_support.h"
 
@@ -185,11 +186,14 @@ TEST(PlanCheck, HeadOnOverlapIsFoundBetweenWaypointsOnce) {
   const PlanViolation& x = v.violations[0];
   EXPECT_EQ(x.kind, PlanViolationKind::vehicle_overlap);
   EXPECT_EQ(x.vehicles, (std::vector<std::string>{"a", "b"}));
-  // The grown fronts meet when 12 - 3 t = 1.2 + 0.05: t = 3.5833 s, found within one sample
-  // (at most 0.05 m of motion per footprint point).
-  EXPECT_NEAR(x.time, (12.0 - 1.25) / 3.0, 0.05 / 1.5 + 1e-9);
-  // Deepest when the bodies coincide: the smallest separating-axis overlap is their width.
-  EXPECT_NEAR(x.amount, 0.7 + 0.05, 1e-6);
+  // The fronts come within Box2D's contact distance of two skins, 0.02 m, when
+  // 12 - 3 t = 1.2 + 0.02: t = 3.5933 s, reported at a sample within one of it (samples are
+  // 0.05 / 1.5 s apart: at most 0.05 m of motion per footprint point).
+  const double contact = physics::kCarCarContactDistance;
+  EXPECT_NEAR(x.time, (12.0 - 1.2 - contact) / 3.0, 0.05 / 1.5 + 1e-9);
+  // Deepest when the bodies coincide: the smallest separating-axis overlap is their width,
+  // plus the contact distance.
+  EXPECT_NEAR(x.amount, 0.7 + contact, 1e-6);
 }
 
 TEST(PlanCheck, CrossingPathsMeetOnlyBetweenTheirTwoWaypoints) {
@@ -213,16 +217,21 @@ TEST(PlanCheck, ObstaclesAndWalls) {
   Scenario s;
   s.world.bounds = Bounds{Vec2(-10, -10), Vec2(10, 10)};
   s.vehicles = {car("a", {-8, 0, 0}, {7, 0, 0})};
-  for (const double y : {0.0, 1.15 + 0.2, 1.15 + 0.02}) {
-    // A disc of radius 0.8 whose edge is y - 0.8 - 0.35 from the car's side.
-    s.world.obstacles = {Obstacle::circle(Vec2(0, y), 0.8)};
+  // A disc of radius 0.8 whose edge is `gap` from the car's side as it drives past: Box2D
+  // counts contact within 0.01 m of a circle. At 15 mm no sample spacing of 0.05 m settles it
+  // (the gap's excess of 5 mm is less than half a sample's motion): bisection does.
+  const double disc = physics::car_obstacle_contact_distance(Obstacle::circle(Vec2(0, 0), 1.0));
+  EXPECT_DOUBLE_EQ(disc, 0.01);
+  for (const double gap : {-1.15, 0.005, 0.015, 0.2}) {
+    s.world.obstacles = {Obstacle::circle(Vec2(0, 0.35 + 0.8 + gap), 0.8)};
     const PlanVerdict v = check_plan(s, {line("a", {-8, 0}, {7, 0}, 10, 1.0)});
-    if (y == 0.0 || y < 1.2) {
-      ASSERT_EQ(v.violations.size(), 1u) << y;
+    if (gap < disc) {
+      ASSERT_EQ(v.violations.size(), 1u) << gap;
       EXPECT_EQ(v.violations[0].kind, PlanViolationKind::obstacle_overlap);
       EXPECT_EQ(v.violations[0].obstacle, 0);
+      EXPECT_NEAR(v.violations[0].amount, disc - gap, 1e-6) << gap;
     } else {
-      EXPECT_TRUE(v.valid()) << y;  // a 0.2 m gap is clear
+      EXPECT_TRUE(v.valid()) << gap;
     }
   }
   s.world.obstacles.clear();
@@ -231,7 +240,32 @@ TEST(PlanCheck, ObstaclesAndWalls) {
   const PlanVerdict v = check_plan(s, {line("a", {0, 0}, {0, 9.8}, 10, 1.0)});
   ASSERT_EQ(v.violations.size(), 1u);
   EXPECT_EQ(v.violations[0].kind, PlanViolationKind::wall_overlap);
-  EXPECT_NEAR(v.violations[0].amount, 0.6 + 0.025 - 0.2, 1e-6);  // the nose 0.4 m past the wall
+  // The nose 0.4 m past the wall, which Box2D touches from 0.02 m on.
+  EXPECT_NEAR(v.violations[0].amount, 0.6 - 0.2 + physics::kCarWallContactDistance, 1e-6);
+  // Along the wall 15 mm from it the car touches (two skins, 0.02 m); 25 mm from it, not.
+  s.vehicles = {car("a", {-8, 9.65 - 0.015, 0}, {7, 9.65 - 0.015, 0})};
+  EXPECT_FALSE(check_plan(s, {line("a", {-8, 9.635}, {7, 9.635}, 10, 1.0)}).valid());
+  s.vehicles = {car("a", {-8, 9.65 - 0.025, 0}, {7, 9.65 - 0.025, 0})};
+  EXPECT_TRUE(check_plan(s, {line("a", {-8, 9.625}, {7, 9.625}, 10, 1.0)}).valid());
+}
+
+// A car parked with its back 15 mm from a disc drives away: the start is clear of
+// Box2D's contact distance and so is every moment after, though no footprint grown by half a
+// sample's motion would be. 5 mm away it touches from the first moment.
+TEST(PlanCheck, AStartNextToAnObstacleCanBeLeft) {
+  Scenario s;
+  s.vehicles = {car("a", {0, 0, 0}, {10, 0, 0})};
+  for (const double gap : {0.005, 0.015}) {
+    s.world.obstacles = {Obstacle::circle(Vec2(-0.6 - 0.8 - gap, 0.0), 0.8)};
+    const PlanVerdict v = check_plan(s, {line("a", {0, 0}, {10, 0}, 10, 1.0)});
+    if (gap < 0.01) {
+      ASSERT_EQ(v.violations.size(), 1u);
+      EXPECT_EQ(v.violations[0].kind, PlanViolationKind::obstacle_overlap);
+      EXPECT_EQ(v.violations[0].time, 0.0);
+    } else {
+      EXPECT_TRUE(v.valid());
+    }
+  }
 }
 
 // A trapezoid speed profile sampled at dt: the waypoints are s(k dt) of a profile that

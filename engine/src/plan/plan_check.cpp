@@ -1,11 +1,10 @@
 #include "fleetbed/plan/plan_check.h"
 
-#include "fleetbed/core/uniform_grid.h"
+#include "plan/plan_check_sampled.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <optional>
 
 namespace fleetbed {
@@ -34,91 +33,8 @@ const char* plan_violation_name(PlanViolationKind kind) {
 
 namespace {
 
-/// A vehicle's plan as the checker samples it: positions and body headings (waypoint_headings()).
-struct SampledPlan {
-  const VehicleSpec* vehicle = nullptr;
-  const Trajectory* trajectory = nullptr;
-  std::vector<double> headings;
-};
-
-/// The shortest signed turn from `a` to `b` (rad).
-double turn(double a, double b) { return std::remainder(b - a, 2.0 * kPi); }
-
-/// Pose at time t (s): linear between waypoints, the heading turned the short way; before
-/// the start and after the end the vehicle stands at its first or last waypoint.
-Pose pose_at(const SampledPlan& p, double t) {
-  const Trajectory& tr = *p.trajectory;
-  const std::size_t last = tr.points.size() - 1;
-  const double u = std::clamp(t / tr.dt, 0.0, static_cast<double>(last));
-  const std::size_t k = std::min(static_cast<std::size_t>(u), last == 0 ? 0 : last - 1);
-  const double f = last == 0 ? 0.0 : u - static_cast<double>(k);
-  const std::size_t k1 = std::min(k + 1, last);
-  const Vec2 x = (1.0 - f) * tr.points[k] + f * tr.points[k1];
-  const double h = p.headings[k] + f * turn(p.headings[k], p.headings[k1]);
-  return {x.x(), x.y(), h};
-}
-
-/// The fastest any point of the footprint moves along the plan (m/s): the reference point's
-/// speed plus the turn rate times the bounding radius, on the worst segment.
-double fastest_point_speed(const SampledPlan& p) {
-  const Trajectory& tr = *p.trajectory;
-  const double r = p.vehicle->model.bounding_radius();
-  double fastest = 0.0;
-  for (std::size_t k = 0; k + 1 < tr.points.size(); ++k) {
-    const double v = (tr.points[k + 1] - tr.points[k]).norm() / tr.dt;
-    const double w = std::abs(turn(p.headings[k], p.headings[k + 1])) / tr.dt;
-    fastest = std::max(fastest, v + w * r);
-  }
-  return fastest;
-}
-
-/// Radius of the circle around the obstacle's centre that contains it (m).
-double obstacle_reach(const Obstacle& o) {
-  double r = o.radius;
-  for (const Vec2& v : o.vertices) r = std::max(r, (v - o.center).norm());
-  return r;
-}
-
-/// How far the footprint stays inside the bounds (m; negative when a corner is outside).
-double margin_inside(const Bounds& b, const std::vector<Vec2>& corners) {
-  double m = std::numeric_limits<double>::infinity();
-  for (const Vec2& c : corners)
-    m = std::min({m, c.x() - b.min.x(), b.max.x() - c.x(), c.y() - b.min.y(), b.max.y() - c.y()});
-  return m;
-}
-
-/// Reports contiguous runs of one contact: the first moment, and the deepest amount. Each
-/// sample is framed by begin_sample() and end_sample(); a contact not touched in between
-/// has ended.
-class ContactRuns {
- public:
-  explicit ContactRuns(std::vector<PlanViolation>& out) : out_(out) {}
-  void begin_sample() { ++stamp_; }
-  /// One contact key in this sample: `depth` > 0 means touching; `at()` makes the
-  /// violation reported for a new contact (called only then).
-  template <class MakeViolation>
-  void sample(std::size_t key, double depth, MakeViolation&& at) {
-    if (depth <= 0.0) return;
-    auto [it, fresh] = open_.try_emplace(key, Run{out_.size(), stamp_});
-    if (fresh || it->second.stamp + 1 < stamp_) {  // a new contact
-      it->second.violation = out_.size();
-      out_.push_back(at());
-      out_.back().amount = depth;
-    } else {
-      out_[it->second.violation].amount = std::max(out_[it->second.violation].amount, depth);
-    }
-    it->second.stamp = stamp_;
-  }
-
- private:
-  struct Run {
-    std::size_t violation;  // index into out_
-    std::size_t stamp;      // the last sample that touched it
-  };
-  std::vector<PlanViolation>& out_;
-  std::map<std::size_t, Run> open_;
-  std::size_t stamp_ = 0;
-};
+using check::SampledPlan;
+using check::turn;
 
 // A plan is the path of the body centre; the steering bounds the path of the rear axle
 // (kappa_max = tan(max_steer) / L is its curvature, R_min its radius), which the centre leads
@@ -346,78 +262,6 @@ void check_poses_curvature_speed(const SampledPlan& p, const PlanCheckParams& pa
   check_acceleration(p, params, out);
 }
 
-void check_footprints(const Scenario& scenario, const std::vector<SampledPlan>& plans,
-                      const PlanCheckParams& params, std::vector<PlanViolation>& out) {
-  std::vector<const SampledPlan*> cars;
-  for (const SampledPlan& p : plans)
-    if (!p.vehicle->model.point) cars.push_back(&p);
-  if (cars.empty()) return;
-  double end = 0.0, fastest = 0.0;
-  for (const SampledPlan* p : cars) {
-    end = std::max(end, p->trajectory->duration());
-    fastest = std::max(fastest, fastest_point_speed(*p));
-  }
-  // No point of any footprint moves more than sample_spacing between samples.
-  const double dt = fastest > 0.0 ? params.sample_spacing / fastest : end;
-  const std::size_t samples = dt > 0.0 ? static_cast<std::size_t>(std::ceil(end / dt)) + 1 : 1;
-  const double s = params.sample_spacing;
-  const std::size_t n = cars.size();
-  const std::vector<Obstacle>& obstacles = scenario.world.obstacles;
-  ContactRuns pairs(out), walls(out), hits(out);
-  std::vector<Pose> pose(n);
-  std::vector<Vec2> centres(n);
-  std::vector<std::vector<Vec2>> corners(n);
-  double reach = 0.0;  // the largest bounding radius
-  for (const SampledPlan* p : cars) reach = std::max(reach, p->vehicle->model.bounding_radius());
-  ClosePairFinder finder;
-  std::vector<IndexPair> close;
-  for (std::size_t i = 0; i < samples; ++i) {
-    const double t = std::min(static_cast<double>(i) * dt, end);
-    pairs.begin_sample();
-    walls.begin_sample();
-    hits.begin_sample();
-    for (std::size_t a = 0; a < n; ++a) {
-      pose[a] = pose_at(*cars[a], t);
-      centres[a] = pose[a].position();
-      corners[a] = vehicle_footprint(cars[a]->vehicle->model, pose[a]);
-    }
-    // Candidate pairs: bounding circles (grown by the spacing) that meet.
-    close.clear();
-    finder.find_pairs(centres, 2.0 * reach + s, 2.0 * reach + s, close);
-    for (const IndexPair& ab : close) {
-      const std::size_t a = static_cast<std::size_t>(ab.first);
-      const std::size_t b = static_cast<std::size_t>(ab.second);
-      const double depth = s - convex_polygon_distance(corners[a], corners[b]);
-      pairs.sample(a * n + b, depth, [&] {
-        return PlanViolation{PlanViolationKind::vehicle_overlap,
-                             {cars[a]->vehicle->name, cars[b]->vehicle->name},
-                             -1,
-                             t,
-                             centres[a],
-                             0.0};
-      });
-    }
-    for (std::size_t a = 0; a < n; ++a) {
-      const VehicleSpec& va = *cars[a]->vehicle;
-      const double ra = va.model.bounding_radius();
-      const auto at = [&](PlanViolationKind kind, int obstacle) {
-        return PlanViolation{kind, {va.name}, obstacle, t, centres[a], 0.0};
-      };
-      for (std::size_t o = 0; o < obstacles.size(); ++o) {
-        if (!((obstacles[o].center - centres[a]).norm() <
-              ra + obstacle_reach(obstacles[o]) + 0.5 * s))
-          continue;  // bounding circles apart: no contact, and none to end (ContactRuns)
-        const double depth = 0.5 * s - polygon_obstacle_distance(corners[a], obstacles[o]);
-        hits.sample(a * obstacles.size() + o, depth,
-                    [&] { return at(PlanViolationKind::obstacle_overlap, static_cast<int>(o)); });
-      }
-      if (scenario.world.bounds)
-        walls.sample(a, 0.5 * s - margin_inside(*scenario.world.bounds, corners[a]),
-                     [&] { return at(PlanViolationKind::wall_overlap, -1); });
-    }
-  }
-}
-
 }  // namespace
 
 PlanVerdict check_plan(const Scenario& scenario, const std::vector<Trajectory>& plan) {
@@ -443,7 +287,7 @@ PlanVerdict check_plan(const Scenario& scenario, const std::vector<Trajectory>& 
     check_poses_curvature_speed(p, params, verdict.violations);
     plans.push_back(p);
   }
-  check_footprints(scenario, plans, params, verdict.violations);
+  check::check_footprints(scenario, plans, params, verdict.violations);
   return verdict;
 }
 

@@ -32,14 +32,17 @@
 ///     v_k = gear sign * length / dt and the car at rest before its first and after its last
 ///     segment (one dt each), a_k = (v_k - v_{k-1}) / dt at every waypoint k, within
 ///     `accel_tolerance`;
-/// and no two footprints overlap, and no footprint touches an obstacle or leaves the world's
-/// bounds, at any time (a footprint faces the car's heading: against its motion in reverse,
-/// waypoint_headings()). That last check is continuous: the footprints are sampled so that no
-/// point of any footprint moves more than `sample_spacing` between samples, and each
-/// footprint is grown by half that spacing; an overlap at any moment then shows at the
-/// nearest sample, so none is missed, and the price is that gaps narrower than
-/// `sample_spacing` count as touching.
-
+/// and no two footprints touch, and no footprint touches an obstacle or the world's bounds, at
+/// any time (a footprint faces the car's heading: against its motion in reverse,
+/// waypoint_headings()). Touching is what the simulation counts as contact: coming nearer than
+/// Box2D's contact distance (1 cm between a car and a circle obstacle, 2 cm to a polygon, a
+/// wall or another car; physics_limits.h), so a plan this checker accepts keeps every car
+/// clear as Box2D holds it. That check is continuous: the footprints are sampled so that no
+/// point of any footprint moves more than `sample_spacing` between samples; a gap that changes
+/// at most that much between two samples and stays above the contact distance at both by
+/// more than half of it cannot reach it in between, and every other interval is halved until
+/// it is settled or its motion is under 1 mm. So no contact is missed, and a gap within 1 mm
+/// of the contact distance may count as touching.
 #include "fleetbed/core/trajectory.h"
 #include "fleetbed/scenario/run_params.h"
 #include "fleetbed/scenario/scenario.h"
@@ -56,9 +59,9 @@ enum class PlanViolationKind {
   curvature,         ///< tighter than the model's R_min
   speed,             ///< faster than max_speed (forward) or max_reverse_speed (reverse)
   acceleration,      ///< a speed change faster than max_accel
-  vehicle_overlap,   ///< two footprints overlap (or come closer than sample_spacing)
-  obstacle_overlap,  ///< a footprint touches an obstacle
-  wall_overlap,      ///< a footprint leaves the world's bounds
+  vehicle_overlap,   ///< two footprints touch (nearer than Box2D's contact distance)
+  obstacle_overlap,  ///< a footprint touches an obstacle (as vehicle_overlap)
+  wall_overlap,      ///< a footprint touches or leaves the world's bounds
 };
 
 /// Its name in reports ("start_pose", "curvature", ...).
@@ -74,10 +77,9 @@ struct PlanViolation {
   Vec2 place = Vec2::Zero();          ///< m, where (the vehicle's reference point)
   /// By how much: m off for poses (rad for an end heading), kappa R_min for curvature (> 1),
   /// |a| / max_accel for acceleration (> 1), v / limit for speed
-  /// (> 1; v itself in m/s against a limit of 0, a model that cannot reverse); for overlaps the
-  /// deepest overlap of the grown footprints over the contact (m): sample_spacing minus the gap
-  /// between two vehicles (half of it against an obstacle or wall), so a real overlap is deeper
-  /// than sample_spacing (half of it).
+  /// (> 1; v itself in m/s against a limit of 0, a model that cannot reverse); for overlaps how
+  /// far inside the contact distance the footprints came over the contact (m): the contact
+  /// distance minus the smallest gap, so a real overlap is deeper than the contact distance.
   double amount = 0.0;
 };
 
