@@ -255,12 +255,15 @@ Scenario beside_a_wall(double gap) {
   return s;
 }
 
+// Box2D counts a car and a box touching within 2 cm (two polygon skins): at 6 cm and at 3 cm
+// from the post the car gets a plan that the checker accepts, at 1 cm none can exist.
 TEST(SearchPriorities, AStartCloserToAWallThanTheClearanceStillGetsACheckedPlan) {
-  const Scenario s = beside_a_wall(0.06);
-  const PlanResult plan = plan_search(s);
-  ASSERT_EQ(plan.status, PlannerStatus::converged) << plan.message;
-  EXPECT_TRUE(check_plan(s, plan.trajectories).valid());
-  // 1 cm is less than the checker's half spacing (2.5 cm): no checked plan can start there.
+  for (const double gap : {0.06, 0.03}) {
+    const Scenario s = beside_a_wall(gap);
+    const PlanResult plan = plan_search(s);
+    ASSERT_EQ(plan.status, PlannerStatus::converged) << gap << ": " << plan.message;
+    EXPECT_TRUE(check_plan(s, plan.trajectories).valid()) << gap;
+  }
   const PlanResult touching = plan_search(beside_a_wall(0.01));
   EXPECT_EQ(touching.status, PlannerStatus::failed);
   EXPECT_NE(touching.message.find("tight (its start touches"), std::string::npos)

@@ -81,16 +81,12 @@ PlanResult search::plan_search_traced(const Scenario& scenario, const SearchPara
   const search::ClearanceField field(scenario.world, area, reach + 0.5, kFieldSpacing);
   std::vector<std::unique_ptr<CollisionWorld>> worlds(count);
   std::vector<std::unique_ptr<GridDistance>> grids(count);
-  std::vector<std::unique_ptr<CollisionWorld>> tight(count);
-  const double tight_clearance = search::tight_clearance(scenario, sp);
+  std::vector<bool> tight(count, false);
   for (std::size_t i = 0; i < count; ++i) {
     const VehicleSpec& v = scenario.vehicles[i];
     worlds[i] = std::make_unique<CollisionWorld>(scenario.world, area, v.model, &field,
                                                  sp.obstacle_clearance, sp.vehicle_clearance);
-    if (tight_clearance < sp.obstacle_clearance &&
-        (!worlds[i]->static_free_exact(v.start) || !worlds[i]->static_free_exact(v.goal)))
-      tight[i] = std::make_unique<CollisionWorld>(scenario.world, area, v.model, &field,
-                                                  tight_clearance, sp.vehicle_clearance);
+    tight[i] = !worlds[i]->static_free_exact(v.start) || !worlds[i]->static_free_exact(v.goal);
     grids[i] =
         std::make_unique<GridDistance>(*worlds[i], v.model, v.goal.position(), problems[i].cell);
   }
@@ -98,8 +94,7 @@ PlanResult search::plan_search_traced(const Scenario& scenario, const SearchPara
   // One vehicle against the others: a greedier search with the rest of the budget when the
   // first one runs out, the blockers of both charged.
   const search::VehicleSearchFn search = [&](std::size_t i, const Reserved& others, int budget) {
-    const search::VehicleWorld vehicle{&problems[i], worlds[i].get(), tight[i].get(),
-                                       grids[i].get()};
+    const search::VehicleWorld vehicle{&problems[i], worlds[i].get(), tight[i], grids[i].get()};
     const int first = std::min(sp.first_expansions, budget);
     VehicleOutcome outcome = search::search_vehicle(vehicle, others, sp.heuristic_weight, first);
     if (outcome.exhausted && sp.retry_weight > 0.0 && outcome.expansions <= budget) {

@@ -1,5 +1,7 @@
 #include "plan/search_space.h"
 
+#include "fleetbed/core/physics_limits.h"
+
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
@@ -226,6 +228,26 @@ bool CollisionWorld::static_free_exact(const Pose& pose) const {
     if (polygon_obstacle_distance(footprint, o) < obstacle_clearance_) return false;
   }
   return true;
+}
+
+double CollisionWorld::static_excess(const Pose& pose) const {
+  const std::vector<Vec2> footprint = vehicle_footprint(model_, pose);
+  // Obstacles outside the pose's cell list are farther than obstacle_clearance.
+  double excess = obstacle_clearance_ - 2.0 * physics::kPolygonRadius;
+  if (walls_)
+    for (const Vec2& c : footprint)
+      excess = std::min({excess, c.x() - walls_->min.x() - physics::kCarWallContactDistance,
+                         walls_->max.x() - c.x() - physics::kCarWallContactDistance,
+                         c.y() - walls_->min.y() - physics::kCarWallContactDistance,
+                         walls_->max.y() - c.y() - physics::kCarWallContactDistance});
+  const auto [cx, cy] = grid_.cell_of(pose.position());
+  const std::size_t cell = grid_.index(cx, cy);
+  for (const int* i = lists_.begin(cell); i != lists_.end(cell); ++i) {
+    const Obstacle& o = obstacles_[static_cast<std::size_t>(*i)];
+    excess = std::min(excess, polygon_obstacle_distance(footprint, o) -
+                                  physics::car_obstacle_contact_distance(o));
+  }
+  return excess;
 }
 
 double CollisionWorld::point_clearance(const Vec2& p, double reach) const {

@@ -124,6 +124,13 @@ class CollisionWorld {
   /// every reservation keeps vehicle_clearance from them all (`blocker` as above).
   bool hold_free(const Pose& pose, long k_first, const Reserved& reserved,
                  std::size_t* blocker = nullptr) const;
+  /// The smallest gap (m) from the footprint at `pose` to an obstacle or wall, less the
+  /// distance at which the simulation's Box2D counts the two touching (physics_limits.h): positive
+  /// when the car stands clear of everything as Box2D holds it. Where nothing is nearer than
+  /// obstacle_clearance it returns obstacle_clearance less the largest contact distance, a
+  /// lower bound. A gap that moves by at most m between two poses stays above
+  /// (excess_a + excess_b - m) / 2 in between.
+  double static_excess(const Pose& pose) const;
   /// The area the tests know (obstacles, walls), for the heuristic grid.
   const Bounds& area() const { return area_; }
   /// Signed distance (m) from a point to the nearest obstacle within `reach` of it

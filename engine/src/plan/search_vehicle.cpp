@@ -57,7 +57,7 @@ class VehicleSearch {
         budget_(budget),
         p_(*vehicle.problem),
         world_(*vehicle.world),
-        tight_(vehicle.tight),
+        tight_(vehicle.tight_ends),
         grid_(*vehicle.grid),
         reserved_(reserved),
         curves_(p_.radius, p_.can_reverse()) {}
@@ -67,14 +67,12 @@ class VehicleSearch {
     out.blocked.assign(reserved_.size(), 0);
     out.parked.assign(reserved_.size(), 0);
     const Pose start = p_.spec->start;
-    if (!pose_free(start))
-      return fail(
-          "its start touches an obstacle or wall, or is too close to one for a checked plan");
+    if (!end_free(start))
+      return fail("its start touches an obstacle or wall (nearer than Box2D's contact distance)");
     if (!world_.dynamic_free({start}, 0, reserved_))
       return fail("its start is within vehicle_clearance of another vehicle");
-    if (!pose_free(p_.spec->goal))
-      return fail(
-          "its goal touches an obstacle or wall, or is too close to one for a checked plan");
+    if (!end_free(p_.spec->goal))
+      return fail("its goal touches an obstacle or wall (nearer than Box2D's contact distance)");
     Node root;
     root.pose = start;
     root.f = heuristic(start);
@@ -128,24 +126,54 @@ class VehicleSearch {
     return std::max(curves_.distance(pose, p_.spec->goal), grid_.lower_bound(pose.position()));
   }
 
-  // True if the footprint at `pose` keeps obstacle_clearance, or (a tight vehicle) keeps the
-  // tight clearance within its length of its start or goal.
-  bool pose_free(const Pose& pose) const {
-    if (world_.static_free(pose)) return true;
-    if (tight_ == nullptr) return false;
-    const double zone = p_.spec->model.length;
-    return ((pose.position() - p_.spec->start.position()).norm() <= zone ||
-            (pose.position() - p_.spec->goal.position()).norm() <= zone) &&
-           tight_->static_free(pose);
+  // True if the footprint at `pose` keeps obstacle_clearance, or (a tight vehicle, a start
+  // or goal) stays clear of Box2D's contact distance by kEndMargin.
+  bool end_free(const Pose& pose) const {
+    return world_.static_free(pose) || (tight_ && world_.static_excess(pose) > kEndMargin);
   }
 
-  // True if the static test passes at every kStaticStride-th driven sample and the last
-  // (every sample for a tight vehicle: its clearance covers one sample's motion).
-  bool static_free(const Samples& s, std::size_t first) const {
-    const int stride = tight_ != nullptr ? 1 : kStaticStride;
-    for (std::size_t i = first; i < s.poses.size(); ++i)
-      if (((i - first + 1) % stride == 0 || i + 1 == s.poses.size()) && !pose_free(s.poses[i]))
-        return false;
+  // True if `pose` lies within the vehicle's length of its start or goal.
+  bool near_ends(const Pose& pose) const {
+    const double zone = p_.spec->model.length;
+    return (pose.position() - p_.spec->start.position()).norm() <= zone ||
+           (pose.position() - p_.spec->goal.position()).norm() <= zone;
+  }
+
+  // True if the static test passes at every kStaticStride-th driven sample from `first` on
+  // and the last. A tight vehicle tests every sample: one that keeps obstacle_clearance
+  // passes (no point moves more than sample_motion from or to it, which the clearance
+  // covers), and near its ends one that does not passes when the car's excess over the
+  // contact distance stays above kEndMargin from the sample before (`before` for the first)
+  // to it, by the bound of CollisionWorld::static_excess().
+  bool static_free(const Samples& s, std::size_t first, const Pose& before) const {
+    if (!tight_) {
+      for (std::size_t i = first; i < s.poses.size(); ++i)
+        if (((i - first + 1) % kStaticStride == 0 || i + 1 == s.poses.size()) &&
+            !world_.static_free(s.poses[i]))
+          return false;
+      return true;
+    }
+    const double reach = p_.spec->model.bounding_radius();
+    const Pose* prev = &before;
+    double prev_excess = std::numeric_limits<double>::quiet_NaN();  // not yet needed
+    for (std::size_t i = first; i < s.poses.size(); ++i) {
+      const Pose& pose = s.poses[i];
+      if (world_.static_free(pose)) {
+        prev = &pose;
+        prev_excess = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+      if (!near_ends(pose)) return false;
+      const double excess = world_.static_excess(pose);
+      if (!(excess > kEndMargin)) return false;
+      if (std::isnan(prev_excess)) prev_excess = world_.static_excess(*prev);
+      const double motion =
+          (pose.position() - prev->position()).norm() +
+          std::abs(std::remainder(pose.heading - prev->heading, 2.0 * kPi)) * reach;
+      if (!(0.5 * (prev_excess + excess - motion) > kEndMargin)) return false;
+      prev = &pose;
+      prev_excess = excess;
+    }
     return true;
   }
 
@@ -184,7 +212,8 @@ class VehicleSearch {
       Samples s;
       search::append_placed(node.pose, local_samples(m, node.gear), s);
       search::stand(s, 0, m.moves > 0 ? std::size_t(m.dwell) : s.poses.size(), node.body());
-      if (m.moves > 0 && !static_free(s, static_cast<std::size_t>(m.dwell))) continue;
+      const Pose before{node.pose.x, node.pose.y, node.body()};
+      if (m.moves > 0 && !static_free(s, static_cast<std::size_t>(m.dwell), before)) continue;
       std::size_t blocker = 0;
       if (!world_.dynamic_free(s.poses, node.k + 1, reserved_, &blocker)) {
         charge_blocker(blocker, node.k + static_cast<long>(s.poses.size()));
@@ -267,7 +296,7 @@ class VehicleSearch {
     for (const std::vector<search::CurvePiece>& pieces : shot_curves(node.pose)) {
       std::optional<Samples> s = search::sample_curve(node.pose, node.gear, pieces, profile, p_.dt);
       if (!s || !search::end_exactly_at(*s, node.pose, goal, 1e-6)) continue;
-      if (!static_free(*s, 0)) continue;
+      if (!static_free(*s, 0, Pose{node.pose.x, node.pose.y, node.body()})) continue;
       const long arrival = node.k + static_cast<long>(s->poses.size());
       std::size_t blocker = 0;
       if (!world_.dynamic_free(s->poses, node.k + 1, reserved_, &blocker)) {
@@ -324,7 +353,7 @@ class VehicleSearch {
   mutable VehicleOutcome out_;  // filled as the search runs
   const VehicleProblem& p_;
   const CollisionWorld& world_;
-  const CollisionWorld* tight_ = nullptr;
+  bool tight_ = false;
   const GridDistance& grid_;
   const Reserved& reserved_;
   CarCurves curves_;
@@ -337,10 +366,6 @@ class VehicleSearch {
 };
 
 }  // namespace
-
-double tight_clearance(const Scenario& scenario, const SearchParams& sp) {
-  return 0.5 * scenario.check.sample_spacing + 0.5 * sp.sample_motion + 1e-3;
-}
 
 VehicleOutcome search_vehicle(const VehicleWorld& vehicle, const Reserved& others, double weight,
                               int budget) {

@@ -13,17 +13,17 @@ namespace fleetbed::search {
 struct VehicleWorld {
   const VehicleProblem* problem = nullptr;
   const CollisionWorld* world = nullptr;  ///< at the obstacle_clearance
-  /// Null, or the same world at the smaller clearance a vehicle may keep within its own
-  /// length of a start or goal that lies closer than obstacle_clearance to an obstacle: then
-  /// every sample is tested, each against one of the two.
-  const CollisionWorld* tight = nullptr;
+  /// True for a vehicle whose start or goal lies closer than obstacle_clearance to an obstacle
+  /// or wall: within its own length of them every sample is tested, and one short of the
+  /// clearance passes when the car stays clear of Box2D's contact distance from the sample
+  /// before to it (CollisionWorld::static_excess(), by more than kEndMargin).
+  bool tight_ends = false;
   const GridDistance* grid = nullptr;
 };
 
-/// The clearance (m) a tight vehicle keeps near its start or goal, tested at every sample:
-/// half the checker's sample_spacing (its footprints are grown by that) plus half of
-/// sample_motion (how far the nearest sample may be) and a millimetre for rounding.
-double tight_clearance(const Scenario& scenario, const SearchParams& sp);
+/// m, how far a tight vehicle near its start or goal stays outside the contact distance at
+/// every moment: twice the plan checker's resolution (plan_check.h).
+inline constexpr double kEndMargin = 2e-3;
 
 /// Searches `vehicle` against `others` at heuristic weight `weight` (>= 1) within `budget`
 /// expansions. Deterministic.
