@@ -8,6 +8,7 @@ endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/search.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/plan_time.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/renders.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/batch.cmake)
