@@ -103,8 +103,7 @@ int render_failures(const sim::BatchSpec& spec, const std::vector<sim::RunRow>& 
         input.plan_file.empty()
             ? scenario
             : with_plan_file_resolution(scenario, input.plan_file, spec.plan_options),
-        input.plan_file.empty() ? (spec.planner ? sim::run_scenario(scenario, *spec.planner)
-                                                : sim::run_scenario(scenario))
+        input.plan_file.empty() ? sim::run_scenario(scenario, spec.planner)
                                 : sim::run_plan_file(scenario, input.plan_file, spec.plan_options));
     write_run_folder(dir, record);
     RenderOptions video;

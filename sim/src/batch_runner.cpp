@@ -267,8 +267,7 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
                 run_plan_file(*input.scenario, input.plan_file, spec.plan_options);
             row = make_row(index, input.scenario_id, input.seed, run);
           } else {
-            const RunResult run = spec.planner ? run_scenario(*input.scenario, *spec.planner)
-                                               : run_scenario(*input.scenario);
+            const RunResult run = run_scenario(*input.scenario, spec.planner);
             row = make_row(index, input.scenario_id, input.seed, run);
           }
           const std::string line = format_row(row);

@@ -75,7 +75,8 @@ RunResult execute_plan(const Scenario& scenario, const PlanResult& plan) {
   }
 }
 
-RunResult run_scenario(const Scenario& scenario, PlannerChoice planner) {
+RunResult run_scenario(const Scenario& scenario, std::optional<PlannerChoice> choice) {
+  const PlannerChoice planner = choice.value_or(scenario.planner.algorithm);
   if (planner == PlannerChoice::external) {
     RunResult failed;
     failed.planner = planner;

@@ -5,6 +5,7 @@
 #include "fleetbed/scenario/import_clcbs.h"
 #include "fleetbed/scenario/scenario_loader.h"
 #include "fleetbed/sim/batch.h"
+#include "fleetbed/sim/runner.h"
 
 #include "batch/batch_test_support.h"
 
@@ -13,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace fleetbed::sim {
 namespace {
@@ -183,6 +185,28 @@ TEST(BatchOutcomes, AnInstanceWithConflictingGoalsIsAnInvalidInstanceOutsideTheR
   const ResultsFile file = read_results_csv(options.out_dir + "/results.csv");
   ASSERT_EQ(file.rows.size(), 2u);
   EXPECT_EQ(without_wall_times(file.rows[1]), without_wall_times(outcome.rows[1]));
+}
+
+TEST(BatchOutcomes, RunScenarioPlansWithTheGivenPlannerOrElseTheScenariosOwn) {
+  // BatchSpec::planner goes to run_scenario() as it is: nullopt means planner.algorithm.
+  ClcbsImportResult imported = import_clcbs_file(kClcbsInstance);
+  ASSERT_TRUE(imported.ok());
+  Scenario scenario = imported.import->scenario;
+  const std::optional<PlannerChoice> none;
+  const std::optional<PlannerChoice> straight = PlannerChoice::straight;
+  scenario.planner.algorithm = PlannerChoice::straight;
+  const RunResult own = run_scenario(scenario, none);
+  EXPECT_EQ(own.planner, PlannerChoice::straight);
+  EXPECT_EQ(own.status, RunStatus::completed) << own.message;
+  // A scenario whose own choice has no planner to call: refused unless one is given.
+  scenario.planner.algorithm = PlannerChoice::external;
+  const RunResult refused = run_scenario(scenario, none);
+  EXPECT_EQ(refused.planner, PlannerChoice::external);
+  EXPECT_EQ(refused.status, RunStatus::invalid_input);
+  const RunResult given = run_scenario(scenario, straight);
+  EXPECT_EQ(given.planner, PlannerChoice::straight);
+  EXPECT_EQ(given.status, RunStatus::completed) << given.message;
+  EXPECT_EQ(given.plan.trajectories.size(), scenario.vehicles.size());
 }
 
 TEST(BatchOutcomes, TheCommandRunsImportedInstancesWhoseStartsSitOnAnObstacle) {

@@ -133,15 +133,12 @@ std::optional<std::string> execution_problem(const Scenario& scenario);
 /// `profile`. Never throws for bad numbers; they come back as a status.
 RunResult execute_plan(const Scenario& scenario, const PlanResult& plan);
 
-/// Plans the scenario with the chosen planner (plan_scenario()), then executes the plan
-/// (execute_plan()). PlannerChoice::external has no planner to call: status invalid_input
-/// (use run_plan_file()).
-RunResult run_scenario(const Scenario& scenario, PlannerChoice planner);
-
-/// run_scenario() with the scenario's own planner (`planner.algorithm`).
-inline RunResult run_scenario(const Scenario& scenario) {
-  return run_scenario(scenario, scenario.planner.algorithm);
-}
+/// Plans the scenario with `planner` (plan_scenario()), or with the scenario's own
+/// `planner.algorithm` when it is nullopt, then executes the plan (execute_plan()).
+/// PlannerChoice::external has no planner to call: status invalid_input (use
+/// run_plan_file()).
+RunResult run_scenario(const Scenario& scenario,
+                       std::optional<PlannerChoice> planner = std::nullopt);
 
 /// Executes a plan made elsewhere (status PlannerStatus::external, read by
 /// read_external_plan_file()) and measures it exactly as a planned run; planner external.
