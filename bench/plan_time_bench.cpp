@@ -103,9 +103,16 @@ void plan_set(benchmark::State& state, const fs::path& dir) {
   }
   std::vector<double> wall, cpu, reference;
   long solved = 0;
+  bool reference_solved = true;
+  const auto plan_reference = [&] {
+    for (int i = 0; i < kReferencePlans; ++i) {
+      bool converged = false;
+      reference.push_back(time_plan(reference_scenario(), &converged).wall);
+      reference_solved = reference_solved && converged;
+    }
+  };
   for (auto _ : state) {
-    for (int i = 0; i < kReferencePlans; ++i)
-      reference.push_back(time_plan(reference_scenario(), nullptr).wall);
+    plan_reference();
     for (const Scenario& scenario : valid) {
       bool converged = false;
       const Seconds s = time_plan(scenario, &converged);
@@ -113,8 +120,7 @@ void plan_set(benchmark::State& state, const fs::path& dir) {
       cpu.push_back(s.cpu);
       solved += converged ? 1 : 0;
     }
-    for (int i = 0; i < kReferencePlans; ++i)
-      reference.push_back(time_plan(reference_scenario(), nullptr).wall);
+    plan_reference();
   }
   const double ref = sim::quantile(reference, 0.5);
   const double p50 = sim::quantile(wall, 0.5);
@@ -128,6 +134,7 @@ void plan_set(benchmark::State& state, const fs::path& dir) {
   state.counters["cpu_p50_s"] = sim::quantile(cpu, 0.5);
   state.counters["cpu_p90_s"] = sim::quantile(cpu, 0.9);
   state.counters["ref_s"] = ref;
+  state.counters["ref_solved"] = reference_solved ? 1.0 : 0.0;
   state.counters["ref_spread"] = *std::max_element(reference.begin(), reference.end()) /
                                  *std::min_element(reference.begin(), reference.end());
   state.counters["p50_x_ref"] = p50 / ref;
