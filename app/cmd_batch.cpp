@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -138,6 +139,12 @@ int run_batch_command(const BatchCommandOptions& opt) {
   sim::BatchSpec spec;
   if (!opt.generator.empty()) {
     if (opt.count < 1) return fail("--generator needs --count N (N >= 1)");
+    // Run i has seed --seed + i: the last one must not wrap past 2^64 - 1.
+    if (opt.seed >
+        std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(opt.count - 1))
+      return fail("--seed " + std::to_string(opt.seed) + " with --count " +
+                  std::to_string(opt.count) +
+                  ": the last run's seed would pass 18446744073709551615; give a smaller --seed");
     GeneratorRequest base;
     if (auto error = parse_generator_spec(opt.generator, base))
       return fail("--generator: " + *error);
@@ -294,7 +301,7 @@ void add_batch_command(CLI::App& app, CommandFn& selected) {
   sub->add_option("--generator,-g", opt->generator,
                   "KIND[:key=value,...], e.g. antipodal:radius=8,vehicles=6");
   sub->add_option("--count,-c", opt->count, "runs of a generator batch")
-      ->check(whole_number_between(1, 1000000000));
+      ->check(whole_number_between(1, sim::kMaxBatchRuns));
   sub->add_option("--seed", opt->seed, "seed of run 0; run i uses seed + i")
       ->check(seed_number())
       ->capture_default_str();

@@ -213,6 +213,10 @@ BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options) {
   if (options.shard.count < 1 || options.shard.index < 0 ||
       options.shard.index >= options.shard.count)
     throw std::invalid_argument("run_batch: bad shard");
+  if (spec.count > kMaxBatchRuns)
+    throw BatchInputError("a batch of " + std::to_string(spec.count) + " runs: at most " +
+                          std::to_string(kMaxBatchRuns) +
+                          " runs per batch; make a larger study of several batches");
   const auto start = Clock::now();
   nlohmann::json manifest = spec.manifest;
   manifest["runs"] = spec.count;

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <filesystem>
 #include <future>
+#include <optional>
 #include <thread>
 
 extern char** environ;
@@ -161,6 +162,65 @@ TEST(BatchGuard, WorkerThreadsThatCannotStartAreNotAnAbort) {
     EXPECT_EQ(WEXITSTATUS(status), 1) << output;
     EXPECT_NE(output.find("cannot start a worker thread"), std::string::npos) << output;
   }
+}
+
+TEST(BatchGuard, ABatchOfMoreRunsThanTheLimitIsRefusedBeforeAnythingIsWritten) {
+  const std::string dir = fresh_dir("too-many");
+  BatchSpec spec = antipodal_spec(kMaxBatchRuns + 1);
+  spec.make_run = [](long) -> RunInput { throw std::runtime_error("no run may start"); };
+  std::string error;
+  try {
+    run_batch(spec, options_for(dir));
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("a batch of 1000001 runs: at most 1000000 runs"), std::string::npos)
+      << error;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(BatchGuard, TheCommandRefusesACountAboveTheLimitAndSeedsPast2To64) {
+  // Under 4 GiB of address space, so that a batch that set out to list 10^9 runs would fail
+  // at once instead of taking the machine's memory.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  const std::string limit;  // the sanitizers' shadow memory does not fit under ulimit -v
+#else
+  const std::string limit = "ulimit -v 4194304 && ";
+#endif
+  const std::string fleetbed = test::fleetbed_program();
+  const auto batch = [&](const std::string& dir, const std::string& args) {
+    return run_shell(limit + "exec '" + fleetbed +
+                         "' batch --generator antipodal:vehicles=2 --planner straight --quiet " +
+                         args + " --out '" + dir + "'",
+                     dir + ".log");
+  };
+  for (const char* count : {"1000000000", "1000001"}) {
+    const std::string dir = fresh_dir(std::string("count-") + count);
+    const int status = batch(dir, std::string("--count ") + count);
+    const std::string output = read_file(dir + ".log");
+    ASSERT_TRUE(WIFEXITED(status)) << output;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << output;
+    EXPECT_NE(output.find("--count"), std::string::npos) << output;
+    EXPECT_NE(output.find("from 1 to 1000000, got '" + std::string(count) + "'"), std::string::npos)
+        << output;
+    EXPECT_FALSE(fs::exists(dir));
+  }
+  // Run i has seed --seed + i: the last seed must not wrap past 2^64 - 1.
+  const std::string wraps = fresh_dir("seed-wraps");
+  const int status = batch(wraps, "--count 2 --seed 18446744073709551615");
+  const std::string output = read_file(wraps + ".log");
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << output;
+  EXPECT_NE(output.find("command line: --seed 18446744073709551615 with --count 2: the last "
+                        "run's seed would pass 18446744073709551615"),
+            std::string::npos)
+      << output;
+  EXPECT_FALSE(fs::exists(wraps));
+  const std::string last = fresh_dir("seed-last");
+  ASSERT_EQ(batch(last, "--count 2 --seed 18446744073709551614"), 0) << read_file(last + ".log");
+  const ResultsFile file = read_results_csv(last + "/results.csv");
+  ASSERT_EQ(file.rows.size(), 2u);
+  EXPECT_EQ(file.rows[1].seed, std::optional<std::uint64_t>(18446744073709551615u));
 }
 
 }  // namespace

@@ -176,10 +176,16 @@ struct RunInput {
   bool plan_missing = false;
 };
 
+/// The most runs of one batch (BatchSpec::count, `fleetbed batch --count`). A million runs
+/// pin a success rate to +-0.001 (95 % Wilson half-width) and take 11 days at one second
+/// per run on one core, while the batch keeps every row in memory (a few hundred MB); a
+/// larger study is several batches with seeds apart.
+inline constexpr long kMaxBatchRuns = 1000000;
+
 /// What a batch is. `make_run` is called concurrently from the worker threads and must be
 /// deterministic (the same index gives the same scenario) and thread-safe.
 struct BatchSpec {
-  long count = 0;  ///< runs in the whole batch, indices 0 ... count - 1
+  long count = 0;  ///< runs in the whole batch, indices 0 ... count - 1, <= kMaxBatchRuns
   std::function<RunInput(long index)> make_run;
   /// The planner of every run; nullopt: each scenario's own `planner.algorithm`.
   std::optional<PlannerChoice> planner;
@@ -241,11 +247,11 @@ struct BatchOutcome {
 /// shared counter; each run has its own world. Writes batch.json, appends each finished
 /// row to results.csv in one write() and fsync()s it, then writes summary.json. Holds
 /// OUT/batch.lock (flock) throughout. Threads that cannot start leave the work to those
-/// that did (BatchOutcome::warning says so). Throws BatchInputError for a folder it may
-/// not use as asked (rows without --resume, another batch's manifest, an edited row, a
-/// folder locked by another batch), std::runtime_error for I/O errors, for no worker
-/// thread at all, or an exception escaping a run (rows written so far stay; --resume
-/// continues).
+/// that did (BatchOutcome::warning says so). Throws BatchInputError for a count above
+/// kMaxBatchRuns (before touching the folder), for a folder it may not use as asked (rows without
+/// --resume, another batch's manifest, an edited row, a folder locked by another batch),
+/// std::runtime_error for I/O errors, for no worker thread at all, or an exception escaping a run
+/// (rows written so far stay; --resume continues).
 BatchOutcome run_batch(const BatchSpec& spec, const BatchOptions& options);
 
 /// The manifest with "shard" removed: what two shards of one batch have in common.
