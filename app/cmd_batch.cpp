@@ -197,7 +197,8 @@ int run_batch_command(const BatchCommandOptions& opt) {
   try {
     outcome = sim::run_batch(spec, options);
   } catch (const sim::BatchInputError& e) {
-    return fail(e.what());
+    std::cerr << e.what() << '\n';  // about the folder's files: each message names its file
+    return kExitBadInput;
   }
   if (!outcome.warning.empty())
     std::fprintf(stderr, "batch: warning: %s\n", outcome.warning.c_str());

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -167,41 +168,71 @@ RunRow plan_missing_row(long index, const RunInput& input, const Scenario& scena
   return r;
 }
 
+/// The first key (dotted, into nested objects) whose values differ between two manifests,
+/// as `"key": A there, B in this command` (values cut at 60 characters); "" when they agree.
+std::string first_difference(const nlohmann::json& there, const nlohmann::json& here,
+                             const std::string& path = "") {
+  if (there == here) return "";
+  if (!there.is_object() || !here.is_object()) {
+    const auto shown = [](const nlohmann::json& value) {
+      std::string text = value.is_null() ? "nothing" : value.dump();
+      return text.size() > 60 ? text.substr(0, 57) + "..." : text;
+    };
+    return "\"" + path + "\": " + shown(there) + " there, " + shown(here) + " in this command";
+  }
+  std::set<std::string> keys;
+  for (const nlohmann::json* m : {&there, &here})
+    for (const auto& item : m->items()) keys.insert(item.key());
+  const nlohmann::json missing;  // null: the key is not there
+  for (const std::string& key : keys) {
+    const std::string difference = first_difference(there.contains(key) ? there[key] : missing,
+                                                    here.contains(key) ? here[key] : missing,
+                                                    path.empty() ? key : path + "." + key);
+    if (!difference.empty()) return difference;
+  }
+  return "";
+}
+
 /// Checks the folder against the batch and returns the rows already done (for --resume).
+/// Every refusal names the file it is about (and the line of results.csv).
 std::vector<RunRow> prepare_folder(const BatchSpec& spec, const BatchOptions& options,
                                    const nlohmann::json& manifest) {
   const std::string results_path = join_path(options.out_dir, "results.csv");
+  const std::string manifest_path = join_path(options.out_dir, "batch.json");
   const auto previous_manifest = detail::read_manifest(options.out_dir);
   ResultsFile existing = read_results_csv(results_path);
+  const std::string runs = std::to_string(existing.rows.size()) + " runs";
   if (!options.resume) {
     if (!existing.rows.empty())
-      throw BatchInputError(results_path + " already holds " +
-                            std::to_string(existing.rows.size()) +
-                            " runs: pass --resume to continue that batch, or choose another --out");
+      throw BatchInputError(results_path + ": already holds " + runs +
+                            "; pass --resume to continue that batch, or choose another --out");
     existing = ResultsFile{};
   } else if (!existing.rows.empty() || previous_manifest) {
     if (!previous_manifest)
-      throw BatchInputError(
-          options.out_dir +
-          " has results.csv but no batch.json: cannot check it is the same batch");
+      throw BatchInputError(manifest_path + ": missing, so the " + runs + " of " + results_path +
+                            " cannot be checked to be of this batch; choose another --out");
     if (*previous_manifest != manifest)
-      throw BatchInputError(options.out_dir +
-                            "/batch.json describes a different batch (generator, seed, count, "
-                            "scenarios, planner settings or shard); resume only the same command");
+      throw BatchInputError(manifest_path + ": describes a different batch (" +
+                            first_difference(*previous_manifest, manifest) +
+                            "); resume only the same command");
   }
-  std::set<long> seen;
-  for (const RunRow& r : existing.rows) {
-    if (r.index >= spec.count || !options.shard.contains(r.index))
-      throw BatchInputError(results_path + ": run " + std::to_string(r.index) +
-                            " does not belong to this batch or shard");
-    if (!seen.insert(r.index).second)
-      throw BatchInputError(results_path + ": run " + std::to_string(r.index) + " appears twice");
+  std::map<long, std::size_t> line_of;  // run index -> its line in results.csv
+  for (std::size_t i = 0; i < existing.rows.size(); ++i) {
+    const long index = existing.rows[i].index;
+    const std::string at = results_path + ":" + std::to_string(i + 2) + ": run " +
+                           std::to_string(index);  // line 1 is the header
+    if (index >= spec.count || !options.shard.contains(index))
+      throw BatchInputError(at + " does not belong to this batch or shard");
+    const auto [first, inserted] = line_of.emplace(index, i + 2);
+    if (!inserted)
+      throw BatchInputError(at + " appears twice (first on line " + std::to_string(first->second) +
+                            ")");
   }
   // Drop a partial last row (a kill mid-write) and, without --resume, everything.
   const off_t keep = static_cast<off_t>(existing.complete_bytes);
   if (::truncate(results_path.c_str(), keep) != 0 && errno != ENOENT)
     throw std::runtime_error("cannot truncate " + results_path + ": " + std::strerror(errno));
-  write_file_atomic(join_path(options.out_dir, "batch.json"), detail::dump_json(manifest));
+  write_file_atomic(manifest_path, detail::dump_json(manifest));
   return existing.rows;
 }
 

@@ -223,5 +223,44 @@ TEST(BatchGuard, TheCommandRefusesACountAboveTheLimitAndSeedsPast2To64) {
   EXPECT_EQ(file.rows[1].seed, std::optional<std::uint64_t>(18446744073709551615u));
 }
 
+TEST(BatchGuard, TheCommandsRefusalsOfAFolderNameItsFileAndLine) {
+  const std::string dir = fresh_dir("refusals");
+  const std::string log = dir + ".log";
+  const auto batch = [&](const std::string& args) {
+    const int status = run_shell("exec '" + test::fleetbed_program() +
+                                     "' batch --generator antipodal:vehicles=2 --count 2 "
+                                     "--planner straight --quiet --out '" +
+                                     dir + "' " + args,
+                                 log);
+    EXPECT_TRUE(WIFEXITED(status));
+    return WEXITSTATUS(status);
+  };
+  // Each refusal is one line that begins with the file it is about, exit status 2.
+  const auto expect_refusal = [&](const std::string& args, const std::string& message) {
+    EXPECT_EQ(batch(args), 2) << args;
+    EXPECT_EQ(read_file(log), message + "\n") << args;
+  };
+  ASSERT_EQ(batch("--seed 7"), 0) << read_file(log);
+  const std::string results = dir + "/results.csv", manifest = dir + "/batch.json";
+  expect_refusal("--seed 7", results +
+                                 ": already holds 2 runs; pass --resume to continue that "
+                                 "batch, or choose another --out");
+  expect_refusal("--seed 8 --resume", manifest +
+                                          ": describes a different batch (\"source.seed\": 7 "
+                                          "there, 8 in this command); resume only the same "
+                                          "command");
+  const std::string text = read_file(results);
+  const std::size_t row0 = text.find('\n') + 1;
+  write_file(results, text + text.substr(row0, text.find('\n', row0) + 1 - row0));
+  expect_refusal("--seed 7 --resume", results + ":4: run 0 appears twice (first on line 2)");
+  fs::remove(manifest);
+  expect_refusal("--seed 7 --resume", manifest + ": missing, so the 3 runs of " + results +
+                                          " cannot be checked to be of this batch; choose "
+                                          "another --out");
+  write_file(results, text);  // the rows alone, without their batch.json: still refused
+  EXPECT_EQ(batch("--seed 7 --resume"), 2);
+  EXPECT_EQ(read_file(results), text);
+}
+
 }  // namespace
 }  // namespace fleetbed::sim
