@@ -5,8 +5,8 @@
 // (plan_scenario(); the default preset plans with `search`), planning only, one instance at a
 // time on this one thread. Baseline in the same process: the CL-CBS 50x50 ex0 fixture
 // (10 cars, tests/data/clcbs) planned with the defaults, three times before and three times
-// after each set; the set's p50 and p90 are also given as multiples of its median, so that
-// the figures scale to another machine.
+// after each set; the set's p50 and p90 of CPU time are also given as multiples of the
+// baseline's median CPU time, so that the figures scale to another machine.
 //
 //   plan_time_bench --instances=SET [--instances=SET2 ...] [benchmark flags]
 //   FLEETBED_PLAN_TIME_SETS=SET[:SET2...] plan_time_bench
@@ -101,13 +101,15 @@ void plan_set(benchmark::State& state, const fs::path& dir) {
     state.SkipWithError(("no valid instance in " + dir.string()).c_str());
     return;
   }
-  std::vector<double> wall, cpu, reference;
+  std::vector<double> wall, cpu, reference_wall, reference_cpu;
   long solved = 0;
   bool reference_solved = true;
   const auto plan_reference = [&] {
     for (int i = 0; i < kReferencePlans; ++i) {
       bool converged = false;
-      reference.push_back(time_plan(reference_scenario(), &converged).wall);
+      const Seconds s = time_plan(reference_scenario(), &converged);
+      reference_wall.push_back(s.wall);
+      reference_cpu.push_back(s.cpu);
       reference_solved = reference_solved && converged;
     }
   };
@@ -122,23 +124,25 @@ void plan_set(benchmark::State& state, const fs::path& dir) {
     }
     plan_reference();
   }
-  const double ref = sim::quantile(reference, 0.5);
-  const double p50 = sim::quantile(wall, 0.5);
-  const double p90 = sim::quantile(wall, 0.9);
+  // The ratios are of CPU times, which other processes on the machine disturb less.
+  const double ref_cpu = sim::quantile(reference_cpu, 0.5);
+  const double cpu_p50 = sim::quantile(cpu, 0.5);
+  const double cpu_p90 = sim::quantile(cpu, 0.9);
   state.counters["files"] = static_cast<double>(files);
   state.counters["instances"] = static_cast<double>(valid.size());
   state.counters["solved"] = static_cast<double>(solved);
-  state.counters["p50_s"] = p50;
-  state.counters["p90_s"] = p90;
+  state.counters["p50_s"] = sim::quantile(wall, 0.5);
+  state.counters["p90_s"] = sim::quantile(wall, 0.9);
   state.counters["max_s"] = *std::max_element(wall.begin(), wall.end());
-  state.counters["cpu_p50_s"] = sim::quantile(cpu, 0.5);
-  state.counters["cpu_p90_s"] = sim::quantile(cpu, 0.9);
-  state.counters["ref_s"] = ref;
+  state.counters["cpu_p50_s"] = cpu_p50;
+  state.counters["cpu_p90_s"] = cpu_p90;
+  state.counters["ref_s"] = sim::quantile(reference_wall, 0.5);
+  state.counters["ref_cpu_s"] = ref_cpu;
   state.counters["ref_solved"] = reference_solved ? 1.0 : 0.0;
-  state.counters["ref_spread"] = *std::max_element(reference.begin(), reference.end()) /
-                                 *std::min_element(reference.begin(), reference.end());
-  state.counters["p50_x_ref"] = p50 / ref;
-  state.counters["p90_x_ref"] = p90 / ref;
+  state.counters["ref_spread"] = *std::max_element(reference_cpu.begin(), reference_cpu.end()) /
+                                 *std::min_element(reference_cpu.begin(), reference_cpu.end());
+  state.counters["p50_x_ref"] = cpu_p50 / ref_cpu;
+  state.counters["p90_x_ref"] = cpu_p90 / ref_cpu;
 }
 
 // The sets named by --instances=DIR (removed from argv) and FLEETBED_PLAN_TIME_SETS.
