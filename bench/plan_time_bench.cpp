@@ -8,7 +8,7 @@
 // after each set; the set's p50 and p90 of CPU time are also given as multiples of the
 // baseline's median CPU time, so that the figures scale to another machine.
 //
-//   plan_time_bench --instances=SET [--instances=SET2 ...] [benchmark flags]
+//   plan_time_bench --instances=SET [--instances=SET2 ...] [--times=FILE.csv] [benchmark flags]
 //   FLEETBED_PLAN_TIME_SETS=SET[:SET2...] plan_time_bench
 //
 // Without a set it prints how to make one and runs nothing (exit status 0). Percentiles are
@@ -39,6 +39,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kReferencePlans = 3;  // before the set, and as many after it
+
+// --times=FILE: one row per plan (set, instance, vehicles, converged, wall_s, cpu_s).
+std::FILE* times_file = nullptr;
 
 // Wall and CPU seconds of one call (CPU time of this thread).
 struct Seconds {
@@ -84,7 +87,20 @@ std::vector<fs::path> instance_files(const fs::path& dir) {
   return files;
 }
 
+// A set's name: its folder's name.
+std::string set_name(const fs::path& dir) {
+  fs::path normal = fs::absolute(dir).lexically_normal();
+  if (normal.filename().empty()) normal = normal.parent_path();  // "set/"
+  return normal.filename().string();
+}
+
 void plan_set(benchmark::State& state, const fs::path& dir) {
+  const std::string set = set_name(dir);
+  const auto record = [&](const Scenario& scenario, const Seconds& s, bool converged) {
+    if (times_file)
+      std::fprintf(times_file, "%s,%s,%zu,%d,%.6f,%.6f\n", set.c_str(), scenario.name.c_str(),
+                   scenario.vehicles.size(), converged ? 1 : 0, s.wall, s.cpu);
+  };
   // Load everything first, so that the timed loop plans only.
   std::vector<Scenario> valid;
   long files = 0;
@@ -108,6 +124,7 @@ void plan_set(benchmark::State& state, const fs::path& dir) {
     for (int i = 0; i < kReferencePlans; ++i) {
       bool converged = false;
       const Seconds s = time_plan(reference_scenario(), &converged);
+      record(reference_scenario(), s, converged);
       reference_wall.push_back(s.wall);
       reference_cpu.push_back(s.cpu);
       reference_solved = reference_solved && converged;
@@ -118,6 +135,7 @@ void plan_set(benchmark::State& state, const fs::path& dir) {
     for (const Scenario& scenario : valid) {
       bool converged = false;
       const Seconds s = time_plan(scenario, &converged);
+      record(scenario, s, converged);
       wall.push_back(s.wall);
       cpu.push_back(s.cpu);
       solved += converged ? 1 : 0;
@@ -149,12 +167,21 @@ void plan_set(benchmark::State& state, const fs::path& dir) {
 std::vector<fs::path> sets_from(int* argc, char** argv) {
   std::vector<fs::path> sets;
   const char* flag = "--instances=";
+  const char* times = "--times=";
   int kept = 1;
   for (int i = 1; i < *argc; ++i) {
-    if (std::strncmp(argv[i], flag, std::strlen(flag)) == 0)
+    if (std::strncmp(argv[i], flag, std::strlen(flag)) == 0) {
       sets.emplace_back(argv[i] + std::strlen(flag));
-    else
+    } else if (std::strncmp(argv[i], times, std::strlen(times)) == 0) {
+      times_file = std::fopen(argv[i] + std::strlen(times), "w");
+      if (!times_file) {
+        std::fprintf(stderr, "plan_time_bench: cannot write %s\n", argv[i] + std::strlen(times));
+        std::exit(2);
+      }
+      std::fprintf(times_file, "set,instance,vehicles,converged,wall_s,cpu_s\n");
+    } else {
       argv[kept++] = argv[i];
+    }
   }
   *argc = kept;
   if (const char* env = std::getenv("FLEETBED_PLAN_TIME_SETS")) {
@@ -192,9 +219,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "plan_time_bench: %s: not a directory\n", dir.string().c_str());
       return 2;
     }
-    fs::path normal = fs::absolute(dir).lexically_normal();
-    if (normal.filename().empty()) normal = normal.parent_path();  // "set/"
-    const std::string name = "BM_PlanSet/" + normal.filename().string();
+    const std::string name = "BM_PlanSet/" + fleetbed::set_name(dir);
     benchmark::RegisterBenchmark(name.c_str(), fleetbed::plan_set, dir)
         ->Iterations(1)
         ->Unit(benchmark::kSecond)
@@ -202,5 +227,6 @@ int main(int argc, char** argv) {
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  if (fleetbed::times_file) std::fclose(fleetbed::times_file);
   return 0;
 }
