@@ -3,6 +3,8 @@
 // each near miss between samples by bisection.
 #include "plan/plan_check_sampled.h"
 
+#include "plan/lowest_gap.h"
+
 #include "fleetbed/core/physics_limits.h"
 #include "fleetbed/core/uniform_grid.h"
 #include "fleetbed/core/vehicle_model.h"
@@ -15,9 +17,7 @@
 namespace fleetbed::check {
 namespace {
 
-/// Bisection ends when a footprint point moves at most this far (m) over the interval: a gap
-/// within it of the contact distance may count as touching.
-constexpr double kContactResolution = 1e-3;
+using gap::lowest_gap;
 
 /// Pose at time t (s): linear between waypoints, the heading turned the short way; before
 /// the start and after the end the vehicle stands at its first or last waypoint.
@@ -60,24 +60,6 @@ double margin_inside(const Bounds& b, const std::vector<Vec2>& corners) {
   for (const Vec2& c : corners)
     m = std::min({m, c.x() - b.min.x(), b.max.x() - c.x(), c.y() - b.min.y(), b.max.y() - c.y()});
   return m;
-}
-
-/// The lowest value a gap g(t) (m; here a distance minus the contact distance) can take on
-/// [t0, t1], given g0 = g(t0), g1 = g(t1) and that g changes no faster than `rate` (m/s): a
-/// bound that is positive only when g stays positive. Where the bound from the two ends,
-/// (g0 + g1 - rate (t1 - t0)) / 2, is not positive, the interval is halved, until over it g
-/// can change by at most kContactResolution.
-template <class Gap>
-double lowest_gap(const Gap& gap, double t0, double g0, double t1, double g1, double rate) {
-  if (g0 <= 0.0 || g1 <= 0.0) return std::min(g0, g1);
-  const double change = rate * (t1 - t0);
-  const double bound = 0.5 * (g0 + g1 - change);
-  if (bound > 0.0 || change <= kContactResolution) return bound;
-  const double tm = 0.5 * (t0 + t1);
-  const double gm = gap(tm);
-  const double first = lowest_gap(gap, t0, g0, tm, gm, rate);
-  if (first <= 0.0) return first;
-  return std::min(first, lowest_gap(gap, tm, gm, t1, g1, rate));
 }
 
 /// Reports contiguous runs of one contact: the first moment, and the deepest amount. Each

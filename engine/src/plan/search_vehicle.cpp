@@ -1,5 +1,7 @@
 #include "plan/search_vehicle.h"
 
+#include "plan/lowest_gap.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -132,6 +134,19 @@ class VehicleSearch {
     return world_.static_free(pose) || (tight_ && world_.static_excess(pose) > kEndMargin);
   }
 
+  // True if the car's excess over the contact distance stays above kEndMargin from `a` to
+  // `b` (excesses ea and eb there), the poses between interpolated as the checker does
+  // (position linear, heading turned the short way) and bisected by its rule (lowest_gap.h).
+  bool clear_between(const Pose& a, double ea, const Pose& b, double eb, double reach) const {
+    const double turn = std::remainder(b.heading - a.heading, 2.0 * kPi);
+    const double motion = (b.position() - a.position()).norm() + std::abs(turn) * reach;
+    const auto above_margin = [&](double f) {
+      const Vec2 x = (1.0 - f) * a.position() + f * b.position();
+      return world_.static_excess({x.x(), x.y(), a.heading + f * turn}) - kEndMargin;
+    };
+    return gap::lowest_gap(above_margin, 0.0, ea - kEndMargin, 1.0, eb - kEndMargin, motion) > 0.0;
+  }
+
   // True if `pose` lies within the vehicle's length of its start or goal.
   bool near_ends(const Pose& pose) const {
     const double zone = p_.spec->model.length;
@@ -141,10 +156,10 @@ class VehicleSearch {
 
   // True if the static test passes at every kStaticStride-th driven sample from `first` on
   // and the last. A tight vehicle tests every sample: one that keeps obstacle_clearance
-  // passes (no point moves more than sample_motion from or to it, which the clearance
-  // covers), and near its ends one that does not passes when the car's excess over the
+  // passes, and near its ends one that does not passes when the car's excess over the
   // contact distance stays above kEndMargin from the sample before (`before` for the first)
-  // to it, by the bound of CollisionWorld::static_excess().
+  // to it and from it to the next (clear_between(): where an arc meets a straight a body
+  // corner moves up to 0.3 m in one sample, far more than sample_motion).
   bool static_free(const Samples& s, std::size_t first, const Pose& before) const {
     if (!tight_) {
       for (std::size_t i = first; i < s.poses.size(); ++i)
@@ -154,24 +169,25 @@ class VehicleSearch {
       return true;
     }
     const double reach = p_.spec->model.bounding_radius();
+    const double unknown = std::numeric_limits<double>::quiet_NaN();
     const Pose* prev = &before;
-    double prev_excess = std::numeric_limits<double>::quiet_NaN();  // not yet needed
+    bool prev_tight = !world_.static_free(before);  // it keeps less than obstacle_clearance
+    double prev_excess = unknown;
     for (std::size_t i = first; i < s.poses.size(); ++i) {
       const Pose& pose = s.poses[i];
-      if (world_.static_free(pose)) {
+      const bool free = world_.static_free(pose);
+      if (free && !prev_tight) {
         prev = &pose;
-        prev_excess = std::numeric_limits<double>::quiet_NaN();
+        prev_excess = unknown;
         continue;
       }
-      if (!near_ends(pose)) return false;
+      if (!free && !near_ends(pose)) return false;
       const double excess = world_.static_excess(pose);
       if (!(excess > kEndMargin)) return false;
       if (std::isnan(prev_excess)) prev_excess = world_.static_excess(*prev);
-      const double motion =
-          (pose.position() - prev->position()).norm() +
-          std::abs(std::remainder(pose.heading - prev->heading, 2.0 * kPi)) * reach;
-      if (!(0.5 * (prev_excess + excess - motion) > kEndMargin)) return false;
+      if (!clear_between(*prev, prev_excess, pose, excess, reach)) return false;
       prev = &pose;
+      prev_tight = !free;
       prev_excess = excess;
     }
     return true;
