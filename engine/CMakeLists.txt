@@ -50,6 +50,7 @@ target_sources(fleetbed_engine PRIVATE
   src/plan/refine_offsets.cpp
   src/plan/refine_planner.cpp
   src/plan/search_motion.cpp
+  src/plan/search_ramp.cpp
   src/plan/search_planner.cpp
   src/plan/search_priorities.cpp
   src/plan/search_problem.cpp

@@ -123,10 +123,11 @@ TEST(SearchPlanner, AGoalStraightAheadGetsAStraightPlanOfThatLength) {
   EXPECT_EQ(t.points.back(), Vec2(10, 0));
   EXPECT_FALSE(t.has_reverse());
   // A trapezoid at 0.8 of 1.5 m/s and half of 1 m/s^2: 2.4 s up over 1.44 m, 7.12 m at
-  // 1.2 m/s, 2.4 s down, 10 / 1.2 + 2.4 s; at most 1 % of the acceleration is kept back
-  // (chords against arcs), and the stop may lose one sample.
+  // 1.2 m/s, 2.4 s down, 10 / 1.2 + 2.4 s; at most 3 % of the acceleration is kept back
+  // (2 % for the curvature ramps, 1 % for chords against arcs), and the stop may lose one
+  // sample.
   EXPECT_GE(t.duration(), 10.0 / 1.2 + 2.4 - 1e-9);
-  EXPECT_LE(t.duration(), 10.0 / 1.2 + 1.2 / 0.495 + t.dt);
+  EXPECT_LE(t.duration(), 10.0 / 1.2 + 1.2 / 0.485 + t.dt);
   EXPECT_LE(max_speed(t), 1.2 * (1 + 1e-9));
   ASSERT_TRUE(t.end_headings);
   EXPECT_EQ(t.end_headings->goal, 0.0);
@@ -157,17 +158,58 @@ TEST(SearchPlanner, AUTurnTwoMetresWideKeepsEveryStretchWithinTheLock) {
 }
 
 // Known failure: a car's rear wheels roll, they do not slide, but where an arc of a plan
-// meets a straight the checker's heading (and the search's body) turns by the arc's slip at
-// one waypoint, so the rear axle, L / 2 behind, jumps sideways by about L / 2 x 0.17 rad
-// there (a real car turns its heading over about L / 2 of path as its steering turns).
-// The requirement is kSideslip over a plan; the search's curves switch curvature at once,
-// so they cannot meet it. When they become curvature-continuous this becomes EXPECT_LE.
+// meets a straight the checker's heading (and the search's body) turns by the arc's slip,
+// so the rear axle, L / 2 behind, moves sideways by about L / 2 x 0.17 rad there. The
+// curvature ramps spread that over the ramp (the test above) but do not remove it: the
+// heading tangent - asin(kappa L / 2) is the bicycle's on arcs only, and while the plan's
+// curves are the body centre's the rear axle slides by L / 2 times the change of slip
+// wherever their curvature changes. The requirement is kSideslip over a plan; it needs the
+// rear axle's curves (and the centre's path derived from them) to become EXPECT_LE.
 TEST(SearchPlanner, KnownFailureTheRearAxleSlidesWhereArcsMeetStraights) {
   const Scenario s = open_yard({car("a", {0, 0, 0}, {0, 2, kPi})});
   const PlanResult plan = plan_search(s);
   ASSERT_EQ(plan.status, PlannerStatus::converged) << plan.message;
   EXPECT_GT(rear_axle_sideslip(plan.trajectories.at(0), s.vehicles[0]), kSideslip)
       << "fixed: turn this known failure into a requirement";
+}
+
+// Where an arc meets a straight, a car's heading turns as its steering turns, never at
+// once. A quarter turn, straight, left, straight, driven at cruise through both junctions. The
+// plan's curvature ramps over SearchParams::curvature_ramp (3) times the path the steering needs at
+// its rate from one arc to the opposite, so that where the car cruises its body heading (the
+// checker's) turns per metre by at most the arc's curvature kappa_c plus the slip, about kappa_c L
+// / 2 each side of a straight, over half the ramp. The agv: R_min = 0.8 / tan 35 deg = 1.14252 m,
+// arcs of the rear axle at 2 R_min (kappa 0.437630), the centre's at hypot(2.28504, 0.4) = 2.31978
+// m (kappa_c 0.431075); at 1.2 m/s and 60 deg/s the steering's 2 atan(0.8 x 0.437630) = 0.673960
+// rad take 0.771814 m, the ramp 2.315441 m: kappa_c + 0.8 kappa_c / 2.315441 = 0.580014 rad/m.
+// Without the ramps the body turns by the slip, asin(0.431075 x 0.4) = 0.17 rad, over the two
+// chords of 3.4 cm at cruise that the checker's heading at a waypoint spans: 2.5 rad/m.
+TEST(SearchPlanner, WhereACarCruisesItsBodyTurnsGraduallyWhereArcsMeetStraights) {
+  const Scenario s = open_yard({car("a", {0, 0, 0}, {12, 5, kPi / 2})});
+  const VehicleModel& m = s.vehicles[0].model;
+  const double cruise = 1.2, kappa_c = 0.431075, bound = 0.580014;
+  SearchParams no_ramps;
+  no_ramps.curvature_ramp = 0.0;
+  for (const SearchParams& params : {SearchParams{}, no_ramps}) {
+    const PlanResult plan = plan_search(s, params);
+    ASSERT_EQ(plan.status, PlannerStatus::converged) << plan.message;
+    const Trajectory& t = plan.trajectories.at(0);
+    EXPECT_TRUE(check_plan(s, plan.trajectories).valid());
+    const std::vector<double> h = waypoint_headings(t, 0.0, kPi / 2, m.wheelbase);
+    double steepest = 0.0;
+    for (std::size_t k = 1; k + 2 < t.points.size(); ++k) {
+      const double before = (t.points[k] - t.points[k - 1]).norm() / t.dt;
+      const double chord = (t.points[k + 1] - t.points[k]).norm();
+      const double after = (t.points[k + 2] - t.points[k + 1]).norm() / t.dt;
+      if (std::min({before, chord / t.dt, after}) < 0.9 * cruise) continue;
+      steepest = std::max(steepest, std::abs(wrap_angle(h[k + 1] - h[k])) / chord);
+    }
+    if (params.curvature_ramp > 0.0)
+      EXPECT_LE(steepest, 1.1 * bound);
+    else
+      EXPECT_GT(steepest, 2.5);          // what the ramps are for
+    EXPECT_GT(steepest, 0.9 * kappa_c);  // it cruises on the arc
+  }
 }
 
 TEST(SearchPlanner, ACarFacingAWallHalfAMetreAwayReachesAGoalBehindItByReversing) {

@@ -52,3 +52,6 @@ target_include_directories(search_space_test PRIVATE ${PROJECT_SOURCE_DIR}/engin
 fleetbed_add_test(search_priorities_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_priorities_test.cpp LIBS fleetbed::engine)
 target_include_directories(search_priorities_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fleetbed_add_test(search_ramp_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plan/search_ramp_test.cpp LIBS fleetbed::engine)
+target_include_directories(search_ramp_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)

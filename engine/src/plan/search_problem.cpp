@@ -1,11 +1,16 @@
 #include "plan/search_problem.h"
 
+#include "plan/search_ramp.h"
 #include "plan/search_space.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace fleetbed::search {
+
+namespace {
+constexpr double kRampAccelShare = 0.02;
+}  // namespace
 
 Bounds search_area(const Scenario& scenario) {
   if (scenario.world.bounds) return *scenario.world.bounds;
@@ -42,6 +47,7 @@ std::optional<std::string> settings_problem(const Scenario& scenario, const Sear
       !(sp.retry_weight == 0.0 ||
         (sp.retry_weight >= sp.heuristic_weight && sp.retry_weight <= 100.0)) ||
       sp.first_expansions < 1 || !(sp.wait_duration > 0.0) ||
+      !(sp.curvature_ramp >= 0.0 && sp.curvature_ramp <= 100.0) || sp.ramp_expansions < 0 ||
       !(sp.goal_straight_lookaheads >= 0.0) ||
       !(sp.accel_fraction > 0.0 && sp.accel_fraction <= 1.0) ||
       !(sp.turn_radius_factor >= 1.0 && sp.turn_radius_factor <= 10.0) || sp.heading_bins < 4 ||
@@ -73,8 +79,10 @@ VehicleProblem vehicle_problem(const Scenario& scenario, const VehicleSpec& vehi
   // a share (v dt)^2 / (24 R^2), so where arc and straight meet the chord speed jumps by
   // up to v^3 dt / (24 R^2) in one dt. Twice that, at the faster gear, is kept back.
   const double fastest = sp.cruise_speed_fraction * std::max(m.max_speed, m.max_reverse_speed);
+  // The curvature ramps (search_ramp.h) change the speeds by a share of a percent: a
+  // fiftieth of the acceleration is kept back for them too.
   p.accel = std::max(0.5 * sp.accel_fraction * m.max_accel,
-                     sp.accel_fraction * m.max_accel -
+                     (1.0 - kRampAccelShare) * sp.accel_fraction * m.max_accel -
                          fastest * fastest * fastest * dt / (12.0 * p.radius * p.radius));
   // Cells of a quarter of the car's width (or radius); a primitive leaves its cell.
   p.cell = 0.25 * std::min(m.width, p.radius);
@@ -94,6 +102,9 @@ VehicleProblem vehicle_problem(const Scenario& scenario, const VehicleSpec& vehi
     gm.creep_peak = p.accel * gm.creep_moves * dt;
   }
   p.goal_straight = sp.goal_straight_lookaheads * scenario.tracker.lookahead;
+  p.ramp =
+      sp.curvature_ramp *
+      curvature_ramp_length(m, fastest, 1.0 / (sp.turn_radius_factor * m.min_turning_radius()));
   p.wait_samples = std::max(1, static_cast<int>(std::ceil(sp.wait_duration / dt)));
   p.dwell_samples = static_cast<int>(std::ceil(sp.cusp_dwell / dt));
   return p;

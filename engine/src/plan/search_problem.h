@@ -32,6 +32,7 @@ struct VehicleProblem {
   int wait_samples = 0;        // samples per wait
   int dwell_samples = 0;       // samples standing at a cusp
   double goal_straight = 0.0;  // m of straight the shot ends in
+  double ramp = 0.0;           // m, curvature_ramp x curvature_ramp_length() of its arcs
 
   const GearMotion& in(Gear g) const { return g == Gear::forward ? forward : reverse; }
   bool can_reverse() const { return params->allow_reverse && reverse.speed > 0.0; }

@@ -1,6 +1,7 @@
 #include "plan/search_vehicle.h"
 
 #include "plan/lowest_gap.h"
+#include "plan/search_ramp.h"
 
 #include <algorithm>
 #include <cmath>
@@ -92,6 +93,12 @@ class VehicleSearch {
           out.samples = std::move(shot);
           return std::move(out);
         }
+      // A path that is not clear with its whole ramp is kept while the search looks for one
+      // that is, ramp_expansions at most.
+      if (fallback_ && (out.expansions >= budget_ || out.expansions >= ramp_deadline_)) {
+        out.samples = std::move(fallback_);
+        return std::move(out);
+      }
       if (out.expansions >= budget_) {
         out.reason = "no path within " + std::to_string(budget_) + " expansions";
         out.exhausted = true;
@@ -99,6 +106,10 @@ class VehicleSearch {
       }
       ++out.expansions;
       expand(id);
+    }
+    if (fallback_) {
+      out.samples = std::move(fallback_);
+      return std::move(out);
     }
     out.reason = "no path: every reachable state was searched";
     return std::move(out);
@@ -323,7 +334,31 @@ class VehicleSearch {
         charge_blocker(blocker, std::numeric_limits<long>::max());
         continue;
       }
-      return joined(id, *s);
+      Samples path = joined(id, *s);
+      // The path with its curvature ramped, tested again (its bodies turn where a car's
+      // turn): over the whole ramp, else half and a quarter of it, else as it was. One that
+      // is not clear with the whole ramp is kept as the fallback while the search goes on for
+      // ramp_expansions (run()).
+      if (!(p_.ramp > 0.0)) return path;
+      const RampBounds bounds{wheelbase(), 1.0 / centre_turning_radius(p_.spec->model),
+                              p_.params->accel_fraction * p_.spec->model.max_accel, p_.dt};
+      std::optional<Samples> best;
+      for (const double share : {1.0, 0.5, 0.25}) {
+        std::optional<Samples> ramped =
+            ramp_curvature(path, share * p_.ramp, p_.spec->start.heading, goal.heading, bounds);
+        if (!ramped) continue;  // bent or sped up past the bounds: a shorter ramp may not
+        if (static_free(*ramped, 1, ramped->poses.front()) &&
+            world_.dynamic_free(ramped->poses, 0, reserved_)) {
+          if (share == 1.0) return ramped;
+          best = std::move(ramped);
+          break;
+        }
+      }
+      if (!fallback_) {
+        fallback_ = best ? std::move(best) : std::move(path);
+        ramp_deadline_ = out_.expansions + p_.params->ramp_expansions;
+      }
+      continue;
     }
     return std::nullopt;
   }
@@ -366,6 +401,10 @@ class VehicleSearch {
 
   double weight_ = 1.0;
   int budget_ = 0;
+  // The first path found that is not clear with the whole ramp, at its longest clear ramp
+  // (or none), and the expansion count at which the search returns it.
+  mutable std::optional<Samples> fallback_;
+  mutable int ramp_deadline_ = 0;
   mutable VehicleOutcome out_;  // filled as the search runs
   const VehicleProblem& p_;
   const CollisionWorld& world_;

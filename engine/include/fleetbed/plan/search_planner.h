@@ -27,6 +27,16 @@ struct SearchParams {
   /// centre's radius follows. Measured on CL-CBS instances and the generators
   /// (docs/planner.md): at 1.15 most vehicles timed out beside their goals.
   double turn_radius_factor = 2.0;
+  /// Where a plan's curvature changes it ramps over this many times the path a car cruising
+  /// at the plan's speed needs to turn its steering, at max_steer_rate, from one of the
+  /// plan's arcs to the opposite one (curvature ramps, docs/planner.md; 0: none). At 3 a car
+  /// of the clcbs or agv model in Box2D keeps its footprint within 0.10 m of the plan's on
+  /// turns where it strays 0.25-0.35 m without ramps; longer ramps gain nothing more.
+  double curvature_ramp = 3.0;
+  /// A vehicle whose path comes too near an obstacle or wall once its curvature is ramped
+  /// keeps it, at the longest ramp that is clear (or none), and searches on this many
+  /// expansions for a path that is clear with the whole ramp.
+  int ramp_expansions = 1000;
   /// Every plan ends in a straight this many times the scenario's tracker.lookahead (l_min)
   /// long: pure pursuit, its lookahead on that straight as the car brakes, stops on the line
   /// instead of cutting the last arc beside the goal. 0: the shot ends as it may.
