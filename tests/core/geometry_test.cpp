@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace fleetbed {
 namespace {
@@ -136,6 +137,32 @@ TEST(Geometry, RectangleCorners) {
   EXPECT_NEAR(c[0].y(), -1.0, 1e-12);
   EXPECT_GT(polygon_signed_area2(c), 0.0);
   EXPECT_NEAR(polygon_signed_area2(c), 16.0, 1e-12);
+}
+
+TEST(Geometry, MarginInsideBoundsByHand) {
+  // A 2 m x 1 m box car (the footprint body_rectangle() gives) in the box [0, 10] x [0, 6].
+  const Bounds box{Vec2(0.0, 0.0), Vec2(10.0, 6.0)};
+  const auto car = [](double x, double y, double heading_deg) {
+    return rectangle_corners({x, y}, deg_to_rad(heading_deg), 2.0, 1.0);
+  };
+  // Heading 0: the corners span x +-1 and y +-0.5 around the centre.
+  EXPECT_DOUBLE_EQ(margin_inside(box, car(5.0, 3.0, 0.0)), 2.5);   // 3 - 0.5 to top and bottom
+  EXPECT_DOUBLE_EQ(margin_inside(box, car(8.5, 3.0, 0.0)), 0.5);   // 10 - 9.5 to the right
+  EXPECT_DOUBLE_EQ(margin_inside(box, car(1.0, 3.0, 0.0)), 0.0);   // the rear on x = 0
+  EXPECT_DOUBLE_EQ(margin_inside(box, car(0.5, 3.0, 0.0)), -0.5);  // 0.5 m beyond x = 0
+  // Beyond two sides (x by 0.5, y by 0.25): the farther one counts.
+  EXPECT_DOUBLE_EQ(margin_inside(box, car(0.5, 0.25, 0.0)), -0.5);
+  // Heading 45 deg: each corner (+-1, +-0.5) turned lies (1 + 0.5) / sqrt(2) from the centre
+  // along x and y at most.
+  const double reach = 1.5 / std::sqrt(2.0);                                 // 1.0607 m
+  EXPECT_NEAR(margin_inside(box, car(5.0, 3.0, 45.0)), 3.0 - reach, 1e-12);  // 1.9393 m
+  EXPECT_NEAR(margin_inside(box, car(reach, 3.0, 45.0)), 0.0, 1e-12);        // on x = 0
+  EXPECT_NEAR(margin_inside(box, car(5.0, 5.5, 45.0)), 0.5 - reach, 1e-12);  // 0.56 m above
+  // Turned 45 deg the car reaches farther sideways than at 0 deg: 2 m from the right side
+  // it keeps 2 - 1 = 1 m at heading 0, 2 - 1.0607 m at 45 deg.
+  EXPECT_DOUBLE_EQ(margin_inside(box, car(8.0, 3.0, 0.0)), 1.0);
+  EXPECT_NEAR(margin_inside(box, car(8.0, 3.0, 45.0)), 2.0 - reach, 1e-12);
+  EXPECT_EQ(margin_inside(box, {}), std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

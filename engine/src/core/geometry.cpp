@@ -173,6 +173,14 @@ double polygon_obstacle_distance(const std::vector<Vec2>& poly, const Obstacle& 
   return polygon_signed_distance(poly, obstacle.center).value - obstacle.radius;
 }
 
+double margin_inside(const Bounds& bounds, const std::vector<Vec2>& points) {
+  double margin = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : points)
+    margin = std::min({margin, p.x() - bounds.min.x(), bounds.max.x() - p.x(),
+                       p.y() - bounds.min.y(), bounds.max.y() - p.y()});
+  return margin;
+}
+
 double menger_curvature(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double ab = (b - a).norm();
   const double bc = (c - b).norm();

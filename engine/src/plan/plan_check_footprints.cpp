@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 
 namespace fleetbed::check {
@@ -52,14 +51,6 @@ double obstacle_reach(const Obstacle& o) {
   double r = o.radius;
   for (const Vec2& v : o.vertices) r = std::max(r, (v - o.center).norm());
   return r;
-}
-
-/// How far the footprint stays inside the bounds (m; negative when a corner is outside).
-double margin_inside(const Bounds& b, const std::vector<Vec2>& corners) {
-  double m = std::numeric_limits<double>::infinity();
-  for (const Vec2& c : corners)
-    m = std::min({m, c.x() - b.min.x(), b.max.x() - c.x(), c.y() - b.min.y(), b.max.y() - c.y()});
-  return m;
 }
 
 /// Reports contiguous runs of one contact: the first moment, and the deepest amount. Each

@@ -107,6 +107,15 @@ double convex_polygon_distance(const std::vector<Vec2>& a, const std::vector<Vec
 /// Signed distance between a convex polygon and an obstacle (negative when overlapping).
 double polygon_obstacle_distance(const std::vector<Vec2>& ccw_vertices, const Obstacle& obstacle);
 
+/// How far the points `points` (a footprint's corners) keep inside `bounds` (m): the
+/// smallest distance from a point to a side of the box, so for a polygon inside the box the
+/// gap between its outline and the box's (the nearest point of a polygon to a line is a
+/// corner). Zero when a corner lies on a side; negative when one lies outside, minus the
+/// farthest any point reaches beyond one side; +infinity for no points. The one measure
+/// behind the loader's and importer's placement checks, the plan checker's walls and the
+/// search's.
+double margin_inside(const Bounds& bounds, const std::vector<Vec2>& points);
+
 /// Menger curvature of three points: 4 * area(a, b, c) / (|ab| |bc| |ca|), 1/m, signed
 /// (positive for a left turn). Zero when two points coincide.
 double menger_curvature(const Vec2& a, const Vec2& b, const Vec2& c);
