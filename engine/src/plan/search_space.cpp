@@ -235,11 +235,7 @@ double CollisionWorld::static_excess(const Pose& pose) const {
   // Obstacles outside the pose's cell list are farther than obstacle_clearance.
   double excess = obstacle_clearance_ - 2.0 * physics::kPolygonRadius;
   if (walls_)
-    for (const Vec2& c : footprint)
-      excess = std::min({excess, c.x() - walls_->min.x() - physics::kCarWallContactDistance,
-                         walls_->max.x() - c.x() - physics::kCarWallContactDistance,
-                         c.y() - walls_->min.y() - physics::kCarWallContactDistance,
-                         walls_->max.y() - c.y() - physics::kCarWallContactDistance});
+    excess = std::min(excess, margin_inside(*walls_, footprint) - physics::kCarWallContactDistance);
   const auto [cx, cy] = grid_.cell_of(pose.position());
   const std::size_t cell = grid_.index(cx, cy);
   for (const int* i = lists_.begin(cell); i != lists_.end(cell); ++i) {
