@@ -3,10 +3,8 @@
 #include "fleetbed/core/physics_limits.h"
 #include "fleetbed/scenario/scenario_loader.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <set>
 
 namespace fleetbed::detail {
@@ -281,6 +279,34 @@ std::optional<ScenarioIssue> check_run_length(const Scenario& s) {
   return std::nullopt;
 }
 
+StandingVehicle::StandingVehicle(const VehicleModel& model, const Pose& pose)
+    : car(!model.point), footprint(vehicle_footprint(model, pose)) {}
+
+namespace {
+
+std::optional<StandingContact> touching(double gap, double contact) {
+  if (gap <= contact) return StandingContact{gap, contact};
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<StandingContact> standing_contact(const StandingVehicle& v, const Obstacle& o) {
+  return touching(polygon_obstacle_distance(v.footprint, o),
+                  v.car ? physics::car_obstacle_contact_distance(o) : 0.0);
+}
+
+std::optional<StandingContact> standing_contact(const StandingVehicle& v, const Bounds& walls) {
+  if (!v.car) return std::nullopt;
+  return touching(margin_inside(walls, v.footprint), physics::kCarWallContactDistance);
+}
+
+std::optional<StandingContact> standing_contact(const StandingVehicle& a,
+                                                const StandingVehicle& b) {
+  return touching(convex_polygon_distance(a.footprint, b.footprint),
+                  a.car && b.car ? physics::kCarCarContactDistance : 0.0);
+}
+
 static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, const char* which,
                                                const Pose& pose, PlacementCheck placement) {
   const VehicleSpec& v = s.vehicles[i];
@@ -288,37 +314,22 @@ static std::optional<ScenarioIssue> check_pose(const Scenario& s, size_t i, cons
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.heading))
     return ScenarioIssue{key, "must be finite numbers"};
   if (!within_range(pose.position())) return ScenarioIssue{key, coordinate_message()};
-  const auto footprint = vehicle_footprint(v.model, pose);
-  if (s.world.bounds) {
-    for (const Vec2& p : footprint)
-      if (!s.world.bounds->contains(p))
-        return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which +
-                                      " lies outside the world bounds"};
-  }
+  const StandingVehicle standing(v.model, pose);
+  if (s.world.bounds && margin_inside(*s.world.bounds, standing.footprint) < 0.0)
+    return ScenarioIssue{
+        key, std::string("vehicle '") + v.name + "' " + which + " lies outside the world bounds"};
   if (placement == PlacementCheck::off) return std::nullopt;
-  // A car nearer to a shape than Box2D's contact distance collides standing there (a point
-  // vehicle is never simulated: only overlaps count).
-  const bool car = !v.model.point;
-  for (size_t k = 0; k < s.world.obstacles.size(); ++k) {
-    const double gap = polygon_obstacle_distance(footprint, s.world.obstacles[k]);
-    const double contact = car ? physics::car_obstacle_contact_distance(s.world.obstacles[k]) : 0.0;
-    if (gap <= contact)
+  for (size_t k = 0; k < s.world.obstacles.size(); ++k)
+    if (const auto c = standing_contact(standing, s.world.obstacles[k]))
       return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which + " " +
-                                    physics::contact_verb(gap) + " obstacle " + std::to_string(k) +
-                                    " (world.obstacles[" + std::to_string(k) + "])" +
-                                    physics::contact_detail(gap, contact)};
-  }
-  if (car && s.world.bounds) {
-    const Bounds& b = *s.world.bounds;
-    double gap = std::numeric_limits<double>::infinity();
-    for (const Vec2& p : footprint)
-      gap = std::min(
-          {gap, p.x() - b.min.x(), b.max.x() - p.x(), p.y() - b.min.y(), b.max.y() - p.y()});
-    if (gap <= physics::kCarWallContactDistance)
+                                    physics::contact_verb(c->gap) + " obstacle " +
+                                    std::to_string(k) + " (world.obstacles[" + std::to_string(k) +
+                                    "])" + physics::contact_detail(c->gap, c->contact)};
+  if (s.world.bounds)
+    if (const auto c = standing_contact(standing, *s.world.bounds))
       return ScenarioIssue{key, std::string("vehicle '") + v.name + "' " + which +
                                     " touches the world bounds" +
-                                    physics::contact_detail(gap, physics::kCarWallContactDistance)};
-  }
+                                    physics::contact_detail(c->gap, c->contact)};
   return std::nullopt;
 }
 
@@ -356,19 +367,15 @@ std::optional<ScenarioIssue> check_geometry(const Scenario& s, PlacementCheck pl
     if (auto issue = check_pose(s, i, "goal", v.goal, placement)) return issue;
   }
   if (placement == PlacementCheck::off) return std::nullopt;
-  for (size_t i = 0; i < s.vehicles.size(); ++i) {
-    const auto fi = vehicle_footprint(s.vehicles[i].model, s.vehicles[i].start);
-    for (size_t j = 0; j < i; ++j) {
-      const auto fj = vehicle_footprint(s.vehicles[j].model, s.vehicles[j].start);
-      const double gap = convex_polygon_distance(fi, fj);
-      const bool cars = !s.vehicles[i].model.point && !s.vehicles[j].model.point;
-      if (gap <= (cars ? physics::kCarCarContactDistance : 0.0))
+  std::vector<StandingVehicle> starts;
+  for (const VehicleSpec& v : s.vehicles) starts.emplace_back(v.model, v.start);
+  for (size_t i = 0; i < s.vehicles.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (const auto c = standing_contact(starts[i], starts[j]))
         return ScenarioIssue{"vehicles[" + std::to_string(i) + "].start",
-                             "vehicle '" + s.vehicles[i].name + "' " + physics::contact_verb(gap) +
-                                 " vehicle '" + s.vehicles[j].name + "' at the start" +
-                                 physics::contact_detail(gap, physics::kCarCarContactDistance)};
-    }
-  }
+                             "vehicle '" + s.vehicles[i].name + "' " +
+                                 physics::contact_verb(c->gap) + " vehicle '" + s.vehicles[j].name +
+                                 "' at the start" + physics::contact_detail(c->gap, c->contact)};
   return std::nullopt;
 }
 
