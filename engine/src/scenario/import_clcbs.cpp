@@ -1,14 +1,14 @@
 #include "fleetbed/scenario/import_clcbs.h"
 
+#include "scenario/scenario_checks.h"
+
 #include "fleetbed/core/physics_limits.h"
 
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
 namespace fleetbed {
@@ -72,8 +72,18 @@ Pose read_pose(const std::string& file, const YAML::Node& node, const std::strin
   return clcbs_pose_to_fleetbed(v[0], v[1], v[2]);
 }
 
-std::string describe(const VehicleSpec& v, const char* which) {
-  return std::string(which) + " of " + v.name;
+/// The two poses a vehicle stands at.
+enum class End { start, goal };
+constexpr End kEnds[] = {End::start, End::goal};
+
+/// The vehicle standing at its start or goal.
+detail::StandingVehicle standing(const VehicleSpec& v, End end) {
+  return {v.model, end == End::start ? v.start : v.goal};
+}
+
+/// "start of agent3", "goal of agent3".
+std::string describe(const VehicleSpec& v, End end) {
+  return std::string(end == End::start ? "start" : "goal") + " of " + v.name;
 }
 
 }  // namespace
@@ -99,22 +109,18 @@ Bounds clcbs_world_bounds(double width, double height) {
 }
 
 std::vector<std::string> footprint_conflicts(const Scenario& scenario) {
+  using detail::standing_contact;
   std::vector<std::string> issues;
-  const auto corners = [](const VehicleSpec& v, const Pose& p) {
-    return vehicle_footprint(v.model, p);
-  };
   const auto& vehicles = scenario.vehicles;
   for (const VehicleSpec& v : vehicles) {
     for (std::size_t k = 0; k < scenario.world.obstacles.size(); ++k) {
       const Obstacle& o = scenario.world.obstacles[k];
-      for (const auto& [pose, which] : {std::pair{v.start, "start"}, std::pair{v.goal, "goal"}}) {
-        const double gap = polygon_obstacle_distance(corners(v, pose), o);
-        const double contact = physics::car_obstacle_contact_distance(o);
-        if (gap <= contact) {
+      for (const End end : kEnds) {
+        if (const auto c = standing_contact(standing(v, end), o)) {
           std::ostringstream s;
-          s << describe(v, which) << " " << physics::contact_verb(gap) << " obstacle " << k
+          s << describe(v, end) << " " << physics::contact_verb(c->gap) << " obstacle " << k
             << " at (" << o.center.x() << ", " << o.center.y() << ")"
-            << physics::contact_detail(gap, contact);
+            << physics::contact_detail(c->gap, c->contact);
           issues.push_back(s.str());
         }
       }
@@ -122,30 +128,19 @@ std::vector<std::string> footprint_conflicts(const Scenario& scenario) {
   }
   if (const auto& bounds = scenario.world.bounds) {
     for (const VehicleSpec& v : vehicles)
-      for (const auto& [pose, which] : {std::pair{v.start, "start"}, std::pair{v.goal, "goal"}}) {
-        double gap = std::numeric_limits<double>::infinity();
-        for (const Vec2& c : corners(v, pose))
-          gap = std::min({gap, c.x() - bounds->min.x(), bounds->max.x() - c.x(),
-                          c.y() - bounds->min.y(), bounds->max.y() - c.y()});
-        const double contact = physics::kCarWallContactDistance;
-        if (gap <= contact)
-          issues.push_back(describe(v, which) + " " + physics::contact_verb(gap) +
-                           " the world's bounds" + physics::contact_detail(gap, contact));
-      }
+      for (const End end : kEnds)
+        if (const auto c = standing_contact(standing(v, end), *bounds))
+          issues.push_back(describe(v, end) + " " + physics::contact_verb(c->gap) +
+                           " the world's bounds" + physics::contact_detail(c->gap, c->contact));
   }
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
     for (std::size_t j = i + 1; j < vehicles.size(); ++j) {
       const VehicleSpec& a = vehicles[i];
       const VehicleSpec& b = vehicles[j];
-      for (const char* which : {"start", "goal"}) {
-        const bool start = which[0] == 's';
-        const double gap = convex_polygon_distance(corners(a, start ? a.start : a.goal),
-                                                   corners(b, start ? b.start : b.goal));
-        const double contact = physics::kCarCarContactDistance;
-        if (gap <= contact)
-          issues.push_back(describe(a, which) + " " + physics::contact_verb(gap) + " the " +
-                           describe(b, which) + physics::contact_detail(gap, contact));
-      }
+      for (const End end : kEnds)
+        if (const auto c = standing_contact(standing(a, end), standing(b, end)))
+          issues.push_back(describe(a, end) + " " + physics::contact_verb(c->gap) + " the " +
+                           describe(b, end) + physics::contact_detail(c->gap, c->contact));
     }
   }
   return issues;
