@@ -2,7 +2,10 @@
 fleetbed_add_test(scenario_loader_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_loader_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_limits_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario/placement_test.cpp
   LIBS fleetbed::engine)
+# placement_test.cpp tests the loader's private placement rule (scenario/scenario_checks.h).
+target_include_directories(scenario_loader_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 fleetbed_add_test(scenario_writer_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_writer_test.cpp
   LIBS fleetbed::engine)
