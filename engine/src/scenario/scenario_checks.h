@@ -1,6 +1,7 @@
 #pragma once
 // Checks of a scenario's values and geometry, shared by the loader (which turns the key
-// path of a problem into a line and column) and validate_scenario().
+// path of a problem into a line and column) and validate_scenario(); the placement rule
+// also by the CL-CBS importer (footprint_conflicts()).
 
 #include "fleetbed/core/vehicle_model.h"
 #include "fleetbed/scenario/scenario.h"
@@ -59,8 +60,8 @@ struct StandingContact {
 
 /// The placement rule: a car standing at a start or goal must stay farther than Box2D's
 /// contact distance from every obstacle, from the walls and from every other standing car,
-/// or its run collides standing still. A point vehicle, never simulated, must only not
-/// overlap an obstacle or a vehicle; it has no contact with the walls (the loader's
+/// or its run collides standing still. A point vehicle, never simulated, and any car beside
+/// it must only not overlap (gap <= 0); it has no contact with the walls (the loader's
 /// outside-the-bounds test still applies). Each returns the contact that breaks the rule,
 /// or nullopt when the vehicle may stand there. The loader and the CL-CBS importer both
 /// judge placements by these.
