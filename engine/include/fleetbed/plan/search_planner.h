@@ -7,7 +7,8 @@
 /// planned before the vehicles that blocked it next time). Each vehicle is planned against the
 /// static world and against the vehicles planned before it at the same time; a vehicle that has
 /// arrived stays at its goal, and vehicles not yet planned stand at their starts for
-/// SearchParams::start_hold.
+/// SearchParams::start_hold. Every path returned has its curvature ramped where it changes
+/// (SearchParams::curvature_ramp), so that its bodies turn where a car's turn.
 /// docs/planner.md, "The search planner".
 
 #include "fleetbed/plan/plan_result.h"
